@@ -1,0 +1,28 @@
+#pragma once
+// Collects the warnings a load produces, so that a load can succeed and still report trouble.
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "model/Diagnostic.h"
+
+namespace diaphane {
+
+class Diagnostics {
+ public:
+  void add(Diagnostic diagnostic);
+  void warn(DiagnosticCode code, std::string file,
+            std::vector<std::pair<std::string, std::string>> params = {});
+  void append(const Diagnostics& other);
+
+  [[nodiscard]] std::vector<Diagnostic> items() const;
+  [[nodiscard]] bool has(DiagnosticCode code) const;
+  [[nodiscard]] bool empty() const;
+  [[nodiscard]] std::size_t size() const;
+
+ private:
+  mutable std::mutex mutex_;  // decoding threads report concurrently
+  std::vector<Diagnostic> items_;
+};
+
+}  // namespace diaphane

@@ -1,0 +1,33 @@
+#pragma once
+// One tissue of the case: its name, where it came from, and its surface mesh in patient space.
+// How it is drawn (colour, opacity, visibility) is user state and lives in VisualState.
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+
+#include "model/Mesh.h"
+
+namespace diaphane {
+
+enum class SegmentSourceKind {
+  MeshFile,  // a surface file (STL, PLY, VTK, VTP, OBJ, glTF)
+  MaskFile,  // a binary mask volume, one structure per file
+  LabelMap,  // one label value of a multi-label volume
+};
+
+struct SegmentSource {
+  SegmentSourceKind kind = SegmentSourceKind::MeshFile;
+  std::string path;  // absolute in memory; relative to the case file on disk
+  int label = 0;     // label value for LabelMap (and the value taken as inside for masks)
+  bool operator==(const SegmentSource&) const = default;
+};
+
+struct Segment {
+  std::string name;
+  SegmentSource source;
+  glm::vec3 defaultColor{0.8F, 0.8F, 0.8F};  // linear 0..1, from the terminology when known
+  std::string terminologyCode;               // e.g. "SCT:78961009"
+  std::shared_ptr<const Mesh> mesh;           // never null after loading
+};
+
+}  // namespace diaphane

@@ -1,0 +1,30 @@
+#include <string>
+
+#include "model/VisualState.h"
+
+namespace diaphane {
+
+const char* renderModeName(RenderMode mode) {
+  switch (mode) {
+    case RenderMode::MeshesOnly: return "meshes";
+    case RenderMode::Hybrid: return "hybrid";
+    case RenderMode::VolumeOnly: return "volume";
+    case RenderMode::MaximumIntensity: return "mip";
+    case RenderMode::DepthComplexity: return "depth-complexity";
+  }
+  return "hybrid";
+}
+
+bool parseRenderMode(const std::string& name, RenderMode& mode) {
+  for (const RenderMode candidate :
+       {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
+        RenderMode::MaximumIntensity, RenderMode::DepthComplexity}) {
+    if (name == renderModeName(candidate)) {
+      mode = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace diaphane

@@ -1,0 +1,36 @@
+#pragma once
+// Everything the user adjusts, and so everything that can be undone and saved in a case file.
+// The renderer and the slice views read it on each frame; it never owns image data.
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace diaphane {
+
+struct Windowing {
+  double level = 40.0;   // HU at the centre of the window
+  double width = 400.0;  // HU
+  bool operator==(const Windowing&) const = default;
+};
+
+enum class RenderMode { MeshesOnly, Hybrid, VolumeOnly, MaximumIntensity, DepthComplexity };
+
+struct SegmentAppearance {
+  glm::vec3 color{0.8F, 0.8F, 0.8F};
+  float opacity = 1.0F;
+  bool visible = true;
+  bool operator==(const SegmentAppearance&) const = default;
+};
+
+struct VisualState {
+  Windowing windowing;
+  RenderMode renderMode = RenderMode::Hybrid;
+  std::vector<SegmentAppearance> segments;  // one per Case segment, same order
+  bool operator==(const VisualState&) const = default;
+};
+
+[[nodiscard]] const char* renderModeName(RenderMode mode);
+// Returns false when `name` is not a known mode.
+[[nodiscard]] bool parseRenderMode(const std::string& name, RenderMode& mode);
+
+}  // namespace diaphane

@@ -1,0 +1,67 @@
+#include "OffscreenGlContext.h"
+
+#include <QOpenGLFunctions_4_5_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QSurfaceFormat>
+
+namespace diaphane::render {
+namespace {
+
+QSurfaceFormat coreFormat() {
+  QSurfaceFormat format;
+  format.setVersion(4, 5);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  return format;
+}
+
+std::string glString(QOpenGLFunctions_4_5_Core* gl, GLenum name) {
+  const auto* text = gl->glGetString(name);
+  return text != nullptr ? std::string(reinterpret_cast<const char*>(text)) : std::string();
+}
+
+}  // namespace
+
+OffscreenGlContext::OffscreenGlContext()
+    : surface_(std::make_unique<QOffscreenSurface>()), context_(std::make_unique<QOpenGLContext>()) {
+  surface_->setFormat(coreFormat());
+  surface_->create();
+  context_->setFormat(coreFormat());
+  if (!context_->create()) {
+    error_ = "cannot create an OpenGL context";
+    return;
+  }
+  const QSurfaceFormat actual = context_->format();
+  if (actual.version() < qMakePair(4, 5) || actual.profile() != QSurfaceFormat::CoreProfile) {
+    error_ = "OpenGL 4.5 core is not available (got " + std::to_string(actual.majorVersion()) +
+             "." + std::to_string(actual.minorVersion()) + ")";
+    return;
+  }
+  if (!makeCurrent()) {
+    error_ = "cannot make the OpenGL context current";
+    return;
+  }
+  queryLimits();
+  valid_ = true;
+}
+
+OffscreenGlContext::~OffscreenGlContext() {
+  if (context_) context_->doneCurrent();
+}
+
+bool OffscreenGlContext::makeCurrent() { return context_->makeCurrent(surface_.get()); }
+
+void OffscreenGlContext::queryLimits() {
+  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_.get());
+  if (gl == nullptr) return;
+  limits_.vendor = glString(gl, GL_VENDOR);
+  limits_.renderer = glString(gl, GL_RENDERER);
+  limits_.version = glString(gl, GL_VERSION);
+  gl->glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limits_.max3dTextureSize);
+  GLint64 blockSize = 0;
+  gl->glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &blockSize);
+  limits_.maxShaderStorageBlockSize = blockSize;
+  gl->glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &limits_.maxShaderStorageBufferBindings);
+}
+
+}  // namespace diaphane::render

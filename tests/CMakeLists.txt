@@ -1,0 +1,28 @@
+# Qt Test suites under ctest. Every tests/<group>/<Name>Test.cpp becomes one executable and one
+# ctest test, labelled with its group (unit, io, geometry, render, ui, stress). Tests needing a GL
+# context or a window are in the render and ui groups and run under xvfb-run.
+add_subdirectory(support)
+
+set(DIAPHANE_TEST_GROUPS unit io geometry ui)
+
+function(diaphane_add_test_group group)
+  file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${group}/*Test.cpp")
+  foreach(_source IN LISTS _tests)
+    get_filename_component(_name "${_source}" NAME_WE)
+    set(_target "${group}_${_name}")
+    add_executable(${_target} "${_source}")
+    set_target_properties(${_target} PROPERTIES AUTOMOC ON)
+    diaphane_set_warnings(${_target})
+    target_link_libraries(${_target} PRIVATE diaphane_testsupport ${ARGN})
+    add_test(NAME ${group}.${_name} COMMAND ${_target})
+    set_tests_properties(${group}.${_name} PROPERTIES LABELS ${group} TIMEOUT 600
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;DIAPHANE_SHARED_DATA=${DIAPHANE_SHARED_DATA}")
+  endforeach()
+endfunction()
+
+diaphane_add_test_group(unit diaphane_core)
+diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} VTK::IOImage VTK::IOXML)
+# VTK's discrete flying edges is the oracle for our own mesh extraction; tests only.
+diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersCore
+  VTK::CommonDataModel VTK::CommonSystem)
+diaphane_add_test_group(ui diaphane_ui)

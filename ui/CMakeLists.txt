@@ -1,0 +1,9 @@
+# diaphane_ui: Qt Widgets: the main window, views, panels and the undo commands.
+file(GLOB DIAPHANE_UI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+add_library(diaphane_ui STATIC ${DIAPHANE_UI_SOURCES})
+set_target_properties(diaphane_ui PROPERTIES AUTOMOC ON)
+target_include_directories(diaphane_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+diaphane_set_warnings(diaphane_ui)
+target_link_libraries(diaphane_ui PUBLIC diaphane_render diaphane_core Qt6::Widgets
+  Qt6::OpenGLWidgets)
