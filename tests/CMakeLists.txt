@@ -3,7 +3,7 @@
 # context or a window are in the render and ui groups and run under xvfb-run.
 add_subdirectory(support)
 
-set(DIAPHANE_TEST_GROUPS unit io geometry ui)
+
 
 function(diaphane_add_test_group group)
   file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${group}/*Test.cpp")
@@ -25,4 +25,5 @@ diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} VTK::IOImage VTK::IO
 # VTK's discrete flying edges is the oracle for our own mesh extraction; tests only.
 diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersCore
   VTK::CommonDataModel VTK::CommonSystem)
+diaphane_add_test_group(render diaphane_render)
 diaphane_add_test_group(ui diaphane_ui)

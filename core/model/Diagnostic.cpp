@@ -55,64 +55,62 @@ const char* severityName(Severity severity) {
   return "error";
 }
 
-namespace {
-
-std::string summary(const Diagnostic& d) {
-  const auto p = [&d](const char* name) { return d.param(name); };
-  switch (d.code) {
+const char* messageTemplate(DiagnosticCode code) {
+  switch (code) {
     case DiagnosticCode::FileNotFound: return "file not found";
-    case DiagnosticCode::FileUnreadable: return "cannot read: " + p("reason");
+    case DiagnosticCode::FileUnreadable: return "cannot read: {reason}";
     case DiagnosticCode::UnknownFormat: return "unknown file format";
-    case DiagnosticCode::Truncated:
-      return "truncated: " + p("what") + " needs " + p("expected") + " bytes, file has " +
-             p("actual");
-    case DiagnosticCode::Malformed: return "malformed: " + p("reason");
-    case DiagnosticCode::SizeOverBudget:
-      return p("what") + " needs " + p("bytes") + " bytes, over the memory budget of " +
-             p("budget");
-    case DiagnosticCode::SizeMismatch: return "size mismatch: " + p("reason");
-    case DiagnosticCode::UnsupportedTransferSyntax:
-      return "unsupported transfer syntax " + p("uid") + " (" + p("name") + ")";
-    case DiagnosticCode::UnsupportedPixelData: return "unsupported pixel data: " + p("reason");
-    case DiagnosticCode::DecodeFailed: return "cannot decode pixel data: " + p("reason");
-    case DiagnosticCode::DecompressionLimit: return "decompression stopped: " + p("reason");
+    case DiagnosticCode::Truncated: return "truncated: {what} needs {expected} bytes, file has {actual}";
+    case DiagnosticCode::Malformed: return "malformed: {reason}";
+    case DiagnosticCode::SizeOverBudget: return "{what} needs {bytes} bytes, over the memory budget of {budget}";
+    case DiagnosticCode::SizeMismatch: return "size mismatch: {reason}";
+    case DiagnosticCode::UnsupportedTransferSyntax: return "unsupported transfer syntax {uid} ({name})";
+    case DiagnosticCode::UnsupportedPixelData: return "unsupported pixel data: {reason}";
+    case DiagnosticCode::DecodeFailed: return "cannot decode pixel data: {reason}";
+    case DiagnosticCode::DecompressionLimit: return "decompression stopped: {reason}";
     case DiagnosticCode::NoImageSeries: return "no image series found";
-    case DiagnosticCode::DuplicateSlicePosition:
-      return "duplicate slice position at " + p("position") + " mm along the normal";
-    case DiagnosticCode::UnevenSliceSpacing:
-      return "slice spacing varies from " + p("min") + " to " + p("max") +
-             " mm; slices are placed at their true positions";
-    case DiagnosticCode::MissingSlices:
-      return p("count") + " slice(s) appear to be missing near " + p("position") + " mm";
-    case DiagnosticCode::GantryTilt:
-      return "gantry tilt of " + p("degrees") + " degrees; the sheared geometry is kept";
-    case DiagnosticCode::SeriesSplit: return "series split by geometry: " + p("reason");
-    case DiagnosticCode::FileSkipped: return "file skipped: " + p("reason");
-    case DiagnosticCode::ValuesClamped:
-      return p("count") + " voxel value(s) outside the int16 range were clamped";
-    case DiagnosticCode::DicomdirFallback: return "DICOMDIR unusable, folder scanned instead: " + p("reason");
-    case DiagnosticCode::CharacterSetConverted: return "character set: " + p("reason");
-    case DiagnosticCode::MultipleSeries: return p("count") + " series found; using " + p("chosen");
-    case DiagnosticCode::GeometryMismatch: return "geometry mismatch: " + p("reason");
+    case DiagnosticCode::DuplicateSlicePosition: return "duplicate slice position at {position} mm along the normal";
+    case DiagnosticCode::UnevenSliceSpacing: return "slice spacing varies from {min} to {max} mm; slices are placed at their true positions";
+    case DiagnosticCode::MissingSlices: return "{count} slice(s) appear to be missing near {position} mm";
+    case DiagnosticCode::GantryTilt: return "gantry tilt of {degrees} degrees; the sheared geometry is kept";
+    case DiagnosticCode::SeriesSplit: return "series split by geometry: {reason}";
+    case DiagnosticCode::FileSkipped: return "file skipped: {reason}";
+    case DiagnosticCode::ValuesClamped: return "{count} voxel value(s) outside the int16 range were clamped";
+    case DiagnosticCode::DicomdirFallback: return "DICOMDIR unusable, folder scanned instead: {reason}";
+    case DiagnosticCode::CharacterSetConverted: return "character set: {reason}";
+    case DiagnosticCode::MultipleSeries: return "{count} series found; using {chosen}";
+    case DiagnosticCode::GeometryMismatch: return "geometry mismatch: {reason}";
     case DiagnosticCode::MeshEmpty: return "mesh has no triangles";
     case DiagnosticCode::MeshNormalsComputed: return "normals were missing and have been computed";
-    case DiagnosticCode::MeshCoordinateSystem: return "coordinates: " + p("reason");
-    case DiagnosticCode::MeshUnits: return "units: " + p("reason");
-    case DiagnosticCode::SegmentEmpty: return "segment '" + p("name") + "' is empty";
-    case DiagnosticCode::CaseFileInvalid: return "invalid case file: " + p("reason");
-    case DiagnosticCode::WriteFailed: return "cannot write: " + p("reason");
+    case DiagnosticCode::MeshCoordinateSystem: return "coordinates: {reason}";
+    case DiagnosticCode::MeshUnits: return "units: {reason}";
+    case DiagnosticCode::SegmentEmpty: return "segment '{name}' is empty";
+    case DiagnosticCode::CaseFileInvalid: return "invalid case file: {reason}";
+    case DiagnosticCode::WriteFailed: return "cannot write: {reason}";
     case DiagnosticCode::Cancelled: return "cancelled";
   }
   return "problem";
 }
 
-}  // namespace
+std::string fillTemplate(const std::string& text, const Diagnostic& diagnostic) {
+  std::string result;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const std::size_t close = text[i] == '{' ? text.find('}', i) : std::string::npos;
+    if (close == std::string::npos) {
+      result += text[i];
+      continue;
+    }
+    result += diagnostic.param(text.substr(i + 1, close - i - 1));
+    i = close;
+  }
+  return result;
+}
 
 std::string describe(const Diagnostic& diagnostic) {
   std::string text = severityName(diagnostic.severity);
   text += ": ";
   if (!diagnostic.file.empty()) text += diagnostic.file + ": ";
-  return text + summary(diagnostic);
+  return text + fillTemplate(messageTemplate(diagnostic.code), diagnostic);
 }
 
 }  // namespace diaphane

@@ -19,6 +19,9 @@ struct SegmentSource {
   SegmentSourceKind kind = SegmentSourceKind::MeshFile;
   std::string path;  // absolute in memory; relative to the case file on disk
   int label = 0;     // label value for LabelMap (and the value taken as inside for masks)
+  // Mesh files only: "" takes the space the file declares (LPS when silent); "LPS" or "RAS"
+  // overrides it, for files such as old Slicer exports that wrote RAS without saying so.
+  std::string space;
   bool operator==(const SegmentSource&) const = default;
 };
 
