@@ -21,9 +21,15 @@ function(diaphane_add_test_group group)
 endfunction()
 
 diaphane_add_test_group(unit diaphane_core)
-diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} VTK::IOImage VTK::IOXML)
+diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} ZLIB::ZLIB VTK::IOImage VTK::IOXML)
 # VTK's discrete flying edges is the oracle for our own mesh extraction; tests only.
 diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersCore
   VTK::CommonDataModel VTK::CommonSystem)
 diaphane_add_test_group(render diaphane_render)
 diaphane_add_test_group(ui diaphane_ui)
+# Command-line tests run the real executable.
+diaphane_add_test_group(app Qt6::Core)
+foreach(_target IN ITEMS app_CommandLineTest)
+  target_compile_definitions(${_target} PRIVATE DIAPHANE_EXECUTABLE="$<TARGET_FILE:diaphane>")
+  add_dependencies(${_target} diaphane)
+endforeach()
