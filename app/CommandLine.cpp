@@ -2,54 +2,134 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTranslator>
+#include <QTimer>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "DemoCase.h"
 #include "InfoCommand.h"
 #include "MainWindow.h"
+#include "MakeCaseCommand.h"
 
 namespace diaphane::app {
 namespace {
 
+constexpr const char* kUsage =
+    "Usage:\n"
+    "  diaphane [PATH...] [--screenshot FILE.png]   open the GUI (the demo case without PATH)\n"
+    "  diaphane info [--json] PATH...               describe series, volumes, meshes, cases\n"
+    "  diaphane make-case OUT.diaphane.json [--name NAME] INPUT...\n"
+    "                                               build a case file with extracted meshes\n"
+    "  diaphane --version\n";
+
 bool isCommand(int argc, char** argv, const char* name) {
   return argc > 1 && std::string(argv[1]) == name;
 }
+
+bool wantsHelp(const std::string& argument) { return argument == "--help" || argument == "-h"; }
 
 int runInfoCommand(int argc, char** argv) {
   std::vector<std::string> paths;
   bool json = false;
   for (int i = 2; i < argc; ++i) {
     const std::string argument = argv[i];
+    if (wantsHelp(argument)) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
     if (argument == "--json") {
       json = true;
-    } else if (argument == "--help" || argument == "-h") {
-      std::puts("Usage: diaphane info [--json] PATH...\n"
-                "Describes the series, volumes, meshes, segmentations or case files at PATH.");
-      return 0;
     } else {
       paths.push_back(argument);
     }
   }
   if (paths.empty()) {
-    std::fputs("diaphane info: no path given (see diaphane info --help)\n", stderr);
+    std::fputs("diaphane info: no path given\n", stderr);
+    std::fputs(kUsage, stderr);
     return 2;
   }
   return runInfo(paths, json);
 }
 
+int runMakeCaseCommand(int argc, char** argv) {
+  std::vector<std::string> inputs;
+  std::string name;
+  for (int i = 2; i < argc; ++i) {
+    const std::string argument = argv[i];
+    if (wantsHelp(argument)) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (argument == "--name" && i + 1 < argc) {
+      name = argv[++i];
+    } else {
+      inputs.push_back(argument);
+    }
+  }
+  if (inputs.size() < 2) {
+    std::fputs("diaphane make-case: give the output case file and at least one input\n", stderr);
+    return 2;
+  }
+  const std::string output = inputs.front();
+  inputs.erase(inputs.begin());
+  return runMakeCase(output, inputs, name);
+}
+
+// Saves the window to `path` once the case has loaded, then quits: for docs and smoke tests.
+void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
+  QObject::connect(&window, &ui::MainWindow::loadFinished, &window, [&window, path](bool ok) {
+    QTimer::singleShot(200, &window, [&window, path, ok] {
+      const bool saved = window.grab().save(path);
+      std::fprintf(stderr, "screenshot %s: %s\n", saved ? "saved" : "failed", qPrintable(path));
+      QApplication::exit(ok && saved ? 0 : 1);
+    });
+  });
+}
+
+// Our own strings from the embedded :/i18n, Qt's dialogs from the system's Qt translations.
+void installTranslators(QApplication& application) {
+  auto* ours = new QTranslator(&application);
+  if (ours->load(QLocale(), QStringLiteral("diaphane"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
+    QApplication::installTranslator(ours);
+  }
+  auto* qt = new QTranslator(&application);
+  if (qt->load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
+               QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    QApplication::installTranslator(qt);
+  }
+}
+
 int runGui(int argc, char** argv) {
   QApplication application(argc, argv);
+  installTranslators(application);
   QApplication::setApplicationName(QStringLiteral("Diaphane"));
   QApplication::setApplicationVersion(QStringLiteral(DIAPHANE_VERSION));
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("Diaphane clinical workstation"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("paths"), QStringLiteral("Case, volume, DICOM folder or meshes to open"));
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Save a PNG of the window once loaded, then quit."),
+                                      QStringLiteral("file"));
+  parser.addOption(screenshot);
+  parser.addPositionalArgument(QStringLiteral("paths"),
+                               QStringLiteral("Case file, DICOM folder, volume, meshes or segmentation"));
   parser.process(application);
+
+  QStringList paths = parser.positionalArguments();
+  if (paths.isEmpty()) {
+    const std::string demo = findDemoCase(QCoreApplication::applicationFilePath().toStdString());
+    if (!demo.empty()) paths.append(QString::fromStdString(demo));
+  }
   ui::MainWindow window;
   window.show();
+  const bool scripted = parser.isSet(screenshot);
+  if (scripted) screenshotWhenLoaded(window, parser.value(screenshot));
+  if (!paths.isEmpty()) window.openPaths(paths, scripted);
   return QApplication::exec();
 }
 
@@ -57,6 +137,7 @@ int runGui(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   if (isCommand(argc, argv, "info")) return runInfoCommand(argc, argv);
+  if (isCommand(argc, argv, "make-case")) return runMakeCaseCommand(argc, argv);
   if (isCommand(argc, argv, "--version")) {
     std::printf("diaphane %s\n", DIAPHANE_VERSION);
     return 0;

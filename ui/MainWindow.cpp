@@ -1,9 +1,20 @@
 #include "MainWindow.h"
 
+#include <QApplication>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QStatusBar>
+#include <cstdio>
 
+#include "CaseLoadTask.h"
 #include "CasePanel.h"
+#include "DiagnosticText.h"
 #include "SliceView.h"
+#include "io/CaseFile.h"
+#include "model/LoadError.h"
 
 namespace diaphane::ui {
 
@@ -15,17 +26,112 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* dock = new QDockWidget(tr("Case"), this);
   dock->setObjectName(QStringLiteral("caseDock"));
   dock->setWidget(casePanel_);
+  casePanel_->setMinimumWidth(340);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
-  resize(1200, 800);
+  createMenus();
+  statusBar()->showMessage(tr("No case open"));
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open files..."), QKeySequence::Open, this, &MainWindow::chooseFiles);
+  file->addAction(tr("Open &DICOM folder..."), this, &MainWindow::chooseDicomFolder);
+  file->addAction(tr("Save case &as..."), QKeySequence::SaveAs, this, &MainWindow::saveCaseAs);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::chooseFiles() {
+  const QStringList paths = QFileDialog::getOpenFileNames(
+      this, tr("Open case, volume, meshes or segmentation"), QString(),
+      tr("Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply "
+         "*.vtk *.vtp *.obj *.gltf *.glb);;All files (*)"));
+  if (!paths.isEmpty()) openPaths(paths);
+}
+
+void MainWindow::chooseDicomFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"));
+  if (!folder.isEmpty()) openPaths({folder});
+}
+
+void MainWindow::saveCaseAs() {
+  if (!case_) return;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save case"), QString(),
+                                                    tr("Diaphane case (*.diaphane.json)"));
+  if (path.isEmpty()) return;
+  try {
+    CaseFile::write(*case_, path.toStdString());
+    statusBar()->showMessage(tr("Saved %1").arg(path));
+  } catch (const LoadError& error) {
+    QMessageBox::warning(this, tr("Cannot save the case"), DiagnosticText::describe(error.diagnostic()));
+  }
+}
+
+void MainWindow::openPaths(const QStringList& paths, bool quiet) {
+  if (task_ != nullptr || paths.isEmpty()) return;
+  quiet_ = quiet;
+  lastError_.clear();
+  task_ = new CaseLoadTask(paths, this);
+  connect(task_, &CaseLoadTask::loaded, this, &MainWindow::onLoaded);
+  connect(task_, &CaseLoadTask::failed, this, &MainWindow::onFailed);
+  if (!quiet_) {
+    progress_ = new QProgressDialog(tr("Loading %1...").arg(paths.join(QStringLiteral(", "))),
+                                    tr("Cancel"), 0, 100, this);
+    progress_->setWindowModality(Qt::WindowModal);
+    progress_->setMinimumDuration(300);
+    connect(task_, &CaseLoadTask::progressed, progress_, &QProgressDialog::setValue);
+    connect(progress_, &QProgressDialog::canceled, task_, &CaseLoadTask::cancel);
+  }
+  statusBar()->showMessage(tr("Loading..."));
+  task_->start();
+}
+
+void MainWindow::onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings) {
+  finishTask();
+  setCase(std::move(loadedCase));
+  for (const Diagnostic& warning : warnings) {
+    std::fprintf(stderr, "%s\n", describe(warning).c_str());
+  }
+  statusBar()->showMessage(warnings.empty() ? tr("Case loaded")
+                                            : tr("Case loaded with %n warning(s)", nullptr,
+                                                 static_cast<int>(warnings.size())));
+  emit loadFinished(true);
+}
+
+void MainWindow::onFailed(const Diagnostic& error) {
+  finishTask();
+  lastError_ = DiagnosticText::describe(error);
+  std::fprintf(stderr, "%s\n", describe(error).c_str());
+  statusBar()->showMessage(error.code == DiagnosticCode::Cancelled ? tr("Loading cancelled")
+                                                                   : tr("Loading failed"));
+  if (!quiet_ && error.code != DiagnosticCode::Cancelled) {
+    QMessageBox::warning(this, tr("Cannot open"), lastError_);
+  }
+  emit loadFinished(false);
+}
+
+void MainWindow::finishTask() {
+  if (progress_ != nullptr) {
+    progress_->deleteLater();
+    progress_ = nullptr;
+  }
+  if (task_ != nullptr) {
+    task_->wait(-1);
+    task_->deleteLater();
+    task_ = nullptr;
+  }
 }
 
 void MainWindow::setCase(std::shared_ptr<Case> loadedCase) {
   case_ = std::move(loadedCase);
   casePanel_->setCase(case_.get());
   sliceView_->setCase(case_.get());
-  if (case_ && !case_->name.empty()) {
-    setWindowTitle(tr("%1 - Diaphane").arg(QString::fromStdString(case_->name)));
-  }
+  setWindowTitle(case_ && !case_->name.empty()
+                     ? tr("%1 - Diaphane").arg(QString::fromStdString(case_->name))
+                     : tr("Diaphane"));
 }
 
 }  // namespace diaphane::ui

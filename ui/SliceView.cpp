@@ -52,6 +52,10 @@ void SliceView::rebuildImage() {
       row[i] = static_cast<uchar>(std::clamp(grey, 0.0, 255.0));
     }
   }
+  // Radiological convention: the patient's left on the screen's right (+x in LPS) and anterior
+  // at the top (+y, posterior, downwards). Mirror the index axes that run the other way.
+  const glm::dmat4& m = volume.indexToPatient();
+  image_ = image_.mirrored(m[0][0] < 0.0, m[1][1] < 0.0);
   update();
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// A 2D view of one index slice of the volume, greyscale through the case's windowing, drawn with
+// A 2D view of one index slice of the volume, greyscale through the case's windowing, shown in
+// radiological orientation for axis-aligned volumes and drawn with
 // the physical aspect ratio. The wheel moves through the slices.
 #include <QImage>
 #include <QWidget>
