@@ -119,7 +119,9 @@ std::string formatVector(const json& values, int precision) {
 }
 
 void printVolumeText(const json& volume) {
-  std::cout << "  series " << volume.value("key", std::string("")) << " (" << volume["format"].get<std::string>()
+  const std::string key = volume.value("key", std::string());
+  std::cout << (key.empty() ? std::string("  image") : "  series " + key) << " ("
+            << volume["format"].get<std::string>()
             << (volume["modality"].get<std::string>().empty() ? "" : ", " + volume["modality"].get<std::string>())
             << ")\n";
   std::cout << "    dimensions: " << formatVector(volume["dimensions"], 0) << "\n";

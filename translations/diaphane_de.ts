@@ -6,7 +6,7 @@
     <message>
         <location filename="../ui/DiagnosticText.cpp" line="12"/>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -14,77 +14,77 @@
     <message>
         <location filename="../ui/CasePanel.cpp" line="23"/>
         <source>Field</source>
-        <translation type="unfinished"></translation>
+        <translation>Feld</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="23"/>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>Wert</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="27"/>
         <source>Filter segments</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmente filtern</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="31"/>
         <source>Segment</source>
-        <translation type="unfinished"></translation>
+        <translation>Segment</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="31"/>
         <source>Triangles</source>
-        <translation type="unfinished"></translation>
+        <translation>Dreiecke</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="56"/>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Patient</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="57"/>
         <source>Patient ID</source>
-        <translation type="unfinished"></translation>
+        <translation>Patienten-ID</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="58"/>
         <source>Study</source>
-        <translation type="unfinished"></translation>
+        <translation>Studie</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="59"/>
         <source>Study date</source>
-        <translation type="unfinished"></translation>
+        <translation>Studiendatum</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="60"/>
         <source>Series</source>
-        <translation type="unfinished"></translation>
+        <translation>Serie</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="61"/>
         <source>Modality</source>
-        <translation type="unfinished"></translation>
+        <translation>Modalität</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="62"/>
         <source>Manufacturer</source>
-        <translation type="unfinished"></translation>
+        <translation>Hersteller</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="63"/>
         <source>Format</source>
-        <translation type="unfinished"></translation>
+        <translation>Format</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="66"/>
         <source>Dimensions</source>
-        <translation type="unfinished"></translation>
+        <translation>Abmessungen</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="67"/>
         <source>Spacing (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand (mm)</translation>
     </message>
 </context>
 <context>
@@ -93,125 +93,125 @@
         <location filename="../ui/MainWindow.cpp" line="22"/>
         <location filename="../ui/MainWindow.cpp" line="134"/>
         <source>Diaphane</source>
-        <translation type="unfinished"></translation>
+        <translation>Diaphane</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="26"/>
         <source>Case</source>
-        <translation type="unfinished"></translation>
+        <translation>Fall</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="32"/>
         <source>No case open</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Fall geöffnet</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="39"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="40"/>
         <source>&amp;Open files...</source>
-        <translation type="unfinished"></translation>
+        <translation>Dateien ö&amp;ffnen...</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="41"/>
         <source>Open &amp;DICOM folder...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;DICOM-Ordner öffnen...</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="42"/>
         <source>Save case &amp;as...</source>
-        <translation type="unfinished"></translation>
+        <translation>Fall speichern &amp;unter...</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="44"/>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="49"/>
         <source>Open case, volume, meshes or segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="50"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="56"/>
         <source>Open DICOM folder</source>
-        <translation type="unfinished"></translation>
+        <translation>DICOM-Ordner öffnen</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="62"/>
         <source>Save case</source>
-        <translation type="unfinished"></translation>
+        <translation>Fall speichern</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="63"/>
         <source>Diaphane case (*.diaphane.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Diaphane-Fall (*.diaphane.json)</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="67"/>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="69"/>
         <source>Cannot save the case</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Fall kann nicht gespeichert werden</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="81"/>
         <source>Loading %1...</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird geladen...</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="82"/>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="88"/>
         <source>Loading...</source>
-        <translation type="unfinished"></translation>
+        <translation>Wird geladen...</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="98"/>
         <source>Case loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>Fall geladen</translation>
     </message>
     <message numerus="yes">
         <location filename="../ui/MainWindow.cpp" line="99"/>
         <source>Case loaded with %n warning(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Fall mit %n Warnung geladen</numerusform>
+            <numerusform>Fall mit %n Warnungen geladen</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="108"/>
         <source>Loading cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>Laden abgebrochen</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="109"/>
         <source>Loading failed</source>
-        <translation type="unfinished"></translation>
+        <translation>Laden fehlgeschlagen</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="111"/>
         <source>Cannot open</source>
-        <translation type="unfinished"></translation>
+        <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="133"/>
         <source>%1 - Diaphane</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 - Diaphane</translation>
     </message>
 </context>
 <context>
@@ -219,7 +219,7 @@
     <message>
         <location filename="../ui/SliceView.cpp" line="77"/>
         <source>Slice %1 / %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schicht %1 / %2</translation>
     </message>
 </context>
 </TS>
