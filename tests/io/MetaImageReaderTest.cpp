@@ -6,28 +6,24 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <array>
-#include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
 
 #include "TestData.h"
+#include "VolumeTestHelpers.h"
 #include "io/volume/MetaImageReader.h"
 #include "io/volume/VolumeFileReader.h"
 #include "model/LoadError.h"
 
 using namespace diaphane;
+using diaphane::test::checkRamp;
+using diaphane::test::compareMatrix;
+using diaphane::test::rampBytes;
+using diaphane::test::writeFile;
 
 namespace {
-
-std::vector<unsigned char> toBytes(const std::string& s) { return {s.begin(), s.end()}; }
-
-void writeFile(const std::string& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-}
 
 std::vector<unsigned char> zlibCompress(const std::vector<unsigned char>& raw) {
   uLongf size = compressBound(static_cast<uLong>(raw.size()));
@@ -35,43 +31,6 @@ std::vector<unsigned char> zlibCompress(const std::vector<unsigned char>& raw) {
   compress(out.data(), &size, raw.data(), static_cast<uLong>(raw.size()));
   out.resize(size);
   return out;
-}
-
-std::vector<unsigned char> rampBytes(bool bigEndian, int channels = 1) {
-  std::vector<unsigned char> out;
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 4; ++i)
-        for (int c = 0; c < channels; ++c) {
-          const auto v = static_cast<std::uint16_t>(c == 0 ? i + 10 * j + 100 * k : 999);
-          const auto hi = static_cast<unsigned char>(v >> 8);
-          const auto lo = static_cast<unsigned char>(v & 0xFF);
-          out.push_back(bigEndian ? hi : lo);
-          out.push_back(bigEndian ? lo : hi);
-        }
-  return out;
-}
-
-void checkRamp(const Volume& v) {
-  QCOMPARE(v.dimensions(), glm::ivec3(4, 3, 2));
-  QCOMPARE(v.at(0, 0, 0), std::int16_t{0});
-  QCOMPARE(v.at(3, 0, 0), std::int16_t{3});
-  QCOMPARE(v.at(0, 2, 0), std::int16_t{20});
-  QCOMPARE(v.at(1, 2, 1), std::int16_t{121});
-  QCOMPARE(v.voxels()[4], std::int16_t{10});
-  QCOMPARE(v.voxels()[12], std::int16_t{100});
-}
-
-void compareMatrix(const glm::dmat4& actual, const glm::dmat4& expected, double tolerance) {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (std::abs(actual[c][r] - expected[c][r]) > tolerance) {
-        QFAIL(qPrintable(QString("matrix[col %1][row %2] = %3, expected %4")
-                             .arg(c).arg(r).arg(actual[c][r], 0, 'g', 12)
-                             .arg(expected[c][r], 0, 'g', 12)));
-      }
-    }
-  }
 }
 
 const glm::dvec3 kSpacing(0.7, 1.3, 2.9);
@@ -120,24 +79,12 @@ class MetaImageReaderTest : public QObject {
 
   std::string write(const char* name, const std::string& header,
                     const std::vector<unsigned char>& body) {
-    std::vector<unsigned char> bytes = toBytes(header);
-    bytes.insert(bytes.end(), body.begin(), body.end());
-    const std::string file = path(name);
-    writeFile(file, bytes);
-    return file;
+    return test::writeHeaderAndBody(path(name), header, body);
   }
 
+  // Here the message must name the temporary folder (not necessarily the file itself).
   void expectError(const std::string& file, DiagnosticCode code) {
-    Diagnostics d;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      (void)VolumeFileReader::read(file, d);
-      QFAIL("no LoadError");
-    } catch (const LoadError& error) {
-      QCOMPARE(codeName(error.diagnostic().code), codeName(code));
-      QVERIFY(std::string(error.what()).find(dir_.path().toStdString()) != std::string::npos);
-    }
-    QVERIFY(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    test::expectLoadError(file, code, dir_.path().toStdString());
   }
 
  private slots:

@@ -7,7 +7,6 @@
 #include <QtTest>
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,12 +14,15 @@
 #include <vector>
 
 #include "TestData.h"
+#include "VolumeTestHelpers.h"
 #include "io/volume/NiftiReader.h"
 #include "io/volume/VolumeFileReader.h"
 #include "model/LoadError.h"
 #include "util/MemoryBudget.h"
 
 using namespace diaphane;
+using diaphane::test::compareMatrix;
+using diaphane::test::writeFile;
 
 namespace {
 
@@ -69,11 +71,6 @@ struct NiftiWriter {
   }
 };
 
-void writeFile(const std::string& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-}
-
 void writeGzip(const std::string& path, const std::vector<unsigned char>& bytes) {
   gzFile gz = gzopen(path.c_str(), "wb");
   QVERIFY(gz != nullptr);
@@ -89,18 +86,6 @@ std::vector<std::int16_t> ramp(int nx, int ny, int nz) {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) v.push_back(static_cast<std::int16_t>(i + 10 * j + 100 * k));
   return v;
-}
-
-void compareMatrix(const glm::dmat4& actual, const glm::dmat4& expected, double tolerance) {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (std::abs(actual[c][r] - expected[c][r]) > tolerance) {
-        QFAIL(qPrintable(QString("matrix[col %1][row %2] = %3, expected %4")
-                             .arg(c).arg(r).arg(actual[c][r], 0, 'g', 12)
-                             .arg(expected[c][r], 0, 'g', 12)));
-      }
-    }
-  }
 }
 
 void checkRamp(const Volume& v) {
@@ -150,16 +135,7 @@ class NiftiReaderTest : public QObject {
   template <typename F>
   void expectError(const std::string& file, DiagnosticCode code, F&& prepare) {
     prepare();
-    Diagnostics d;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      (void)VolumeFileReader::read(file, d);
-      QFAIL("no LoadError");
-    } catch (const LoadError& error) {
-      QCOMPARE(codeName(error.diagnostic().code), codeName(code));
-      QVERIFY(std::string(error.what()).find(file) != std::string::npos);
-    }
-    QVERIFY(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    test::expectLoadError(file, code, file);
   }
 
  private slots:

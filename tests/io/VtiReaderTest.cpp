@@ -8,38 +8,18 @@
 
 #include <QTemporaryDir>
 #include <QtTest>
-#include <chrono>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
 
+#include "VolumeTestHelpers.h"
 #include "io/volume/VolumeFileReader.h"
 #include "io/volume/VtiReader.h"
 #include "model/LoadError.h"
 
 using namespace diaphane;
-
-namespace {
-
-void compareMatrix(const glm::dmat4& actual, const glm::dmat4& expected, double tolerance) {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (std::abs(actual[c][r] - expected[c][r]) > tolerance) {
-        QFAIL(qPrintable(QString("matrix[col %1][row %2] = %3, expected %4")
-                             .arg(c).arg(r).arg(actual[c][r], 0, 'g', 12)
-                             .arg(expected[c][r], 0, 'g', 12)));
-      }
-    }
-  }
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-}  // namespace
+using diaphane::test::compareMatrix;
+using diaphane::test::writeFile;
 
 class VtiReaderTest : public QObject {
   Q_OBJECT
@@ -49,16 +29,7 @@ class VtiReaderTest : public QObject {
   std::string path(const char* name) { return dir_.filePath(name).toStdString(); }
 
   void expectError(const std::string& file, DiagnosticCode code) {
-    Diagnostics d;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      (void)VolumeFileReader::read(file, d);
-      QFAIL("no LoadError");
-    } catch (const LoadError& error) {
-      QCOMPARE(codeName(error.diagnostic().code), codeName(code));
-      QVERIFY(std::string(error.what()).find(file) != std::string::npos);
-    }
-    QVERIFY(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    test::expectLoadError(file, code, file);
   }
 
  private slots:

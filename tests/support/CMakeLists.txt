@@ -1,5 +1,6 @@
 # Helpers shared by all tests: where the shared data is, temporary folders, small phantoms.
-add_library(diaphane_testsupport STATIC TestData.cpp TestData.h)
+add_library(diaphane_testsupport STATIC TestData.cpp TestData.h VolumeTestHelpers.cpp
+  VolumeTestHelpers.h)
 target_include_directories(diaphane_testsupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(diaphane_testsupport SYSTEM PUBLIC ${DCMTK_INCLUDE_DIRS})
 target_compile_definitions(diaphane_testsupport PUBLIC
