@@ -16,25 +16,16 @@
 #include "io/volume/ScalarType.h"
 #include "io/volume/VoxelConverter.h"
 #include "model/LoadError.h"
+#include "util/Text.h"
 #include "util/MemoryBudget.h"
 
 namespace diaphane {
 namespace {
 
+using text::lower;
+using text::trim;
+
 constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
-
-std::string trim(const std::string& s) {
-  const auto begin = s.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return {};
-  const auto end = s.find_last_not_of(" \t\r");
-  return s.substr(begin, end - begin + 1);
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 [[noreturn]] void malformed(const std::string& file, const std::string& reason) {
   throw LoadError(DiagnosticCode::Malformed, file, {{"reason", reason}});

@@ -6,22 +6,13 @@
 #include <sstream>
 
 #include "model/LoadError.h"
+#include "util/Text.h"
 
 namespace diaphane {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto begin = s.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return {};
-  const auto end = s.find_last_not_of(" \t\r");
-  return s.substr(begin, end - begin + 1);
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
+using text::lower;
+using text::trim;
 
 std::string unescape(const std::string& s) {
   std::string out;

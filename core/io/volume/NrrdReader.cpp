@@ -17,18 +17,16 @@
 #include "io/volume/ScalarType.h"
 #include "io/volume/VoxelConverter.h"
 #include "model/LoadError.h"
+#include "util/Text.h"
 #include "util/MemoryBudget.h"
 
 namespace diaphane {
 namespace {
 
-constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
+using text::lower;
+using text::trim;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
+constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
 
 [[noreturn]] void malformed(const std::string& file, const std::string& reason) {
   throw LoadError(DiagnosticCode::Malformed, file, {{"reason", reason}});
