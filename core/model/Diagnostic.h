@@ -56,7 +56,8 @@ struct Diagnostic {
 // The English text of a diagnostic, naming the file and the problem.
 [[nodiscard]] std::string describe(const Diagnostic& diagnostic);
 [[nodiscard]] const char* codeName(DiagnosticCode code);
-// The English message with {name} placeholders for the parameters; the UI translates it.
+// The English message template: each {name} is filled from the parameter of that name; the UI
+// translates the template before filling it.
 [[nodiscard]] const char* messageTemplate(DiagnosticCode code);
 // Replaces each {name} in `text` by the diagnostic's parameter of that name.
 [[nodiscard]] std::string fillTemplate(const std::string& text, const Diagnostic& diagnostic);
