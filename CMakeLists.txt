@@ -25,7 +25,7 @@ set(DIAPHANE_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder holding the shared real data sets")
 
 add_subdirectory(core)
-
+add_subdirectory(shaders)
 add_subdirectory(render)
 add_subdirectory(ui)
 add_subdirectory(app)

@@ -14,6 +14,7 @@
 #include "InfoCommand.h"
 #include "MainWindow.h"
 #include "MakeCaseCommand.h"
+#include "RenderCommand.h"
 
 namespace diaphane::app {
 namespace {
@@ -24,6 +25,10 @@ constexpr const char* kUsage =
     "  diaphane info [--json] PATH...               describe series, volumes, meshes, cases\n"
     "  diaphane make-case OUT.diaphane.json [--name NAME] INPUT...\n"
     "                                               build a case file with extracted meshes\n"
+    "  diaphane render CASE_OR_DATA --out IMAGE.png [--size WxH] [--step MM]\n"
+    "           [--mode meshes|hybrid|volume|mip|depth-complexity]\n"
+    "           [--camera anterior|posterior|left|right|superior|inferior|CAMERA.json]\n"
+    "           [--stats STATS.json]                render headless with the GL renderer\n"
     "  diaphane --version\n";
 
 bool isCommand(int argc, char** argv, const char* name) {
@@ -138,6 +143,7 @@ int runGui(int argc, char** argv) {
 int run(int argc, char** argv) {
   if (isCommand(argc, argv, "info")) return runInfoCommand(argc, argv);
   if (isCommand(argc, argv, "make-case")) return runMakeCaseCommand(argc, argv);
+  if (isCommand(argc, argv, "render")) return runRender(std::vector<std::string>(argv + 2, argv + argc));
   if (isCommand(argc, argv, "--version")) {
     std::printf("diaphane %s\n", DIAPHANE_VERSION);
     return 0;

@@ -3,8 +3,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "io/CameraFile.h"
+#include "io/JsonFields.h"
 #include "model/LoadError.h"
 #include "util/AtomicFileWriter.h"
 #include "util/MemoryBudget.h"
@@ -13,6 +14,12 @@ namespace diaphane {
 namespace {
 
 using nlohmann::json;
+using jsonfields::fail;
+using jsonfields::finiteNumber;
+using jsonfields::floatToJson;
+using jsonfields::readIfPresent;
+using jsonfields::vector3;
+using jsonfields::vector3ToJson;
 namespace fs = std::filesystem;
 
 constexpr const char* kFormatName = "diaphane-case";
@@ -50,35 +57,180 @@ std::string resolve(const fs::path& folder, const std::string& stored) {
   return (path.is_absolute() ? path : (folder / path)).lexically_normal().string();
 }
 
-json colorToJson(const glm::vec3& color) { return json::array({color.r, color.g, color.b}); }
+// Colours and alphas are stored as floats and written in their shortest form.
+json colorToJson(const glm::vec3& color) {
+  return json::array({floatToJson(color.r), floatToJson(color.g), floatToJson(color.b)});
+}
 
-glm::vec3 colorFromJson(const json& value, const std::string& file) {
-  if (!value.is_array() || value.size() != 3) invalid(file, "a colour must be [r, g, b]");
-  glm::vec3 color;
-  for (int c = 0; c < 3; ++c) {
-    const float component = value.at(static_cast<std::size_t>(c)).get<float>();
-    if (!(component >= 0.0F && component <= 1.0F)) invalid(file, "colour components must be 0..1");
-    color[c] = component;
+json rgbaToJson(const glm::vec4& rgba) {
+  return json::array(
+      {floatToJson(rgba.r), floatToJson(rgba.g), floatToJson(rgba.b), floatToJson(rgba.a)});
+}
+
+float unitFloat(const json& value, const std::string& where) {
+  const float number = jsonfields::finiteFloat(value, where);
+  if (!(number >= 0.0F && number <= 1.0F)) fail(where, "must be 0..1");
+  return number;
+}
+
+// `size` components, each 0..1: a colour [r, g, b] or [r, g, b, a].
+template <glm::length_t size>
+glm::vec<size, float> unitVector(const json& value, const std::string& where) {
+  if (!value.is_array() || value.size() != static_cast<std::size_t>(size)) {
+    fail(where, size == 3 ? "must be a colour [r, g, b]" : "must be a colour [r, g, b, a]");
   }
-  return color;
+  glm::vec<size, float> result(0.0F);
+  for (glm::length_t i = 0; i < size; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    result[i] = unitFloat(value.at(index), where + "[" + std::to_string(index) + "]");
+  }
+  return result;
+}
+
+glm::vec3 colorFromJson(const json& value, const std::string& where) {
+  return unitVector<3>(value, where);
+}
+
+json colorAdjustmentToJson(const ColorAdjustment& adjustment) {
+  return json{{"hue", adjustment.hueDegrees},
+              {"saturation", adjustment.saturation},
+              {"brightness", adjustment.brightness},
+              {"contrast", adjustment.contrast}};
+}
+
+ColorAdjustment colorAdjustmentFromJson(const json& value, const std::string& where) {
+  jsonfields::requireObject(value, where);
+  ColorAdjustment adjustment;
+  readIfPresent(value, "hue", where, adjustment.hueDegrees, finiteNumber);
+  readIfPresent(value, "saturation", where, adjustment.saturation, finiteNumber);
+  readIfPresent(value, "brightness", where, adjustment.brightness, finiteNumber);
+  readIfPresent(value, "contrast", where, adjustment.contrast, finiteNumber);
+  if (adjustment.saturation < 0.0) fail(where + ".saturation", "must be >= 0");
+  if (adjustment.contrast < 0.0) fail(where + ".contrast", "must be >= 0");
+  if (!(adjustment.brightness >= -1.0 && adjustment.brightness <= 1.0)) {
+    fail(where + ".brightness", "must be -1..1");
+  }
+  return adjustment;
+}
+
+json transferFunctionToJson(const TransferFunction& function) {
+  json points = json::array();
+  for (const TransferFunctionPoint& point : function.points) {
+    points.push_back(json{{"hu", point.hu}, {"rgba", rgbaToJson(point.rgba)}});
+  }
+  return json{{"enabled", function.enabled},
+              {"unitDistance", function.unitDistanceMm},
+              {"greyscaleOpacity", floatToJson(function.greyscaleOpacity)},
+              {"points", std::move(points)}};
+}
+
+TransferFunctionPoint pointFromJson(const json& value, const std::string& where) {
+  jsonfields::requireObject(value, where);
+  if (!value.contains("hu") || !value.contains("rgba")) fail(where, "needs \"hu\" and \"rgba\"");
+  return {finiteNumber(value.at("hu"), where + ".hu"),
+          unitVector<4>(value.at("rgba"), where + ".rgba")};
+}
+
+// The renderer interpolates between neighbours, so the points must come in HU order; equal HU
+// values are allowed and make a step.
+std::vector<TransferFunctionPoint> pointsFromJson(const json& value, const std::string& where) {
+  if (!value.is_array()) fail(where, "must be an array");
+  std::vector<TransferFunctionPoint> points;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    points.push_back(pointFromJson(value.at(i), at));
+    if (i > 0 && points[i].hu < points[i - 1].hu) {
+      fail(at + ".hu", "is below the one before it; points must be sorted by hu");
+    }
+  }
+  return points;
+}
+
+TransferFunction transferFunctionFromJson(const json& value, const std::string& where) {
+  jsonfields::requireObject(value, where);
+  // The preset of new cases, not TransferFunction{}'s empty list: a missing key keeps what a
+  // new VisualState has.
+  TransferFunction function = VisualState{}.transferFunction;
+  readIfPresent(value, "enabled", where, function.enabled, jsonfields::boolean);
+  readIfPresent(value, "unitDistance", where, function.unitDistanceMm, finiteNumber);
+  readIfPresent(value, "greyscaleOpacity", where, function.greyscaleOpacity, unitFloat);
+  readIfPresent(value, "points", where, function.points, pointsFromJson);
+  if (!(function.unitDistanceMm > 0.0)) fail(where + ".unitDistance", "must be positive");
+  return function;
+}
+
+json roiToJson(const RegionOfInterest& roi) {
+  return json{{"enabled", roi.enabled},
+              {"shape", roiShapeName(roi.shape)},
+              {"center", vector3ToJson(roi.center)},
+              {"halfSize", vector3ToJson(roi.halfSize)},
+              {"rotation", vector3ToJson(roi.rotationDegrees)},
+              {"clipMeshes", roi.clipMeshes}};
+}
+
+RoiShape roiShapeFromJson(const json& value, const std::string& where) {
+  RoiShape shape = RoiShape::Box;
+  const std::string name = jsonfields::text(value, where);
+  if (!parseRoiShape(name, shape)) fail(where, "must be \"box\" or \"sphere\", not '" + name + "'");
+  return shape;
+}
+
+RegionOfInterest roiFromJson(const json& value, const std::string& where) {
+  jsonfields::requireObject(value, where);
+  RegionOfInterest roi;
+  readIfPresent(value, "enabled", where, roi.enabled, jsonfields::boolean);
+  readIfPresent(value, "shape", where, roi.shape, roiShapeFromJson);
+  readIfPresent(value, "center", where, roi.center, vector3);
+  readIfPresent(value, "halfSize", where, roi.halfSize, vector3);
+  readIfPresent(value, "rotation", where, roi.rotationDegrees, vector3);
+  readIfPresent(value, "clipMeshes", where, roi.clipMeshes, jsonfields::boolean);
+  // patientToUnit() divides by the half-size.
+  if (!(roi.halfSize.x > 0.0 && roi.halfSize.y > 0.0 && roi.halfSize.z > 0.0)) {
+    fail(where + ".halfSize", "components must be positive");
+  }
+  return roi;
 }
 
 json visualStateToJson(const VisualState& state) {
-  return json{{"windowing", {{"level", state.windowing.level}, {"width", state.windowing.width}}},
-              {"renderMode", renderModeName(state.renderMode)}};
+  json result{{"windowing", {{"level", state.windowing.level}, {"width", state.windowing.width}}},
+              {"renderMode", renderModeName(state.renderMode)},
+              {"colorAdjustment", colorAdjustmentToJson(state.colorAdjustment)},
+              {"transferFunction", transferFunctionToJson(state.transferFunction)},
+              {"roi", roiToJson(state.roi)},
+              {"gradientShading", state.gradientShading},
+              {"background", colorToJson(state.background)}};
+  if (state.camera) result["camera"] = CameraFile::toJson(*state.camera);
+  return result;
+}
+
+Windowing windowingFromJson(const json& value, const std::string& where) {
+  jsonfields::requireObject(value, where);
+  Windowing windowing;
+  readIfPresent(value, "level", where, windowing.level, finiteNumber);
+  readIfPresent(value, "width", where, windowing.width, finiteNumber);
+  if (!(windowing.width > 0.0)) fail(where + ".width", "must be positive");
+  return windowing;
 }
 
 void visualStateFromJson(const json& value, VisualState& state, const std::string& file) {
-  if (!value.is_object()) invalid(file, "\"visualState\" must be an object");
-  if (value.contains("windowing")) {
-    const json& windowing = value.at("windowing");
-    state.windowing.level = windowing.value("level", state.windowing.level);
-    state.windowing.width = windowing.value("width", state.windowing.width);
-    if (!(state.windowing.width > 0.0)) invalid(file, "the window width must be positive");
+  const std::string where = "visualState";
+  jsonfields::requireObject(value, where);
+  readIfPresent(value, "windowing", where, state.windowing, windowingFromJson);
+  if (value.contains("renderMode")) {
+    const std::string mode = jsonfields::text(value.at("renderMode"), where + ".renderMode");
+    if (!parseRenderMode(mode, state.renderMode)) {
+      invalid(file, "unknown render mode '" + mode + "'");
+    }
   }
-  if (value.contains("renderMode") &&
-      !parseRenderMode(value.at("renderMode").get<std::string>(), state.renderMode)) {
-    invalid(file, "unknown render mode '" + value.at("renderMode").get<std::string>() + "'");
+  readIfPresent(value, "colorAdjustment", where, state.colorAdjustment, colorAdjustmentFromJson);
+  readIfPresent(value, "transferFunction", where, state.transferFunction, transferFunctionFromJson);
+  readIfPresent(value, "roi", where, state.roi, roiFromJson);
+  readIfPresent(value, "gradientShading", where, state.gradientShading, jsonfields::boolean);
+  readIfPresent(value, "background", where, state.background, colorFromJson);
+  // Absent or null: no saved camera, the viewer frames the case itself.
+  if (value.contains("camera") && !value.at("camera").is_null()) {
+    state.camera = CameraFile::fromJson(value.at("camera"), file, DiagnosticCode::CaseFileInvalid,
+                                        where + ".camera");
   }
 }
 
@@ -91,7 +243,7 @@ json segmentToJson(const Segment& segment, const SegmentAppearance& appearance,
   json entry{{"name", segment.name},
              {"source", source},
              {"color", colorToJson(appearance.color)},
-             {"opacity", appearance.opacity},
+             {"opacity", floatToJson(appearance.opacity)},
              {"visible", appearance.visible}};
   if (!segment.terminologyCode.empty()) entry["terminology"] = segment.terminologyCode;
   return entry;
@@ -99,6 +251,7 @@ json segmentToJson(const Segment& segment, const SegmentAppearance& appearance,
 
 void segmentFromJson(const json& entry, const fs::path& folder, const std::string& file,
                      Case& result) {
+  const std::string where = "segments[" + std::to_string(result.segments.size()) + "]";
   if (!entry.is_object()) invalid(file, "each segment must be an object");
   Segment segment;
   segment.name = entry.at("name").get<std::string>();
@@ -112,27 +265,17 @@ void segmentFromJson(const json& entry, const fs::path& folder, const std::strin
   }
   segment.terminologyCode = entry.value("terminology", std::string());
   SegmentAppearance appearance;
-  appearance.color = colorFromJson(entry.at("color"), file);
-  appearance.opacity = entry.value("opacity", 1.0F);
-  if (!(appearance.opacity >= 0.0F && appearance.opacity <= 1.0F)) {
-    invalid(file, "segment opacity must be 0..1");
-  }
-  appearance.visible = entry.value("visible", true);
+  if (!entry.contains("color")) invalid(file, "\"" + where + ".color\" is missing");
+  appearance.color = colorFromJson(entry.at("color"), where + ".color");
+  readIfPresent(entry, "opacity", where, appearance.opacity, unitFloat);
+  readIfPresent(entry, "visible", where, appearance.visible, jsonfields::boolean);
   segment.defaultColor = appearance.color;
   result.segments.push_back(std::move(segment));
   result.visualState.segments.push_back(appearance);
 }
 
 std::string readText(const std::string& path) {
-  std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw LoadError(DiagnosticCode::FileNotFound, path);
-  const auto size = fs::file_size(path, error);
-  if (error || size > kMaxManifestBytes) invalid(path, "the file is too large for a case manifest");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", "cannot open"}});
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
+  return jsonfields::readBoundedText(path, kMaxManifestBytes, DiagnosticCode::CaseFileInvalid);
 }
 
 Case caseFromJson(const json& document, const std::string& path) {
@@ -167,6 +310,8 @@ Case CaseFile::readManifest(const std::string& path, Diagnostics& /*diagnostics*
   try {
     return caseFromJson(json::parse(text), path);
   } catch (const json::exception& error) {
+    invalid(path, error.what());
+  } catch (const jsonfields::FieldError& error) {
     invalid(path, error.what());
   }
 }

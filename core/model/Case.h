@@ -26,6 +26,8 @@ class Case {
 
   // Makes visualState.segments match `segments`, taking each new one's default colour.
   void syncAppearances();
+  // The volume's box (whole voxels) and every mesh, in patient space: what cameras frame.
+  [[nodiscard]] Bounds sceneBounds() const;
 };
 
 }  // namespace diaphane

@@ -2,8 +2,14 @@
 // Everything the user adjusts, and so everything that can be undone and saved in a case file.
 // The renderer and the slice views read it on each frame; it never owns image data.
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "model/Camera.h"
+#include "model/ColorAdjustment.h"
+#include "model/RegionOfInterest.h"
+#include "model/TransferFunction.h"
 
 namespace diaphane {
 
@@ -24,7 +30,13 @@ struct SegmentAppearance {
 
 struct VisualState {
   Windowing windowing;
+  ColorAdjustment colorAdjustment;
+  TransferFunction transferFunction = TransferFunction::ctSoftTissue();
+  RegionOfInterest roi;
+  bool gradientShading = false;  // Blinn-Phong on the volume's gradient
   RenderMode renderMode = RenderMode::Hybrid;
+  glm::vec3 background{0.0F};  // sRGB 0..1, behind everything
+  std::optional<Camera> camera;  // empty: the anterior view of the whole case
   std::vector<SegmentAppearance> segments;  // one per Case segment, same order
   bool operator==(const VisualState&) const = default;
 };

@@ -1,0 +1,189 @@
+#include "RenderCommand.h"
+
+#include <QGuiApplication>
+#include <QImage>
+#include <QOpenGLFunctions_4_5_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+
+#include "HybridRenderer.h"
+#include "OffscreenFramebuffer.h"
+#include "OffscreenGlContext.h"
+#include "io/CameraFile.h"
+#include "io/CaseLoader.h"
+#include "model/Diagnostic.h"
+#include "model/LoadError.h"
+#include "util/AtomicFileWriter.h"
+
+namespace diaphane::app {
+namespace {
+
+struct RenderRequest {
+  std::string input;
+  std::string output;
+  glm::ivec2 size{640, 360};
+  std::optional<RenderMode> mode;
+  double stepMm = 0.0;
+  std::string camera;  // a named view or a camera JSON file; empty: the case's, else anterior
+  std::string statsPath;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+glm::ivec2 parseSize(const std::string& text) {
+  int width = 0;
+  int height = 0;
+  char separator = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d", &width, &separator, &height) != 3 || separator != 'x' ||
+      width < 1 || height < 1 || width > 16384 || height > 16384) {
+    throw UsageError("--size takes WxH, e.g. 640x360 (1..16384 each)");
+  }
+  return {width, height};
+}
+
+double parseStep(const std::string& text) {
+  char* end = nullptr;
+  const double step = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(step >= 0.01 && step <= 100.0)) {
+    throw UsageError("--step takes millimetres between 0.01 and 100");
+  }
+  return step;
+}
+
+RenderRequest parseArguments(const std::vector<std::string>& arguments) {
+  RenderRequest request;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string& argument = arguments[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= arguments.size()) throw UsageError(argument + " needs a value");
+      return arguments[++i];
+    };
+    if (argument == "--out") request.output = value();
+    else if (argument == "--size") request.size = parseSize(value());
+    else if (argument == "--step") request.stepMm = parseStep(value());
+    else if (argument == "--camera") request.camera = value();
+    else if (argument == "--stats") request.statsPath = value();
+    else if (argument == "--mode") {
+      RenderMode mode{};
+      if (!parseRenderMode(value(), mode)) {
+        throw UsageError("--mode takes meshes, hybrid, volume, mip or depth-complexity");
+      }
+      request.mode = mode;
+    } else if (!argument.empty() && argument[0] == '-') {
+      throw UsageError("unknown option " + argument);
+    } else if (request.input.empty()) {
+      request.input = argument;
+    } else {
+      throw UsageError("give one case or data path");
+    }
+  }
+  if (request.input.empty()) throw UsageError("no case or data path given");
+  if (request.output.empty()) throw UsageError("--out image.png is required");
+  return request;
+}
+
+Camera chooseCamera(const RenderRequest& request, const Case& shownCase) {
+  const Bounds bounds = shownCase.sceneBounds();
+  if (!request.camera.empty()) {
+    if (const auto named = Camera::named(request.camera, bounds)) return *named;
+    if (std::filesystem::exists(request.camera)) return CameraFile::read(request.camera);
+    throw UsageError("--camera takes anterior, posterior, left, right, superior, inferior or a "
+                     "camera JSON file; '" + request.camera + "' is neither");
+  }
+  if (shownCase.visualState.camera) return *shownCase.visualState.camera;
+  return *Camera::named("anterior", bounds);
+}
+
+std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest& request,
+                           double stepMm, const render::GlLimits& limits) {
+  nlohmann::json omitted = nlohmann::json::array();
+  for (const std::size_t segment : s.omittedSegments) omitted.push_back(segment);
+  const nlohmann::json document{
+      {"width", request.size.x}, {"height", request.size.y}, {"stepMm", stepMm},
+      {"fragments", s.fragments}, {"fragmentsNeeded", s.fragmentsNeeded},
+      {"maxListLength", s.maxListLength}, {"meanListLength", s.meanListLength},
+      {"nodeCapacity", s.nodeCapacity}, {"nodeBytes", s.nodeBytes}, {"nodeChunks", s.nodeChunks},
+      {"textureBytes", s.textureBytes}, {"meshBytes", s.meshBytes},
+      {"depthPassMs", s.depthPassMs}, {"listPassMs", s.listPassMs},
+      {"resolvePassMs", s.resolvePassMs}, {"totalGpuMs", s.totalGpuMs},
+      {"attempts", s.attempts}, {"fallbackActive", s.fallbackActive},
+      {"omittedSegments", omitted}, {"glErrors", s.glErrors},
+      {"glRenderer", limits.renderer}};
+  return document.dump(2) + "\n";
+}
+
+int renderCase(const RenderRequest& request) {
+  Diagnostics diagnostics;
+  Case shownCase = CaseLoader::open({request.input}, diagnostics);
+  shownCase.syncAppearances();
+  VisualState state = shownCase.visualState;
+  if (request.mode) state.renderMode = *request.mode;
+  const Camera camera = chooseCamera(request, shownCase);
+
+  render::OffscreenGlContext context;
+  if (!context.isValid()) {
+    std::fprintf(stderr, "diaphane render: %s\n", context.error().c_str());
+    return 1;
+  }
+  render::HybridRenderer renderer;
+  if (!renderer.setCase(shownCase)) {
+    std::fprintf(stderr, "diaphane render: %s: %s\n", request.input.c_str(), renderer.sceneError().c_str());
+    return 1;
+  }
+  render::RendererSettings settings;
+  settings.stepMm = request.stepMm;
+  renderer.setSettings(settings);
+  render::OffscreenFramebuffer target(
+      *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context.context()), request.size);
+  const double aspect = static_cast<double>(request.size.x) / request.size.y;
+  renderer.render(state, camera.view(), camera.projection(aspect, shownCase.sceneBounds()),
+                  target.id(), request.size);
+  const std::vector<std::uint8_t> pixels = target.readRgba8TopDown();
+  const QImage image(pixels.data(), request.size.x, request.size.y, request.size.x * 4,
+                     QImage::Format_RGBA8888);
+  if (!image.save(QString::fromStdString(request.output), "PNG")) {
+    std::fprintf(stderr, "diaphane render: cannot write %s\n", request.output.c_str());
+    return 1;
+  }
+  const render::FrameStatistics& statistics = renderer.statistics();
+  if (!request.statsPath.empty()) {
+    AtomicFileWriter::write(request.statsPath,
+                            statisticsJson(statistics, request, renderer.stepMm(), renderer.limits()));
+  }
+  if (statistics.fallbackActive) {
+    std::fprintf(stderr, "diaphane render: the node budget was too small; %zu segment(s) left out\n",
+                 statistics.omittedSegments.size());
+  }
+  return statistics.glErrors == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& arguments) {
+  try {
+    const RenderRequest request = parseArguments(arguments);
+    int argc = 1;
+    char name[] = "diaphane";
+    char* argv[] = {name, nullptr};
+    const QGuiApplication application(argc, argv);
+    return renderCase(request);
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "diaphane render: %s\n", error.what());
+    return 2;
+  } catch (const LoadError& error) {
+    std::fprintf(stderr, "diaphane render: %s\n", describe(error.diagnostic()).c_str());
+    return 1;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "diaphane render: %s\n", error.what());
+    return 1;
+  }
+}
+
+}  // namespace diaphane::app

@@ -1,0 +1,28 @@
+#pragma once
+// What one frame cost and held. Times come from GL timer queries (GL_TIME_ELAPSED).
+#include <cstdint>
+#include <vector>
+
+namespace diaphane::render {
+
+struct FrameStatistics {
+  std::uint64_t fragments = 0;        // nodes stored in the final attempt
+  std::uint32_t maxListLength = 0;    // also the top of the depth-complexity legend
+  double meanListLength = 0.0;        // over pixels with at least one fragment
+  std::uint64_t nodeCapacity = 0;
+  std::uint64_t nodeBytes = 0;
+  int nodeChunks = 0;                 // SSBO bindings in use
+  std::uint64_t textureBytes = 0;     // volume, classification table, heads, counts, depth
+  std::uint64_t meshBytes = 0;
+  double depthPassMs = 0.0;
+  double listPassMs = 0.0;
+  double resolvePassMs = 0.0;
+  double totalGpuMs = 0.0;
+  int attempts = 0;                   // list passes run; > 1 when the buffer grew
+  bool fallbackActive = false;        // the node budget was too small: segments left out
+  std::vector<std::size_t> omittedSegments;
+  std::uint64_t fragmentsNeeded = 0;  // the counter of the first attempt
+  unsigned glErrors = 0;
+};
+
+}  // namespace diaphane::render

@@ -1,0 +1,90 @@
+#include "GpuScene.h"
+
+namespace diaphane::render {
+
+GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {}
+
+GpuScene::~GpuScene() { release(); }
+
+void GpuScene::release() {
+  if (volumeTexture_ != 0) gl_.glDeleteTextures(1, &volumeTexture_);
+  if (vertexArray_ != 0) gl_.glDeleteVertexArrays(1, &vertexArray_);
+  if (vertexBuffer_ != 0) gl_.glDeleteBuffers(1, &vertexBuffer_);
+  if (indexBuffer_ != 0) gl_.glDeleteBuffers(1, &indexBuffer_);
+  volumeTexture_ = vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
+  segments_.clear();
+  textureBytes_ = meshBytes_ = 0;
+}
+
+bool GpuScene::upload(const Case& shownCase, int max3dTextureSize) {
+  release();
+  error_.clear();
+  if (shownCase.volume) uploadVolume(*shownCase.volume, max3dTextureSize);
+  uploadMeshes(shownCase.segments);
+  return error_.empty();
+}
+
+void GpuScene::uploadVolume(const Volume& volume, int max3dTextureSize) {
+  const glm::ivec3 size = volume.dimensions();
+  if (size.x > max3dTextureSize || size.y > max3dTextureSize || size.z > max3dTextureSize) {
+    error_ = "the volume (" + std::to_string(size.x) + "x" + std::to_string(size.y) + "x" +
+             std::to_string(size.z) + ") exceeds the GPU's 3D texture limit of " +
+             std::to_string(max3dTextureSize);
+    return;
+  }
+  dimensions_ = size;
+  patientToIndex_ = volume.patientToIndex();
+  spacing_ = volume.spacing();
+  gl_.glCreateTextures(GL_TEXTURE_3D, 1, &volumeTexture_);
+  gl_.glTextureStorage3D(volumeTexture_, 1, GL_R16_SNORM, size.x, size.y, size.z);
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 2);  // rows of int16 need not be 4-byte aligned
+  gl_.glTextureSubImage3D(volumeTexture_, 0, 0, 0, 0, size.x, size.y, size.z, GL_RED, GL_SHORT,
+                          volume.voxels().data());
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (const GLenum wrap : {GLenum{GL_TEXTURE_WRAP_S}, GLenum{GL_TEXTURE_WRAP_T}, GLenum{GL_TEXTURE_WRAP_R}}) {
+    gl_.glTextureParameteri(volumeTexture_, wrap, GL_CLAMP_TO_EDGE);
+  }
+  textureBytes_ = volume.voxelCount() * sizeof(std::int16_t);
+}
+
+void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> indices;
+  for (const Segment& segment : segments) {
+    SegmentRange range;
+    if (segment.mesh) {
+      const Mesh& mesh = *segment.mesh;
+      range.baseVertex = static_cast<GLint>(vertices.size() / 6);
+      range.firstIndexByte = indices.size() * sizeof(std::uint32_t);
+      range.indexCount = static_cast<GLsizei>(mesh.indices.size());
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        const glm::vec3 normal = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0F);
+        vertices.insert(vertices.end(), {mesh.positions[v].x, mesh.positions[v].y,
+                                         mesh.positions[v].z, normal.x, normal.y, normal.z});
+      }
+      indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+    }
+    segments_.push_back(range);
+  }
+  gl_.glCreateVertexArrays(1, &vertexArray_);
+  gl_.glCreateBuffers(1, &vertexBuffer_);
+  gl_.glCreateBuffers(1, &indexBuffer_);
+  // Never a zero-sized store: a case may have no meshes.
+  gl_.glNamedBufferData(vertexBuffer_, static_cast<GLsizei>(std::max<std::size_t>(vertices.size(), 6) * sizeof(float)),
+                        vertices.empty() ? nullptr : vertices.data(), GL_STATIC_DRAW);
+  gl_.glNamedBufferData(indexBuffer_, static_cast<GLsizei>(std::max<std::size_t>(indices.size(), 3) * sizeof(std::uint32_t)),
+                        indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
+  gl_.glVertexArrayVertexBuffer(vertexArray_, 0, vertexBuffer_, 0, static_cast<GLsizei>(6 * sizeof(float)));
+  gl_.glVertexArrayElementBuffer(vertexArray_, indexBuffer_);
+  for (GLuint attribute = 0; attribute < 2; ++attribute) {
+    gl_.glEnableVertexArrayAttrib(vertexArray_, attribute);
+    gl_.glVertexArrayAttribFormat(vertexArray_, attribute, 3, GL_FLOAT, GL_FALSE,
+                                  attribute * 3 * sizeof(float));
+    gl_.glVertexArrayAttribBinding(vertexArray_, attribute, 0);
+  }
+  meshBytes_ = vertices.size() * sizeof(float) + indices.size() * sizeof(std::uint32_t);
+}
+
+}  // namespace diaphane::render

@@ -1,0 +1,63 @@
+#pragma once
+// The case's data on the GPU, uploaded once by `upload` and never again for a change of the
+// visual state: the volume as a 16-bit 3D texture holding HU (R16_SNORM, HU / 32767), and all
+// segment meshes in one vertex buffer (position + normal) and one index buffer, with each
+// segment's range.
+#include <QOpenGLFunctions_4_5_Core>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "model/Case.h"
+
+namespace diaphane::render {
+
+struct SegmentRange {
+  GLsizei indexCount = 0;
+  std::uint64_t firstIndexByte = 0;
+  GLint baseVertex = 0;
+};
+
+class GpuScene {
+ public:
+  explicit GpuScene(QOpenGLFunctions_4_5_Core& gl);
+  ~GpuScene();
+  GpuScene(const GpuScene&) = delete;
+  GpuScene& operator=(const GpuScene&) = delete;
+
+  // Returns false (and sets error()) when the volume exceeds the GL 3D texture limit; the meshes
+  // are uploaded in any case.
+  bool upload(const Case& shownCase, int max3dTextureSize);
+
+  [[nodiscard]] bool hasVolume() const { return volumeTexture_ != 0; }
+  [[nodiscard]] GLuint volumeTexture() const { return volumeTexture_; }
+  [[nodiscard]] glm::ivec3 dimensions() const { return dimensions_; }
+  [[nodiscard]] const glm::dmat4& patientToIndex() const { return patientToIndex_; }
+  [[nodiscard]] glm::dvec3 spacing() const { return spacing_; }
+  [[nodiscard]] const std::vector<SegmentRange>& segments() const { return segments_; }
+  [[nodiscard]] GLuint vertexArray() const { return vertexArray_; }
+  [[nodiscard]] std::uint64_t textureBytes() const { return textureBytes_; }
+  [[nodiscard]] std::uint64_t meshBytes() const { return meshBytes_; }
+  [[nodiscard]] const std::string& error() const { return error_; }
+
+ private:
+  void uploadVolume(const Volume& volume, int max3dTextureSize);
+  void uploadMeshes(const std::vector<Segment>& segments);
+  void release();
+
+  QOpenGLFunctions_4_5_Core& gl_;
+  GLuint volumeTexture_ = 0;
+  GLuint vertexArray_ = 0;
+  GLuint vertexBuffer_ = 0;
+  GLuint indexBuffer_ = 0;
+  glm::ivec3 dimensions_{0};
+  glm::dmat4 patientToIndex_{1.0};
+  glm::dvec3 spacing_{1.0};
+  std::vector<SegmentRange> segments_;
+  std::uint64_t textureBytes_ = 0;
+  std::uint64_t meshBytes_ = 0;
+  std::string error_;
+};
+
+}  // namespace diaphane::render

@@ -1,0 +1,437 @@
+#include "HybridRenderer.h"
+
+#include <QOpenGLContext>
+#include <QOpenGLVersionFunctionsFactory>
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <stdexcept>
+
+#include "GpuScene.h"
+#include "NodeBuffer.h"
+#include "ShaderProgram.h"
+#include "reference/ClassificationLut.h"
+
+namespace diaphane::render {
+namespace {
+
+constexpr GLuint kEndOfList = 0xFFFFFFFFU;
+constexpr int kModeComposite = 0;
+constexpr int kModeMaximumIntensity = 1;
+constexpr int kModeDepthComplexity = 2;
+constexpr double kGrowth = 1.25;  // headroom when sizing the node buffer
+
+bool usesMeshes(RenderMode mode) {
+  return mode == RenderMode::MeshesOnly || mode == RenderMode::Hybrid ||
+         mode == RenderMode::DepthComplexity;
+}
+
+bool usesVolume(RenderMode mode) {
+  return mode == RenderMode::Hybrid || mode == RenderMode::VolumeOnly ||
+         mode == RenderMode::MaximumIntensity;
+}
+
+int shaderMode(RenderMode mode) {
+  if (mode == RenderMode::MaximumIntensity) return kModeMaximumIntensity;
+  if (mode == RenderMode::DepthComplexity) return kModeDepthComplexity;
+  return kModeComposite;
+}
+
+// The classification table depends on these parts of the state only.
+bool sameClassification(const VisualState& a, const VisualState& b) {
+  const bool mipA = a.renderMode == RenderMode::MaximumIntensity;
+  const bool mipB = b.renderMode == RenderMode::MaximumIntensity;
+  return a.windowing == b.windowing && a.transferFunction == b.transferFunction &&
+         a.colorAdjustment == b.colorAdjustment && mipA == mipB;
+}
+
+double elapsedMs(QOpenGLFunctions_4_5_Core& gl, GLuint query) {
+  GLuint64 nanoseconds = 0;
+  gl.glGetQueryObjectui64v(query, GL_QUERY_RESULT, &nanoseconds);
+  return static_cast<double>(nanoseconds) * 1e-6;
+}
+
+}  // namespace
+
+struct HybridRenderer::Frame {
+  const VisualState& state;
+  glm::ivec2 size;
+  glm::mat4 viewProjection;
+  glm::mat4 inverseViewProjection;
+  bool depthPrePass;
+};
+
+HybridRenderer::HybridRenderer() {
+  QOpenGLContext* context = QOpenGLContext::currentContext();
+  if (context == nullptr) throw std::runtime_error("no current OpenGL context");
+  gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context);
+  if (gl_ == nullptr) throw std::runtime_error("OpenGL 4.5 core functions are not available");
+  queryLimits();
+  scene_ = std::make_unique<GpuScene>(*gl_);
+  depthProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "depth.frag");
+  fragmentsProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag");
+  resolveProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "resolve.frag");
+  heatProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "heatmap.frag");
+  for (ShaderProgram* program : {resolveProgram_.get()}) {
+    program->set("uVolume", 0);
+    program->set("uLut", 1);
+  }
+  gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
+  gl_->glCreateBuffers(1, &listStatistics_);
+  gl_->glNamedBufferData(listStatistics_, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
+  gl_->glCreateVertexArrays(1, &emptyVertexArray_);
+  gl_->glCreateQueries(GL_TIME_ELAPSED, static_cast<GLsizei>(timers_.size()), timers_.data());
+  setSettings(settings_);
+}
+
+HybridRenderer::~HybridRenderer() {
+  const GLuint textures[] = {heads_, counts_, depth_, lut_};
+  gl_->glDeleteTextures(4, textures);
+  gl_->glDeleteFramebuffers(1, &depthFramebuffer_);
+  gl_->glDeleteBuffers(1, &listStatistics_);
+  gl_->glDeleteVertexArrays(1, &emptyVertexArray_);
+  gl_->glDeleteQueries(static_cast<GLsizei>(timers_.size()), timers_.data());
+}
+
+void HybridRenderer::queryLimits() {
+  gl_->glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limits_.max3dTextureSize);
+  GLint64 blockSize = 0;
+  gl_->glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &blockSize);
+  limits_.maxShaderStorageBlockSize = blockSize;
+  gl_->glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &limits_.maxShaderStorageBufferBindings);
+  if (limits_.maxShaderStorageBufferBindings < 6) {
+    throw std::runtime_error("the GPU offers fewer than 6 shader storage bindings");
+  }
+}
+
+bool HybridRenderer::setCase(const Case& shownCase) {
+  const bool ok = scene_->upload(shownCase, limits_.max3dTextureSize);
+  previousFragments_ = 0;
+  return ok;
+}
+
+const std::string& HybridRenderer::sceneError() const { return scene_->error(); }
+
+void HybridRenderer::setSettings(const RendererSettings& settings) {
+  const bool chunkingChanged = !nodes_ || settings.maxChunkBytes != settings_.maxChunkBytes;
+  const bool variantChanged = settings.paperVariant != settings_.paperVariant;
+  settings_ = settings;
+  if (chunkingChanged) {
+    const auto limit = static_cast<std::uint64_t>(limits_.maxShaderStorageBlockSize);
+    const std::uint64_t chunk = settings.maxChunkBytes > 0 ? std::min(settings.maxChunkBytes, limit) : limit;
+    nodes_ = std::make_unique<NodeBuffer>(*gl_, chunk);
+  }
+  if (settings_.paperVariant && (!paperProgram_ || variantChanged)) {
+    paperProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "resolve.frag",
+                                                    std::vector<std::string>{"PAPER_VARIANT"});
+    paperProgram_->set("uVolume", 0);
+    paperProgram_->set("uLut", 1);
+    lutState_.reset();  // the new program needs the table's uniforms too
+  }
+}
+
+double HybridRenderer::stepMm() const {
+  if (settings_.stepMm > 0.0) return settings_.stepMm;
+  const glm::dvec3 spacing = scene_->hasVolume() ? scene_->spacing() : glm::dvec3(1.0);
+  return 0.5 * std::min({spacing.x, spacing.y, spacing.z});
+}
+
+std::uint64_t HybridRenderer::budgetNodes() const {
+  return std::min(settings_.nodeBudgetBytes / NodeBuffer::kNodeBytes, nodes_->addressableNodes());
+}
+
+void HybridRenderer::ensureFrameTargets(glm::ivec2 size) {
+  if (size == targetSize_) return;
+  const GLuint old[] = {heads_, counts_, depth_};
+  gl_->glDeleteTextures(3, old);
+  gl_->glDeleteFramebuffers(1, &depthFramebuffer_);
+  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &heads_);
+  gl_->glTextureStorage2D(heads_, 1, GL_R32UI, size.x, size.y);
+  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &counts_);
+  gl_->glTextureStorage2D(counts_, 1, GL_R32UI, size.x, size.y);
+  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
+  gl_->glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
+  gl_->glCreateFramebuffers(1, &depthFramebuffer_);
+  gl_->glNamedFramebufferTexture(depthFramebuffer_, GL_DEPTH_ATTACHMENT, depth_, 0);
+  gl_->glNamedFramebufferDrawBuffer(depthFramebuffer_, GL_NONE);
+  targetSize_ = size;
+}
+
+void HybridRenderer::updateClassification(const VisualState& state) {
+  if (lutState_ && sameClassification(*lutState_, state)) return;
+  GLint maxTextureSize = 0;
+  gl_->glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize);
+  const reference::ClassificationLut table(
+      state,
+      state.renderMode == RenderMode::MaximumIntensity ? reference::LutPurpose::MaximumIntensity
+                                                       : reference::LutPurpose::Compositing,
+      std::min(maxTextureSize, reference::ClassificationLut::kDefaultMaxEntries));
+  lutEntries_ = table.entryCount();
+  gl_->glDeleteTextures(1, &lut_);
+  gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
+  gl_->glTextureStorage1D(lut_, 1, GL_RGBA32F, lutEntries_);
+  gl_->glTextureSubImage1D(lut_, 0, 0, lutEntries_, GL_RGBA, GL_FLOAT, table.entries().data());
+  lutBytes_ = static_cast<std::uint64_t>(lutEntries_) * 16U;
+  for (ShaderProgram* program : {resolveProgram_.get(), paperProgram_.get()}) {
+    if (program == nullptr) continue;
+    program->set("uLutFirstHu", static_cast<float>(table.firstHu()));
+    program->set("uLutSpacingHu", static_cast<float>(table.spacingHu()));
+    program->set("uLutEntries", lutEntries_);
+    program->set("uLutClamps", table.purpose() == reference::LutPurpose::MaximumIntensity);
+    program->set("uUnitDistanceMm", static_cast<float>(table.unitDistanceMm()));
+  }
+  lutState_ = state;
+}
+
+std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state) const {
+  std::vector<std::size_t> order = settings_.drawOrder;
+  if (order.empty()) {
+    for (std::size_t i = 0; i < scene_->segments().size(); ++i) order.push_back(i);
+  }
+  std::vector<std::size_t> drawn;
+  if (!usesMeshes(state.renderMode)) return drawn;
+  for (const std::size_t i : order) {
+    if (i >= scene_->segments().size() || i >= state.segments.size()) continue;
+    const SegmentAppearance& look = state.segments[i];
+    if (look.visible && look.opacity > 0.0F && scene_->segments()[i].indexCount > 0) drawn.push_back(i);
+  }
+  return drawn;
+}
+
+void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
+                            const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {
+  statistics_ = FrameStatistics{};
+  while (gl_->glGetError() != GL_NO_ERROR) {}  // errors before this frame are not ours
+  ensureFrameTargets(size);
+  updateClassification(state);
+  const glm::dmat4 viewProjection = projection * view;
+  const Frame frame{state, size, glm::mat4(viewProjection), glm::mat4(glm::inverse(viewProjection)),
+                    state.renderMode != RenderMode::DepthComplexity};
+  setCommonUniforms(frame);
+  const std::vector<std::size_t> drawn = drawnSegments(state);
+  const bool useLists = !drawn.empty();
+  if (useLists) buildLists(frame, drawn);
+  resolve(frame, framebuffer, useLists);
+  collectStatistics();
+  statistics_.meshBytes = scene_->meshBytes();
+  statistics_.textureBytes = scene_->textureBytes() + lutBytes_ +
+                             std::uint64_t{12} * static_cast<std::uint64_t>(size.x) *
+                                 static_cast<std::uint64_t>(size.y);
+  while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+}
+
+void HybridRenderer::setCommonUniforms(const Frame& frame) {
+  const RegionOfInterest& roi = frame.state.roi;
+  const glm::mat4 patientToRoi(roi.patientToUnit());
+  const glm::vec2 viewport(frame.size);
+  for (ShaderProgram* program : {depthProgram_.get(), fragmentsProgram_.get(), resolveProgram_.get(),
+                                 paperProgram_.get()}) {
+    if (program == nullptr) continue;
+    program->set("uViewProjection", frame.viewProjection);
+    program->set("uInverseViewProjection", frame.inverseViewProjection);
+    program->set("uViewport", viewport);
+    program->set("uRoiEnabled", roi.enabled);
+    program->set("uRoiIsSphere", roi.shape == RoiShape::Sphere);
+    program->set("uPatientToRoi", patientToRoi);
+    program->set("uClipMeshes", roi.enabled && roi.clipMeshes);
+  }
+}
+
+void HybridRenderer::drawSegment(std::size_t segment) {
+  const SegmentRange& range = scene_->segments()[segment];
+  gl_->glDrawElementsBaseVertex(GL_TRIANGLES, range.indexCount, GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(range.firstIndexByte), range.baseVertex);
+}
+
+void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size_t>& drawn,
+                                 bool depthPrePass) {
+  gl_->glBindFramebuffer(GL_FRAMEBUFFER, depthFramebuffer_);
+  gl_->glViewport(0, 0, frame.size.x, frame.size.y);
+  gl_->glDisable(GL_CULL_FACE);  // two-sided: every crossing counts
+  gl_->glDisable(GL_BLEND);
+  gl_->glEnable(GL_DEPTH_TEST);
+  gl_->glDepthMask(GL_TRUE);
+  gl_->glClearDepth(1.0);
+  gl_->glClear(GL_DEPTH_BUFFER_BIT);
+  gl_->glBindVertexArray(scene_->vertexArray());
+  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[0]);
+  if (depthPrePass) {
+    depthProgram_->use();
+    gl_->glDepthFunc(GL_LESS);
+    for (const std::size_t segment : drawn) {
+      if (frame.state.segments[segment].opacity >= 1.0F) drawSegment(segment);
+    }
+  }
+  gl_->glEndQuery(GL_TIME_ELAPSED);
+  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[1]);
+  const GLuint endOfList = kEndOfList;
+  gl_->glClearTexImage(heads_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &endOfList);
+  nodes_->resetCounter();
+  nodes_->bind();
+  gl_->glBindImageTexture(0, heads_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  fragmentsProgram_->use();
+  fragmentsProgram_->set("uCapacity", static_cast<unsigned>(std::min<std::uint64_t>(nodes_->capacity(), kEndOfList - 1)));
+  fragmentsProgram_->set("uNodesPerChunk", static_cast<unsigned>(nodes_->nodesPerChunk()));
+  gl_->glDepthFunc(GL_LEQUAL);  // an opaque surface passes against its own pre-pass depth
+  gl_->glDepthMask(GL_FALSE);
+  for (const std::size_t segment : drawn) {
+    const SegmentAppearance& look = frame.state.segments[segment];
+    fragmentsProgram_->set("uColor", glm::vec4(look.color, look.opacity));
+    drawSegment(segment);
+  }
+  gl_->glEndQuery(GL_TIME_ELAPSED);
+  gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT |
+                       GL_ATOMIC_COUNTER_BARRIER_BIT);
+  gl_->glDepthMask(GL_TRUE);
+  gl_->glDisable(GL_DEPTH_TEST);
+}
+
+void HybridRenderer::buildLists(const Frame& frame, std::vector<std::size_t> drawn) {
+  const std::uint64_t budget = budgetNodes();
+  const std::uint64_t pixels = static_cast<std::uint64_t>(frame.size.x) * static_cast<std::uint64_t>(frame.size.y);
+  // Sized from the previous frame, with headroom, so that a steady view needs one pass.
+  const auto wanted = std::min(budget, std::max<std::uint64_t>(
+      pixels, static_cast<std::uint64_t>(std::ceil(static_cast<double>(previousFragments_) * kGrowth))));
+  if (nodes_->capacity() < wanted || nodes_->capacity() > 4 * wanted) nodes_->resize(wanted);
+  for (;;) {
+    runListPass(frame, drawn, frame.depthPrePass);
+    ++statistics_.attempts;
+    const std::uint64_t needed = nodes_->readCounter();
+    if (statistics_.attempts == 1) statistics_.fragmentsNeeded = needed;
+    if (needed <= nodes_->capacity()) {
+      statistics_.fragments = needed;
+      previousFragments_ = needed;
+      break;
+    }
+    if (needed > budget) {
+      drawn = leaveOutUntilFits(frame, drawn, budget);
+      nodes_->resize(budget);
+      continue;  // the kept segments fit by construction
+    }
+    nodes_->resize(std::min(budget, static_cast<std::uint64_t>(std::ceil(static_cast<double>(needed) * kGrowth))));
+  }
+  statistics_.nodeCapacity = nodes_->capacity();
+  statistics_.nodeBytes = nodes_->bytes();
+  statistics_.nodeChunks = nodes_->chunkCount();
+}
+
+std::vector<std::uint64_t> HybridRenderer::countPerSegment(const Frame& frame,
+                                                           const std::vector<std::size_t>& drawn) {
+  // Counting only (capacity 0), without the pre-pass: an upper bound that holds whichever
+  // segments are later left out.
+  const std::uint64_t capacity = nodes_->capacity();
+  nodes_->resize(0);
+  std::vector<std::uint64_t> counts;
+  std::uint64_t before = 0;
+  for (const std::size_t segment : drawn) {
+    runListPass(frame, {segment}, false);
+    const std::uint64_t after = nodes_->readCounter();
+    counts.push_back(after);
+    before += after;
+  }
+  nodes_->resize(capacity);
+  return counts;
+}
+
+std::vector<std::size_t> HybridRenderer::leaveOutUntilFits(const Frame& frame,
+                                                           std::vector<std::size_t> drawn,
+                                                           std::uint64_t budget) {
+  const std::vector<std::uint64_t> counts = countPerSegment(frame, drawn);
+  std::vector<std::size_t> order(drawn.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // The documented order: the most transparent segment goes first, then the one with the most
+  // fragments, then the one drawn last in the case; so the same scene always loses the same
+  // segments, whatever the draw order.
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const float opacityA = frame.state.segments[drawn[a]].opacity;
+    const float opacityB = frame.state.segments[drawn[b]].opacity;
+    if (opacityA != opacityB) return opacityA < opacityB;
+    if (counts[a] != counts[b]) return counts[a] > counts[b];
+    return drawn[a] > drawn[b];
+  });
+  std::uint64_t total = 0;
+  for (const std::uint64_t count : counts) total += count;
+  std::vector<bool> omitted(drawn.size(), false);
+  for (const std::size_t i : order) {
+    if (total <= budget) break;
+    omitted[i] = true;
+    total -= counts[i];
+  }
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < drawn.size(); ++i) {
+    if (omitted[i]) statistics_.omittedSegments.push_back(drawn[i]);
+    else kept.push_back(drawn[i]);
+  }
+  std::sort(statistics_.omittedSegments.begin(), statistics_.omittedSegments.end());
+  statistics_.fallbackActive = true;
+  return kept;
+}
+
+void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLists) {
+  ShaderProgram& program = settings_.paperVariant ? *paperProgram_ : *resolveProgram_;
+  const bool hasVolume = scene_->hasVolume() && usesVolume(frame.state.renderMode);
+  const glm::dmat4& toIndex = scene_->patientToIndex();
+  const glm::dvec3 dimensions(scene_->dimensions());
+  const glm::dmat4 toTexture = glm::scale(glm::dmat4(1.0), 1.0 / glm::max(dimensions, 1.0)) *
+                               glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * toIndex;
+  program.set("uMode", shaderMode(frame.state.renderMode));
+  program.set("uUseLists", useLists);
+  program.set("uHasVolume", hasVolume);
+  program.set("uGradientShading", frame.state.gradientShading);
+  program.set("uJitter", settings_.jitter);
+  program.set("uJitterSeed", static_cast<unsigned>(settings_.jitterSeed));
+  program.set("uEarlyStop", settings_.earlyStop);
+  program.set("uStepMm", static_cast<float>(stepMm()));
+  program.set("uBackground", frame.state.background);
+  program.set("uPatientToIndex", glm::mat4(toIndex));
+  program.set("uDimensions", glm::vec3(dimensions));
+  program.set("uPatientToTexture", glm::mat4(toTexture));
+  program.set("uTexelSize", glm::vec3(1.0 / glm::max(dimensions, 1.0)));
+  program.set("uIndexGradientToPatient", glm::mat3(glm::transpose(glm::dmat3(toIndex))));
+  program.set("uNodesPerChunk", static_cast<unsigned>(nodes_->nodesPerChunk()));
+  const GLuint zeros[2] = {0, 0};
+  gl_->glNamedBufferSubData(listStatistics_, 0, sizeof zeros, zeros);
+  gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, listStatistics_);
+  nodes_->bind();
+  gl_->glBindImageTexture(0, heads_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  gl_->glBindImageTexture(1, counts_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  gl_->glBindTextureUnit(0, scene_->volumeTexture());
+  gl_->glBindTextureUnit(1, lut_);
+  gl_->glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  gl_->glViewport(0, 0, frame.size.x, frame.size.y);
+  gl_->glDisable(GL_DEPTH_TEST);
+  gl_->glDisable(GL_BLEND);
+  gl_->glBindVertexArray(emptyVertexArray_);
+  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[2]);
+  program.use();
+  gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (frame.state.renderMode == RenderMode::DepthComplexity) {
+    gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    heatProgram_->set("uBackground", frame.state.background);
+    heatProgram_->use();
+    gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  gl_->glEndQuery(GL_TIME_ELAPSED);
+  if (!useLists) {
+    // No list pass ran this frame: its timers hold nothing of this frame.
+    gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[0]);
+    gl_->glEndQuery(GL_TIME_ELAPSED);
+    gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[1]);
+    gl_->glEndQuery(GL_TIME_ELAPSED);
+  }
+}
+
+void HybridRenderer::collectStatistics() {
+  gl_->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+  GLuint values[2] = {0, 0};
+  gl_->glGetNamedBufferSubData(listStatistics_, 0, sizeof values, values);
+  statistics_.maxListLength = values[0];
+  statistics_.meanListLength =
+      values[1] > 0 ? static_cast<double>(statistics_.fragments) / values[1] : 0.0;
+  statistics_.depthPassMs = elapsedMs(*gl_, timers_[0]);
+  statistics_.listPassMs = elapsedMs(*gl_, timers_[1]);
+  statistics_.resolvePassMs = elapsedMs(*gl_, timers_[2]);
+  statistics_.totalGpuMs = statistics_.depthPassMs + statistics_.listPassMs + statistics_.resolvePassMs;
+}
+
+}  // namespace diaphane::render

@@ -1,0 +1,105 @@
+#pragma once
+// The hybrid renderer: exact per-pixel linked-list OIT for the meshes, composited with direct
+// volume rendering of the image in one resolve pass (the corrected algorithm of DESIGN.md; the
+// rules both it and the CPU reference follow are in docs/rendering.md).
+//
+// Protocol of a frame, `render(state, view, projection, framebuffer, size)`:
+//  1. opaque depth pre-pass: segments at opacity 1 fill a depth buffer;
+//  2. list pass: every fragment of every drawn segment in front of that depth is appended to its
+//     pixel's list (heads: r32ui image; nodes: SSBO chunks; an atomic counter);
+//  3. the counter is read back: when it passed the capacity the node buffer grows to fit and the
+//     same frame is rendered again before it is shown; past the node budget, whole segments are
+//     left out in a documented order and statistics().fallbackActive says so;
+//  4. resolve: one fullscreen pass sorts each list and marches the volume, compositing each
+//     fragment exactly at its depth; the depth-complexity mode colours the counts instead.
+// Passes a scene does not need are skipped (no lists without drawn meshes, no march without a
+// volume). It needs a current OpenGL 4.5 core context for its whole life.
+#include <QOpenGLFunctions_4_5_Core>
+#include <array>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "FrameStatistics.h"
+#include "GlLimits.h"
+#include "RendererSettings.h"
+#include "model/Case.h"
+
+namespace diaphane::render {
+
+class GpuScene;
+class NodeBuffer;
+class ShaderProgram;
+
+class HybridRenderer {
+ public:
+  // Throws std::runtime_error when the context lacks what the renderer needs.
+  HybridRenderer();
+  ~HybridRenderer();
+  HybridRenderer(const HybridRenderer&) = delete;
+  HybridRenderer& operator=(const HybridRenderer&) = delete;
+
+  // Uploads the volume and the meshes; false (see sceneError) when the volume cannot be shown.
+  bool setCase(const Case& shownCase);
+  void setSettings(const RendererSettings& settings);
+  [[nodiscard]] const RendererSettings& settings() const { return settings_; }
+
+  void render(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+              GLuint framebuffer, glm::ivec2 size);
+
+  [[nodiscard]] const FrameStatistics& statistics() const { return statistics_; }
+  [[nodiscard]] const std::string& sceneError() const;
+  [[nodiscard]] const GlLimits& limits() const { return limits_; }
+  // The ray step in millimetres the next frame will use.
+  [[nodiscard]] double stepMm() const;
+
+ private:
+  struct Frame;
+
+  void queryLimits();
+  void ensureFrameTargets(glm::ivec2 size);
+  void updateClassification(const VisualState& state);
+  [[nodiscard]] std::vector<std::size_t> drawnSegments(const VisualState& state) const;
+  void setCommonUniforms(const Frame& frame);
+  void buildLists(const Frame& frame, std::vector<std::size_t> drawn);
+  void runListPass(const Frame& frame, const std::vector<std::size_t>& drawn, bool depthPrePass);
+  [[nodiscard]] std::vector<std::uint64_t> countPerSegment(const Frame& frame,
+                                                           const std::vector<std::size_t>& drawn);
+  std::vector<std::size_t> leaveOutUntilFits(const Frame& frame, std::vector<std::size_t> drawn,
+                                             std::uint64_t budgetNodes);
+  void drawSegment(std::size_t segment);
+  void resolve(const Frame& frame, GLuint framebuffer, bool useLists);
+  void collectStatistics();
+  [[nodiscard]] std::uint64_t budgetNodes() const;
+
+  QOpenGLFunctions_4_5_Core* gl_ = nullptr;
+  GlLimits limits_;
+  RendererSettings settings_;
+  FrameStatistics statistics_;
+  std::unique_ptr<GpuScene> scene_;
+  std::unique_ptr<NodeBuffer> nodes_;
+  std::unique_ptr<ShaderProgram> depthProgram_;
+  std::unique_ptr<ShaderProgram> fragmentsProgram_;
+  std::unique_ptr<ShaderProgram> resolveProgram_;
+  std::unique_ptr<ShaderProgram> paperProgram_;
+  std::unique_ptr<ShaderProgram> heatProgram_;
+  glm::ivec2 targetSize_{0};
+  GLuint heads_ = 0;
+  GLuint counts_ = 0;
+  GLuint depth_ = 0;
+  GLuint depthFramebuffer_ = 0;
+  GLuint lut_ = 0;
+  GLuint listStatistics_ = 0;
+  GLuint emptyVertexArray_ = 0;
+  std::array<GLuint, 3> timers_{};
+  int lutEntries_ = 0;
+  std::uint64_t lutBytes_ = 0;
+  std::optional<VisualState> lutState_;  // what the classification table was built from
+  std::uint64_t previousFragments_ = 0;
+  std::vector<float> segmentOpacity_;
+  std::vector<glm::vec3> segmentColor_;
+};
+
+}  // namespace diaphane::render

@@ -1,0 +1,29 @@
+#pragma once
+// An RGBA8 framebuffer object to render into without a window (tests, command line,
+// benchmarks), with readback to top-down RGBA8 rows.
+#include <QOpenGLFunctions_4_5_Core>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace diaphane::render {
+
+class OffscreenFramebuffer {
+ public:
+  OffscreenFramebuffer(QOpenGLFunctions_4_5_Core& gl, glm::ivec2 size);
+  ~OffscreenFramebuffer();
+  OffscreenFramebuffer(const OffscreenFramebuffer&) = delete;
+  OffscreenFramebuffer& operator=(const OffscreenFramebuffer&) = delete;
+
+  [[nodiscard]] GLuint id() const { return framebuffer_; }
+  [[nodiscard]] glm::ivec2 size() const { return size_; }
+  [[nodiscard]] std::vector<std::uint8_t> readRgba8TopDown();
+
+ private:
+  QOpenGLFunctions_4_5_Core& gl_;
+  glm::ivec2 size_;
+  GLuint framebuffer_ = 0;
+  GLuint color_ = 0;
+};
+
+}  // namespace diaphane::render

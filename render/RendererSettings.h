@@ -1,0 +1,26 @@
+#pragma once
+// How the GL renderer samples and what it may spend; not user state (that is VisualState).
+#include <cstdint>
+#include <vector>
+
+namespace diaphane::render {
+
+struct RendererSettings {
+  double stepMm = 0.0;          // 0: half the smallest voxel spacing
+  bool jitter = true;
+  std::uint32_t jitterSeed = 0;
+  bool earlyStop = true;        // stops only when the 8-bit result cannot change
+  // Node storage the renderer may allocate. Past it, the deterministic fallback of
+  // docs/rendering.md leaves whole segments out and says which.
+  std::uint64_t nodeBudgetBytes = 512ULL << 20;
+  // Bytes per SSBO binding; 0 takes GL_MAX_SHADER_STORAGE_BLOCK_SIZE. Tests set it small to
+  // exercise the split over several bindings.
+  std::uint64_t maxChunkBytes = 0;
+  // The paper's Algorithm 2 as written, for the benchmark only (never offered in the UI).
+  bool paperVariant = false;
+  // The order segments are drawn in (indices into the case's segments); empty: natural order.
+  // The image must not depend on it.
+  std::vector<std::size_t> drawOrder;
+};
+
+}  // namespace diaphane::render

@@ -1,0 +1,79 @@
+#include "ShaderProgram.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <stdexcept>
+
+#include "ShaderSource.h"
+
+namespace diaphane::render {
+
+ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName,
+                             const std::string& fragmentName,
+                             const std::vector<std::string>& defines)
+    : gl_(gl) {
+  const GLuint vertex = compile(GL_VERTEX_SHADER, vertexName, defines);
+  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentName, defines);
+  program_ = gl_.glCreateProgram();
+  gl_.glAttachShader(program_, vertex);
+  gl_.glAttachShader(program_, fragment);
+  gl_.glLinkProgram(program_);
+  gl_.glDeleteShader(vertex);
+  gl_.glDeleteShader(fragment);
+  GLint linked = 0;
+  gl_.glGetProgramiv(program_, GL_LINK_STATUS, &linked);
+  if (linked == 0) {
+    char log[4096] = {};
+    gl_.glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+    gl_.glDeleteProgram(program_);
+    throw std::runtime_error("cannot link " + vertexName + " + " + fragmentName + ": " + log);
+  }
+}
+
+ShaderProgram::~ShaderProgram() { gl_.glDeleteProgram(program_); }
+
+GLuint ShaderProgram::compile(GLenum stage, const std::string& name,
+                              const std::vector<std::string>& defines) {
+  const std::string source = ShaderSource::load(name, defines);
+  const GLuint shader = gl_.glCreateShader(stage);
+  const char* text = source.c_str();
+  gl_.glShaderSource(shader, 1, &text, nullptr);
+  gl_.glCompileShader(shader);
+  GLint compiled = 0;
+  gl_.glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
+  if (compiled == 0) {
+    char log[4096] = {};
+    gl_.glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    gl_.glDeleteShader(shader);
+    throw std::runtime_error("cannot compile " + name + ": " + log);
+  }
+  return shader;
+}
+
+GLint ShaderProgram::location(const char* name) {
+  const auto found = locations_.find(name);
+  if (found != locations_.end()) return found->second;
+  const GLint value = gl_.glGetUniformLocation(program_, name);
+  locations_.emplace(name, value);
+  return value;  // -1 (ignored by GL) when the compiler removed an unused uniform
+}
+
+void ShaderProgram::set(const char* name, int value) { gl_.glProgramUniform1i(program_, location(name), value); }
+void ShaderProgram::set(const char* name, unsigned value) { gl_.glProgramUniform1ui(program_, location(name), value); }
+void ShaderProgram::set(const char* name, float value) { gl_.glProgramUniform1f(program_, location(name), value); }
+void ShaderProgram::set(const char* name, const glm::vec2& value) {
+  gl_.glProgramUniform2fv(program_, location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, const glm::vec3& value) {
+  gl_.glProgramUniform3fv(program_, location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, const glm::vec4& value) {
+  gl_.glProgramUniform4fv(program_, location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, const glm::mat3& value) {
+  gl_.glProgramUniformMatrix3fv(program_, location(name), 1, GL_FALSE, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, const glm::mat4& value) {
+  gl_.glProgramUniformMatrix4fv(program_, location(name), 1, GL_FALSE, glm::value_ptr(value));
+}
+
+}  // namespace diaphane::render

@@ -1,0 +1,26 @@
+// Pass 1: append every fragment of the drawn segments to its pixel's linked list. The counter
+// keeps counting past the capacity, so the renderer learns the exact size to grow to.
+layout(early_fragment_tests) in;
+#include "ray.glsl"
+#include "roi.glsl"
+#include "shading.glsl"
+#include "nodes.glsl"
+
+in vec3 vPatient;
+in vec3 vNormal;
+uniform vec4 uColor;  // sRGB colour and opacity of the segment
+uniform bool uClipMeshes;
+uniform uint uCapacity;
+layout(r32ui, binding = 0) uniform coherent uimage2D uHeads;
+layout(binding = 0, offset = 0) uniform atomic_uint uNodeCounter;
+
+void main() {
+  if (uClipMeshes && !insideRoi(vPatient)) discard;
+  Ray ray = pixelRay(gl_FragCoord.xy);
+  float t = dot(vPatient - ray.origin, ray.direction);
+  vec4 shaded = shadeSurface(uColor.rgb, uColor.a, vNormal, -ray.direction);
+  uint index = atomicCounterIncrement(uNodeCounter);
+  if (index >= uCapacity) return;
+  uint previous = imageAtomicExchange(uHeads, ivec2(gl_FragCoord.xy), index);
+  storeNode(index, uvec3(packUnorm4x8(shaded), floatBitsToUint(t), previous));
+}

@@ -1,0 +1,38 @@
+// The per-pixel linked lists. Heads: an r32ui image holding the newest node of each pixel
+// (kEndOfList when empty). Nodes: 12 bytes each, as three uints
+//   [0] colour, premultiplied RGBA8 (packUnorm4x8: r in the low byte)
+//   [1] depth, the ray parameter t in millimetres (floatBitsToUint)
+//   [2] next node, or kEndOfList
+// spread over up to four SSBO bindings, because one binding holds at most
+// GL_MAX_SHADER_STORAGE_BLOCK_SIZE bytes (128 MiB on llvmpipe). GLSL cannot index an array of
+// buffer blocks with a non-uniform value, so the chunk is picked by branching.
+#ifndef DIAPHANE_NODES_GLSL
+#define DIAPHANE_NODES_GLSL
+
+const uint kEndOfList = 0xFFFFFFFFu;
+
+layout(std430, binding = 1) coherent buffer Nodes0 { uint nodes0[]; };
+layout(std430, binding = 2) coherent buffer Nodes1 { uint nodes1[]; };
+layout(std430, binding = 3) coherent buffer Nodes2 { uint nodes2[]; };
+layout(std430, binding = 4) coherent buffer Nodes3 { uint nodes3[]; };
+uniform uint uNodesPerChunk;
+
+uvec3 loadNode(uint index) {
+  uint chunk = index / uNodesPerChunk;
+  uint base = (index - chunk * uNodesPerChunk) * 3u;
+  if (chunk == 0u) return uvec3(nodes0[base], nodes0[base + 1u], nodes0[base + 2u]);
+  if (chunk == 1u) return uvec3(nodes1[base], nodes1[base + 1u], nodes1[base + 2u]);
+  if (chunk == 2u) return uvec3(nodes2[base], nodes2[base + 1u], nodes2[base + 2u]);
+  return uvec3(nodes3[base], nodes3[base + 1u], nodes3[base + 2u]);
+}
+
+void storeNode(uint index, uvec3 node) {
+  uint chunk = index / uNodesPerChunk;
+  uint base = (index - chunk * uNodesPerChunk) * 3u;
+  if (chunk == 0u) { nodes0[base] = node.x; nodes0[base + 1u] = node.y; nodes0[base + 2u] = node.z; }
+  else if (chunk == 1u) { nodes1[base] = node.x; nodes1[base + 1u] = node.y; nodes1[base + 2u] = node.z; }
+  else if (chunk == 2u) { nodes2[base] = node.x; nodes2[base + 1u] = node.y; nodes2[base + 2u] = node.z; }
+  else { nodes3[base] = node.x; nodes3[base + 1u] = node.y; nodes3[base + 2u] = node.z; }
+}
+
+#endif
