@@ -70,7 +70,7 @@ HybridRenderer::HybridRenderer() {
   scene_ = std::make_unique<GpuScene>(*gl_);
   depthProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "depth.frag");
   fragmentsProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag");
-  resolveProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "resolve.frag");
+  resolveProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp");
   heatProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "heatmap.frag");
   for (ShaderProgram* program : {resolveProgram_.get()}) {
     program->set("uVolume", 0);
@@ -88,6 +88,9 @@ HybridRenderer::~HybridRenderer() {
   const GLuint textures[] = {heads_, counts_, depth_, lut_};
   gl_->glDeleteTextures(4, textures);
   gl_->glDeleteFramebuffers(1, &depthFramebuffer_);
+  gl_->glDeleteFramebuffers(1, &headsFramebuffer_);
+  gl_->glDeleteFramebuffers(1, &resolvedFramebuffer_);
+  gl_->glDeleteTextures(1, &resolved_);
   gl_->glDeleteBuffers(1, &listStatistics_);
   gl_->glDeleteVertexArrays(1, &emptyVertexArray_);
   gl_->glDeleteQueries(static_cast<GLsizei>(timers_.size()), timers_.data());
@@ -122,7 +125,7 @@ void HybridRenderer::setSettings(const RendererSettings& settings) {
     nodes_ = std::make_unique<NodeBuffer>(*gl_, chunk);
   }
   if (settings_.paperVariant && (!paperProgram_ || variantChanged)) {
-    paperProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "resolve.frag",
+    paperProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp",
                                                     std::vector<std::string>{"PAPER_VARIANT"});
     paperProgram_->set("uVolume", 0);
     paperProgram_->set("uLut", 1);
@@ -154,6 +157,15 @@ void HybridRenderer::ensureFrameTargets(glm::ivec2 size) {
   gl_->glCreateFramebuffers(1, &depthFramebuffer_);
   gl_->glNamedFramebufferTexture(depthFramebuffer_, GL_DEPTH_ATTACHMENT, depth_, 0);
   gl_->glNamedFramebufferDrawBuffer(depthFramebuffer_, GL_NONE);
+  gl_->glDeleteTextures(1, &resolved_);
+  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &resolved_);
+  gl_->glTextureStorage2D(resolved_, 1, GL_RGBA8, size.x, size.y);
+  gl_->glDeleteFramebuffers(1, &resolvedFramebuffer_);
+  gl_->glCreateFramebuffers(1, &resolvedFramebuffer_);
+  gl_->glNamedFramebufferTexture(resolvedFramebuffer_, GL_COLOR_ATTACHMENT0, resolved_, 0);
+  gl_->glDeleteFramebuffers(1, &headsFramebuffer_);
+  gl_->glCreateFramebuffers(1, &headsFramebuffer_);
+  gl_->glNamedFramebufferTexture(headsFramebuffer_, GL_COLOR_ATTACHMENT0, heads_, 0);
   targetSize_ = size;
 }
 
@@ -264,8 +276,10 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
   }
   gl_->glEndQuery(GL_TIME_ELAPSED);
   gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[1]);
-  const GLuint endOfList = kEndOfList;
-  gl_->glClearTexImage(heads_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &endOfList);
+  // Cleared as a colour attachment: llvmpipe orders such a clear with the draws that follow,
+  // which it did not always do for glClearTexImage (lists of later draws were lost in some tiles).
+  const GLuint endOfList[4] = {kEndOfList, kEndOfList, kEndOfList, kEndOfList};
+  gl_->glClearNamedFramebufferuiv(headsFramebuffer_, GL_COLOR, 0, endOfList);
   nodes_->resetCounter();
   nodes_->bind();
   gl_->glBindImageTexture(0, heads_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
@@ -397,16 +411,21 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   gl_->glBindImageTexture(1, counts_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   gl_->glBindTextureUnit(0, scene_->volumeTexture());
   gl_->glBindTextureUnit(1, lut_);
+  gl_->glBindImageTexture(2, resolved_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  program.set("uSize", frame.size);
+  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[2]);
+  program.use();
+  gl_->glDispatchCompute(static_cast<GLuint>((frame.size.x + 7) / 8), static_cast<GLuint>((frame.size.y + 7) / 8), 1);
+  gl_->glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                       GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  gl_->glBlitNamedFramebuffer(resolvedFramebuffer_, framebuffer, 0, 0, frame.size.x, frame.size.y, 0, 0,
+                              frame.size.x, frame.size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl_->glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   gl_->glViewport(0, 0, frame.size.x, frame.size.y);
   gl_->glDisable(GL_DEPTH_TEST);
   gl_->glDisable(GL_BLEND);
   gl_->glBindVertexArray(emptyVertexArray_);
-  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[2]);
-  program.use();
-  gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
   if (frame.state.renderMode == RenderMode::DepthComplexity) {
-    gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     heatProgram_->set("uBackground", frame.state.background);
     heatProgram_->use();
     gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -435,3 +454,4 @@ void HybridRenderer::collectStatistics() {
 }
 
 }  // namespace diaphane::render
+

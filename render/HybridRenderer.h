@@ -10,7 +10,7 @@
 //  3. the counter is read back: when it passed the capacity the node buffer grows to fit and the
 //     same frame is rendered again before it is shown; past the node budget, whole segments are
 //     left out in a documented order and statistics().fallbackActive says so;
-//  4. resolve: one fullscreen pass sorts each list and marches the volume, compositing each
+//  4. resolve: one compute pass sorts each list and marches the volume, compositing each
 //     fragment exactly at its depth; the depth-complexity mode colours the counts instead.
 // Passes a scene does not need are skipped (no lists without drawn meshes, no march without a
 // volume). It needs a current OpenGL 4.5 core context for its whole life.
@@ -90,6 +90,9 @@ class HybridRenderer {
   GLuint counts_ = 0;
   GLuint depth_ = 0;
   GLuint depthFramebuffer_ = 0;
+  GLuint headsFramebuffer_ = 0;
+  GLuint resolved_ = 0;             // the resolve's RGBA8 output, blitted to the target
+  GLuint resolvedFramebuffer_ = 0;
   GLuint lut_ = 0;
   GLuint listStatistics_ = 0;
   GLuint emptyVertexArray_ = 0;

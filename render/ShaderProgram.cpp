@@ -11,21 +11,28 @@ ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& v
                              const std::string& fragmentName,
                              const std::vector<std::string>& defines)
     : gl_(gl) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, vertexName, defines);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragmentName, defines);
+  link({compile(GL_VERTEX_SHADER, vertexName, defines), compile(GL_FRAGMENT_SHADER, fragmentName, defines)},
+       vertexName + " + " + fragmentName);
+}
+
+ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& computeName,
+                             const std::vector<std::string>& defines)
+    : gl_(gl) {
+  link({compile(GL_COMPUTE_SHADER, computeName, defines)}, computeName);
+}
+
+void ShaderProgram::link(const std::vector<GLuint>& shaders, const std::string& what) {
   program_ = gl_.glCreateProgram();
-  gl_.glAttachShader(program_, vertex);
-  gl_.glAttachShader(program_, fragment);
+  for (const GLuint shader : shaders) gl_.glAttachShader(program_, shader);
   gl_.glLinkProgram(program_);
-  gl_.glDeleteShader(vertex);
-  gl_.glDeleteShader(fragment);
+  for (const GLuint shader : shaders) gl_.glDeleteShader(shader);
   GLint linked = 0;
   gl_.glGetProgramiv(program_, GL_LINK_STATUS, &linked);
   if (linked == 0) {
     char log[4096] = {};
     gl_.glGetProgramInfoLog(program_, sizeof log, nullptr, log);
     gl_.glDeleteProgram(program_);
-    throw std::runtime_error("cannot link " + vertexName + " + " + fragmentName + ": " + log);
+    throw std::runtime_error("cannot link " + what + ": " + log);
   }
 }
 
@@ -62,6 +69,9 @@ void ShaderProgram::set(const char* name, unsigned value) { gl_.glProgramUniform
 void ShaderProgram::set(const char* name, float value) { gl_.glProgramUniform1f(program_, location(name), value); }
 void ShaderProgram::set(const char* name, const glm::vec2& value) {
   gl_.glProgramUniform2fv(program_, location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, const glm::ivec2& value) {
+  gl_.glProgramUniform2iv(program_, location(name), 1, glm::value_ptr(value));
 }
 void ShaderProgram::set(const char* name, const glm::vec3& value) {
   gl_.glProgramUniform3fv(program_, location(name), 1, glm::value_ptr(value));

@@ -13,6 +13,9 @@ class ShaderProgram {
  public:
   ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName,
                 const std::string& fragmentName, const std::vector<std::string>& defines = {});
+  // A compute program.
+  ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& computeName,
+                const std::vector<std::string>& defines = {});
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
@@ -23,6 +26,7 @@ class ShaderProgram {
   void set(const char* name, bool value) { set(name, value ? 1 : 0); }
   void set(const char* name, float value);
   void set(const char* name, const glm::vec2& value);
+  void set(const char* name, const glm::ivec2& value);
   void set(const char* name, const glm::vec3& value);
   void set(const char* name, const glm::vec4& value);
   void set(const char* name, const glm::mat3& value);
@@ -30,6 +34,7 @@ class ShaderProgram {
 
  private:
   GLuint compile(GLenum stage, const std::string& name, const std::vector<std::string>& defines);
+  void link(const std::vector<GLuint>& shaders, const std::string& what);
   GLint location(const char* name);
 
   QOpenGLFunctions_4_5_Core& gl_;

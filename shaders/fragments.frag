@@ -20,7 +20,8 @@ void main() {
   float t = dot(vPatient - ray.origin, ray.direction);
   vec4 shaded = shadeSurface(uColor.rgb, uColor.a, vNormal, -ray.direction);
   uint index = atomicCounterIncrement(uNodeCounter);
-  if (index >= uCapacity) return;
-  uint previous = imageAtomicExchange(uHeads, ivec2(gl_FragCoord.xy), index);
-  storeNode(index, uvec3(packUnorm4x8(shaded), floatBitsToUint(t), previous));
+  if (index < uCapacity) {
+    uint previous = imageAtomicExchange(uHeads, ivec2(gl_FragCoord.xy), index);
+    storeNode(index, uvec3(packUnorm4x8(shaded), floatBitsToUint(t), previous));
+  }
 }

@@ -25,7 +25,7 @@ diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} ZLIB::ZLIB VTK::IOIm
 # VTK's discrete flying edges is the oracle for our own mesh extraction; tests only.
 diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersCore
   VTK::CommonDataModel VTK::CommonSystem)
-diaphane_add_test_group(render diaphane_render)
+diaphane_add_test_group(render diaphane_rendertestsupport)
 diaphane_add_test_group(ui diaphane_ui)
 # Command-line tests run the real executable.
 diaphane_add_test_group(app Qt6::Core)

@@ -30,6 +30,14 @@ bool usesVolume(RenderMode mode) {
          mode == RenderMode::MaximumIntensity;
 }
 
+// The node buffer's key after the depth: the RGBA8 colour as packUnorm4x8 packs it (red in the
+// low byte), so that fragments at equal depth are taken in the GPU's order, whatever the draw order.
+std::uint32_t colourKey(const glm::dvec4& rgba) {
+  std::uint32_t key = 0;
+  for (int channel = 3; channel >= 0; --channel) key = (key << 8U) | Compositing::toByte(rgba[channel]);
+  return key;
+}
+
 double smallestSpacing(const Volume* volume) {
   if (volume == nullptr) return 1.0;
   const glm::dvec3 spacing = volume->spacing();
@@ -95,6 +103,10 @@ class ReferenceRenderer::PixelTracer {
       if (settings_.quantizeFragments) shaded = Compositing::quantize8(shaded);
       fragments.push_back({hit.t, shaded});
     }
+    // The hits are in depth order; docs/rendering.md breaks ties by colour bits, not by segment.
+    std::stable_sort(fragments.begin(), fragments.end(), [](const Fragment& a, const Fragment& b) {
+      return a.t < b.t || (a.t == b.t && colourKey(a.premultiplied) < colourKey(b.premultiplied));
+    });
     return fragments;
   }
 

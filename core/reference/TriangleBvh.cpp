@@ -8,6 +8,10 @@ namespace diaphane::reference {
 namespace {
 
 constexpr std::uint32_t kLeafSize = 4;
+// Edges are inclusive by this much (barycentric): a ray exactly through a shared edge must hit at
+// least one of the two triangles, and rounding can put it just outside both. The duplicates are
+// merged below.
+constexpr double kEdgeTolerance = 1e-10;
 
 glm::dvec3 centroid(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   return (a + b + c) / 3.0;
@@ -83,7 +87,8 @@ bool TriangleBvh::hitsBox(const Node& node, const glm::dvec3& origin,
   return tMin <= tMax;
 }
 
-// Moller-Trumbore in double; edges are inclusive, and duplicates are merged by the caller.
+// Moller-Trumbore in double; edges are inclusive (with a margin), and duplicates are merged by
+// the caller.
 bool TriangleBvh::intersect(const Triangle& triangle, const PixelRay& ray, RayHit& hit) {
   const glm::dvec3 edge1 = triangle.b - triangle.a;
   const glm::dvec3 edge2 = triangle.c - triangle.a;
@@ -93,10 +98,10 @@ bool TriangleBvh::intersect(const Triangle& triangle, const PixelRay& ray, RayHi
   const double inverse = 1.0 / determinant;
   const glm::dvec3 s = ray.origin - triangle.a;
   const double u = glm::dot(s, p) * inverse;
-  if (u < 0.0 || u > 1.0) return false;
+  if (u < -kEdgeTolerance || u > 1.0 + kEdgeTolerance) return false;
   const glm::dvec3 q = glm::cross(s, edge1);
   const double v = glm::dot(ray.direction, q) * inverse;
-  if (v < 0.0 || u + v > 1.0) return false;
+  if (v < -kEdgeTolerance || u + v > 1.0 + kEdgeTolerance) return false;
   hit.t = glm::dot(edge2, q) * inverse;
   hit.segment = triangle.segment;
   hit.normal = (1.0 - u - v) * triangle.na + u * triangle.nb + v * triangle.nc;
@@ -125,11 +130,16 @@ void TriangleBvh::intersectAll(const PixelRay& ray, double tMin, double tMax,
       if (intersect(triangle, ray, hit) && hit.t >= tMin && hit.t <= tMax) hits.push_back(hit);
     }
   }
-  const auto begin = hits.begin() + static_cast<std::ptrdiff_t>(firstNew);
-  std::sort(begin, hits.end(), [](const RayHit& a, const RayHit& b) {
+  // Merge duplicates within each segment first: sorted by depth alone, the hits of another
+  // segment at (nearly) the same depth, as on a face two segments share, would sit between them.
+  const auto begin = [&] { return hits.begin() + static_cast<std::ptrdiff_t>(firstNew); };
+  std::sort(begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
+    return a.segment < b.segment || (a.segment == b.segment && a.t < b.t);
+  });
+  hits.erase(std::unique(begin(), hits.end(), sameCrossing), hits.end());
+  std::sort(begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
     return a.t < b.t || (a.t == b.t && a.segment < b.segment);
   });
-  hits.erase(std::unique(begin, hits.end(), sameCrossing), hits.end());
 }
 
 }  // namespace diaphane::reference

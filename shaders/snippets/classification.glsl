@@ -18,10 +18,11 @@ float sampleHu(vec3 textureCoordinate) { return texture(uVolume, textureCoordina
 vec4 classify(float hu) {
   float position = (hu - uLutFirstHu) / uLutSpacingHu;
   float last = float(uLutEntries - 1);
-  if (!uLutClamps && (position < 0.0 || position > last)) return vec4(0.0);
+  bool outside = !uLutClamps && (position < 0.0 || position > last);
   position = clamp(position, 0.0, last);
   int lower = min(int(position), uLutEntries - 2);
-  return mix(texelFetch(uLut, lower, 0), texelFetch(uLut, lower + 1, 0), position - float(lower));
+  vec4 value = mix(texelFetch(uLut, lower, 0), texelFetch(uLut, lower + 1, 0), position - float(lower));
+  return outside ? vec4(0.0) : value;
 }
 
 // HU per texture unit, in patient space after uGradientToPatient.

@@ -6,10 +6,14 @@
 // a' = 1 - (1 - a)^(length / unit), colour scaled alike so it stays premultiplied.
 vec4 correctOpacity(vec4 premultiplied, float lengthMm, float unitDistanceMm) {
   float alpha = premultiplied.a;
-  if (alpha <= 0.0) return vec4(0.0);
-  if (alpha >= 1.0) return premultiplied;
-  float corrected = 1.0 - pow(1.0 - alpha, lengthMm / unitDistanceMm);
-  return premultiplied * (corrected / alpha);
+  vec4 result = premultiplied;
+  if (alpha <= 0.0) {
+    result = vec4(0.0);
+  } else if (alpha < 1.0) {
+    float corrected = 1.0 - pow(1.0 - alpha, lengthMm / unitDistanceMm);
+    result = premultiplied * (corrected / alpha);
+  }
+  return result;
 }
 
 void over(inout vec4 accumulated, vec4 premultiplied) {

@@ -10,22 +10,31 @@
 #define DIAPHANE_NODES_GLSL
 
 const uint kEndOfList = 0xFFFFFFFFu;
+// The resolve only reads the nodes (NODES_READ_ONLY); the list pass writes them.
+#ifdef NODES_READ_ONLY
+#define NODE_QUALIFIER readonly
+#else
+#define NODE_QUALIFIER coherent
+#endif
 
-layout(std430, binding = 1) coherent buffer Nodes0 { uint nodes0[]; };
-layout(std430, binding = 2) coherent buffer Nodes1 { uint nodes1[]; };
-layout(std430, binding = 3) coherent buffer Nodes2 { uint nodes2[]; };
-layout(std430, binding = 4) coherent buffer Nodes3 { uint nodes3[]; };
+layout(std430, binding = 1) NODE_QUALIFIER buffer Nodes0 { uint nodes0[]; };
+layout(std430, binding = 2) NODE_QUALIFIER buffer Nodes1 { uint nodes1[]; };
+layout(std430, binding = 3) NODE_QUALIFIER buffer Nodes2 { uint nodes2[]; };
+layout(std430, binding = 4) NODE_QUALIFIER buffer Nodes3 { uint nodes3[]; };
 uniform uint uNodesPerChunk;
 
 uvec3 loadNode(uint index) {
   uint chunk = index / uNodesPerChunk;
   uint base = (index - chunk * uNodesPerChunk) * 3u;
-  if (chunk == 0u) return uvec3(nodes0[base], nodes0[base + 1u], nodes0[base + 2u]);
-  if (chunk == 1u) return uvec3(nodes1[base], nodes1[base + 1u], nodes1[base + 2u]);
-  if (chunk == 2u) return uvec3(nodes2[base], nodes2[base + 1u], nodes2[base + 2u]);
-  return uvec3(nodes3[base], nodes3[base + 1u], nodes3[base + 2u]);
+  uvec3 node;
+  if (chunk == 0u) node = uvec3(nodes0[base], nodes0[base + 1u], nodes0[base + 2u]);
+  else if (chunk == 1u) node = uvec3(nodes1[base], nodes1[base + 1u], nodes1[base + 2u]);
+  else if (chunk == 2u) node = uvec3(nodes2[base], nodes2[base + 1u], nodes2[base + 2u]);
+  else node = uvec3(nodes3[base], nodes3[base + 1u], nodes3[base + 2u]);
+  return node;
 }
 
+#ifndef NODES_READ_ONLY
 void storeNode(uint index, uvec3 node) {
   uint chunk = index / uNodesPerChunk;
   uint base = (index - chunk * uNodesPerChunk) * 3u;
@@ -34,5 +43,7 @@ void storeNode(uint index, uvec3 node) {
   else if (chunk == 2u) { nodes2[base] = node.x; nodes2[base + 1u] = node.y; nodes2[base + 2u] = node.z; }
   else { nodes3[base] = node.x; nodes3[base + 1u] = node.y; nodes3[base + 2u] = node.z; }
 }
+
+#endif
 
 #endif

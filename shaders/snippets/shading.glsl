@@ -10,11 +10,11 @@ const float kShininess = 24.0;
 
 vec4 shadePremultiplied(vec4 classified, vec3 normal, vec3 toEye) {
   float len = length(normal);
-  if (!(len > 1e-12)) return classified;
-  float cosine = abs(dot(normal / len, toEye));
+  float cosine = abs(dot(normal / max(len, 1e-30), toEye));
   float specular = kSpecular * pow(cosine, kShininess);
   vec3 rgb = classified.rgb * (kAmbient + kDiffuse * cosine) + specular * classified.a;
-  return vec4(clamp(rgb, vec3(0.0), vec3(classified.a)), classified.a);
+  vec4 shaded = vec4(clamp(rgb, vec3(0.0), vec3(classified.a)), classified.a);
+  return len > 1e-12 ? shaded : classified;
 }
 
 vec4 shadeSurface(vec3 color, float opacity, vec3 normal, vec3 toEye) {

@@ -1,0 +1,182 @@
+// Pass 2: one resolve per pixel. Sorts the pixel's fragment list, clips the ray to the volume box
+// and the ROI, and marches front to back, compositing every mesh fragment exactly at its depth
+// (the step it falls in is split there).
+//
+// A compute shader writing an RGBA8 image that the renderer blits to the target: written as a
+// fragment shader, the same code gave wrong images on llvmpipe (Mesa 22.3) in whole 4x2 pixel
+// groups where the list pass had drawn two triangles (the second walk of a list stopped after one
+// node; the lists themselves were right). The compute path compiles it correctly, and the render
+// tests would catch a relapse (GL vs CPU reference, max 2 LSB). The sampling rules are in docs/rendering.md and are
+// shared with the CPU reference, core/reference/ReferenceRenderer.cpp.
+#define NODES_READ_ONLY
+#include "compositing.glsl"
+#include "ray.glsl"
+#include "roi.glsl"
+#include "shading.glsl"
+#include "classification.glsl"
+#include "fraglist.glsl"
+
+const int kModeComposite = 0;        // meshes only, hybrid or volume only
+const int kModeMaximumIntensity = 1;
+const int kModeDepthComplexity = 2;
+
+uniform int uMode;
+uniform bool uUseLists;
+uniform bool uHasVolume;
+uniform bool uGradientShading;
+uniform bool uJitter;
+uniform bool uEarlyStop;
+uniform uint uJitterSeed;
+uniform float uStepMm;
+uniform float uUnitDistanceMm;
+uniform vec3 uBackground;
+uniform mat4 uPatientToIndex;
+uniform vec3 uDimensions;
+uniform mat4 uViewProjection;  // the paper variant compares depths in clip space
+
+layout(r32ui, binding = 0) uniform readonly uimage2D uHeads;
+layout(r32ui, binding = 1) uniform writeonly uimage2D uCounts;
+layout(std430, binding = 5) buffer ListStatistics {
+  uint maxListLength;
+  uint nonEmptyPixels;
+};
+
+layout(rgba8, binding = 2) uniform writeonly image2D uOutput;
+uniform ivec2 uSize;
+
+vec2 volumeInterval(Ray ray) {
+  vec3 origin = (uPatientToIndex * vec4(ray.origin, 1.0)).xyz;
+  vec3 direction = (uPatientToIndex * vec4(ray.direction, 0.0)).xyz;
+  vec2 box = intersectBox(origin, direction, vec3(-0.5), uDimensions - 0.5);
+  vec2 roi = intersectRoi(ray);
+  vec2 interval = vec2(max(max(box.x, roi.x), 0.0), min(min(box.y, roi.y), ray.farT));
+  return uHasVolume ? interval : vec2(1.0, -1.0);
+}
+
+vec3 textureCoordinate(Ray ray, float t) {
+  return (uPatientToTexture * vec4(ray.origin + ray.direction * t, 1.0)).xyz;
+}
+
+vec4 volumeSample(Ray ray, float t) {
+  vec3 tc = textureCoordinate(ray, t);
+  vec4 classified = classify(sampleHu(tc));
+  if (uGradientShading && classified.a > 0.0) {
+    classified = shadePremultiplied(classified, patientGradient(tc), -ray.direction);
+  }
+  return classified;
+}
+
+void addVolume(inout vec4 accumulated, vec4 classified, float lengthMm) {
+  if (lengthMm > 0.0 && classified.a > 0.0) {
+    over(accumulated, correctOpacity(classified, lengthMm, uUnitDistanceMm));
+  }
+}
+
+bool mayStop(vec4 accumulated) { return uEarlyStop && restCannotChange8Bit(accumulated); }
+
+vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
+  vec4 accumulated = vec4(0.0);
+  bool stopped = false;
+  vec2 interval = volumeInterval(ray);
+  if (interval.y > interval.x) {
+    while (fragment.valid && fragment.depth < interval.x && !stopped) {
+      over(accumulated, cursorColor(fragment));
+      advance(fragment);
+      stopped = mayStop(accumulated);
+    }
+    float start = interval.x;
+    for (int k = 0; start < interval.y && !stopped; ++k) {
+      float end = min(interval.x + (jitter + float(k)) * uStepMm, interval.y);
+      if (end > start) {
+        vec4 value = volumeSample(ray, 0.5 * (start + end));
+        float from = start;
+        while (fragment.valid && fragment.depth < end) {
+          addVolume(accumulated, value, fragment.depth - from);
+          over(accumulated, cursorColor(fragment));
+          from = fragment.depth;
+          advance(fragment);
+        }
+        addVolume(accumulated, value, end - from);
+        start = end;
+        stopped = mayStop(accumulated);
+      }
+    }
+  }
+  while (fragment.valid && !stopped) {
+    over(accumulated, cursorColor(fragment));
+    advance(fragment);
+    stopped = mayStop(accumulated);
+  }
+  return accumulated;
+}
+
+vec3 maximumIntensity(Ray ray) {
+  vec2 interval = volumeInterval(ray);
+  float maximum = -1e30;
+  float start = interval.x;
+  for (int k = 0; start < interval.y; ++k) {
+    float end = min(interval.x + float(k) * uStepMm, interval.y);
+    if (end > start) {
+      maximum = max(maximum, sampleHu(textureCoordinate(ray, 0.5 * (start + end))));
+      start = end;
+    }
+  }
+  return interval.y > interval.x ? classify(maximum).rgb : uBackground;
+}
+
+#ifdef PAPER_VARIANT
+// The paper's Algorithm 2 as written, for the benchmark only: depths compared in clip space,
+// at most one mesh node per step, `A += a`, and the back-to-front blend equation used front to
+// back. Nodes outside the volume's steps are never reached.
+float clipDepth(vec3 patient) {
+  vec4 clip = uViewProjection * vec4(patient, 1.0);
+  return clip.z / clip.w;
+}
+
+vec4 paperComposite(Ray ray, float jitter, inout FragmentCursor fragment) {
+  vec2 interval = volumeInterval(ray);
+  vec3 color = vec3(0.0);
+  float alpha = 0.0;
+  int steps = interval.y > interval.x ? int(ceil((interval.y - interval.x) / uStepMm)) : 0;
+  for (int i = 0; i < steps; ++i) {
+    float t = interval.x + (float(i) + jitter) * uStepMm;
+    if (fragment.valid && clipDepth(ray.origin + ray.direction * t) > clipDepth(ray.origin + ray.direction * fragment.depth)) {
+      vec4 node = cursorColor(fragment);
+      color = color * (1.0 - node.a) + (node.a > 0.0 ? node.rgb / node.a : vec3(0.0)) * node.a;
+      alpha += node.a;
+      advance(fragment);
+    }
+    vec4 classified = correctOpacity(volumeSample(ray, min(t, interval.y)), uStepMm, uUnitDistanceMm);
+    color = color * (1.0 - classified.a) + (classified.a > 0.0 ? classified.rgb / classified.a : vec3(0.0)) * classified.a;
+    alpha += classified.a;
+  }
+  return vec4(color, clamp(alpha, 0.0, 1.0));
+}
+#endif
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+void main() {
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  if (all(lessThan(pixel, uSize))) {
+    Ray ray = pixelRay(vec2(pixel) + 0.5);
+    FragmentCursor fragment = beginList(uUseLists ? imageLoad(uHeads, pixel).r : kEndOfList);
+    atomicMax(maxListLength, fragment.length);
+    atomicAdd(nonEmptyPixels, fragment.length > 0u ? 1u : 0u);
+    vec3 color = uBackground;
+    if (uMode == kModeDepthComplexity) {
+      imageStore(uCounts, pixel, uvec4(fragment.length));
+    } else if (uMode == kModeMaximumIntensity) {
+      color = maximumIntensity(ray);
+    } else {
+      float jitter = uJitter ? jitterOffset(uint(pixel.x), uint(pixel.y), uJitterSeed) : 0.0;
+#ifdef PAPER_VARIANT
+      vec4 accumulated = paperComposite(ray, jitter, fragment);
+#else
+      vec4 accumulated = composite(ray, jitter, fragment);
+#endif
+      color = accumulated.rgb + (1.0 - accumulated.a) * uBackground;
+    }
+    imageStore(uOutput, pixel, vec4(color, 1.0));
+  }
+}

@@ -1,0 +1,190 @@
+// The GL renderer's list handling and tools: order independence, growth of the node buffer and
+// re-render of the same frame, the split over several SSBO bindings, the budget fallback, and
+// every tool and mode against the CPU reference at the GPU's sampling (max 2 LSB, >= 99.9 % of
+// pixels within 1 LSB; see HybridRendererAccuracyGLTest for why).
+#include <QtTest>
+#include <algorithm>
+#include <random>
+
+#include "GlRenderHarness.h"
+#include "SyntheticScenes.h"
+
+using namespace diaphane;
+using diaphane::test::GlRenderHarness;
+
+namespace {
+
+constexpr glm::ivec2 kSize{80, 60};
+
+}  // namespace
+
+class HybridRendererBehaviourGLTest : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<GlRenderHarness> harness_;
+
+  void expectSameAsReference(const std::string& name, const VisualState& state,
+                             const render::RendererSettings& settings = {}, int maxAbs = 2,
+                             double within1 = 0.999) {
+    const test::GlFrame frame = harness_->render(state, test::frontCamera(), kSize, settings);
+    QCOMPARE(frame.statistics.glErrors, 0U);
+    const auto expected = harness_->referenceAtGpuSampling(state, test::frontCamera(), kSize, settings);
+    bool passed = false;
+    const auto difference = test::compareAndKeep(name, frame, expected.toRgba8TopDown(), passed, maxAbs, within1);
+    QVERIFY2(passed, (name + ": " + difference.summary()).c_str());
+  }
+
+ private slots:
+  void initTestCase() {
+    harness_ = std::make_unique<GlRenderHarness>();
+    if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
+  }
+
+  void shuffledDrawOrderGivesTheSameImage() {
+    const Case scene = test::nestedSpheres();
+    harness_->setCase(scene);
+    const test::GlFrame natural = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    std::mt19937 random(7);
+    for (int trial = 0; trial < 3; ++trial) {
+      render::RendererSettings shuffled;
+      shuffled.drawOrder = {0, 1, 2};
+      std::shuffle(shuffled.drawOrder.begin(), shuffled.drawOrder.end(), random);
+      const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, shuffled);
+      QVERIFY2(frame.rgba == natural.rgba, "the image depends on the draw order");
+    }
+  }
+
+  void smallCameraMovesKeepSurfaceOrder() {
+    // Two planes 0.5 mm apart at 300 mm: the front one (red) must stay in front whatever the
+    // small rotation; depths are linear millimetres, so 0.5 mm is far above float precision.
+    Case scene;
+    test::addSegment(scene, "front", test::quadMesh({0, -0.25, 0}, {30, 0, 0}, {0, 0, 30}), {1, 0, 0}, 0.9F);
+    test::addSegment(scene, "back", test::quadMesh({0, 0.25, 0}, {30, 0, 0}, {0, 0, 30}), {0, 0, 1}, 0.9F);
+    scene.visualState.renderMode = RenderMode::MeshesOnly;
+    harness_->setCase(scene);
+    for (const double angle : {-2.0, -0.5, 0.0, 0.7, 2.0}) {
+      Camera camera = test::frontCamera();
+      camera.position = {300.0 * std::sin(glm::radians(angle)), -300.0 * std::cos(glm::radians(angle)), 1.0};
+      const test::GlFrame frame = harness_->render(scene.visualState, camera, kSize);
+      const std::size_t centre = 4 * static_cast<std::size_t>(kSize.x / 2 + kSize.x * (kSize.y / 2));
+      QVERIFY2(frame.rgba[centre] > frame.rgba[centre + 2], qPrintable(QString("angle %1: blue in front").arg(angle)));
+    }
+  }
+
+  void overflowGrowsAndRendersTheSameFrame() {
+    const Case scene = test::planeStack(300, 0.02F);
+    harness_->setCase(scene);
+    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    QVERIFY2(frame.statistics.attempts > 1, "300 layers should overflow a buffer of one node per pixel");
+    QCOMPARE(frame.statistics.fragments, frame.statistics.fragmentsNeeded);
+    QVERIFY(frame.statistics.maxListLength >= 290);
+    QVERIFY(!frame.statistics.fallbackActive);
+    // 300 nodes, each rounded to RGBA8 after shading: where the float32 shading of the GPU and
+    // the double shading of the reference straddle a rounding boundary, the flip repeats in
+    // hundreds of nearly identical layers and adds up to a few LSB (measured: max 4, RMSE 0.8).
+    // The order and the count are what this test is about; they are checked exactly above.
+    expectSameAsReference("plane-stack-300", scene.visualState, {}, 6, 0.85);
+    const test::GlFrame again = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    QCOMPARE(again.statistics.attempts, 1);  // sized from the previous frame
+    QVERIFY(again.rgba == frame.rgba);
+  }
+
+  void nodesSplitOverSeveralBindingsGiveTheSameImage() {
+    const Case scene = test::planeStack(40, 0.05F);
+    harness_->setCase(scene);
+    const test::GlFrame single = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    render::RendererSettings split;
+    split.maxChunkBytes = 12 * 20000;  // 20 000 nodes per binding
+    (void)harness_->render(scene.visualState, test::frontCamera(), kSize, split);
+    const test::GlFrame chunked = harness_->render(scene.visualState, test::frontCamera(), kSize, split);
+    QVERIFY2(chunked.statistics.nodeChunks >= 2, qPrintable(QString("%1 chunk(s)").arg(chunked.statistics.nodeChunks)));
+    QVERIFY(chunked.rgba == single.rgba);
+  }
+
+  void tinyBudgetLeavesOutWholeSegmentsAndSaysSo() {
+    Case scene = test::planeStack(30, 0.1F);
+    for (std::size_t i = 0; i < scene.visualState.segments.size(); ++i) {
+      scene.visualState.segments[i].opacity = 0.05F + 0.01F * static_cast<float>(i % 7);
+    }
+    harness_->setCase(scene);
+    render::RendererSettings tiny;
+    tiny.nodeBudgetBytes = 12ULL * 8000;  // about 8000 nodes: a few planes at this size
+    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, tiny);
+    QVERIFY(frame.statistics.fallbackActive);
+    QVERIFY(!frame.statistics.omittedSegments.empty());
+    QVERIFY(frame.statistics.fragments <= 8000);
+    // Documented degradation: exactly the image with the omitted segments hidden.
+    VisualState hidden = scene.visualState;
+    for (const std::size_t segment : frame.statistics.omittedSegments) hidden.segments[segment].visible = false;
+    const test::GlFrame expected = harness_->render(hidden, test::frontCamera(), kSize);
+    QVERIFY(!expected.statistics.fallbackActive);
+    QVERIFY2(frame.rgba == expected.rgba, "the fallback image is not the image without the omitted segments");
+    // The most transparent go first.
+    float keptMin = 1.0F, omittedMax = 0.0F;
+    for (std::size_t i = 0; i < scene.visualState.segments.size(); ++i) {
+      const bool omitted = std::find(frame.statistics.omittedSegments.begin(), frame.statistics.omittedSegments.end(), i) !=
+                           frame.statistics.omittedSegments.end();
+      const float opacity = scene.visualState.segments[i].opacity;
+      if (omitted) omittedMax = std::max(omittedMax, opacity);
+      else keptMin = std::min(keptMin, opacity);
+    }
+    QVERIFY(omittedMax <= keptMin);
+  }
+
+  void everyModeMatchesTheReference() {
+    const Case scene = test::nestedSpheres();
+    harness_->setCase(scene);
+    for (const RenderMode mode : {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
+                                  RenderMode::MaximumIntensity, RenderMode::DepthComplexity}) {
+      VisualState state = scene.visualState;
+      state.renderMode = mode;
+      expectSameAsReference(std::string("mode-") + renderModeName(mode), state);
+    }
+  }
+
+  void heatMapCountsMatchTheCpu() {
+    const Case scene = test::crossingBars();
+    harness_->setCase(scene);
+    VisualState state = scene.visualState;
+    state.renderMode = RenderMode::DepthComplexity;
+    const test::GlFrame frame = harness_->render(state, test::frontCamera(), kSize);
+    const auto reference = harness_->referenceAtGpuSampling(state, test::frontCamera(), kSize);
+    QCOMPARE(frame.statistics.maxListLength, reference.maxFragmentCount);
+    QCOMPARE(frame.statistics.fragments, reference.totalFragments);
+  }
+
+  void everyToolChangesTheImageAsSpecified() {
+    const Case scene = test::nestedSpheres();
+    harness_->setCase(scene);
+    const test::GlFrame plain = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    struct Variant {
+      const char* name;
+      void (*apply)(VisualState&);
+    };
+    const Variant variants[] = {
+        {"roi-box", [](VisualState& s) { s.roi.enabled = true; s.roi.halfSize = {20, 40, 15}; s.roi.rotationDegrees = {0, 0, 30}; }},
+        {"roi-sphere-clipping-meshes", [](VisualState& s) { s.roi.enabled = true; s.roi.shape = RoiShape::Sphere; s.roi.halfSize = glm::dvec3(28); s.roi.clipMeshes = true; }},
+        {"windowing", [](VisualState& s) { s.windowing = {250.0, 200.0}; }},
+        {"hue", [](VisualState& s) { s.colorAdjustment.hueDegrees = 120.0; }},
+        {"saturation", [](VisualState& s) { s.colorAdjustment.saturation = 0.2; }},
+        {"brightness", [](VisualState& s) { s.colorAdjustment.brightness = 0.3; }},
+        {"contrast", [](VisualState& s) { s.colorAdjustment.contrast = 2.0; }},
+        {"transfer-function-off", [](VisualState& s) { s.transferFunction.enabled = false; s.transferFunction.greyscaleOpacity = 0.2F; }},
+        {"gradient-shading", [](VisualState& s) { s.gradientShading = true; }},
+        {"segment-opacity", [](VisualState& s) { s.segments[1].opacity = 0.9F; }},
+        {"segment-hidden", [](VisualState& s) { s.segments[2].visible = false; }},
+        {"segment-colour", [](VisualState& s) { s.segments[0].color = {0.1F, 0.9F, 0.9F}; }},
+        {"background", [](VisualState& s) { s.background = {0.2F, 0.2F, 0.3F}; }},
+    };
+    for (const Variant& variant : variants) {
+      VisualState state = scene.visualState;
+      variant.apply(state);
+      const test::GlFrame frame = harness_->render(state, test::frontCamera(), kSize);
+      QVERIFY2(frame.rgba != plain.rgba, qPrintable(QString("%1 did not change the image").arg(variant.name)));
+      expectSameAsReference(std::string("tool-") + variant.name, state);
+    }
+  }
+};
+
+QTEST_MAIN(HybridRendererBehaviourGLTest)
+#include "HybridRendererBehaviourGLTest.moc"

@@ -1,0 +1,102 @@
+#include "GlRenderHarness.h"
+
+#include <QDir>
+#include <QImage>
+#include <QOpenGLVersionFunctionsFactory>
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "HybridRenderer.h"
+#include "OffscreenFramebuffer.h"
+#include "OffscreenGlContext.h"
+#include "reference/ReferenceRenderer.h"
+
+namespace diaphane::test {
+
+GlRenderHarness::GlRenderHarness() : context_(std::make_unique<render::OffscreenGlContext>()) {
+  if (!context_->isValid()) {
+    error_ = context_->error();
+    return;
+  }
+  try {
+    renderer_ = std::make_unique<render::HybridRenderer>();
+  } catch (const std::exception& failure) {
+    error_ = failure.what();
+  }
+}
+
+GlRenderHarness::~GlRenderHarness() {
+  if (context_ && context_->isValid()) (void)context_->makeCurrent();
+  renderer_.reset();
+}
+
+void GlRenderHarness::setCase(const Case& scene) {
+  case_ = &scene;
+  if (!renderer_->setCase(scene)) throw std::runtime_error(renderer_->sceneError());
+}
+
+glm::dmat4 GlRenderHarness::projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene) {
+  return camera.projection(static_cast<double>(size.x) / size.y, scene.sceneBounds());
+}
+
+GlFrame GlRenderHarness::render(const VisualState& state, const Camera& camera, glm::ivec2 size,
+                                const render::RendererSettings& settings) {
+  renderer_->setSettings(settings);
+  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+  render::OffscreenFramebuffer target(*gl, size);
+  renderer_->render(state, camera.view(), projectionFor(camera, size, *case_), target.id(), size);
+  GlFrame frame;
+  frame.size = size;
+  frame.rgba = target.readRgba8TopDown();
+  frame.statistics = renderer_->statistics();
+  return frame;
+}
+
+double GlRenderHarness::stepMm() const { return renderer_->stepMm(); }
+
+reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
+    const VisualState& state, const Camera& camera, glm::ivec2 size,
+    const render::RendererSettings& settings) {
+  renderer_->setSettings(settings);
+  reference::ReferenceSettings matched;
+  matched.stepMm = renderer_->stepMm();
+  matched.jitter = settings.jitter;
+  matched.jitterSeed = settings.jitterSeed;
+  matched.quantizeFragments = true;
+  const reference::ReferenceRenderer reference(*case_);
+  return reference.render(state, camera.view(), projectionFor(camera, size, *case_), size, matched);
+}
+
+std::string testOutputFolder() {
+  const std::string folder = std::string(DIAPHANE_BUILD_DIR) + "/test-output";
+  QDir().mkpath(QString::fromStdString(folder));
+  return folder;
+}
+
+void writePng(const std::string& path, glm::ivec2 size, const std::vector<std::uint8_t>& rgba) {
+  const QImage image(rgba.data(), size.x, size.y, size.x * 4, QImage::Format_RGBA8888);
+  image.save(QString::fromStdString(path), "PNG");
+}
+
+reference::ImageDifference compareAndKeep(const std::string& name, const GlFrame& frame,
+                                          const std::vector<std::uint8_t>& expected, bool& passed,
+                                          int maxAbs, double minFractionWithin1) {
+  const reference::ImageDifference difference = reference::ImageDifference::between(frame.rgba, expected);
+  passed = difference.maxAbs <= maxAbs && difference.fractionPixelsWithin1 >= minFractionWithin1;
+  if (!passed) {
+    const std::string base = testOutputFolder() + "/" + name;
+    writePng(base + "-gl.png", frame.size, frame.rgba);
+    writePng(base + "-expected.png", frame.size, expected);
+    std::vector<std::uint8_t> diff(expected.size(), 255);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      if (i % 4 == 3) continue;
+      diff[i] = static_cast<std::uint8_t>(std::min(255, 32 * std::abs(int{frame.rgba[i]} - int{expected[i]})));
+    }
+    writePng(base + "-diff.png", frame.size, diff);
+    qWarning("%s: images kept in %s-{gl,expected,diff}.png", name.c_str(), base.c_str());
+  }
+  return difference;
+}
+
+}  // namespace diaphane::test

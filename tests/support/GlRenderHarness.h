@@ -1,0 +1,66 @@
+#pragma once
+// Renders a scene with the GL renderer into an offscreen target and with the CPU reference at
+// the same sampling, and compares them. A failing comparison writes the GL image, the reference
+// and an amplified difference image (PNG) under <build>/test-output/<name>-*.png, and says where.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "FrameStatistics.h"
+#include "RendererSettings.h"
+#include "model/Camera.h"
+#include "model/Case.h"
+#include "reference/ImageDifference.h"
+#include "reference/ReferenceImage.h"
+
+namespace diaphane::render {
+class HybridRenderer;
+class OffscreenGlContext;
+}  // namespace diaphane::render
+
+namespace diaphane::test {
+
+struct GlFrame {
+  glm::ivec2 size{0};
+  std::vector<std::uint8_t> rgba;  // top-down
+  render::FrameStatistics statistics;
+};
+
+class GlRenderHarness {
+ public:
+  GlRenderHarness();
+  ~GlRenderHarness();
+
+  [[nodiscard]] bool isValid() const { return error_.empty(); }
+  [[nodiscard]] const std::string& error() const { return error_; }
+
+  // Uploads the scene (once per scene; the harness keeps a pointer, keep it alive).
+  void setCase(const Case& scene);
+  [[nodiscard]] GlFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size,
+                               const render::RendererSettings& settings = {});
+  // The reference at the GL renderer's sampling for `settings` (step, jitter, RGBA8 nodes).
+  [[nodiscard]] reference::ReferenceImage referenceAtGpuSampling(
+      const VisualState& state, const Camera& camera, glm::ivec2 size,
+      const render::RendererSettings& settings = {});
+  [[nodiscard]] double stepMm() const;
+
+  static glm::dmat4 projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene);
+
+ private:
+  std::unique_ptr<render::OffscreenGlContext> context_;
+  std::unique_ptr<render::HybridRenderer> renderer_;
+  const Case* case_ = nullptr;
+  std::string error_;
+};
+
+// The colour difference; on failure of `passed`, writes the three images named after `name`.
+reference::ImageDifference compareAndKeep(const std::string& name, const GlFrame& frame,
+                                          const std::vector<std::uint8_t>& expected, bool& passed,
+                                          int maxAbs, double minFractionWithin1);
+// Writes a top-down RGBA8 image as PNG.
+void writePng(const std::string& path, glm::ivec2 size, const std::vector<std::uint8_t>& rgba);
+std::string testOutputFolder();
+
+}  // namespace diaphane::test
