@@ -91,14 +91,15 @@ RenderRequest parseArguments(const std::vector<std::string>& arguments) {
 
 Camera chooseCamera(const RenderRequest& request, const Case& shownCase) {
   const Bounds bounds = shownCase.sceneBounds();
+  const double aspect = static_cast<double>(request.size.x) / request.size.y;
   if (!request.camera.empty()) {
-    if (const auto named = Camera::named(request.camera, bounds)) return *named;
+    if (const auto named = Camera::named(request.camera, bounds, aspect)) return *named;
     if (std::filesystem::exists(request.camera)) return CameraFile::read(request.camera);
     throw UsageError("--camera takes anterior, posterior, left, right, superior, inferior or a "
                      "camera JSON file; '" + request.camera + "' is neither");
   }
   if (shownCase.visualState.camera) return *shownCase.visualState.camera;
-  return *Camera::named("anterior", bounds);
+  return *Camera::named("anterior", bounds, aspect);
 }
 
 std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest& request,

@@ -1,5 +1,5 @@
 #pragma once
-// What one frame cost and held. Times come from GL timer queries (GL_TIME_ELAPSED).
+// What one frame cost and held. Times come from GL timestamp queries around each pass.
 #include <cstdint>
 #include <vector>
 

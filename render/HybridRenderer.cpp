@@ -45,10 +45,14 @@ bool sameClassification(const VisualState& a, const VisualState& b) {
          a.colorAdjustment == b.colorAdjustment && mipA == mipB;
 }
 
-double elapsedMs(QOpenGLFunctions_4_5_Core& gl, GLuint query) {
-  GLuint64 nanoseconds = 0;
-  gl.glGetQueryObjectui64v(query, GL_QUERY_RESULT, &nanoseconds);
-  return static_cast<double>(nanoseconds) * 1e-6;
+// Timestamps rather than GL_TIME_ELAPSED: llvmpipe returned nonsense for an elapsed-time query
+// around the first work of a context.
+double elapsedMs(QOpenGLFunctions_4_5_Core& gl, GLuint from, GLuint to) {
+  GLuint64 start = 0;
+  GLuint64 end = 0;
+  gl.glGetQueryObjectui64v(from, GL_QUERY_RESULT, &start);
+  gl.glGetQueryObjectui64v(to, GL_QUERY_RESULT, &end);
+  return end > start ? static_cast<double>(end - start) * 1e-6 : 0.0;
 }
 
 }  // namespace
@@ -80,7 +84,7 @@ HybridRenderer::HybridRenderer() {
   gl_->glCreateBuffers(1, &listStatistics_);
   gl_->glNamedBufferData(listStatistics_, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
   gl_->glCreateVertexArrays(1, &emptyVertexArray_);
-  gl_->glCreateQueries(GL_TIME_ELAPSED, static_cast<GLsizei>(timers_.size()), timers_.data());
+  gl_->glCreateQueries(GL_TIMESTAMP, static_cast<GLsizei>(timers_.size()), timers_.data());
   setSettings(settings_);
 }
 
@@ -224,7 +228,7 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
   const bool useLists = !drawn.empty();
   if (useLists) buildLists(frame, drawn);
   resolve(frame, framebuffer, useLists);
-  collectStatistics();
+  collectStatistics(useLists);
   statistics_.meshBytes = scene_->meshBytes();
   statistics_.textureBytes = scene_->textureBytes() + lutBytes_ +
                              std::uint64_t{12} * static_cast<std::uint64_t>(size.x) *
@@ -266,7 +270,7 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
   gl_->glClearDepth(1.0);
   gl_->glClear(GL_DEPTH_BUFFER_BIT);
   gl_->glBindVertexArray(scene_->vertexArray());
-  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[0]);
+  gl_->glQueryCounter(timers_[0], GL_TIMESTAMP);
   if (depthPrePass) {
     depthProgram_->use();
     gl_->glDepthFunc(GL_LESS);
@@ -274,8 +278,7 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
       if (frame.state.segments[segment].opacity >= 1.0F) drawSegment(segment);
     }
   }
-  gl_->glEndQuery(GL_TIME_ELAPSED);
-  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[1]);
+  gl_->glQueryCounter(timers_[1], GL_TIMESTAMP);
   // Cleared as a colour attachment: llvmpipe orders such a clear with the draws that follow,
   // which it did not always do for glClearTexImage (lists of later draws were lost in some tiles).
   const GLuint endOfList[4] = {kEndOfList, kEndOfList, kEndOfList, kEndOfList};
@@ -293,7 +296,7 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
     fragmentsProgram_->set("uColor", glm::vec4(look.color, look.opacity));
     drawSegment(segment);
   }
-  gl_->glEndQuery(GL_TIME_ELAPSED);
+  gl_->glQueryCounter(timers_[2], GL_TIMESTAMP);
   gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT |
                        GL_ATOMIC_COUNTER_BARRIER_BIT);
   gl_->glDepthMask(GL_TRUE);
@@ -413,7 +416,7 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   gl_->glBindTextureUnit(1, lut_);
   gl_->glBindImageTexture(2, resolved_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
   program.set("uSize", frame.size);
-  gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[2]);
+  gl_->glQueryCounter(timers_[3], GL_TIMESTAMP);
   program.use();
   gl_->glDispatchCompute(static_cast<GLuint>((frame.size.x + 7) / 8), static_cast<GLuint>((frame.size.y + 7) / 8), 1);
   gl_->glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
@@ -430,26 +433,20 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
     heatProgram_->use();
     gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
   }
-  gl_->glEndQuery(GL_TIME_ELAPSED);
-  if (!useLists) {
-    // No list pass ran this frame: its timers hold nothing of this frame.
-    gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[0]);
-    gl_->glEndQuery(GL_TIME_ELAPSED);
-    gl_->glBeginQuery(GL_TIME_ELAPSED, timers_[1]);
-    gl_->glEndQuery(GL_TIME_ELAPSED);
-  }
+  gl_->glQueryCounter(timers_[4], GL_TIMESTAMP);
 }
 
-void HybridRenderer::collectStatistics() {
+void HybridRenderer::collectStatistics(bool listsRan) {
   gl_->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
   GLuint values[2] = {0, 0};
   gl_->glGetNamedBufferSubData(listStatistics_, 0, sizeof values, values);
   statistics_.maxListLength = values[0];
   statistics_.meanListLength =
       values[1] > 0 ? static_cast<double>(statistics_.fragments) / values[1] : 0.0;
-  statistics_.depthPassMs = elapsedMs(*gl_, timers_[0]);
-  statistics_.listPassMs = elapsedMs(*gl_, timers_[1]);
-  statistics_.resolvePassMs = elapsedMs(*gl_, timers_[2]);
+  // Passes skipped this frame cost nothing; their queries hold an older frame's time.
+  statistics_.depthPassMs = listsRan ? elapsedMs(*gl_, timers_[0], timers_[1]) : 0.0;
+  statistics_.listPassMs = listsRan ? elapsedMs(*gl_, timers_[1], timers_[2]) : 0.0;
+  statistics_.resolvePassMs = elapsedMs(*gl_, timers_[3], timers_[4]);
   statistics_.totalGpuMs = statistics_.depthPassMs + statistics_.listPassMs + statistics_.resolvePassMs;
 }
 

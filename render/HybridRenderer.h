@@ -71,7 +71,7 @@ class HybridRenderer {
                                              std::uint64_t budgetNodes);
   void drawSegment(std::size_t segment);
   void resolve(const Frame& frame, GLuint framebuffer, bool useLists);
-  void collectStatistics();
+  void collectStatistics(bool listsRan);
   [[nodiscard]] std::uint64_t budgetNodes() const;
 
   QOpenGLFunctions_4_5_Core* gl_ = nullptr;
@@ -96,7 +96,7 @@ class HybridRenderer {
   GLuint lut_ = 0;
   GLuint listStatistics_ = 0;
   GLuint emptyVertexArray_ = 0;
-  std::array<GLuint, 3> timers_{};
+  std::array<GLuint, 5> timers_{};  // timestamps around the passes
   int lutEntries_ = 0;
   std::uint64_t lutBytes_ = 0;
   std::optional<VisualState> lutState_;  // what the classification table was built from

@@ -48,12 +48,27 @@ glm::dmat4 Camera::projection(double aspect, const Bounds& scene) const {
   return glm::perspective(glm::radians(viewAngleDegrees), aspect, nearPlane, farPlane);
 }
 
-std::optional<Camera> Camera::named(const std::string& name, const Bounds& scene) {
+namespace {
+
+// Distance from the box centre at which the box's extent across the view fits the frustum.
+double framingDistance(const Bounds& scene, const glm::dvec3& towardCamera, const glm::dvec3& up,
+                       double viewAngleDegrees, double aspect) {
+  const glm::dvec3 half = scene.empty ? glm::dvec3(100.0) : 0.5 * (scene.max - scene.min);
+  const glm::dvec3 right = glm::cross(up, towardCamera);
+  const auto extentAlong = [&half](const glm::dvec3& axis) { return glm::dot(half, glm::abs(axis)); };
+  const double tangent = std::tan(glm::radians(viewAngleDegrees) * 0.5);
+  const double fitHeight = extentAlong(up) / tangent;
+  const double fitWidth = extentAlong(right) / (tangent * std::max(aspect, 1e-3));
+  return std::max({fitHeight, fitWidth, 1.0}) * 1.05 + extentAlong(towardCamera);
+}
+
+}  // namespace
+
+std::optional<Camera> Camera::named(const std::string& name, const Bounds& scene, double aspect) {
   for (const NamedView& view : kNamedViews) {
     if (name != view.name) continue;
     Camera camera;
-    const double radius = boundingRadius(scene);
-    const double distance = radius / std::sin(glm::radians(camera.viewAngleDegrees) * 0.5);
+    const double distance = framingDistance(scene, view.fromCentre, view.up, camera.viewAngleDegrees, aspect);
     camera.focalPoint = centreOf(scene);
     camera.position = camera.focalPoint + view.fromCentre * distance;
     camera.viewUp = view.up;

@@ -22,9 +22,10 @@ struct Camera {
   [[nodiscard]] glm::dmat4 projection(double aspect, const Bounds& scene) const;
 
   // A camera looking at the centre of `scene` from a patient direction ("anterior",
-  // "posterior", "left", "right", "superior", "inferior"), far enough to frame it all.
-  // Empty when the name is unknown.
-  [[nodiscard]] static std::optional<Camera> named(const std::string& name, const Bounds& scene);
+  // "posterior", "left", "right", "superior", "inferior"), just far enough to frame the scene's
+  // box in a viewport of `aspect` (width / height). Empty when the name is unknown.
+  [[nodiscard]] static std::optional<Camera> named(const std::string& name, const Bounds& scene,
+                                                   double aspect = 1.0);
 };
 
 }  // namespace diaphane
