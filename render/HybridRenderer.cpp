@@ -21,16 +21,6 @@ constexpr int kModeMaximumIntensity = 1;
 constexpr int kModeDepthComplexity = 2;
 constexpr double kGrowth = 1.25;  // headroom when sizing the node buffer
 
-bool usesMeshes(RenderMode mode) {
-  return mode == RenderMode::MeshesOnly || mode == RenderMode::Hybrid ||
-         mode == RenderMode::DepthComplexity;
-}
-
-bool usesVolume(RenderMode mode) {
-  return mode == RenderMode::Hybrid || mode == RenderMode::VolumeOnly ||
-         mode == RenderMode::MaximumIntensity;
-}
-
 int shaderMode(RenderMode mode) {
   if (mode == RenderMode::MaximumIntensity) return kModeMaximumIntensity;
   if (mode == RenderMode::DepthComplexity) return kModeDepthComplexity;

@@ -15,6 +15,16 @@ const char* renderModeName(RenderMode mode) {
   return "hybrid";
 }
 
+bool usesMeshes(RenderMode mode) {
+  return mode == RenderMode::MeshesOnly || mode == RenderMode::Hybrid ||
+         mode == RenderMode::DepthComplexity;
+}
+
+bool usesVolume(RenderMode mode) {
+  return mode == RenderMode::Hybrid || mode == RenderMode::VolumeOnly ||
+         mode == RenderMode::MaximumIntensity;
+}
+
 bool parseRenderMode(const std::string& name, RenderMode& mode) {
   for (const RenderMode candidate :
        {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,

@@ -42,6 +42,10 @@ struct VisualState {
 };
 
 [[nodiscard]] const char* renderModeName(RenderMode mode);
+// Whether a mode draws the meshes (meshes, hybrid, depth complexity) and marches the volume
+// (hybrid, volume, MIP); both renderers skip what a mode does not need.
+[[nodiscard]] bool usesMeshes(RenderMode mode);
+[[nodiscard]] bool usesVolume(RenderMode mode);
 // Returns false when `name` is not a known mode.
 [[nodiscard]] bool parseRenderMode(const std::string& name, RenderMode& mode);
 

@@ -20,16 +20,6 @@ struct Fragment {
   glm::dvec4 premultiplied{0.0};
 };
 
-bool usesMeshes(RenderMode mode) {
-  return mode == RenderMode::MeshesOnly || mode == RenderMode::Hybrid ||
-         mode == RenderMode::DepthComplexity;
-}
-
-bool usesVolume(RenderMode mode) {
-  return mode == RenderMode::Hybrid || mode == RenderMode::VolumeOnly ||
-         mode == RenderMode::MaximumIntensity;
-}
-
 // The node buffer's key after the depth: the RGBA8 colour as packUnorm4x8 packs it (red in the
 // low byte), so that fragments at equal depth are taken in the GPU's order, whatever the draw order.
 std::uint32_t colourKey(const glm::dvec4& rgba) {
