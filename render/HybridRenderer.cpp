@@ -287,8 +287,7 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
     drawSegment(segment);
   }
   gl_->glQueryCounter(timers_[2], GL_TIMESTAMP);
-  gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT |
-                       GL_ATOMIC_COUNTER_BARRIER_BIT);
+  gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
   gl_->glDepthMask(GL_TRUE);
   gl_->glDisable(GL_DEPTH_TEST);
 }

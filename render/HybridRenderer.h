@@ -6,7 +6,7 @@
 // Protocol of a frame, `render(state, view, projection, framebuffer, size)`:
 //  1. opaque depth pre-pass: segments at opacity 1 fill a depth buffer;
 //  2. list pass: every fragment of every drawn segment in front of that depth is appended to its
-//     pixel's list (heads: r32ui image; nodes: SSBO chunks; an atomic counter);
+//     pixel's list (heads: r32ui image; nodes: SSBO chunks; an atomically incremented counter);
 //  3. the counter is read back: when it passed the capacity the node buffer grows to fit and the
 //     same frame is rendered again before it is shown; past the node budget, whole segments are
 //     left out in a documented order and statistics().fallbackActive says so;

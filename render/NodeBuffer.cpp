@@ -51,11 +51,11 @@ void NodeBuffer::bind() const {
     gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(1 + chunk),
                          used ? chunks_[static_cast<std::size_t>(chunk)] : placeholder_);
   }
-  gl_.glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter_);
+  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_);
 }
 
 std::uint64_t NodeBuffer::readCounter() {
-  gl_.glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl_.glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   GLuint value = 0;
   gl_.glGetNamedBufferSubData(counter_, 0, sizeof value, &value);
   return value;

@@ -1,5 +1,6 @@
 #pragma once
-// The node storage of the fragment lists (12 bytes a node) and the atomic counter that hands out
+// The node storage of the fragment lists (12 bytes a node) and the counter (one SSBO word,
+// incremented with atomicAdd; llvmpipe's atomic_uint counters were 4x slower) that hands out
 // nodes. One SSBO binding may hold at most GL_MAX_SHADER_STORAGE_BLOCK_SIZE bytes, so the
 // storage is split over up to kMaxChunks buffers (bindings 1..4, see shaders/snippets/nodes.glsl).
 // The counter keeps counting past the capacity: after a pass, `readCounter()` is the exact number
@@ -30,7 +31,7 @@ class NodeBuffer {
   // Reallocates to exactly `nodes` (at most addressableNodes()); contents are lost.
   void resize(std::uint64_t nodes);
   void resetCounter();
-  void bind() const;  // storage at bindings 1..4, counter at atomic counter binding 0
+  void bind() const;  // storage at SSBO bindings 1..4, the counter at SSBO binding 0
   [[nodiscard]] std::uint64_t readCounter();
 
  private:

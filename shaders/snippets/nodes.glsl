@@ -14,7 +14,7 @@ const uint kEndOfList = 0xFFFFFFFFu;
 #ifdef NODES_READ_ONLY
 #define NODE_QUALIFIER readonly
 #else
-#define NODE_QUALIFIER coherent
+#define NODE_QUALIFIER
 #endif
 
 layout(std430, binding = 1) NODE_QUALIFIER buffer Nodes0 { uint nodes0[]; };
