@@ -54,7 +54,7 @@
     <message>
         <location filename="../ui/CasePanel.cpp" line="59"/>
         <source>Study date</source>
-        <translation>Date de l'examen</translation>
+        <translation>Date de l&apos;examen</translation>
     </message>
     <message>
         <location filename="../ui/CasePanel.cpp" line="60"/>
@@ -90,103 +90,103 @@
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="22"/>
-        <location filename="../ui/MainWindow.cpp" line="134"/>
+        <location filename="../ui/MainWindow.cpp" line="24"/>
+        <location filename="../ui/MainWindow.cpp" line="144"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="26"/>
+        <location filename="../ui/MainWindow.cpp" line="35"/>
         <source>Case</source>
         <translation>Cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="32"/>
+        <location filename="../ui/MainWindow.cpp" line="41"/>
         <source>No case open</source>
         <translation>Aucun cas ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="39"/>
+        <location filename="../ui/MainWindow.cpp" line="48"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="40"/>
+        <location filename="../ui/MainWindow.cpp" line="49"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Ouvrir des fichiers...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="41"/>
+        <location filename="../ui/MainWindow.cpp" line="50"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Ouvrir un dossier &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="42"/>
+        <location filename="../ui/MainWindow.cpp" line="51"/>
         <source>Save case &amp;as...</source>
         <translation>Enregistrer le cas &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="44"/>
+        <location filename="../ui/MainWindow.cpp" line="53"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="49"/>
+        <location filename="../ui/MainWindow.cpp" line="58"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="50"/>
+        <location filename="../ui/MainWindow.cpp" line="59"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="56"/>
+        <location filename="../ui/MainWindow.cpp" line="65"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="62"/>
+        <location filename="../ui/MainWindow.cpp" line="71"/>
         <source>Save case</source>
         <translation>Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="63"/>
+        <location filename="../ui/MainWindow.cpp" line="72"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Cas Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="67"/>
+        <location filename="../ui/MainWindow.cpp" line="76"/>
         <source>Saved %1</source>
         <translation>Enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="69"/>
+        <location filename="../ui/MainWindow.cpp" line="78"/>
         <source>Cannot save the case</source>
-        <translation>Impossible d'enregistrer le cas</translation>
+        <translation>Impossible d&apos;enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="81"/>
+        <location filename="../ui/MainWindow.cpp" line="90"/>
         <source>Loading %1...</source>
         <translation>Chargement de %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="82"/>
+        <location filename="../ui/MainWindow.cpp" line="91"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="88"/>
+        <location filename="../ui/MainWindow.cpp" line="97"/>
         <source>Loading...</source>
         <translation>Chargement...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="98"/>
+        <location filename="../ui/MainWindow.cpp" line="107"/>
         <source>Case loaded</source>
         <translation>Cas chargé</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="99"/>
+        <location filename="../ui/MainWindow.cpp" line="108"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Cas chargé avec %n avertissement</numerusform>
@@ -194,24 +194,50 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <location filename="../ui/MainWindow.cpp" line="117"/>
         <source>Loading cancelled</source>
         <translation>Chargement annulé</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="109"/>
+        <location filename="../ui/MainWindow.cpp" line="118"/>
         <source>Loading failed</source>
         <translation>Échec du chargement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <location filename="../ui/MainWindow.cpp" line="120"/>
         <source>Cannot open</source>
-        <translation>Impossible d'ouvrir</translation>
+        <translation>Impossible d&apos;ouvrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="133"/>
+        <location filename="../ui/MainWindow.cpp" line="143"/>
         <source>%1 - Diaphane</source>
         <translation>%1 - Diaphane</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="151"/>
+        <source>Too many transparent layers for the GPU memory budget: %n segment(s) not drawn</source>
+        <translation>
+            <numerusform>Trop de couches transparentes pour le budget mémoire du GPU : %n segment non dessiné</numerusform>
+            <numerusform>Trop de couches transparentes pour le budget mémoire du GPU : %n segments non dessinés</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="155"/>
+        <source>%1 fragments, up to %2 per pixel, %3 ms</source>
+        <translation>%1 fragments, jusqu’à %2 par pixel, %3 ms</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RenderView</name>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="73"/>
+        <source>The 3D view needs OpenGL 4.5: %1</source>
+        <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="81"/>
+        <source>The volume cannot be shown: %1</source>
+        <translation>Le volume ne peut pas être affiché : %1</translation>
     </message>
 </context>
 <context>

@@ -6,12 +6,14 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QSplitter>
 #include <QStatusBar>
 #include <cstdio>
 
 #include "CaseLoadTask.h"
 #include "CasePanel.h"
 #include "DiagnosticText.h"
+#include "RenderView.h"
 #include "SliceView.h"
 #include "io/CaseFile.h"
 #include "model/LoadError.h"
@@ -20,8 +22,15 @@ namespace diaphane::ui {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Diaphane"));
-  sliceView_ = new SliceView(this);
-  setCentralWidget(sliceView_);
+  auto* views = new QSplitter(Qt::Horizontal, this);
+  renderView_ = new RenderView(views);
+  sliceView_ = new SliceView(views);
+  views->addWidget(renderView_);
+  views->addWidget(sliceView_);
+  views->setStretchFactor(0, 3);
+  views->setStretchFactor(1, 2);
+  setCentralWidget(views);
+  connect(renderView_, &RenderView::frameRendered, this, &MainWindow::showFrameStatistics);
   casePanel_ = new CasePanel(this);
   auto* dock = new QDockWidget(tr("Case"), this);
   dock->setObjectName(QStringLiteral("caseDock"));
@@ -129,9 +138,24 @@ void MainWindow::setCase(std::shared_ptr<Case> loadedCase) {
   case_ = std::move(loadedCase);
   casePanel_->setCase(case_.get());
   sliceView_->setCase(case_.get());
+  renderView_->setCase(case_.get());
   setWindowTitle(case_ && !case_->name.empty()
                      ? tr("%1 - Diaphane").arg(QString::fromStdString(case_->name))
                      : tr("Diaphane"));
+}
+
+void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) {
+  if (task_ != nullptr) return;  // the loading message stays
+  if (statistics.fallbackActive) {
+    // Never silent: the node budget was too small and whole segments were left out.
+    statusBar()->showMessage(tr("Too many transparent layers for the GPU memory budget: %n segment(s) "
+                                "not drawn", nullptr, static_cast<int>(statistics.omittedSegments.size())));
+    return;
+  }
+  statusBar()->showMessage(tr("%1 fragments, up to %2 per pixel, %3 ms")
+                               .arg(statistics.fragments)
+                               .arg(statistics.maxListLength)
+                               .arg(statistics.totalGpuMs, 0, 'f', 0));
 }
 
 }  // namespace diaphane::ui

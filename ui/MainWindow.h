@@ -1,10 +1,12 @@
 #pragma once
 // The workstation window. This version shows the loaded case: its metadata and segments in the
-// case panel and an axial slice view. Loading runs in a worker thread with progress and cancel;
+// case panel, the 3D hybrid view (frame statistics and any node-budget fallback in the status
+// bar) and an axial slice view. Loading runs in a worker thread with progress and cancel;
 // a failed load reports what failed and why, and leaves the open case untouched.
 #include <QMainWindow>
 #include <memory>
 
+#include "FrameStatistics.h"
 #include "model/Case.h"
 #include "model/Diagnostic.h"
 
@@ -15,6 +17,7 @@ namespace diaphane::ui {
 class CasePanel;
 class CaseLoadTask;
 class SliceView;
+class RenderView;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -40,10 +43,12 @@ class MainWindow : public QMainWindow {
   void onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings);
   void onFailed(const Diagnostic& error);
   void finishTask();
+  void showFrameStatistics(const render::FrameStatistics& statistics);
 
   std::shared_ptr<Case> case_;
   CasePanel* casePanel_ = nullptr;
   SliceView* sliceView_ = nullptr;
+  RenderView* renderView_ = nullptr;
   CaseLoadTask* task_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   bool quiet_ = false;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "MainWindow.h"
+#include "RenderView.h"
 #include "SliceView.h"
 #include "TestData.h"
 
@@ -53,6 +54,34 @@ class MainWindowTest : public QObject {
     auto* slices = window.findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceView"));
     QVERIFY(slices != nullptr);
     QCOMPARE(slices->sliceCount(), shown->volume->dimensions().z);
+  }
+
+  void theThreeDViewRendersTheCase() {
+    MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(loadQuietly(window, {demoCase()}));
+    auto* view = window.findChild<diaphane::ui::RenderView*>(QStringLiteral("renderView"));
+    QVERIFY(view != nullptr);
+    QSignalSpy rendered(view, &diaphane::ui::RenderView::frameRendered);
+    view->update();
+    QVERIFY(rendered.wait(60000));
+    QVERIFY2(view->rendererError().isEmpty(), qPrintable(view->rendererError()));
+    QCOMPARE(view->statistics().glErrors, 0U);
+    QVERIFY(view->statistics().fragments > 0);
+    const QImage frame = view->grabFramebuffer();
+    int lit = 0;
+    for (int y = 0; y < frame.height(); y += 4) {
+      for (int x = 0; x < frame.width(); x += 4) lit += qGray(frame.pixel(x, y)) > 30 ? 1 : 0;
+    }
+    QVERIFY2(lit > 100, qPrintable(QString("only %1 lit samples in the 3D view").arg(lit)));
+    // Orbiting changes the camera and the image.
+    const auto before = view->camera();
+    QTest::mousePress(view, Qt::LeftButton, {}, QPoint(100, 100));
+    QTest::mouseMove(view, QPoint(160, 110));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(160, 110));
+    QVERIFY(!(view->camera() == before));
   }
 
   void failedLoadKeepsTheOpenCase() {
