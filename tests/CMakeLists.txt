@@ -28,7 +28,7 @@ diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersC
 diaphane_add_test_group(render diaphane_rendertestsupport)
 diaphane_add_test_group(ui diaphane_ui)
 # Command-line tests run the real executable.
-diaphane_add_test_group(app Qt6::Core)
+diaphane_add_test_group(app Qt6::Core Qt6::Gui)
 foreach(_target IN ITEMS app_CommandLineTest)
   target_compile_definitions(${_target} PRIVATE DIAPHANE_EXECUTABLE="$<TARGET_FILE:diaphane>")
   add_dependencies(${_target} diaphane)

@@ -1,5 +1,7 @@
 // `diaphane --version`, `diaphane info` on the demo case (text and JSON) and on bad input:
 // exit code 0 for success, 1 for an input error with a message naming the file, never a crash.
+#include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -89,7 +91,48 @@ class CommandLineTest : public QObject {
   void usageErrorExitsWithTwo() {
     QCOMPARE(runDiaphane({QStringLiteral("info")}).exitCode, 2);
   }
+
+  // `diaphane render` writes the PNG at the asked size and the statistics JSON (needs GL: the
+  // test runs under xvfb-run with QT_QPA_PLATFORM=xcb, as every GL test here).
+  void rendersTheDemoCaseHeadless() {
+    QTemporaryDir dir;
+    const QString image = dir.filePath(QStringLiteral("demo.png"));
+    const QString stats = dir.filePath(QStringLiteral("stats.json"));
+    const QString camera = dir.filePath(QStringLiteral("camera.json"));
+    QFile cameraFile(camera);
+    QVERIFY(cameraFile.open(QIODevice::WriteOnly));
+    cameraFile.write(R"({"position": [0, -900, 40], "focalPoint": [0, 0, 0], "viewUp": [0, 0, 1], "viewAngle": 30})");
+    cameraFile.close();
+    for (const QString& cameraArgument : {QStringLiteral("left"), camera}) {
+      const Run run = runDiaphane({QStringLiteral("render"), demoCase(), QStringLiteral("--out"), image,
+                                   QStringLiteral("--size"), QStringLiteral("64x36"), QStringLiteral("--mode"),
+                                   QStringLiteral("hybrid"), QStringLiteral("--camera"), cameraArgument,
+                                   QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--stats"), stats});
+      if (run.err.contains(QStringLiteral("OpenGL"))) QSKIP(qPrintable(run.err));
+      QCOMPARE(run.exitCode, 0);
+      const QImage rendered(image);
+      QCOMPARE(rendered.size(), QSize(64, 36));
+      QFile statsFile(stats);
+      QVERIFY(statsFile.open(QIODevice::ReadOnly));
+      const QJsonObject json = QJsonDocument::fromJson(statsFile.readAll()).object();
+      QCOMPARE(json.value(QStringLiteral("glErrors")).toInt(-1), 0);
+      QCOMPARE(json.value(QStringLiteral("stepMm")).toDouble(), 2.0);
+      QVERIFY(json.value(QStringLiteral("fragments")).toInt() > 0);
+    }
+  }
+
+  void renderRefusesBadOptions() {
+    for (const QStringList& bad : {QStringList{QStringLiteral("--mode"), QStringLiteral("xray")},
+                                   QStringList{QStringLiteral("--size"), QStringLiteral("12")},
+                                   QStringList{QStringLiteral("--camera"), QStringLiteral("upside")},
+                                   QStringList{QStringLiteral("--step"), QStringLiteral("0")}}) {
+      const Run run = runDiaphane(QStringList{QStringLiteral("render"), demoCase(), QStringLiteral("--out"),
+                                              QStringLiteral("/nonexistent/x.png")} + bad);
+      QCOMPARE(run.exitCode, 2);
+      QVERIFY2(run.err.contains(bad.first()), qPrintable(run.err));
+    }
+  }
 };
 
-QTEST_GUILESS_MAIN(CommandLineTest)
+QTEST_GUILESS_MAIN(CommandLineTest)  // QImage reads PNG without a display
 #include "CommandLineTest.moc"

@@ -142,6 +142,32 @@ class HybridRendererBehaviourGLTest : public QObject {
     }
   }
 
+  void earlyStopNeverChangesTheImage() {
+    Case scene = test::nestedSpheres();
+    scene.visualState.segments[0].opacity = 1.0F;  // an opaque core: most rays stop early
+    harness_->setCase(scene);
+    render::RendererSettings full;
+    full.earlyStop = false;
+    const test::GlFrame stopping = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    const test::GlFrame complete = harness_->render(scene.visualState, test::frontCamera(), kSize, full);
+    QVERIFY(stopping.rgba == complete.rgba);
+  }
+
+  void paperVariantRunsAndIsWorse() {
+    const Case scene = test::crossingBars();
+    harness_->setCase(scene);
+    render::RendererSettings paper;
+    paper.paperVariant = true;
+    const test::GlFrame variant = harness_->render(scene.visualState, test::frontCamera(), kSize, paper);
+    const test::GlFrame corrected = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    QCOMPARE(variant.statistics.glErrors, 0U);
+    const auto reference = harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize).toRgba8TopDown();
+    const auto paperError = reference::ImageDifference::between(variant.rgba, reference);
+    const auto correctedError = reference::ImageDifference::between(corrected.rgba, reference);
+    qInfo("paper variant: %s; corrected: %s", paperError.summary().c_str(), correctedError.summary().c_str());
+    QVERIFY(paperError.rmse > 4.0 * std::max(correctedError.rmse, 0.25));
+  }
+
   void heatMapCountsMatchTheCpu() {
     const Case scene = test::crossingBars();
     harness_->setCase(scene);
