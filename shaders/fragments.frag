@@ -24,6 +24,6 @@ void main() {
   uint index = atomicAdd(nodeCounter, 1u);
   if (index < uCapacity) {
     uint previous = imageAtomicExchange(uHeads, ivec2(gl_FragCoord.xy), index);
-    storeNode(index, uvec3(packUnorm4x8(shaded), floatBitsToUint(t), previous));
+    storeNode(index, uvec3(packColor(shaded), floatBitsToUint(t), previous));
   }
 }

@@ -40,9 +40,14 @@ std::uint8_t Compositing::toByte(double value) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0, 1.0) * 255.0));
 }
 
+// In float, as the shader does it (shaders/snippets/nodes.glsl, packColor): a float product
+// such as 0.3F * 255 is exactly 76.5, while in double it is 76.500003, and the two round apart.
 glm::dvec4 Compositing::quantize8(const glm::dvec4& rgba) {
   glm::dvec4 result;
-  for (int channel = 0; channel < 4; ++channel) result[channel] = toByte(rgba[channel]) / 255.0;
+  for (int channel = 0; channel < 4; ++channel) {
+    const float scaled = std::clamp(static_cast<float>(rgba[channel]), 0.0F, 1.0F) * 255.0F;
+    result[channel] = static_cast<double>(std::floor(scaled + 0.5F)) / 255.0;
+  }
   return result;
 }
 

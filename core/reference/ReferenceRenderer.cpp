@@ -20,11 +20,15 @@ struct Fragment {
   glm::dvec4 premultiplied{0.0};
 };
 
-// The node buffer's key after the depth: the RGBA8 colour as packUnorm4x8 packs it (red in the
-// low byte), so that fragments at equal depth are taken in the GPU's order, whatever the draw order.
+// The node buffer's key after the depth: the RGBA8 colour as the shader packs it (packColor, red
+// in the low byte), so that fragments at equal depth are taken in the GPU's order, whatever the
+// draw order.
 std::uint32_t colourKey(const glm::dvec4& rgba) {
+  const glm::dvec4 bytes = Compositing::quantize8(rgba) * 255.0;
   std::uint32_t key = 0;
-  for (int channel = 3; channel >= 0; --channel) key = (key << 8U) | Compositing::toByte(rgba[channel]);
+  for (int channel = 3; channel >= 0; --channel) {
+    key = (key << 8U) | static_cast<std::uint32_t>(std::lround(bytes[channel]));
+  }
   return key;
 }
 

@@ -17,9 +17,15 @@ glm::dvec3 centroid(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& 
   return (a + b + c) / 3.0;
 }
 
-// Hits of one segment closer than this (relative to the depth) are one surface crossing.
+// Barycentric distance from an edge within which a hit counts as on the edge.
+constexpr double kOnEdge = 1e-7;
+
+// Two hits of one segment at the same depth, both on an edge of their triangles, are one
+// crossing through a shared edge or vertex: rasterisation's fill rule makes one fragment of it.
+// Hits inside two overlapping triangles (a folded or duplicated face) stay two, as on the GPU.
 bool sameCrossing(const RayHit& a, const RayHit& b) {
-  return a.segment == b.segment && std::abs(a.t - b.t) <= 1e-9 * std::max(1.0, std::abs(a.t));
+  return a.segment == b.segment && a.onEdge && b.onEdge &&
+         std::abs(a.t - b.t) <= 1e-9 * std::max(1.0, std::abs(a.t));
 }
 
 }  // namespace
@@ -105,6 +111,7 @@ bool TriangleBvh::intersect(const Triangle& triangle, const PixelRay& ray, RayHi
   hit.t = glm::dot(edge2, q) * inverse;
   hit.segment = triangle.segment;
   hit.normal = (1.0 - u - v) * triangle.na + u * triangle.nb + v * triangle.nc;
+  hit.onEdge = std::min({u, v, 1.0 - u - v}) <= kOnEdge;
   return true;
 }
 

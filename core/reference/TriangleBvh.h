@@ -16,6 +16,7 @@ struct RayHit {
   double t = 0.0;
   std::uint32_t segment = 0;
   glm::dvec3 normal{0.0};  // interpolated vertex normal, not normalised
+  bool onEdge = false;     // on (or within rounding of) an edge or vertex of its triangle
 };
 
 class TriangleBvh {

@@ -1,6 +1,6 @@
 // The per-pixel linked lists. Heads: an r32ui image holding the newest node of each pixel
 // (kEndOfList when empty). Nodes: 12 bytes each, as three uints
-//   [0] colour, premultiplied RGBA8 (packUnorm4x8: r in the low byte)
+//   [0] colour, premultiplied RGBA8 (packColor: r in the low byte)
 //   [1] depth, the ray parameter t in millimetres (floatBitsToUint)
 //   [2] next node, or kEndOfList
 // spread over up to four SSBO bindings, because one binding holds at most
@@ -10,6 +10,14 @@
 #define DIAPHANE_NODES_GLSL
 
 const uint kEndOfList = 0xFFFFFFFFu;
+
+// RGBA8 with ties rounded up, like core/reference/Compositing::quantize8. packUnorm4x8 leaves the
+// rounding of ties to the implementation (llvmpipe rounds them to even), and ties are common:
+// an opacity of 0.3 or 0.5 gives an alpha of exactly 76.5 or 127.5 in float.
+uint packColor(vec4 color) {
+  uvec4 bytes = uvec4(floor(clamp(color, 0.0, 1.0) * 255.0 + 0.5));
+  return bytes.r | (bytes.g << 8u) | (bytes.b << 16u) | (bytes.a << 24u);
+}
 // The resolve only reads the nodes (NODES_READ_ONLY); the list pass writes them.
 #ifdef NODES_READ_ONLY
 #define NODE_QUALIFIER readonly

@@ -52,13 +52,12 @@ class DemoCaseRenderGLTest : public QObject {
       const auto expected = harness_->referenceAtGpuSampling(state, camera_, kSize).toRgba8TopDown();
       bool passed = false;
       const std::string name = std::string("demo-") + renderModeName(mode);
-      // Real meshes: where a pixel centre falls on a triangle edge or a silhouette, the GPU's fill
-      // rule and the reference's double-precision ray test can disagree about one fragment, and
-      // nearly coincident surfaces of neighbouring organs can swap order (float vs double depth).
-      // Measured on llvmpipe: 99.2 % of pixels within 1 LSB, p99.9 2 LSB, RMSE 0.35 LSB; the
-      // analytic scenes meet max 2 LSB / 99.9 %. Checked: p99.9 <= 2 LSB, >= 99 % within 1 LSB,
-      // RMSE < 1.5 LSB (a count off by one moves a heat-map colour far: measured RMSE 0.97).
-      const auto difference = test::compareAndKeep(name, frame, expected, passed, 255, 0.99);
+      // The bar: >= 99.9 % of pixels within 1 LSB, and p99.9 <= 2 LSB. The maximum is not
+      // bounded on real meshes: where a pixel centre falls on a silhouette edge, the GPU's fill
+      // rule and the reference's double-precision ray test can disagree about one fragment
+      // (measured on llvmpipe: a handful of the 14 400 pixels, up to 38 LSB; 99.96 % within 1 LSB).
+      // RMSE < 1.5 LSB: a count off by one moves a heat-map colour far (measured RMSE 0.97).
+      const auto difference = test::compareAndKeep(name, frame, expected, passed, 255, 0.999);
       passed = passed && difference.percentile999 <= 2 && difference.rmse < 1.5;
       qInfo("%s: %s", name.c_str(), difference.summary().c_str());
       QVERIFY2(passed, (name + ": " + difference.summary()).c_str());

@@ -79,11 +79,7 @@ class HybridRendererBehaviourGLTest : public QObject {
     QCOMPARE(frame.statistics.fragments, frame.statistics.fragmentsNeeded);
     QVERIFY(frame.statistics.maxListLength >= 290);
     QVERIFY(!frame.statistics.fallbackActive);
-    // 300 nodes, each rounded to RGBA8 after shading: where the float32 shading of the GPU and
-    // the double shading of the reference straddle a rounding boundary, the flip repeats in
-    // hundreds of nearly identical layers and adds up to a few LSB (measured: max 4, RMSE 0.8).
-    // The order and the count are what this test is about; they are checked exactly above.
-    expectSameAsReference("plane-stack-300", scene.visualState, {}, 6, 0.85);
+    expectSameAsReference("plane-stack-300", scene.visualState);
     const test::GlFrame again = harness_->render(scene.visualState, test::frontCamera(), kSize);
     QCOMPARE(again.statistics.attempts, 1);  // sized from the previous frame
     QVERIFY(again.rgba == frame.rgba);
