@@ -12,7 +12,9 @@ constexpr std::array<glm::dvec3, 5> kStops{{
 }  // namespace
 
 glm::dvec3 HeatColorScale::color(std::uint32_t count, std::uint32_t maxCount) {
-  const double x = std::clamp(static_cast<double>(count) / std::max(maxCount, 1U), 0.0, 1.0);
+  // One fragment is the bottom of the scale and the frame's maximum its top.
+  const double x = maxCount > 1 ? std::clamp((static_cast<double>(count) - 1.0) / (maxCount - 1.0), 0.0, 1.0)
+                                : 0.0;
   const double position = x * static_cast<double>(kStops.size() - 1);
   const auto lower = std::min(static_cast<std::size_t>(position), kStops.size() - 2);
   return glm::mix(kStops[lower], kStops[lower + 1], position - static_cast<double>(lower));
