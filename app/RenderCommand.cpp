@@ -18,6 +18,7 @@
 #include "model/Diagnostic.h"
 #include "model/LoadError.h"
 #include "util/AtomicFileWriter.h"
+#include "util/ImageSize.h"
 
 namespace diaphane::app {
 namespace {
@@ -38,14 +39,9 @@ class UsageError : public std::runtime_error {
 };
 
 glm::ivec2 parseSize(const std::string& text) {
-  int width = 0;
-  int height = 0;
-  char separator = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &width, &separator, &height) != 3 || separator != 'x' ||
-      width < 1 || height < 1 || width > 16384 || height > 16384) {
-    throw UsageError("--size takes WxH, e.g. 640x360 (1..16384 each)");
-  }
-  return {width, height};
+  const auto size = parseImageSize(text);
+  if (!size) throw UsageError("--size takes WxH, e.g. 640x360 (1..16384 each)");
+  return *size;
 }
 
 double parseStep(const std::string& text) {
@@ -115,6 +111,7 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
       {"depthPassMs", s.depthPassMs}, {"listPassMs", s.listPassMs},
       {"resolvePassMs", s.resolvePassMs}, {"totalGpuMs", s.totalGpuMs},
       {"attempts", s.attempts}, {"fallbackActive", s.fallbackActive},
+      {"pixelsPastLayerLimit", s.pixelsPastLayerLimit},
       {"omittedSegments", omitted}, {"glErrors", s.glErrors},
       {"glRenderer", limits.renderer}};
   return document.dump(2) + "\n";

@@ -72,7 +72,7 @@ HybridRenderer::HybridRenderer() {
   }
   gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
   gl_->glCreateBuffers(1, &listStatistics_);
-  gl_->glNamedBufferData(listStatistics_, 2 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
+  gl_->glNamedBufferData(listStatistics_, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
   gl_->glCreateVertexArrays(1, &emptyVertexArray_);
   gl_->glCreateQueries(GL_TIMESTAMP, static_cast<GLsizei>(timers_.size()), timers_.data());
   setSettings(settings_);
@@ -91,6 +91,13 @@ HybridRenderer::~HybridRenderer() {
 }
 
 void HybridRenderer::queryLimits() {
+  const auto text = [this](GLenum name) {
+    const auto* value = gl_->glGetString(name);
+    return value != nullptr ? std::string(reinterpret_cast<const char*>(value)) : std::string();
+  };
+  limits_.vendor = text(GL_VENDOR);
+  limits_.renderer = text(GL_RENDERER);
+  limits_.version = text(GL_VERSION);
   gl_->glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limits_.max3dTextureSize);
   GLint64 blockSize = 0;
   gl_->glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &blockSize);
@@ -111,14 +118,13 @@ const std::string& HybridRenderer::sceneError() const { return scene_->error(); 
 
 void HybridRenderer::setSettings(const RendererSettings& settings) {
   const bool chunkingChanged = !nodes_ || settings.maxChunkBytes != settings_.maxChunkBytes;
-  const bool variantChanged = settings.paperVariant != settings_.paperVariant;
   settings_ = settings;
   if (chunkingChanged) {
     const auto limit = static_cast<std::uint64_t>(limits_.maxShaderStorageBlockSize);
     const std::uint64_t chunk = settings.maxChunkBytes > 0 ? std::min(settings.maxChunkBytes, limit) : limit;
     nodes_ = std::make_unique<NodeBuffer>(*gl_, chunk);
   }
-  if (settings_.paperVariant && (!paperProgram_ || variantChanged)) {
+  if (settings_.paperVariant && !paperProgram_) {  // compiled once, on first use
     paperProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp",
                                                     std::vector<std::string>{"PAPER_VARIANT"});
     paperProgram_->set("uVolume", 0);
@@ -395,7 +401,7 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   program.set("uTexelSize", glm::vec3(1.0 / glm::max(dimensions, 1.0)));
   program.set("uIndexGradientToPatient", glm::mat3(glm::transpose(glm::dmat3(toIndex))));
   program.set("uNodesPerChunk", static_cast<unsigned>(nodes_->nodesPerChunk()));
-  const GLuint zeros[2] = {0, 0};
+  const GLuint zeros[3] = {0, 0, 0};
   gl_->glNamedBufferSubData(listStatistics_, 0, sizeof zeros, zeros);
   gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, listStatistics_);
   nodes_->bind();
@@ -427,9 +433,10 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
 
 void HybridRenderer::collectStatistics(bool listsRan) {
   gl_->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-  GLuint values[2] = {0, 0};
+  GLuint values[3] = {0, 0, 0};
   gl_->glGetNamedBufferSubData(listStatistics_, 0, sizeof values, values);
   statistics_.maxListLength = values[0];
+  statistics_.pixelsPastLayerLimit = values[2];
   statistics_.meanListLength =
       values[1] > 0 ? static_cast<double>(statistics_.fragments) / values[1] : 0.0;
   // Passes skipped this frame cost nothing; their queries hold an older frame's time.

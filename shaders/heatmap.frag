@@ -5,6 +5,7 @@ layout(r32ui, binding = 1) uniform readonly uimage2D uCounts;
 layout(std430, binding = 5) buffer ListStatistics {
   uint maxListLength;
   uint nonEmptyPixels;
+  uint pixelsPastLayerLimit;
 };
 uniform vec3 uBackground;
 out vec4 outColor;

@@ -20,6 +20,10 @@ const int kModeComposite = 0;        // meshes only, hybrid or volume only
 const int kModeMaximumIntensity = 1;
 const int kModeDepthComplexity = 2;
 
+// Past this many fragments in one pixel, llvmpipe's 65 535-iteration loop limit can cut the list
+// short (see snippets/fraglist.glsl); such pixels are counted so that the UI can say so.
+const uint kLayerLimit = 384u;
+
 uniform int uMode;
 uniform bool uUseLists;
 uniform bool uHasVolume;
@@ -39,6 +43,7 @@ layout(r32ui, binding = 1) uniform writeonly uimage2D uCounts;
 layout(std430, binding = 5) buffer ListStatistics {
   uint maxListLength;
   uint nonEmptyPixels;
+  uint pixelsPastLayerLimit;
 };
 
 layout(rgba8, binding = 2) uniform writeonly image2D uOutput;
@@ -163,6 +168,7 @@ void main() {
     FragmentCursor fragment = beginList(uUseLists ? imageLoad(uHeads, pixel).r : kEndOfList);
     atomicMax(maxListLength, fragment.length);
     atomicAdd(nonEmptyPixels, fragment.length > 0u ? 1u : 0u);
+    atomicAdd(pixelsPastLayerLimit, fragment.length > kLayerLimit ? 1u : 0u);
     vec3 color = uBackground;
     if (uMode == kModeDepthComplexity) {
       imageStore(uCounts, pixel, uvec4(fragment.length));

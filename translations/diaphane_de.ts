@@ -221,8 +221,16 @@
             <numerusform>Zu viele transparente Schichten für das GPU-Speicherbudget: %n Segmente nicht gezeichnet</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="156"/>
+        <source>%n pixel(s) with more than 384 layers: the deepest may be missing</source>
+        <translation>
+            <numerusform>%n Pixel mit mehr als 384 Schichten: die tiefsten fehlen womöglich</numerusform>
+            <numerusform>%n Pixel mit mehr als 384 Schichten: die tiefsten fehlen womöglich</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="155"/>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
         <source>%1 fragments, up to %2 per pixel, %3 ms</source>
         <translation>%1 Fragmente, bis zu %2 pro Pixel, %3 ms</translation>
     </message>

@@ -221,8 +221,16 @@
             <numerusform>Trop de couches transparentes pour le budget mémoire du GPU : %n segments non dessinés</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="156"/>
+        <source>%n pixel(s) with more than 384 layers: the deepest may be missing</source>
+        <translation>
+            <numerusform>%n pixel avec plus de 384 couches : les plus profondes peuvent manquer</numerusform>
+            <numerusform>%n pixels avec plus de 384 couches : les plus profondes peuvent manquer</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="155"/>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
         <source>%1 fragments, up to %2 per pixel, %3 ms</source>
         <translation>%1 fragments, jusqu’à %2 par pixel, %3 ms</translation>
     </message>

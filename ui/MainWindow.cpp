@@ -152,6 +152,11 @@ void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) 
                                 "not drawn", nullptr, static_cast<int>(statistics.omittedSegments.size())));
     return;
   }
+  if (statistics.pixelsPastLayerLimit > 0) {
+    statusBar()->showMessage(tr("%n pixel(s) with more than 384 layers: the deepest may be missing",
+                                nullptr, static_cast<int>(statistics.pixelsPastLayerLimit)));
+    return;
+  }
   statusBar()->showMessage(tr("%1 fragments, up to %2 per pixel, %3 ms")
                                .arg(statistics.fragments)
                                .arg(statistics.maxListLength)

@@ -79,10 +79,19 @@ class HybridRendererBehaviourGLTest : public QObject {
     QCOMPARE(frame.statistics.fragments, frame.statistics.fragmentsNeeded);
     QVERIFY(frame.statistics.maxListLength >= 290);
     QVERIFY(!frame.statistics.fallbackActive);
+    QCOMPARE(frame.statistics.pixelsPastLayerLimit, 0U);
     expectSameAsReference("plane-stack-300", scene.visualState);
     const test::GlFrame again = harness_->render(scene.visualState, test::frontCamera(), kSize);
     QCOMPARE(again.statistics.attempts, 1);  // sized from the previous frame
     QVERIFY(again.rgba == frame.rgba);
+  }
+
+  void pixelsPastTheLayerLimitAreCounted() {
+    const Case scene = test::planeStack(400, 0.01F);
+    harness_->setCase(scene);
+    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    QVERIFY(frame.statistics.maxListLength > 384);
+    QVERIFY(frame.statistics.pixelsPastLayerLimit > 0);
   }
 
   void nodesSplitOverSeveralBindingsGiveTheSameImage() {

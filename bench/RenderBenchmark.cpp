@@ -1,0 +1,723 @@
+// Times the hybrid renderer on a real case and measures its error against the CPU reference.
+//
+//  1. Frame times per mode (meshes, hybrid, volume, mip, depth-complexity with the case's
+//     opacities, and hybrid with every segment opaque, and at opacity 0.4, the scene OIT exists
+//     for): W warm-up frames (llvmpipe compiles shader variants on first use), then N timed
+//     frames; median and min/max of the wall time per frame (glFinish before and after
+//     render()) and of the GPU pass times of FrameStatistics (GL timer queries), with the
+//     fragment counts.
+//  2. Run time against error, on the translucent hybrid scene at a smaller size: the corrected
+//     resolve and the paper's variant at steps {2, 1, 0.5, 0.25} x the smallest voxel spacing
+//     (jitter on), each 8-bit image against the CPU fine reference (fineStepMm, no jitter,
+//     unquantised fragments); and the implementation error: the corrected renderer against the
+//     reference at the GPU's exact sampling (same step and jitter seed, RGBA8 fragments).
+//
+// The configurations of a table are rendered in turn, one frame each per round, each mode and
+// variant on its own HybridRenderer, so that their ratios share whatever else the machine does.
+// Prints markdown tables (and the machine) to stdout; --csv writes every row as CSV.
+// Usage: diaphane-bench-render [--case PATH] [--size WxH] [--frames N] [--warmup N]
+//                              [--error-size WxH] [--csv OUT.csv] [--images DIR]
+//                              [--diagonal-band PX] [--no-timing] [--no-error]
+// Needs a GL 4.5 context: QT_QPA_PLATFORM=xcb xvfb-run -a build/bench/diaphane-bench-render
+#include <QDir>
+#include <QGuiApplication>
+#include <QImage>
+#include <QOpenGLFunctions_4_5_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <algorithm>
+#include <chrono>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "FrameStatistics.h"
+#include "HybridRenderer.h"
+#include "OffscreenFramebuffer.h"
+#include "OffscreenGlContext.h"
+#include "RendererSettings.h"
+#include "io/CaseLoader.h"
+#include "util/ImageSize.h"
+#include "model/Camera.h"
+#include "model/Diagnostic.h"
+#include "model/Diagnostics.h"
+#include "model/LoadError.h"
+#include "reference/ImageDifference.h"
+#include "reference/ReferenceRenderer.h"
+
+using namespace diaphane;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr float kTranslucentOpacity = 0.4F;
+constexpr double kStepFactors[] = {2.0, 1.0, 0.5, 0.25};
+
+struct Options {
+  std::string casePath = DIAPHANE_DEMO_CASE_DEFAULT;
+  glm::ivec2 size{640, 360};
+  glm::ivec2 errorSize{320, 180};
+  int frames = 15;
+  int warmup = 3;
+  std::string csvPath;
+  std::string imageFolder;  // --images: the last frame of every row as PNG, to look at
+  // --diagonal-band PX: the error is also given without the pixels within PX of the viewport's
+  // diagonal from bottom left to top right, the seam of a viewport drawn as two triangles
+  // (where the fragment-shader resolve once went wrong on llvmpipe); 0: not.
+  double diagonalBand = 0.0;
+  bool timing = true;
+  bool error = true;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+glm::ivec2 parseSize(const std::string& text) {
+  const auto size = parseImageSize(text, 8192);
+  if (!size) throw UsageError("a size is WxH, e.g. 640x360");
+  return *size;
+}
+
+int parseCount(const std::string& text, int lowest) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || value < lowest || value > 10000) {
+    throw UsageError("a count is a whole number from " + std::to_string(lowest) + " to 10000");
+  }
+  return static_cast<int>(value);
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(argument + " needs a value");
+      return argv[++i];
+    };
+    if (argument == "--case") options.casePath = value();
+    else if (argument == "--size") options.size = parseSize(value());
+    else if (argument == "--error-size") options.errorSize = parseSize(value());
+    else if (argument == "--frames") options.frames = parseCount(value(), 1);
+    else if (argument == "--warmup") options.warmup = parseCount(value(), 0);
+    else if (argument == "--csv") options.csvPath = value();
+    else if (argument == "--images") options.imageFolder = value();
+    else if (argument == "--diagonal-band") options.diagonalBand = parseCount(value(), 0);
+    else if (argument == "--no-timing") options.timing = false;
+    else if (argument == "--no-error") options.error = false;
+    else throw UsageError("unknown option " + argument);
+  }
+  return options;
+}
+
+struct Summary {
+  double median = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+Summary summarize(std::vector<double> values) {
+  if (values.empty()) return {};
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  const double median =
+      values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+  return {median, values.front(), values.back()};
+}
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Milliseconds with a precision that suits their size.
+std::string ms(double value) {
+  const int decimals = value >= 100.0 ? 0 : value >= 10.0 ? 1 : 2;
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(decimals) << value;
+  return text.str();
+}
+
+std::string msRange(const Summary& s) {
+  return ms(s.median) + " [" + ms(s.min) + "–" + ms(s.max) + "]";
+}
+
+std::string fixed(double value, int decimals) {
+  if (std::isinf(value)) return "inf";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+// One measured configuration of the GL renderer.
+struct TimedRun {
+  Summary wall;
+  Summary depth;
+  Summary list;
+  Summary resolve;
+  Summary gpuTotal;
+  render::FrameStatistics last;  // of the last timed frame (counts are the same every frame)
+  int maxAttempts = 0;
+  unsigned glErrors = 0;
+  std::vector<std::uint8_t> image;  // the last frame, RGBA8 top-down
+  int frameToFrameMaxAbs = 0;       // the first timed frame against the last: 0 if deterministic
+};
+
+// One configuration to time: which renderer (each keeps its own programs, node buffer and
+// classification table, so that switching between configurations costs nothing), the state and
+// the settings.
+struct Configuration {
+  std::size_t renderer = 0;
+  VisualState state;
+  render::RendererSettings settings;
+};
+
+class Bench {
+ public:
+  Bench(const Case& shownCase, const Camera& camera)
+      : case_(shownCase), camera_(camera) {
+    if (!context_.isValid()) throw std::runtime_error(context_.error());
+    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_.context());
+    if (gl_ == nullptr) throw std::runtime_error("no OpenGL 4.5 core functions");
+    (void)renderer(0);
+  }
+  ~Bench() {
+    if (context_.isValid()) (void)context_.makeCurrent();
+    renderers_.clear();
+  }
+  Bench(const Bench&) = delete;
+  Bench& operator=(const Bench&) = delete;
+
+  // The context's limits: they hold the GL_RENDERER string.
+  [[nodiscard]] render::GlLimits limits() const { return context_.limits(); }
+  // The step of the default settings (half the smallest voxel spacing).
+  [[nodiscard]] double defaultStepMm() {
+    render::HybridRenderer& first = renderer(0);
+    const render::RendererSettings kept = first.settings();
+    first.setSettings({});
+    const double step = first.stepMm();
+    first.setSettings(kept);
+    return step;
+  }
+
+  [[nodiscard]] glm::dmat4 projection(glm::ivec2 size) const {
+    return camera_.projection(static_cast<double>(size.x) / size.y, case_.sceneBounds());
+  }
+
+  // Times the configurations interleaved, frame by frame in turn, so that they share whatever
+  // else the machine is doing: `warmup` untimed rounds, then `frames` timed ones.
+  std::vector<TimedRun> time(const std::vector<Configuration>& configurations, glm::ivec2 size,
+                             int warmup, int frames) {
+    struct Track {
+      std::unique_ptr<render::OffscreenFramebuffer> target;
+      std::vector<double> wall, depth, list, resolve, total;
+      std::vector<std::uint8_t> firstImage;
+      TimedRun run;
+    };
+    std::vector<Track> tracks(configurations.size());
+    for (Track& track : tracks) {
+      track.target = std::make_unique<render::OffscreenFramebuffer>(*gl_, size);
+    }
+    const glm::dmat4 view = camera_.view();
+    const glm::dmat4 projection = this->projection(size);
+    for (int frame = 0; frame < warmup + frames; ++frame) {
+      for (std::size_t i = 0; i < configurations.size(); ++i) {
+        const Configuration& configuration = configurations[i];
+        Track& track = tracks[i];
+        render::HybridRenderer& chosen = renderer(configuration.renderer);
+        chosen.setSettings(configuration.settings);
+        gl_->glFinish();
+        const Clock::time_point start = Clock::now();
+        chosen.render(configuration.state, view, projection, track.target->id(), size);
+        gl_->glFinish();
+        const double elapsed = millisecondsSince(start);
+        const render::FrameStatistics& statistics = chosen.statistics();
+        track.run.glErrors += statistics.glErrors;
+        if (frame < warmup) continue;
+        track.wall.push_back(elapsed);
+        track.depth.push_back(statistics.depthPassMs);
+        track.list.push_back(statistics.listPassMs);
+        track.resolve.push_back(statistics.resolvePassMs);
+        track.total.push_back(statistics.totalGpuMs);
+        track.run.maxAttempts = std::max(track.run.maxAttempts, statistics.attempts);
+        track.run.last = statistics;
+        if (frame == warmup) track.firstImage = track.target->readRgba8TopDown();  // not timed
+      }
+    }
+    std::vector<TimedRun> runs;
+    for (Track& track : tracks) {
+      TimedRun& run = track.run;
+      run.wall = summarize(track.wall);
+      run.depth = summarize(track.depth);
+      run.list = summarize(track.list);
+      run.resolve = summarize(track.resolve);
+      run.gpuTotal = summarize(track.total);
+      run.image = track.target->readRgba8TopDown();
+      run.frameToFrameMaxAbs =
+          reference::ImageDifference::between(track.firstImage, run.image).maxAbs;
+      runs.push_back(std::move(run));
+    }
+    return runs;
+  }
+
+ private:
+  render::HybridRenderer& renderer(std::size_t index) {
+    while (renderers_.size() <= index) {
+      auto added = std::make_unique<render::HybridRenderer>();
+      if (!added->setCase(case_)) throw std::runtime_error(added->sceneError());
+      renderers_.push_back(std::move(added));
+    }
+    return *renderers_[index];
+  }
+
+  const Case& case_;
+  Camera camera_;
+  render::OffscreenGlContext context_;
+  QOpenGLFunctions_4_5_Core* gl_ = nullptr;
+  std::vector<std::unique_ptr<render::HybridRenderer>> renderers_;
+};
+
+// Every row of every table, for --csv. Empty fields where a column does not apply.
+class CsvWriter {
+ public:
+  void timing(const std::string& section, const std::string& row, const std::string& variant,
+              double stepMm, double factor, glm::ivec2 size, int frames, const TimedRun& run) {
+    Line line;
+    line.section = section;
+    line.row = row;
+    line.variant = variant;
+    line.fields = {num(stepMm), num(factor), std::to_string(size.x), std::to_string(size.y),
+                   std::to_string(frames)};
+    for (const Summary* s : {&run.wall, &run.depth, &run.list, &run.resolve, &run.gpuTotal}) {
+      line.fields.push_back(num(s->median));
+      line.fields.push_back(num(s->min));
+      line.fields.push_back(num(s->max));
+    }
+    line.fields.push_back(std::to_string(run.last.fragments));
+    line.fields.push_back(std::to_string(run.last.maxListLength));
+    line.fields.push_back(num(run.last.meanListLength));
+    line.fields.push_back(std::to_string(run.maxAttempts));
+    line.fields.push_back(std::to_string(run.glErrors));
+    lines_.push_back(line);
+  }
+  // Attaches an error measurement (and the one off the diagonal, if any) to the last row.
+  void difference(const reference::ImageDifference& d,
+                  const std::optional<reference::ImageDifference>& offDiagonal) {
+    if (lines_.empty()) return;
+    lines_.back().error = {num(d.rmse), std::to_string(d.maxAbs), std::to_string(d.percentile999),
+                           std::isinf(d.psnr) ? "inf" : num(d.psnr), num(d.fractionOver1),
+                           num(d.fractionPixelsWithin1)};
+    if (offDiagonal) {
+      lines_.back().error.push_back(num(offDiagonal->rmse));
+      lines_.back().error.push_back(std::to_string(offDiagonal->maxAbs));
+      lines_.back().error.push_back(std::to_string(offDiagonal->percentile999));
+      lines_.back().error.push_back(num(offDiagonal->fractionOver1));
+    }
+  }
+  void reference(const std::string& row, double stepMm, glm::ivec2 size, double milliseconds) {
+    Line line;
+    line.section = "reference";
+    line.row = row;
+    line.variant = "cpu";
+    line.fields = {num(stepMm), "", std::to_string(size.x), std::to_string(size.y), "1",
+                   num(milliseconds), num(milliseconds), num(milliseconds)};
+    lines_.push_back(line);
+  }
+
+  bool write(const std::string& path) const {
+    std::ofstream out(path);
+    out << "section,row,variant,step_mm,step_factor,width,height,frames,"
+           "wall_ms_median,wall_ms_min,wall_ms_max,depth_ms_median,depth_ms_min,depth_ms_max,"
+           "list_ms_median,list_ms_min,list_ms_max,resolve_ms_median,resolve_ms_min,"
+           "resolve_ms_max,gpu_ms_median,gpu_ms_min,gpu_ms_max,fragments,max_list,mean_list,"
+           "attempts,gl_errors,rmse_lsb,max_lsb,p999_lsb,psnr_db,fraction_over_1,"
+           "fraction_pixels_within_1,off_diagonal_rmse_lsb,off_diagonal_max_lsb,"
+           "off_diagonal_p999_lsb,off_diagonal_fraction_over_1\n";
+    constexpr std::size_t kTimingFields = 5 + 15 + 5;
+    for (const Line& line : lines_) {
+      out << quoted(line.section) << ',' << quoted(line.row) << ',' << quoted(line.variant);
+      for (std::size_t i = 0; i < kTimingFields; ++i) {
+        out << ',' << (i < line.fields.size() ? line.fields[i] : "");
+      }
+      for (std::size_t i = 0; i < 10; ++i) {
+        out << ',' << (i < line.error.size() ? line.error[i] : "");
+      }
+      out << '\n';
+    }
+    return static_cast<bool>(out);
+  }
+
+ private:
+  struct Line {
+    std::string section;
+    std::string row;
+    std::string variant;
+    std::vector<std::string> fields;
+    std::vector<std::string> error;
+  };
+  // A CSV field, in double quotes when it holds a comma or a quote.
+  static std::string quoted(const std::string& field) {
+    if (field.find_first_of(",\"") == std::string::npos) return field;
+    std::string text = "\"";
+    for (const char c : field) text += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return text + "\"";
+  }
+  static std::string num(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", value);
+    return text;
+  }
+  std::vector<Line> lines_;
+};
+
+std::string cpuModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  }
+  return "unknown CPU";
+}
+
+// Writes a top-down RGBA8 image as PNG under --images, when given.
+void keepImage(const Options& options, const std::string& name, glm::ivec2 size,
+               const std::vector<std::uint8_t>& rgba) {
+  if (options.imageFolder.empty()) return;
+  QDir().mkpath(QString::fromStdString(options.imageFolder));
+  std::string file;
+  for (const char c : name) {
+    file += std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' ? c : '-';
+  }
+  const QImage image(rgba.data(), size.x, size.y, size.x * 4, QImage::Format_RGBA8888);
+  (void)image.save(QString::fromStdString(options.imageFolder + "/" + file + ".png"), "PNG");
+}
+
+// The difference of two top-down RGBA8 images over the pixels farther than `band` pixels from
+// the viewport's diagonal through its bottom-left and top-right corners.
+std::optional<reference::ImageDifference> offDiagonal(const std::vector<std::uint8_t>& a,
+                                                      const std::vector<std::uint8_t>& b,
+                                                      glm::ivec2 size, double band) {
+  if (band <= 0.0) return std::nullopt;
+  std::vector<std::uint8_t> keptA;
+  std::vector<std::uint8_t> keptB;
+  const double slope = static_cast<double>(size.y) / size.x;
+  const double perpendicular = std::sqrt(1.0 + slope * slope);
+  for (int row = 0; row < size.y; ++row) {
+    const double y = size.y - row - 0.5;  // bottom-up pixel centre
+    for (int x = 0; x < size.x; ++x) {
+      if (std::abs(y - (x + 0.5) * slope) / perpendicular <= band) continue;
+      const auto first = static_cast<std::size_t>(4 * (row * size.x + x));
+      keptA.insert(keptA.end(), a.begin() + static_cast<std::ptrdiff_t>(first),
+                   a.begin() + static_cast<std::ptrdiff_t>(first + 4));
+      keptB.insert(keptB.end(), b.begin() + static_cast<std::ptrdiff_t>(first),
+                   b.begin() + static_cast<std::ptrdiff_t>(first + 4));
+    }
+  }
+  return reference::ImageDifference::between(keptA, keptB);
+}
+
+std::string rmseMaxP999(const reference::ImageDifference& d) {
+  return fixed(d.rmse, 2) + " / " + std::to_string(d.maxAbs) + " / " +
+         std::to_string(d.percentile999);
+}
+
+std::string ratio(double numerator, double denominator) {
+  return denominator > 0.0 ? fixed(numerator / denominator, 1) : "–";
+}
+
+// Writes |a - b| x 8 per channel (the amplified difference) under --images, when given.
+void keepDifference(const Options& options, const std::string& name, glm::ivec2 size,
+                    const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  if (options.imageFolder.empty()) return;
+  std::vector<std::uint8_t> difference(a.size(), 255);
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    if (i % 4 == 3) continue;
+    difference[i] = static_cast<std::uint8_t>(std::min(255, 8 * std::abs(int{a[i]} - int{b[i]})));
+  }
+  keepImage(options, name, size, difference);
+}
+
+struct ModeRow {
+  const char* name;
+  RenderMode mode;
+  float opacity;  // every segment's opacity; < 0: the case's own
+};
+
+void printTiming(Bench& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
+  const ModeRow rows[] = {
+      {"meshes", RenderMode::MeshesOnly, -1.0F},
+      {"hybrid", RenderMode::Hybrid, -1.0F},
+      {"hybrid, opaque (1.0)", RenderMode::Hybrid, 1.0F},
+      {"hybrid, translucent (0.4)", RenderMode::Hybrid, kTranslucentOpacity},
+      {"volume", RenderMode::VolumeOnly, -1.0F},
+      {"mip", RenderMode::MaximumIntensity, -1.0F},
+      {"depth-complexity", RenderMode::DepthComplexity, -1.0F},
+  };
+  std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
+              options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
+              options.frames);
+  std::printf("Rows without an opacity use the case's segment opacities. "
+              "Median [min–max] in ms. The modes are rendered in turn, one frame each per round "
+              "(one renderer each). Wall: glFinish, render(), glFinish. GPU passes: the GL timer "
+              "queries of FrameStatistics.\n\n");
+  std::printf("| mode | wall | vs hybrid | depth pre-pass | list pass | resolve | GPU total | "
+              "fragments | max list | mean list | attempts | frame-to-frame max LSB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<Configuration> configurations;
+  for (const ModeRow& row : rows) {
+    Configuration configuration;
+    configuration.renderer = configurations.size();  // one renderer per mode
+    configuration.state = shownCase.visualState;
+    configuration.state.renderMode = row.mode;
+    if (row.opacity >= 0.0F) {
+      for (SegmentAppearance& look : configuration.state.segments) look.opacity = row.opacity;
+    }
+    configurations.push_back(std::move(configuration));
+  }
+  const double step = bench.defaultStepMm();
+  const std::vector<TimedRun> runs =
+      bench.time(configurations, options.size, options.warmup, options.frames);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    csv.timing("frame", rows[i].name, "corrected", step, 0.5, options.size, options.frames,
+               runs[i]);
+    keepImage(options, std::string("frame-") + rows[i].name, options.size, runs[i].image);
+  }
+  const double hybridMedian = runs[1].wall.median;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const TimedRun& run = runs[i];
+    std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d |\n",
+                rows[i].name,
+                msRange(run.wall).c_str(), run.wall.median / hybridMedian,
+                msRange(run.depth).c_str(), msRange(run.list).c_str(),
+                msRange(run.resolve).c_str(), msRange(run.gpuTotal).c_str(),
+                static_cast<unsigned long long>(run.last.fragments), run.last.maxListLength,
+                run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs);
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].glErrors > 0) {
+      std::printf("\nWARNING: %s: %u GL error(s)\n", rows[i].name, runs[i].glErrors);
+    }
+    if (runs[i].last.fallbackActive) {
+      std::printf("\nWARNING: %s: node budget fallback, %zu segment(s) left out\n", rows[i].name,
+                  runs[i].last.omittedSegments.size());
+    }
+  }
+}
+
+void printError(Bench& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
+  const Volume* volume = shownCase.volume.get();
+  const glm::dvec3 spacing = volume->spacing();
+  const double smallest = std::min({spacing.x, spacing.y, spacing.z});
+  const glm::ivec2 size = options.errorSize;
+  VisualState state = shownCase.visualState;
+  state.renderMode = RenderMode::Hybrid;
+  for (SegmentAppearance& look : state.segments) look.opacity = kTranslucentOpacity;
+  const Camera camera = *Camera::named("anterior", shownCase.sceneBounds());
+  const glm::dmat4 view = camera.view();
+  const glm::dmat4 projection = bench.projection(size);
+
+  const reference::ReferenceRenderer reference(shownCase);
+  reference::ReferenceSettings fine;
+  fine.stepMm = reference::ReferenceRenderer::fineStepMm(volume);
+  Clock::time_point start = Clock::now();
+  const std::vector<std::uint8_t> fineImage =
+      reference.render(state, view, projection, size, fine).toRgba8TopDown();
+  const double fineMs = millisecondsSince(start);
+  csv.reference("fine", fine.stepMm, size, fineMs);
+  keepImage(options, "reference-fine", size, fineImage);
+
+  struct Measured {
+    TimedRun run;
+    reference::ImageDifference difference;
+    std::optional<reference::ImageDifference> offDiagonal;
+  };
+  // All eight configurations in turn, frame by frame: the corrected resolve on one renderer, the
+  // paper's on another (switching the variant of one renderer would recompile its program).
+  std::vector<Configuration> configurations;
+  for (const bool paperVariant : {false, true}) {
+    for (const double factor : kStepFactors) {
+      Configuration configuration;
+      configuration.renderer = paperVariant ? 1 : 0;
+      configuration.state = state;
+      configuration.settings.stepMm = factor * smallest;
+      configuration.settings.jitter = true;
+      configuration.settings.paperVariant = paperVariant;
+      configurations.push_back(std::move(configuration));
+    }
+  }
+  std::vector<TimedRun> runs = bench.time(configurations, size, options.warmup, options.frames);
+  std::vector<Measured> corrected;
+  std::vector<Measured> paper;
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    const render::RendererSettings& settings = configurations[i].settings;
+    const bool paperVariant = settings.paperVariant;
+    const double factor = kStepFactors[i % std::size(kStepFactors)];
+    Measured measured;
+    measured.run = std::move(runs[i]);
+    measured.difference = reference::ImageDifference::between(measured.run.image, fineImage);
+    measured.offDiagonal = offDiagonal(measured.run.image, fineImage, size, options.diagonalBand);
+    const char* variant = paperVariant ? "paper" : "corrected";
+    csv.timing("error", "hybrid, translucent (0.4)", variant, settings.stepMm, factor, size,
+               options.frames, measured.run);
+    csv.difference(measured.difference, measured.offDiagonal);
+    keepImage(options, std::string("error-") + variant + "-" + std::to_string(factor), size,
+              measured.run.image);
+    keepDifference(options, std::string("difference-fine-") + variant + "-" +
+                   std::to_string(factor), size, measured.run.image, fineImage);
+    (paperVariant ? paper : corrected).push_back(std::move(measured));
+  }
+
+  std::printf("\n## Run time against error, hybrid translucent (0.4), %d x %d, jitter on\n\n",
+              size.x, size.y);
+  std::printf("Error of the 8-bit image against the CPU fine reference (step %.4g mm = 1/8 of the "
+              "smallest spacing %.3g mm, no jitter, unquantised fragments; %.1f s on the CPU), in "
+              "LSB: RMSE / max / p99.9. Frame time: median [min–max] ms of %d frames after %d "
+              "warm-up, the eight configurations rendered in turn.\n\n",
+              fine.stepMm, smallest, fineMs / 1000.0, options.frames, options.warmup);
+  const bool band = options.diagonalBand > 0.0;
+  if (band) {
+    std::printf("Off the diagonal: the same without the pixels within %g px of the viewport's "
+                "bottom-left to top-right diagonal.\n\n",
+                options.diagonalBand);
+  }
+  std::printf("| step mm | × spacing | corrected ms | paper ms | paper/corrected time | "
+              "corrected RMSE / max / p99.9 | paper RMSE / max / p99.9 | "
+              "paper/corrected RMSE |%s\n",
+              band ? " off the diagonal: corrected | paper | paper/corrected RMSE |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|%s\n", band ? "---|---|---|" : "");
+  for (std::size_t i = 0; i < std::size(kStepFactors); ++i) {
+    const Measured& c = corrected[i];
+    const Measured& p = paper[i];
+    std::printf("| %.3g | %.2g | %s | %s | %.2f | %s | %s | %s |", kStepFactors[i] * smallest,
+                kStepFactors[i], msRange(c.run.wall).c_str(), msRange(p.run.wall).c_str(),
+                p.run.wall.median / c.run.wall.median, rmseMaxP999(c.difference).c_str(),
+                rmseMaxP999(p.difference).c_str(),
+                ratio(p.difference.rmse, c.difference.rmse).c_str());
+    if (c.offDiagonal && p.offDiagonal) {
+      std::printf(" %s | %s | %s |", rmseMaxP999(*c.offDiagonal).c_str(),
+                  rmseMaxP999(*p.offDiagonal).c_str(),
+                  ratio(p.offDiagonal->rmse, c.offDiagonal->rmse).c_str());
+    }
+    std::printf("\n");
+  }
+
+  // The implementation error: the same sampling on both sides, so only the implementation
+  // (float vs double, the early stop, the GPU's arithmetic) differs.
+  std::printf("\n## Implementation error, corrected renderer vs the reference at the GPU's "
+              "sampling, %d x %d\n\n",
+              size.x, size.y);
+  std::printf("Same step, jitter on with the same seed, RGBA8 fragment colours "
+              "(quantizeFragments). The default step is half the smallest spacing.\n\n");
+  std::printf("| step mm | × spacing | RMSE | max | p99.9 | values > 1 LSB | "
+              "pixels within 1 LSB | reference s |%s\n",
+              band ? " off the diagonal: RMSE / max / p99.9 | values > 1 LSB |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|%s\n", band ? "---|---|" : "");
+  for (std::size_t i = 0; i < std::size(kStepFactors); ++i) {
+    const double defaultStep = reference::ReferenceRenderer::defaultStepMm(volume);
+    const bool isDefault = std::abs(kStepFactors[i] * smallest - defaultStep) < 1e-9;
+    const TimedRun& run = corrected[i].run;
+    reference::ReferenceSettings matched;
+    matched.stepMm = kStepFactors[i] * smallest;
+    matched.jitter = true;
+    matched.jitterSeed = render::RendererSettings{}.jitterSeed;
+    matched.quantizeFragments = true;
+    start = Clock::now();
+    const std::vector<std::uint8_t> matchedImage =
+        reference.render(state, view, projection, size, matched).toRgba8TopDown();
+    const double matchedMs = millisecondsSince(start);
+    const reference::ImageDifference d =
+        reference::ImageDifference::between(run.image, matchedImage);
+    const std::optional<reference::ImageDifference> dOff =
+        offDiagonal(run.image, matchedImage, size, options.diagonalBand);
+    csv.timing("implementation", "hybrid, translucent (0.4)", "corrected", matched.stepMm,
+               kStepFactors[i], size, options.frames, run);
+    csv.difference(d, dOff);
+    keepImage(options, "reference-matched-" + std::to_string(kStepFactors[i]), size, matchedImage);
+    keepDifference(options, "difference-matched-" + std::to_string(kStepFactors[i]), size,
+                   run.image, matchedImage);
+    std::printf("| %.3g%s | %.2g | %s | %d | %d | %.3f %% | %.3f %% | %.1f |", matched.stepMm,
+                isDefault ? " (default)" : "", kStepFactors[i], fixed(d.rmse, 3).c_str(),
+                d.maxAbs, d.percentile999, 100.0 * d.fractionOver1,
+                100.0 * d.fractionPixelsWithin1, matchedMs / 1000.0);
+    if (dOff) {
+      std::printf(" %s / %d / %d | %.3f %% |", fixed(dOff->rmse, 3).c_str(), dOff->maxAbs,
+                  dOff->percentile999, 100.0 * dOff->fractionOver1);
+    }
+    std::printf("\n");
+  }
+}
+
+int run(const Options& options) {
+  Diagnostics diagnostics;
+  Case shownCase = CaseLoader::open({options.casePath}, diagnostics);
+  shownCase.syncAppearances();
+  const std::optional<Camera> camera = Camera::named("anterior", shownCase.sceneBounds());
+  Bench bench(shownCase, *camera);
+  const render::GlLimits limits = bench.limits();
+
+  std::size_t triangles = 0;
+  for (const Segment& segment : shownCase.segments) triangles += segment.mesh->triangleCount();
+  std::printf("# diaphane-bench-render\n\n");
+  std::printf("- GL: %s (%s, %s)\n", limits.renderer.c_str(), limits.vendor.c_str(),
+              limits.version.c_str());
+  std::printf("- CPU: %s, %u hardware threads\n", cpuModel().c_str(),
+              std::thread::hardware_concurrency());
+  std::printf("- case: %s (%s)", shownCase.name.c_str(), options.casePath.c_str());
+  if (shownCase.volume) {
+    const glm::ivec3 d = shownCase.volume->dimensions();
+    const glm::dvec3 s = shownCase.volume->spacing();
+    std::printf(", volume %d x %d x %d at %.3g x %.3g x %.3g mm", d.x, d.y, d.z, s.x, s.y, s.z);
+  }
+  std::size_t opaque = 0;
+  for (const SegmentAppearance& look : shownCase.visualState.segments) {
+    if (look.opacity >= 1.0F) ++opaque;
+  }
+  std::printf(", %zu segments (%zu opaque as loaded), %zu triangles; camera: anterior\n",
+              shownCase.segments.size(), opaque, triangles);
+
+  CsvWriter csv;
+  if (options.timing) printTiming(bench, shownCase, options, csv);
+  if (options.error) {
+    if (shownCase.volume) printError(bench, shownCase, options, csv);
+    else std::printf("\n(no volume: no error measurement)\n");
+  }
+  if (!options.csvPath.empty() && !csv.write(options.csvPath)) {
+    std::fprintf(stderr, "diaphane-bench-render: cannot write %s\n", options.csvPath.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parseOptions(argc, argv);
+    QGuiApplication application(argc, argv);
+    return run(options);
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "diaphane-bench-render: %s\n", error.what());
+    return 2;
+  } catch (const LoadError& error) {
+    std::fprintf(stderr, "diaphane-bench-render: %s\n", describe(error.diagnostic()).c_str());
+    return 1;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "diaphane-bench-render: %s\n", error.what());
+    return 1;
+  }
+}
