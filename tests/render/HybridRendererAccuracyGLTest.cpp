@@ -40,13 +40,10 @@ class HybridRendererAccuracyGLTest : public QObject {
                              const render::RendererSettings& settings = {},
                              const Camera& camera = test::frontCamera()) {
     harness_->setCase(scene);
-    const test::GlFrame frame = harness_->render(state, camera, kSize, settings);
-    QCOMPARE(frame.statistics.glErrors, 0U);
-    const auto expected = harness_->referenceAtGpuSampling(state, camera, kSize, settings).toRgba8TopDown();
-    bool passed = false;
-    const auto difference = test::compareAndKeep(name, frame, expected, passed, 2, 0.999);
-    qInfo("%s: %s", name.c_str(), difference.summary().c_str());
-    QVERIFY2(passed, (name + ": " + difference.summary()).c_str());
+    const auto check = harness_->compareWithReference(name, state, camera, kSize, settings);
+    qInfo("%s", check.summary.c_str());
+    QCOMPARE(check.glErrors, 0U);
+    QVERIFY2(check.passed, check.summary.c_str());
   }
 
  private slots:

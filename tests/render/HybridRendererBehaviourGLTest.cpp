@@ -26,12 +26,10 @@ class HybridRendererBehaviourGLTest : public QObject {
   void expectSameAsReference(const std::string& name, const VisualState& state,
                              const render::RendererSettings& settings = {}, int maxAbs = 2,
                              double within1 = 0.999) {
-    const test::GlFrame frame = harness_->render(state, test::frontCamera(), kSize, settings);
-    QCOMPARE(frame.statistics.glErrors, 0U);
-    const auto expected = harness_->referenceAtGpuSampling(state, test::frontCamera(), kSize, settings);
-    bool passed = false;
-    const auto difference = test::compareAndKeep(name, frame, expected.toRgba8TopDown(), passed, maxAbs, within1);
-    QVERIFY2(passed, (name + ": " + difference.summary()).c_str());
+    const auto check = harness_->compareWithReference(name, state, test::frontCamera(), kSize, settings,
+                                                      maxAbs, within1);
+    QCOMPARE(check.glErrors, 0U);
+    QVERIFY2(check.passed, check.summary.c_str());
   }
 
  private slots:

@@ -1,5 +1,5 @@
 # Helpers shared by all tests: where the shared data is, temporary folders, small phantoms.
-add_library(diaphane_testsupport STATIC TestData.cpp TestData.h VolumeTestHelpers.cpp
+add_library(diaphane_testsupport STATIC TestData.cpp TestData.h Mismatches.h VolumeTestHelpers.cpp
   VolumeTestHelpers.h SyntheticScenes.cpp SyntheticScenes.h)
 target_include_directories(diaphane_testsupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(diaphane_testsupport SYSTEM PUBLIC ${DCMTK_INCLUDE_DIRS})

@@ -68,6 +68,18 @@ reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
   return reference.render(state, camera.view(), projectionFor(camera, size, *case_), size, matched);
 }
 
+GlRenderHarness::ReferenceCheck GlRenderHarness::compareWithReference(
+    const std::string& name, const VisualState& state, const Camera& camera, glm::ivec2 size,
+    const render::RendererSettings& settings, int maxAbs, double within1) {
+  const GlFrame frame = render(state, camera, size, settings);
+  const auto expected = referenceAtGpuSampling(state, camera, size, settings).toRgba8TopDown();
+  ReferenceCheck check;
+  const auto difference = compareAndKeep(name, frame, expected, check.passed, maxAbs, within1);
+  check.summary = name + ": " + difference.summary();
+  check.glErrors = frame.statistics.glErrors;
+  return check;
+}
+
 std::string testOutputFolder() {
   const std::string folder = std::string(DIAPHANE_BUILD_DIR) + "/test-output";
   QDir().mkpath(QString::fromStdString(folder));

@@ -46,6 +46,18 @@ class GlRenderHarness {
       const render::RendererSettings& settings = {});
   [[nodiscard]] double stepMm() const;
 
+  struct ReferenceCheck {
+    bool passed = false;
+    std::string summary;  // the name and the error measures
+    unsigned glErrors = 0;
+  };
+  // Renders on the GPU and at the GPU's sampling on the CPU, and compares: at most `maxAbs` LSB
+  // and at least `within1` of the pixels within 1 LSB. Keeps the images on failure.
+  [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name, const VisualState& state,
+                                                    const Camera& camera, glm::ivec2 size,
+                                                    const render::RendererSettings& settings = {},
+                                                    int maxAbs = 2, double within1 = 0.999);
+
   static glm::dmat4 projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene);
 
  private:

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "Mismatches.h"
 #include "SyntheticScenes.h"
 #include "reference/HeatColorScale.h"
 #include "reference/PixelRay.h"
@@ -86,24 +87,7 @@ std::string describeCount(const char* what, int x, int y, std::uint32_t got, std
          std::to_string(got) + " fragments, expected " + std::to_string(expected);
 }
 
-// Counts the failing pixels of an image and keeps the first message, so a broken image reports
-// once instead of once per pixel.
-class Mismatches {
- public:
-  template <typename Describe>
-  void require(bool ok, Describe describe) {
-    if (ok) return;
-    if (count_++ == 0) first_ = describe();
-  }
-  [[nodiscard]] bool none() const { return count_ == 0; }
-  [[nodiscard]] std::string summary() const {
-    return std::to_string(count_) + " pixels wrong; first: " + first_;
-  }
-
- private:
-  int count_ = 0;
-  std::string first_;
-};
+using test::Mismatches;
 
 // ---------------------------------------------------------------------------------------------
 // Independent geometry

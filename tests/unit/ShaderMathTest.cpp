@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "Mismatches.h"
 #include "SyntheticScenes.h"
 #include "reference/ClassificationLut.h"
 #include "reference/Compositing.h"
@@ -28,23 +29,7 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 const double kSqrt2 = std::sqrt(2.0);
 
-// Counts failures in a loop and keeps the first message, so a broken case reports once.
-class Mismatches {
- public:
-  template <typename Describe>
-  void require(bool ok, Describe describe) {
-    if (ok) return;
-    if (count_++ == 0) first_ = describe();
-  }
-  [[nodiscard]] bool none() const { return count_ == 0; }
-  [[nodiscard]] std::string summary() const {
-    return std::to_string(count_) + " mismatches; first: " + first_;
-  }
-
- private:
-  int count_ = 0;
-  std::string first_;
-};
+using test::Mismatches;
 
 // A message from a printf format with up to four numbers (all passed as double).
 #pragma GCC diagnostic push
