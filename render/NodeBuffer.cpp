@@ -13,15 +13,15 @@ NodeBuffer::NodeBuffer(QOpenGLFunctions_4_5_Core& gl, std::uint64_t maxChunkByte
     : gl_(gl),
       nodesPerChunk_(std::max<std::uint64_t>(std::min(maxChunkBytes, kLargestBuffer) / kNodeBytes, 1)) {
   gl_.glCreateBuffers(kMaxChunks, chunks_.data());
-  gl_.glCreateBuffers(1, &placeholder_);
-  gl_.glNamedBufferData(placeholder_, static_cast<GLsizei>(kNodeBytes), nullptr, GL_DYNAMIC_COPY);
+  gl_.glCreateBuffers(1, &unusedBindingBuffer_);
+  gl_.glNamedBufferData(unusedBindingBuffer_, static_cast<GLsizei>(kNodeBytes), nullptr, GL_DYNAMIC_COPY);
   gl_.glCreateBuffers(1, &counter_);
   gl_.glNamedBufferData(counter_, sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
 }
 
 NodeBuffer::~NodeBuffer() {
   gl_.glDeleteBuffers(kMaxChunks, chunks_.data());
-  gl_.glDeleteBuffers(1, &placeholder_);
+  gl_.glDeleteBuffers(1, &unusedBindingBuffer_);
   gl_.glDeleteBuffers(1, &counter_);
 }
 
@@ -49,7 +49,7 @@ void NodeBuffer::bind() const {
   for (int chunk = 0; chunk < kMaxChunks; ++chunk) {
     const bool used = chunk < chunkCount();
     gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(1 + chunk),
-                         used ? chunks_[static_cast<std::size_t>(chunk)] : placeholder_);
+                         used ? chunks_[static_cast<std::size_t>(chunk)] : unusedBindingBuffer_);
   }
   gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_);
 }

@@ -39,7 +39,7 @@ class NodeBuffer {
   std::uint64_t nodesPerChunk_;
   std::uint64_t capacity_ = 0;
   std::array<GLuint, kMaxChunks> chunks_{};
-  GLuint placeholder_ = 0;  // bound to unused bindings
+  GLuint unusedBindingBuffer_ = 0;  // bound to unused bindings
   GLuint counter_ = 0;
 };
 
