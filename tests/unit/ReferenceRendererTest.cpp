@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "BruteForceCrossings.h"
 #include "Mismatches.h"
 #include "SyntheticScenes.h"
 #include "reference/HeatColorScale.h"
@@ -172,64 +173,18 @@ glm::dvec4 slab(const glm::dvec4& premultiplied, double length, double unit) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Brute-force mesh crossings: every triangle of every drawn segment, with a formula of its own
-// (the plane of the triangle, then barycentric coordinates from sub-triangle areas), no BVH.
+// Brute-force mesh crossings of the segments the state draws (tests/support/BruteForceCrossings).
+using test::Crossing;
 
-struct Crossing {
-  double t = 0.0;
-  std::uint32_t segment = 0;
-  glm::dvec3 normal{0.0};  // interpolated vertex normal
-  glm::dvec3 point{0.0};
-};
-
-// `ambiguous` is set when a candidate lies within 1e-9 (barycentric) of a triangle's edge: there
-// the two implementations may round the inclusive-edge test differently, so callers skip it.
 std::vector<Crossing> bruteForceCrossings(const Case& scene, const VisualState& state,
                                           const PixelRay& ray, bool& ambiguous) {
-  constexpr double kEdge = 1e-9;
-  ambiguous = false;
-  std::vector<Crossing> crossings;
-  for (std::uint32_t s = 0; s < scene.segments.size(); ++s) {
-    const SegmentAppearance& look = state.segments[s];
-    if (!look.visible || !(look.opacity > 0.0F) || !scene.segments[s].mesh) continue;
-    const Mesh& mesh = *scene.segments[s].mesh;
-    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-      const glm::dvec3 a(mesh.positions[mesh.indices[i]]);
-      const glm::dvec3 b(mesh.positions[mesh.indices[i + 1]]);
-      const glm::dvec3 c(mesh.positions[mesh.indices[i + 2]]);
-      const glm::dvec3 n = glm::cross(b - a, c - a);
-      const double denominator = glm::dot(n, ray.direction);
-      if (denominator == 0.0) continue;
-      const double t = glm::dot(n, a - ray.origin) / denominator;
-      if (t < 0.0 || t > ray.farT) continue;
-      const glm::dvec3 p = ray.at(t);
-      const double area = glm::dot(n, n);
-      const double wa = glm::dot(glm::cross(b - p, c - p), n) / area;
-      const double wb = glm::dot(glm::cross(c - p, a - p), n) / area;
-      const double wc = 1.0 - wa - wb;
-      const double smallest = std::min({wa, wb, wc});
-      if (std::abs(smallest) < kEdge) ambiguous = true;
-      if (smallest < 0.0) continue;
-      const glm::dvec3 normal = wa * glm::dvec3(mesh.normals[mesh.indices[i]]) +
-                                wb * glm::dvec3(mesh.normals[mesh.indices[i + 1]]) +
-                                wc * glm::dvec3(mesh.normals[mesh.indices[i + 2]]);
-      crossings.push_back({t, s, normal, p});
-    }
+  std::vector<const Mesh*> meshes;
+  std::vector<bool> drawn;
+  for (std::size_t s = 0; s < scene.segments.size(); ++s) {
+    meshes.push_back(scene.segments[s].mesh.get());
+    drawn.push_back(state.segments[s].visible && state.segments[s].opacity > 0.0F);
   }
-  std::sort(crossings.begin(), crossings.end(), [](const Crossing& l, const Crossing& r) {
-    return l.t < r.t || (l.t == r.t && l.segment < r.segment);
-  });
-  // One crossing per surface: a ray through a shared edge or vertex meets several triangles of
-  // the same segment at the same depth.
-  std::vector<Crossing> unique;
-  for (const Crossing& crossing : crossings) {
-    const bool repeat = std::any_of(unique.begin(), unique.end(), [&](const Crossing& kept) {
-      return kept.segment == crossing.segment &&
-             std::abs(kept.t - crossing.t) <= 1e-9 * std::max(1.0, std::abs(crossing.t));
-    });
-    if (!repeat) unique.push_back(crossing);
-  }
-  return unique;
+  return test::bruteForceCrossings(meshes, drawn, ray, 0.0, ray.farT, ambiguous);
 }
 
 struct TestFragment {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "BruteForceCrossings.h"
 #include "Mismatches.h"
 #include "SyntheticScenes.h"
 #include "reference/ClassificationLut.h"
@@ -93,59 +94,11 @@ glm::dvec4 randomPremultiplied(std::mt19937_64& random) {
   return {unit(random) * alpha, unit(random) * alpha, unit(random) * alpha, alpha};
 }
 
-// Brute-force crossings: every triangle, the plane of the triangle then barycentric coordinates
-// from sub-triangle areas (not Moller-Trumbore), one crossing per segment and depth.
-struct Crossing {
-  double t = 0.0;
-  std::uint32_t segment = 0;
-  glm::dvec3 normal{0.0};
-};
+using test::Crossing;
 
 std::vector<Crossing> bruteForce(const std::vector<const Mesh*>& meshes, const std::vector<bool>& drawn,
                                  const PixelRay& ray, double tMin, double tMax, bool& ambiguous) {
-  ambiguous = false;
-  std::vector<Crossing> crossings;
-  for (std::uint32_t s = 0; s < meshes.size(); ++s) {
-    if (!drawn[s]) continue;
-    const Mesh& mesh = *meshes[s];
-    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-      const glm::dvec3 a(mesh.positions[mesh.indices[i]]);
-      const glm::dvec3 b(mesh.positions[mesh.indices[i + 1]]);
-      const glm::dvec3 c(mesh.positions[mesh.indices[i + 2]]);
-      const glm::dvec3 n = glm::cross(b - a, c - a);
-      const double denominator = glm::dot(n, ray.direction);
-      if (denominator == 0.0) continue;
-      const double t = glm::dot(n, a - ray.origin) / denominator;
-      const glm::dvec3 p = ray.at(t);
-      const double area = glm::dot(n, n);
-      const double wa = glm::dot(glm::cross(b - p, c - p), n) / area;
-      const double wb = glm::dot(glm::cross(c - p, a - p), n) / area;
-      const double wc = 1.0 - wa - wb;
-      const double smallest = std::min({wa, wb, wc});
-      // Within 1e-9 of an edge, or of the [tMin, tMax] ends, the two formulas may round the
-      // inclusive tests differently: the caller skips such rays.
-      if (std::abs(smallest) < 1e-9 || std::abs(t - tMin) < 1e-9 || std::abs(t - tMax) < 1e-9) {
-        if (smallest > -1e-9) ambiguous = true;
-      }
-      if (smallest < 0.0 || t < tMin || t > tMax) continue;
-      crossings.push_back({t, s,
-                           wa * glm::dvec3(mesh.normals[mesh.indices[i]]) +
-                               wb * glm::dvec3(mesh.normals[mesh.indices[i + 1]]) +
-                               wc * glm::dvec3(mesh.normals[mesh.indices[i + 2]])});
-    }
-  }
-  std::sort(crossings.begin(), crossings.end(), [](const Crossing& l, const Crossing& r) {
-    return l.t < r.t || (l.t == r.t && l.segment < r.segment);
-  });
-  std::vector<Crossing> unique;
-  for (const Crossing& crossing : crossings) {
-    const bool repeat = std::any_of(unique.begin(), unique.end(), [&](const Crossing& kept) {
-      return kept.segment == crossing.segment &&
-             std::abs(kept.t - crossing.t) <= 1e-9 * std::max(1.0, std::abs(crossing.t));
-    });
-    if (!repeat) unique.push_back(crossing);
-  }
-  return unique;
+  return test::bruteForceCrossings(meshes, drawn, ray, tMin, tMax, ambiguous);
 }
 
 }  // namespace
