@@ -20,7 +20,7 @@ struct FrameStatistics {
   double totalGpuMs = 0.0;
   int attempts = 0;                   // list passes run; > 1 when the buffer grew
   bool fallbackActive = false;        // the node budget was too small: segments left out
-  // Pixels with more than 384 fragments, which llvmpipe's loop limit may cut short.
+  // Pixels with more than 4096 fragments, which llvmpipe's loop limit may cut short.
   std::uint32_t pixelsPastLayerLimit = 0;
   std::vector<std::size_t> omittedSegments;
   std::uint64_t fragmentsNeeded = 0;  // the counter of the first attempt

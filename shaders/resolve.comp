@@ -8,7 +8,6 @@
 // node; the lists themselves were right). The compute path compiles it correctly, and the render
 // tests would catch a relapse (GL vs CPU reference, max 2 LSB). The sampling rules are in docs/rendering.md and are
 // shared with the CPU reference, core/reference/ReferenceRenderer.cpp.
-#define NODES_READ_ONLY
 #include "compositing.glsl"
 #include "ray.glsl"
 #include "roi.glsl"
@@ -22,7 +21,7 @@ const int kModeDepthComplexity = 2;
 
 // Past this many fragments in one pixel, llvmpipe's 65 535-iteration loop limit can cut the list
 // short (see snippets/fraglist.glsl); such pixels are counted so that the UI can say so.
-const uint kLayerLimit = 384u;
+const uint kLayerLimit = 4096u;
 
 uniform int uMode;
 uniform bool uUseLists;

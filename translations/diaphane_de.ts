@@ -223,10 +223,10 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/MainWindow.cpp" line="156"/>
-        <source>%n pixel(s) with more than 384 layers: the deepest may be missing</source>
+        <source>%n pixel(s) with more than 4096 layers: the deepest may be missing</source>
         <translation>
-            <numerusform>%n Pixel mit mehr als 384 Schichten: die tiefsten fehlen womöglich</numerusform>
-            <numerusform>%n Pixel mit mehr als 384 Schichten: die tiefsten fehlen womöglich</numerusform>
+            <numerusform>%n Pixel mit mehr als 4096 Schichten: die tiefsten fehlen womöglich</numerusform>
+            <numerusform>%n Pixel mit mehr als 4096 Schichten: die tiefsten fehlen womöglich</numerusform>
         </translation>
     </message>
     <message>

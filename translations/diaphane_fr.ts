@@ -223,10 +223,10 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/MainWindow.cpp" line="156"/>
-        <source>%n pixel(s) with more than 384 layers: the deepest may be missing</source>
+        <source>%n pixel(s) with more than 4096 layers: the deepest may be missing</source>
         <translation>
-            <numerusform>%n pixel avec plus de 384 couches : les plus profondes peuvent manquer</numerusform>
-            <numerusform>%n pixels avec plus de 384 couches : les plus profondes peuvent manquer</numerusform>
+            <numerusform>%n pixel avec plus de 4096 couches : les plus profondes peuvent manquer</numerusform>
+            <numerusform>%n pixels avec plus de 4096 couches : les plus profondes peuvent manquer</numerusform>
         </translation>
     </message>
     <message>

@@ -153,7 +153,7 @@ void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) 
     return;
   }
   if (statistics.pixelsPastLayerLimit > 0) {
-    statusBar()->showMessage(tr("%n pixel(s) with more than 384 layers: the deepest may be missing",
+    statusBar()->showMessage(tr("%n pixel(s) with more than 4096 layers: the deepest may be missing",
                                 nullptr, static_cast<int>(statistics.pixelsPastLayerLimit)));
     return;
   }

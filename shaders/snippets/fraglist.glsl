@@ -1,8 +1,7 @@
-// Reading one pixel's fragment list in depth order, LOCAL_CAPACITY fragments at a time: each
-// refill walks the list once and keeps, insertion-sorted in local arrays, the LOCAL_CAPACITY
-// smallest keys above the last fragment taken. A short list takes one walk; a list of n nodes
-// takes ceil(n / LOCAL_CAPACITY). (Picking one key per walk, n walks of n nodes, lost the deepest
-// fragments of a 300-node list on llvmpipe, which stops a loop after 65 535 iterations.)
+// Reading one pixel's fragment list in depth order. A list of up to LOCAL_CAPACITY nodes is
+// insertion-sorted into local arrays in one walk. A longer one is merge-sorted in place in the
+// node buffer (bottom-up, O(n log n) node visits) and then followed link by link: llvmpipe stops
+// any loop after 65 535 iterations, which quadratic schemes reached at a few hundred layers.
 //
 // The key is (depth, colour bits, node index), unique, so fragments at equal depth are taken in
 // an order that does not depend on the order the rasteriser produced them: the image stays
@@ -21,6 +20,8 @@ uint localColor[LOCAL_CAPACITY];
 uint localNode[LOCAL_CAPACITY];
 
 struct FragmentCursor {
+  bool linked;     // a long list, sorted in place: follow `node`
+  uint node;
   uint head;
   uint length;     // nodes in the list
   uint filled;     // sorted entries in the local arrays
@@ -37,6 +38,52 @@ struct FragmentCursor {
 
 bool keyLess(float depthA, uint colorA, uint nodeA, float depthB, uint colorB, uint nodeB) {
   return depthA < depthB || (depthA == depthB && (colorA < colorB || (colorA == colorB && nodeA < nodeB)));
+}
+
+// True when node a (with its data) sorts before node b.
+bool nodeLess(uint a, uvec3 dataA, uint b, uvec3 dataB) {
+  return keyLess(uintBitsToFloat(dataA.y), dataA.x, a, uintBitsToFloat(dataB.y), dataB.x, b);
+}
+
+// Bottom-up merge sort of a linked list in place (after S. Tatham's list merge sort); returns
+// the new head. Every pass walks the list once, so n nodes cost about n log2 n visits.
+uint sortLinkedList(uint head, uint length) {
+  uint list = head;
+  for (uint width = 1u; width < length; width *= 2u) {
+    uint p = list;
+    uint tail = kEndOfList;
+    list = kEndOfList;
+    while (p != kEndOfList) {
+      uint q = p;
+      uint pSize = 0u;
+      for (uint i = 0u; i < width && q != kEndOfList; ++i) {
+        pSize++;
+        q = loadNode(q).z;
+      }
+      uint qSize = q != kEndOfList ? width : 0u;
+      uvec3 pData = loadNode(p);
+      uvec3 qData = q != kEndOfList ? loadNode(q) : uvec3(0u);
+      while (pSize > 0u || qSize > 0u) {
+        bool takeP = qSize == 0u || (pSize > 0u && !nodeLess(q, qData, p, pData));
+        uint taken = takeP ? p : q;
+        if (takeP) {
+          p = pData.z;
+          pSize--;
+          if (pSize > 0u) pData = loadNode(p);
+        } else {
+          q = qData.z;
+          qSize = q != kEndOfList ? qSize - 1u : 0u;
+          if (qSize > 0u) qData = loadNode(q);
+        }
+        if (tail != kEndOfList) storeNext(tail, taken);
+        else list = taken;
+        tail = taken;
+      }
+      p = q;
+    }
+    storeNext(tail, kEndOfList);
+  }
+  return list;
 }
 
 // Fills the local arrays with the smallest keys above the last one taken; returns how many
@@ -79,6 +126,16 @@ uint refill(inout FragmentCursor cursor) {
 
 // Moves to the next fragment; cursor.valid is false past the last.
 void advance(inout FragmentCursor cursor) {
+  if (cursor.linked) {
+    cursor.valid = cursor.node != kEndOfList;
+    if (cursor.valid) {
+      uvec3 data = loadNode(cursor.node);
+      cursor.depth = uintBitsToFloat(data.y);
+      cursor.color = data.x;
+      cursor.node = data.z;
+    }
+    return;
+  }
   if (cursor.slot >= cursor.filled && !cursor.exhausted) refill(cursor);
   cursor.valid = cursor.slot < cursor.filled;
   if (cursor.valid) {
@@ -94,9 +151,13 @@ void advance(inout FragmentCursor cursor) {
 
 vec4 cursorColor(FragmentCursor cursor) { return unpackUnorm4x8(cursor.color); }
 
-// Counts the list, sorts its first LOCAL_CAPACITY fragments, and moves to the first.
+// Counts and sorts the list, and moves to its first fragment.
 FragmentCursor beginList(uint head) {
   FragmentCursor cursor;
+  uint length = 0u;
+  for (uint node = head; node != kEndOfList; node = loadNode(node).z) length++;
+  cursor.linked = length > uint(LOCAL_CAPACITY);
+  cursor.node = cursor.linked ? sortLinkedList(head, length) : kEndOfList;
   cursor.head = head;
   cursor.started = false;
   cursor.lastDepth = 0.0;
@@ -105,7 +166,11 @@ FragmentCursor beginList(uint head) {
   cursor.valid = false;
   cursor.depth = 0.0;
   cursor.color = 0u;
-  cursor.length = refill(cursor);
+  cursor.filled = 0u;
+  cursor.slot = 0u;
+  cursor.exhausted = true;
+  if (!cursor.linked) refill(cursor);
+  cursor.length = length;
   advance(cursor);
   return cursor;
 }

@@ -18,17 +18,14 @@ uint packColor(vec4 color) {
   uvec4 bytes = uvec4(floor(clamp(color, 0.0, 1.0) * 255.0 + 0.5));
   return bytes.r | (bytes.g << 8u) | (bytes.b << 16u) | (bytes.a << 24u);
 }
-// The resolve only reads the nodes (NODES_READ_ONLY); the list pass writes them.
-#ifdef NODES_READ_ONLY
-#define NODE_QUALIFIER readonly
-#else
-#define NODE_QUALIFIER
-#endif
 
-layout(std430, binding = 1) NODE_QUALIFIER buffer Nodes0 { uint nodes0[]; };
-layout(std430, binding = 2) NODE_QUALIFIER buffer Nodes1 { uint nodes1[]; };
-layout(std430, binding = 3) NODE_QUALIFIER buffer Nodes2 { uint nodes2[]; };
-layout(std430, binding = 4) NODE_QUALIFIER buffer Nodes3 { uint nodes3[]; };
+// Each pixel's nodes are touched by one invocation at a time (the list pass appends, the resolve
+// may re-link a long list in place), so no memory qualifier is needed.
+
+layout(std430, binding = 1) buffer Nodes0 { uint nodes0[]; };
+layout(std430, binding = 2) buffer Nodes1 { uint nodes1[]; };
+layout(std430, binding = 3) buffer Nodes2 { uint nodes2[]; };
+layout(std430, binding = 4) buffer Nodes3 { uint nodes3[]; };
 uniform uint uNodesPerChunk;
 
 uvec3 loadNode(uint index) {
@@ -42,7 +39,6 @@ uvec3 loadNode(uint index) {
   return node;
 }
 
-#ifndef NODES_READ_ONLY
 void storeNode(uint index, uvec3 node) {
   uint chunk = index / uNodesPerChunk;
   uint base = (index - chunk * uNodesPerChunk) * 3u;
@@ -52,6 +48,14 @@ void storeNode(uint index, uvec3 node) {
   else { nodes3[base] = node.x; nodes3[base + 1u] = node.y; nodes3[base + 2u] = node.z; }
 }
 
-#endif
+// Re-links a node (the resolve's in-place sort of long lists).
+void storeNext(uint index, uint next) {
+  uint chunk = index / uNodesPerChunk;
+  uint base = (index - chunk * uNodesPerChunk) * 3u + 2u;
+  if (chunk == 0u) nodes0[base] = next;
+  else if (chunk == 1u) nodes1[base] = next;
+  else if (chunk == 2u) nodes2[base] = next;
+  else nodes3[base] = next;
+}
 
 #endif

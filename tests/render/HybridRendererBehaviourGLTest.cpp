@@ -84,11 +84,19 @@ class HybridRendererBehaviourGLTest : public QObject {
     QVERIFY(again.rgba == frame.rgba);
   }
 
+  void deepListsMatchTheReference() {
+    for (const int layers : {500, 1000}) {
+      const Case scene = test::planeStack(layers, 0.004F);
+      harness_->setCase(scene);
+      expectSameAsReference("plane-stack-" + std::to_string(layers), scene.visualState);
+    }
+  }
+
   void pixelsPastTheLayerLimitAreCounted() {
-    const Case scene = test::planeStack(400, 0.01F);
+    const Case scene = test::planeStack(4200, 0.001F);
     harness_->setCase(scene);
-    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize);
-    QVERIFY(frame.statistics.maxListLength > 384);
+    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), {40, 30});
+    QVERIFY(frame.statistics.maxListLength > 4096);
     QVERIFY(frame.statistics.pixelsPastLayerLimit > 0);
   }
 
