@@ -20,18 +20,11 @@ uint localColor[LOCAL_CAPACITY];
 uint localNode[LOCAL_CAPACITY];
 
 struct FragmentCursor {
-  bool linked;     // a long list, sorted in place: follow `node`
+  uint length;  // nodes in the list
+  bool linked;  // a long list, sorted in place: follow `node`
   uint node;
-  uint head;
-  uint length;     // nodes in the list
-  uint filled;     // sorted entries in the local arrays
-  uint slot;       // the next entry to take
-  bool exhausted;  // the last refill held everything that was left
-  bool started;    // a fragment was taken: last* hold its key
-  float lastDepth;
-  uint lastColor;
-  uint lastNode;
-  bool valid;      // depth and color hold the current fragment
+  uint slot;    // a short list: the next entry of the local arrays
+  bool valid;   // depth and color hold the current fragment
   float depth;
   uint color;
 };
@@ -86,42 +79,26 @@ uint sortLinkedList(uint head, uint length) {
   return list;
 }
 
-// Fills the local arrays with the smallest keys above the last one taken; returns how many
-// nodes lay above it.
-uint refill(inout FragmentCursor cursor) {
-  const uint last = uint(LOCAL_CAPACITY - 1);
-  uint filled = 0u;
-  uint above = 0u;
-  for (uint node = cursor.head; node != kEndOfList;) {
+// Insertion-sorts a short list (at most LOCAL_CAPACITY nodes) into the local arrays.
+void sortIntoLocalArrays(uint head) {
+  int count = 0;
+  for (uint node = head; node != kEndOfList;) {
     uvec3 data = loadNode(node);
     float depth = uintBitsToFloat(data.y);
-    bool pending = !cursor.started ||
-                   keyLess(cursor.lastDepth, cursor.lastColor, cursor.lastNode, depth, data.x, node);
-    if (pending) {
-      above++;
-      bool fits = filled < uint(LOCAL_CAPACITY) ||
-                  keyLess(depth, data.x, node, localDepth[last], localColor[last], localNode[last]);
-      if (fits) {
-        int slot = int(min(filled, last));  // when full, the largest key makes way
-        while (slot > 0 && keyLess(depth, data.x, node, localDepth[slot - 1], localColor[slot - 1],
-                                   localNode[slot - 1])) {
-          localDepth[slot] = localDepth[slot - 1];
-          localColor[slot] = localColor[slot - 1];
-          localNode[slot] = localNode[slot - 1];
-          slot--;
-        }
-        localDepth[slot] = depth;
-        localColor[slot] = data.x;
-        localNode[slot] = node;
-        filled = min(filled + 1u, uint(LOCAL_CAPACITY));
-      }
+    int slot = count;
+    while (slot > 0 && keyLess(depth, data.x, node, localDepth[slot - 1], localColor[slot - 1],
+                               localNode[slot - 1])) {
+      localDepth[slot] = localDepth[slot - 1];
+      localColor[slot] = localColor[slot - 1];
+      localNode[slot] = localNode[slot - 1];
+      slot--;
     }
+    localDepth[slot] = depth;
+    localColor[slot] = data.x;
+    localNode[slot] = node;
+    count++;
     node = data.z;
   }
-  cursor.filled = filled;
-  cursor.slot = 0u;
-  cursor.exhausted = above <= uint(LOCAL_CAPACITY);
-  return above;
 }
 
 // Moves to the next fragment; cursor.valid is false past the last.
@@ -134,18 +111,13 @@ void advance(inout FragmentCursor cursor) {
       cursor.color = data.x;
       cursor.node = data.z;
     }
-    return;
-  }
-  if (cursor.slot >= cursor.filled && !cursor.exhausted) refill(cursor);
-  cursor.valid = cursor.slot < cursor.filled;
-  if (cursor.valid) {
-    cursor.depth = localDepth[cursor.slot];
-    cursor.color = localColor[cursor.slot];
-    cursor.lastDepth = cursor.depth;
-    cursor.lastColor = cursor.color;
-    cursor.lastNode = localNode[cursor.slot];
-    cursor.started = true;
-    cursor.slot++;
+  } else {
+    cursor.valid = cursor.slot < cursor.length;
+    if (cursor.valid) {
+      cursor.depth = localDepth[cursor.slot];
+      cursor.color = localColor[cursor.slot];
+      cursor.slot++;
+    }
   }
 }
 
@@ -154,23 +126,15 @@ vec4 cursorColor(FragmentCursor cursor) { return unpackUnorm4x8(cursor.color); }
 // Counts and sorts the list, and moves to its first fragment.
 FragmentCursor beginList(uint head) {
   FragmentCursor cursor;
-  uint length = 0u;
-  for (uint node = head; node != kEndOfList; node = loadNode(node).z) length++;
-  cursor.linked = length > uint(LOCAL_CAPACITY);
-  cursor.node = cursor.linked ? sortLinkedList(head, length) : kEndOfList;
-  cursor.head = head;
-  cursor.started = false;
-  cursor.lastDepth = 0.0;
-  cursor.lastColor = 0u;
-  cursor.lastNode = 0u;
+  cursor.length = 0u;
+  for (uint node = head; node != kEndOfList; node = loadNode(node).z) cursor.length++;
+  cursor.linked = cursor.length > uint(LOCAL_CAPACITY);
+  cursor.node = cursor.linked ? sortLinkedList(head, cursor.length) : kEndOfList;
+  if (!cursor.linked) sortIntoLocalArrays(head);
+  cursor.slot = 0u;
   cursor.valid = false;
   cursor.depth = 0.0;
   cursor.color = 0u;
-  cursor.filled = 0u;
-  cursor.slot = 0u;
-  cursor.exhausted = true;
-  if (!cursor.linked) refill(cursor);
-  cursor.length = length;
   advance(cursor);
   return cursor;
 }
