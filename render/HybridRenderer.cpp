@@ -91,18 +91,7 @@ HybridRenderer::~HybridRenderer() {
 }
 
 void HybridRenderer::queryLimits() {
-  const auto text = [this](GLenum name) {
-    const auto* value = gl_->glGetString(name);
-    return value != nullptr ? std::string(reinterpret_cast<const char*>(value)) : std::string();
-  };
-  limits_.vendor = text(GL_VENDOR);
-  limits_.renderer = text(GL_RENDERER);
-  limits_.version = text(GL_VERSION);
-  gl_->glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limits_.max3dTextureSize);
-  GLint64 blockSize = 0;
-  gl_->glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &blockSize);
-  limits_.maxShaderStorageBlockSize = blockSize;
-  gl_->glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &limits_.maxShaderStorageBufferBindings);
+  limits_ = GlLimits::query(*gl_);
   if (limits_.maxShaderStorageBufferBindings < 6) {
     throw std::runtime_error("the GPU offers fewer than 6 shader storage bindings");
   }
@@ -334,12 +323,9 @@ std::vector<std::uint64_t> HybridRenderer::countPerSegment(const Frame& frame,
   const std::uint64_t capacity = nodes_->capacity();
   nodes_->resize(0);
   std::vector<std::uint64_t> counts;
-  std::uint64_t before = 0;
   for (const std::size_t segment : drawn) {
-    runListPass(frame, {segment}, false);
-    const std::uint64_t after = nodes_->readCounter();
-    counts.push_back(after);
-    before += after;
+    runListPass(frame, {segment}, false);  // the counter restarts at 0 for each pass
+    counts.push_back(nodes_->readCounter());
   }
   nodes_->resize(capacity);
   return counts;

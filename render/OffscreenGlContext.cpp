@@ -15,10 +15,6 @@ QSurfaceFormat coreFormat() {
   return format;
 }
 
-std::string glString(QOpenGLFunctions_4_5_Core* gl, GLenum name) {
-  const auto* text = gl->glGetString(name);
-  return text != nullptr ? std::string(reinterpret_cast<const char*>(text)) : std::string();
-}
 
 }  // namespace
 
@@ -53,15 +49,7 @@ bool OffscreenGlContext::makeCurrent() { return context_->makeCurrent(surface_.g
 
 void OffscreenGlContext::queryLimits() {
   auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_.get());
-  if (gl == nullptr) return;
-  limits_.vendor = glString(gl, GL_VENDOR);
-  limits_.renderer = glString(gl, GL_RENDERER);
-  limits_.version = glString(gl, GL_VERSION);
-  gl->glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limits_.max3dTextureSize);
-  GLint64 blockSize = 0;
-  gl->glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &blockSize);
-  limits_.maxShaderStorageBlockSize = blockSize;
-  gl->glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &limits_.maxShaderStorageBufferBindings);
+  if (gl != nullptr) limits_ = GlLimits::query(*gl);
 }
 
 }  // namespace diaphane::render
