@@ -6,7 +6,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QCloseEvent>
 #include <QSplitter>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QStatusBar>
 #include <cstdio>
 
@@ -15,6 +18,8 @@
 #include "DiagnosticText.h"
 #include "RenderView.h"
 #include "SliceView.h"
+#include "ViewControlsPanel.h"
+#include "VisualStateCommand.h"
 #include "io/CaseFile.h"
 #include "model/LoadError.h"
 
@@ -31,18 +36,77 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   views->setStretchFactor(1, 2);
   setCentralWidget(views);
   connect(renderView_, &RenderView::frameRendered, this, &MainWindow::showFrameStatistics);
-  casePanel_ = new CasePanel(this);
-  auto* dock = new QDockWidget(tr("Case"), this);
-  dock->setObjectName(QStringLiteral("caseDock"));
-  dock->setWidget(casePanel_);
-  casePanel_->setMinimumWidth(340);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  undoStack_ = new QUndoStack(this);
+  connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
+  createDocks();
   createMenus();
   statusBar()->showMessage(tr("No case open"));
   resize(1280, 800);
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+  casePanel_ = new CasePanel(this);
+  auto* dock = new QDockWidget(tr("Case"), this);
+  dock->setObjectName(QStringLiteral("caseDock"));
+  dock->setWidget(casePanel_);
+  casePanel_->setMinimumWidth(340);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  viewControls_ = new ViewControlsPanel(this);
+  viewControls_->setEnabled(false);
+  connect(viewControls_, &ViewControlsPanel::edited, this, &MainWindow::pushEdit);
+  auto* viewDock = new QDockWidget(tr("View"), this);
+  viewDock->setObjectName(QStringLiteral("viewDock"));
+  viewDock->setWidget(viewControls_);
+  addDockWidget(Qt::LeftDockWidgetArea, viewDock);
+  auto* historyDock = new QDockWidget(tr("History"), this);
+  historyDock->setObjectName(QStringLiteral("historyDock"));
+  auto* history = new QUndoView(undoStack_, historyDock);
+  history->setObjectName(QStringLiteral("history"));
+  history->setEmptyLabel(tr("Opened"));
+  historyDock->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+}
+
+void MainWindow::pushEdit(const VisualState& after, const QString& description, int editId,
+                          int editSerial) {
+  if (!case_) return;
+  undoStack_->push(new VisualStateCommand(description, case_->visualState, after,
+                                          [this](const VisualState& state) { applyVisualState(state); },
+                                          editId, editSerial));
+}
+
+void MainWindow::applyVisualState(const VisualState& state) {
+  if (!case_) return;
+  case_->visualState = state;
+  viewControls_->showState(state);
+  sliceView_->refresh();
+  renderView_->update();
+}
+
+// Unsaved changes are never lost silently: the window asks before it closes.
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (undoStack_->isClean() || !case_) {
+    event->accept();
+    return;
+  }
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("The case has changes that are not saved. Save them first?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) {
+    event->ignore();
+    return;
+  }
+  if (answer == QMessageBox::Save) {
+    saveCaseAs();
+    if (!undoStack_->isClean()) {
+      event->ignore();  // the save was cancelled or failed
+      return;
+    }
+  }
+  event->accept();
+}
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -51,6 +115,13 @@ void MainWindow::createMenus() {
   file->addAction(tr("Save case &as..."), QKeySequence::SaveAs, this, &MainWindow::saveCaseAs);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  edit->addAction(undo);
+  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
+  edit->addAction(redo);
 }
 
 void MainWindow::chooseFiles() {
@@ -73,6 +144,7 @@ void MainWindow::saveCaseAs() {
   if (path.isEmpty()) return;
   try {
     CaseFile::write(*case_, path.toStdString());
+    undoStack_->setClean();
     statusBar()->showMessage(tr("Saved %1").arg(path));
   } catch (const LoadError& error) {
     QMessageBox::warning(this, tr("Cannot save the case"), DiagnosticText::describe(error.diagnostic()));
@@ -139,8 +211,11 @@ void MainWindow::setCase(std::shared_ptr<Case> loadedCase) {
   casePanel_->setCase(case_.get());
   sliceView_->setCase(case_.get());
   renderView_->setCase(case_.get());
+  undoStack_->clear();
+  viewControls_->setEnabled(case_ != nullptr);
+  if (case_) viewControls_->showState(case_->visualState);
   setWindowTitle(case_ && !case_->name.empty()
-                     ? tr("%1 - Diaphane").arg(QString::fromStdString(case_->name))
+                     ? tr("%1[*] - Diaphane").arg(QString::fromStdString(case_->name))
                      : tr("Diaphane"));
 }
 

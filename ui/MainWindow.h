@@ -11,6 +11,7 @@
 #include "model/Diagnostic.h"
 
 class QProgressDialog;
+class QUndoStack;
 
 namespace diaphane::ui {
 
@@ -18,6 +19,7 @@ class CasePanel;
 class CaseLoadTask;
 class SliceView;
 class RenderView;
+class ViewControlsPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -31,6 +33,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] const Case* currentCase() const { return case_.get(); }
   [[nodiscard]] bool isLoading() const { return task_ != nullptr; }
   [[nodiscard]] QString lastError() const { return lastError_; }
+  [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
 
  signals:
   void loadFinished(bool succeeded);
@@ -44,11 +47,17 @@ class MainWindow : public QMainWindow {
   void onFailed(const Diagnostic& error);
   void finishTask();
   void showFrameStatistics(const render::FrameStatistics& statistics);
+  void createDocks();
+  void pushEdit(const VisualState& after, const QString& description, int editId, int editSerial);
+  void applyVisualState(const VisualState& state);
+  void closeEvent(QCloseEvent* event) override;
 
   std::shared_ptr<Case> case_;
   CasePanel* casePanel_ = nullptr;
   SliceView* sliceView_ = nullptr;
   RenderView* renderView_ = nullptr;
+  ViewControlsPanel* viewControls_ = nullptr;
+  QUndoStack* undoStack_ = nullptr;
   CaseLoadTask* task_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   bool quiet_ = false;

@@ -21,6 +21,8 @@ void SliceView::setCase(const Case* shownCase) {
   rebuildImage();
 }
 
+void SliceView::refresh() { rebuildImage(); }
+
 int SliceView::sliceCount() const {
   return case_ != nullptr && case_->volume ? case_->volume->dimensions().z : 0;
 }

@@ -17,6 +17,8 @@ class SliceView : public QWidget {
   explicit SliceView(QWidget* parent = nullptr);
   void setCase(const Case* shownCase);
   void setSlice(int slice);
+  // Redraws after a change of the case's visual state (the window).
+  void refresh();
   [[nodiscard]] int slice() const { return slice_; }
   [[nodiscard]] int sliceCount() const;
 
