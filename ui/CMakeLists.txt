@@ -7,8 +7,9 @@ target_include_directories(diaphane_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 diaphane_set_warnings(diaphane_ui)
 target_link_libraries(diaphane_ui PUBLIC diaphane_render diaphane_core Qt6::Widgets
   Qt6::OpenGLWidgets)
-# German and French (English is the source language), compiled into the binary under :/i18n.
+# German, French and Spanish (English is the source language), compiled into the binary under :/i18n.
 qt_add_translations(diaphane_ui
   TS_FILES "${PROJECT_SOURCE_DIR}/translations/diaphane_de.ts"
            "${PROJECT_SOURCE_DIR}/translations/diaphane_fr.ts"
+           "${PROJECT_SOURCE_DIR}/translations/diaphane_es.ts"
   RESOURCE_PREFIX /i18n)
