@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 
+#include "EditId.h"
+
 namespace diaphane::ui {
 namespace {
 
@@ -91,13 +93,13 @@ void ViewControlsPanel::buildWindowControls() {
     if (showing_) return;
     state_.windowing.level = value;
     showState(state_);
-    emitEdit(tr("Window level"), fromSlider ? kLevelEdit : -1);
+    emitEdit(tr("Window level"), fromSlider ? EditId::kWindowLevel : -1);
   };
   const auto onWidth = [this](int value, bool fromSlider) {
     if (showing_) return;
     state_.windowing.width = value;
     showState(state_);
-    emitEdit(tr("Window width"), fromSlider ? kWidthEdit : -1);
+    emitEdit(tr("Window width"), fromSlider ? EditId::kWindowWidth : -1);
   };
   connect(level_, &QSlider::valueChanged, this, [onLevel](int value) { onLevel(value, true); });
   connect(levelBox_, &QSpinBox::valueChanged, this, [onLevel](int value) { onLevel(value, false); });

@@ -15,9 +15,6 @@ namespace diaphane::ui {
 class ViewControlsPanel : public QWidget {
   Q_OBJECT
  public:
-  // Continuous edits, for VisualStateCommand::editId.
-  enum EditId { kLevelEdit = 1, kWidthEdit = 2 };
-
   explicit ViewControlsPanel(QWidget* parent = nullptr);
   // Shows `state` without reporting edits.
   void showState(const VisualState& state);
