@@ -2,9 +2,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QLibraryInfo>
 #include <QLocale>
-#include <QTranslator>
 #include <QTimer>
 #include <cstdio>
 #include <string>
@@ -12,6 +10,7 @@
 
 #include "DemoCase.h"
 #include "InfoCommand.h"
+#include "Language.h"
 #include "MainWindow.h"
 #include "MakeCaseCommand.h"
 #include "RenderCommand.h"
@@ -95,24 +94,13 @@ void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
   });
 }
 
-// Our own strings from the embedded :/i18n, Qt's dialogs from the system's Qt translations.
-void installTranslators(QApplication& application) {
-  auto* ours = new QTranslator(&application);
-  if (ours->load(QLocale(), QStringLiteral("diaphane"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
-    QApplication::installTranslator(ours);
-  }
-  auto* qt = new QTranslator(&application);
-  if (qt->load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-               QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
-    QApplication::installTranslator(qt);
-  }
-}
-
 int runGui(int argc, char** argv) {
   QApplication application(argc, argv);
-  installTranslators(application);
+  QApplication::setOrganizationName(QStringLiteral("Diaphane"));
   QApplication::setApplicationName(QStringLiteral("Diaphane"));
   QApplication::setApplicationVersion(QStringLiteral(DIAPHANE_VERSION));
+  // The system language unless the user chose another (View > Language).
+  ui::Language::apply(ui::Language::saved());
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("Diaphane clinical workstation"));
   parser.addHelpOption();

@@ -8,7 +8,10 @@ diaphane_set_warnings(diaphane_ui)
 target_link_libraries(diaphane_ui PUBLIC diaphane_render diaphane_core Qt6::Widgets
   Qt6::OpenGLWidgets)
 # German, French and Spanish (English is the source language), compiled into the binary under :/i18n.
+# lupdate also reads core's diagnostic templates, marked with DIAPHANE_TRANSLATE_NOOP.
 qt_add_translations(diaphane_ui
+  SOURCES ${DIAPHANE_UI_SOURCES} "${PROJECT_SOURCE_DIR}/core/model/Diagnostic.cpp"
+  LUPDATE_OPTIONS -tr-function-alias QT_TRANSLATE_NOOP+=DIAPHANE_TRANSLATE_NOOP
   TS_FILES "${PROJECT_SOURCE_DIR}/translations/diaphane_de.ts"
            "${PROJECT_SOURCE_DIR}/translations/diaphane_fr.ts"
            "${PROJECT_SOURCE_DIR}/translations/diaphane_es.ts"

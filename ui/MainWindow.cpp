@@ -1,91 +1,334 @@
 #include "MainWindow.h"
 
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressDialog>
-#include <QCloseEvent>
-#include <QSplitter>
+#include <QStatusBar>
 #include <QUndoStack>
 #include <QUndoView>
-#include <QStatusBar>
+#include <algorithm>
 #include <cstdio>
 
+#include "AboutBox.h"
 #include "CaseLoadTask.h"
 #include "CasePanel.h"
 #include "DiagnosticText.h"
+#include "ExportAnnotation.h"
+#include "ExportDialog.h"
+#include "FrameStatusText.h"
+#include "Language.h"
+#include "RecentFiles.h"
+#include "RenderPanel.h"
 #include "RenderView.h"
 #include "SliceView.h"
-#include "ViewControlsPanel.h"
+#include "ViewGrid.h"
 #include "VisualStateCommand.h"
+#include "VolumePanel.h"
 #include "io/CaseFile.h"
 #include "model/LoadError.h"
 
 namespace diaphane::ui {
+namespace {
+
+constexpr std::array<SliceOrientation, 3> kOrientations{SliceOrientation::Axial, SliceOrientation::Coronal,
+                                                        SliceOrientation::Sagittal};
+
+constexpr int kFrameLabelWidth = 720;
+
+bool isCaseFile(const QString& path) { return path.endsWith(QStringLiteral(".diaphane.json")); }
+
+QDockWidget* makeDock(const QString& title, const QString& name, QWidget* content, QMainWindow* window) {
+  auto* dock = new QDockWidget(title, window);
+  dock->setObjectName(name);
+  dock->setWidget(content);
+  return dock;
+}
+
+// Whether the slice views show anything that changed between two states.
+bool slicesChanged(const VisualState& before, const VisualState& after) {
+  return before.windowing != after.windowing || before.segments != after.segments || before.roi != after.roi;
+}
+
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("Diaphane"));
-  auto* views = new QSplitter(Qt::Horizontal, this);
-  renderView_ = new RenderView(views);
-  sliceView_ = new SliceView(views);
-  views->addWidget(renderView_);
-  views->addWidget(sliceView_);
-  views->setStretchFactor(0, 3);
-  views->setStretchFactor(1, 2);
-  setCentralWidget(views);
-  connect(renderView_, &RenderView::frameRendered, this, &MainWindow::showFrameStatistics);
   undoStack_ = new QUndoStack(this);
   connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
+  recentFiles_ = new RecentFiles(this);
+  connect(recentFiles_, &RecentFiles::openRequested, this, [this](const QStringList& paths) { openPaths(paths); });
+  createViews();
   createDocks();
   createMenus();
+  frameLabel_ = new QLabel(this);
+  frameLabel_->setObjectName(QStringLiteral("frameStatus"));
+
+  readoutLabel_ = new QLabel(this);
+  readoutLabel_->setObjectName(QStringLiteral("cursorReadout"));
+  statusBar()->addPermanentWidget(readoutLabel_);
+  statusBar()->addPermanentWidget(frameLabel_);
   statusBar()->showMessage(tr("No case open"));
-  resize(1280, 800);
+  setAcceptDrops(true);
+  updateTitle();
+  resize(1400, 900);
 }
 
 MainWindow::~MainWindow() = default;
 
-void MainWindow::createDocks() {
-  casePanel_ = new CasePanel(this);
-  auto* dock = new QDockWidget(tr("Case"), this);
-  dock->setObjectName(QStringLiteral("caseDock"));
-  dock->setWidget(casePanel_);
-  casePanel_->setMinimumWidth(340);
-  addDockWidget(Qt::LeftDockWidgetArea, dock);
-  viewControls_ = new ViewControlsPanel(this);
-  viewControls_->setEnabled(false);
-  connect(viewControls_, &ViewControlsPanel::edited, this, &MainWindow::pushEdit);
-  auto* viewDock = new QDockWidget(tr("View"), this);
-  viewDock->setObjectName(QStringLiteral("viewDock"));
-  viewDock->setWidget(viewControls_);
-  addDockWidget(Qt::LeftDockWidgetArea, viewDock);
-  auto* historyDock = new QDockWidget(tr("History"), this);
-  historyDock->setObjectName(QStringLiteral("historyDock"));
-  auto* history = new QUndoView(undoStack_, historyDock);
-  history->setObjectName(QStringLiteral("history"));
-  history->setEmptyLabel(tr("Opened"));
-  historyDock->setWidget(history);
-  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+void MainWindow::createViews() {
+  renderView_ = new RenderView(this);
+  connect(renderView_, &RenderView::frameRendered, this, &MainWindow::showFrameStatistics);
+  connect(renderView_, &RenderView::cameraEdited, this, &MainWindow::pushCameraEdit);
+  connect(renderView_, &RenderView::segmentPicked, this, &MainWindow::onSegmentPicked);
+  connect(renderView_, &RenderView::hideSegmentRequested, this,
+          [this](int segment) { setSegmentVisible(segment, false); });
+  std::array<QWidget*, 3> slices{};
+  for (std::size_t i = 0; i < kOrientations.size(); ++i) {
+    SliceView* view = new SliceView(kOrientations[i], this);
+    connect(view, &SliceView::crosshairChanged, this, &MainWindow::setCrosshair);
+    connect(view, &SliceView::edited, this, &MainWindow::pushEdit);
+    connect(view, &SliceView::hovered, this, [this](const QString& text) { readoutLabel_->setText(text); });
+    sliceViews_[i] = view;
+    slices[i] = view;
+  }
+  viewGrid_ = new ViewGrid(renderView_, slices, this);
+  setCentralWidget(viewGrid_);
 }
 
-void MainWindow::pushEdit(const VisualState& after, const QString& description, int editId,
-                          int editSerial) {
-  if (!case_) return;
+void MainWindow::createDocks() {
+  casePanel_ = new CasePanel(this);
+  casePanel_->setMinimumWidth(340);
+  addDockWidget(Qt::LeftDockWidgetArea, makeDock(tr("Case"), QStringLiteral("caseDock"), casePanel_, this));
+  volumePanel_ = new VolumePanel(this);
+  volumePanel_->setEnabled(false);
+  addDockWidget(Qt::RightDockWidgetArea, makeDock(tr("Volume"), QStringLiteral("volumeDock"), volumePanel_, this));
+  renderPanel_ = new RenderPanel(this);
+  renderPanel_->setEnabled(false);
+  auto* renderDock = makeDock(tr("Render"), QStringLiteral("renderDock"), renderPanel_, this);
+  addDockWidget(Qt::RightDockWidgetArea, renderDock);
+  auto* history = new QUndoView(undoStack_, this);
+  history->setObjectName(QStringLiteral("history"));
+  history->setEmptyLabel(tr("Opened"));
+  auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this);
+  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+  tabifyDockWidget(renderDock, historyDock);
+  connectPanels();
+}
+
+void MainWindow::connectPanels() {
+  connect(casePanel_, &CasePanel::edited, this, &MainWindow::pushEdit);
+  connect(casePanel_, &CasePanel::segmentSelected, this, &MainWindow::selectSegment);
+  connect(volumePanel_, &VolumePanel::edited, this, &MainWindow::pushEdit);
+  connect(renderPanel_, &RenderPanel::edited, this, &MainWindow::pushEdit);
+  connect(renderPanel_, &RenderPanel::addBookmarkRequested, this, &MainWindow::addBookmark);
+  connect(renderPanel_, &RenderPanel::goToBookmarkRequested, this, &MainWindow::goToBookmark);
+  connect(renderPanel_, &RenderPanel::stepChanged, this, [this](double stepMm) {
+    render::RendererSettings settings;
+    settings.stepMm = stepMm;
+    renderView_->setRendererSettings(settings);
+  });
+}
+
+void MainWindow::createMenus() {
+  createFileMenu();
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  edit->addAction(undo);
+  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
+  edit->addAction(redo);
+  createViewMenu();
+  createHelpMenu();
+}
+
+void MainWindow::createFileMenu() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open files..."), QKeySequence::Open, this, &MainWindow::chooseFiles);
+  file->addAction(tr("Open &DICOM folder..."), this, &MainWindow::chooseDicomFolder);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+  connect(recentMenu_, &QMenu::aboutToShow, this, [this] { recentFiles_->fillMenu(recentMenu_); });
+  file->addSeparator();
+  file->addAction(tr("&Save case"), QKeySequence::Save, this, &MainWindow::save);
+  file->addAction(tr("Save case &as..."), QKeySequence::SaveAs, this, [this] { saveCaseAs(); });
+  file->addAction(tr("&Export image..."), QKeySequence(QStringLiteral("Ctrl+E")), this, &MainWindow::chooseExport);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::createViewMenu() {
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  auto* layouts = new QActionGroup(this);
+  const std::array<QString, 3> layoutNames{tr("3D only"), tr("2 × 2"), tr("3D with three slices")};
+  for (int i = 0; i < 3; ++i) {
+    QAction* action = view->addAction(layoutNames[static_cast<std::size_t>(i)], this, [this, i] { setViewLayout(i); });
+    action->setCheckable(true);
+    action->setChecked(static_cast<int>(viewGrid_->layoutKind()) == i);
+    action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(i + 1)));
+    layouts->addAction(action);
+  }
+  view->addSeparator();
+  QMenu* standard = view->addMenu(tr("Standard &views"));
+  const std::array<std::pair<QString, QString>, 6> named{{{QStringLiteral("anterior"), tr("Anterior")},
+                                                          {QStringLiteral("posterior"), tr("Posterior")},
+                                                          {QStringLiteral("left"), tr("Left")},
+                                                          {QStringLiteral("right"), tr("Right")},
+                                                          {QStringLiteral("superior"), tr("Superior")},
+                                                          {QStringLiteral("inferior"), tr("Inferior")}}};
+  for (const auto& [name, label] : named) {
+    standard->addAction(label, this, [this, name, label] { renderView_->goToStandardView(name, label); });
+  }
+  view->addAction(tr("&Reset 3D view"), QKeySequence(Qt::Key_Home), this,
+                  [this] { renderView_->goToStandardView(QStringLiteral("anterior"), tr("Anterior")); });
+  view->addSeparator();
+  QMenu* language = view->addMenu(tr("&Language"));
+  language->setObjectName(QStringLiteral("languageMenu"));
+  auto* languages = new QActionGroup(this);
+  QAction* system = language->addAction(tr("System language"), this, [this] { setLanguage(QString()); });
+  system->setCheckable(true);
+  system->setChecked(Language::saved().isEmpty());
+  languages->addAction(system);
+  for (const Language::Choice& choice : Language::choices()) {
+    QAction* action = language->addAction(choice.nativeName, this, [this, code = choice.code] { setLanguage(code); });
+    action->setCheckable(true);
+    action->setChecked(Language::saved() == choice.code);
+    languages->addAction(action);
+  }
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::createHelpMenu() {
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Diaphane"), this, [this] { showAboutBox(this, renderView_->openGlDescription()); });
+}
+
+void MainWindow::setViewLayout(int layout) {
+  viewGrid_->setLayoutKind(static_cast<ViewGrid::Layout>(layout));
+}
+
+void MainWindow::setLanguage(const QString& code) {
+  Language::save(code);
+  Language::apply(code);
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  QMainWindow::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange) retranslate();
+}
+
+// The panels are built in code, so the simplest complete re-translation is to build the menus
+// and docks again; the views, the case and the history stay as they are.
+void MainWindow::retranslate() {
+  const QList<QAction*> menus = menuBar()->actions();
+  if (!menus.isEmpty() && menus.first()->text() == tr("&File")) return;  // already in this language
+  const QByteArray layout = saveState();
+  const int selected = casePanel_->selectedSegment();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+    removeDockWidget(dock);
+    delete dock;
+  }
+  menuBar()->clear();
+  createDocks();
+  createMenus();
+  restoreState(layout);
+  showCaseInPanels();
+  casePanel_->setSelectedSegment(selected);
+  volumePanel_->setSelectedSegment(selected);
+  updateTitle();
+  renderView_->update();
+  for (SliceView* view : sliceViews_) view->update();
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(case_ && !case_->name.empty()
+                     ? tr("%1[*] - Diaphane").arg(QString::fromStdString(case_->name))
+                     : tr("Diaphane"));
+}
+
+void MainWindow::pushEdit(const VisualState& after, const QString& description, int editId, int editSerial) {
+  if (!case_ || after == case_->visualState) return;
   undoStack_->push(new VisualStateCommand(description, case_->visualState, after,
                                           [this](const VisualState& state) { applyVisualState(state); },
                                           editId, editSerial));
 }
 
-void MainWindow::applyVisualState(const VisualState& state) {
+void MainWindow::pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial) {
   if (!case_) return;
-  case_->visualState = state;
-  viewControls_->showState(state);
-  sliceView_->refresh();
-  renderView_->update();
+  VisualState after = case_->visualState;
+  after.camera = camera;
+  pushEdit(after, description, editId, editSerial);
 }
 
-// Unsaved changes are never lost silently: the window asks before it closes.
+void MainWindow::addBookmark() {
+  if (!case_) return;
+  VisualState after = case_->visualState;
+  const auto number = static_cast<int>(after.cameraBookmarks.size()) + 1;
+  after.cameraBookmarks.push_back({tr("View %1").arg(number).toStdString(), renderView_->camera()});
+  pushEdit(after, tr("Bookmark view"), -1, 0);
+}
+
+void MainWindow::goToBookmark(int index) {
+  if (!case_ || index < 0 || index >= static_cast<int>(case_->visualState.cameraBookmarks.size())) return;
+  const CameraBookmark& bookmark = case_->visualState.cameraBookmarks[static_cast<std::size_t>(index)];
+  pushCameraEdit(bookmark.camera, tr("Go to %1").arg(QString::fromStdString(bookmark.name)), -1, 0);
+}
+
+void MainWindow::setSegmentVisible(int segment, bool visible) {
+  if (!case_ || segment < 0 || segment >= static_cast<int>(case_->visualState.segments.size())) return;
+  VisualState after = case_->visualState;
+  after.segments[static_cast<std::size_t>(segment)].visible = visible;
+  const QString name = QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
+  pushEdit(after, visible ? tr("Show %1").arg(name) : tr("Hide %1").arg(name), -1, 0);
+}
+
+void MainWindow::selectSegment(int segment) {
+  casePanel_->setSelectedSegment(segment);
+  volumePanel_->setSelectedSegment(segment);
+  for (SliceView* view : sliceViews_) view->setSelectedSegment(segment);
+}
+
+void MainWindow::onSegmentPicked(int segment, const glm::dvec3& point) {
+  if (!case_) return;
+  if (segment < 0) {
+    statusBar()->showMessage(tr("No segment under the cursor"), 3000);
+    return;
+  }
+  selectSegment(segment);
+  setCrosshair(point);
+  statusBar()->showMessage(
+      tr("Picked %1").arg(QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name)));
+}
+
+void MainWindow::setCrosshair(const glm::dvec3& patient) {
+  crosshair_ = patient;
+  for (SliceView* view : sliceViews_) view->setCrosshair(patient);
+  renderView_->setCrosshair(patient);
+}
+
+void MainWindow::applyVisualState(const VisualState& state) {
+  if (!case_) return;
+  const VisualState before = case_->visualState;
+  case_->visualState = state;
+  casePanel_->showState(state);
+  volumePanel_->showState(state);
+  renderPanel_->showState(state);
+  if (slicesChanged(before, state)) {
+    for (SliceView* view : sliceViews_) view->refresh();
+  }
+  if (before.camera != state.camera) renderView_->showCamera(state.camera);
+  else renderView_->update();
+}
+
+// Asks before unsaved changes would be lost; false when the user cancels.
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (undoStack_->isClean() || !case_) {
     event->accept();
@@ -94,34 +337,24 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   const auto answer = QMessageBox::question(
       this, tr("Unsaved changes"), tr("The case has changes that are not saved. Save them first?"),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-  if (answer == QMessageBox::Cancel) {
+  if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveCaseAs())) {
     event->ignore();
     return;
-  }
-  if (answer == QMessageBox::Save) {
-    saveCaseAs();
-    if (!undoStack_->isClean()) {
-      event->ignore();  // the save was cancelled or failed
-      return;
-    }
   }
   event->accept();
 }
 
-void MainWindow::createMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open files..."), QKeySequence::Open, this, &MainWindow::chooseFiles);
-  file->addAction(tr("Open &DICOM folder..."), this, &MainWindow::chooseDicomFolder);
-  file->addAction(tr("Save case &as..."), QKeySequence::SaveAs, this, &MainWindow::saveCaseAs);
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  edit->addAction(undo);
-  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
-  edit->addAction(redo);
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  const bool local = !urls.isEmpty() && std::all_of(urls.begin(), urls.end(), [](const QUrl& url) { return url.isLocalFile(); });
+  if (local && task_ == nullptr) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls()) paths.append(url.toLocalFile());
+  event->acceptProposedAction();
+  openPaths(paths);
 }
 
 void MainWindow::chooseFiles() {
@@ -137,24 +370,92 @@ void MainWindow::chooseDicomFolder() {
   if (!folder.isEmpty()) openPaths({folder});
 }
 
-void MainWindow::saveCaseAs() {
-  if (!case_) return;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save case"), QString(),
+void MainWindow::save() {
+  if (casePath_.isEmpty()) {
+    saveCaseAs();
+    return;
+  }
+  if (!saveCaseTo(casePath_)) QMessageBox::warning(this, tr("Cannot save the case"), lastError_);
+}
+
+bool MainWindow::saveCaseAs() {
+  if (!case_) return false;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save case"), casePath_,
                                                     tr("Diaphane case (*.diaphane.json)"));
-  if (path.isEmpty()) return;
+  if (path.isEmpty()) return false;
+  if (saveCaseTo(path)) return true;
+  QMessageBox::warning(this, tr("Cannot save the case"), lastError_);
+  return false;
+}
+
+bool MainWindow::saveCaseTo(const QString& path) {
+  if (!case_) return false;
   try {
     CaseFile::write(*case_, path.toStdString());
-    undoStack_->setClean();
-    statusBar()->showMessage(tr("Saved %1").arg(path));
   } catch (const LoadError& error) {
-    QMessageBox::warning(this, tr("Cannot save the case"), DiagnosticText::describe(error.diagnostic()));
+    lastError_ = DiagnosticText::describe(error.diagnostic());
+    return false;
   }
+  casePath_ = path;
+  undoStack_->setClean();
+  recentFiles_->add({path});
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+void MainWindow::chooseExport() {
+  if (!case_) return;
+  if (exportOptions_.view == ExportOptions::View::ThreeD) exportOptions_.size = renderView_->size();
+  ExportDialog dialog(exportOptions_, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  exportOptions_ = dialog.options();
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG image (*.png)"));
+  if (path.isEmpty()) return;
+  if (!exportImage(exportOptions_, path)) QMessageBox::warning(this, tr("Cannot export the image"), lastError_);
+}
+
+QImage MainWindow::renderForExport(const ExportOptions& options) {
+  if (options.view == ExportOptions::View::ThreeD) return renderView_->renderImage(options.size);
+  // A slice view of its own at the chosen size, showing what the window's view shows.
+  const auto index = static_cast<std::size_t>(options.view) - 1;
+  SliceView view(kOrientations[index]);
+  view.setAttribute(Qt::WA_DontShowOnScreen);
+  view.resize(options.size);
+  view.setCase(case_.get());
+  view.setCrosshair(sliceViews_[index]->crosshair());
+  view.setSelectedSegment(casePanel_->selectedSegment());
+  QImage image(options.size, QImage::Format_RGB32);
+  image.fill(Qt::black);
+  view.render(&image);
+  return image;
+}
+
+bool MainWindow::exportImage(const ExportOptions& options, const QString& path) {
+  if (!case_) return false;
+  const QImage image = annotateForExport(renderForExport(options), *case_, options);
+  if (image.isNull()) {
+    lastError_ = tr("The 3D view cannot render: %1").arg(renderView_->rendererError());
+    return false;
+  }
+  if (!image.save(path, "PNG")) {
+    lastError_ = tr("Cannot write %1").arg(path);
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()));
+  return true;
 }
 
 void MainWindow::openPaths(const QStringList& paths, bool quiet) {
   if (task_ != nullptr || paths.isEmpty()) return;
+  if (!quiet && case_ && !undoStack_->isClean()) {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"), tr("The open case has changes that are not saved. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveCaseAs())) return;
+  }
   quiet_ = quiet;
   lastError_.clear();
+  pendingPaths_ = paths;
   task_ = new CaseLoadTask(paths, this);
   connect(task_, &CaseLoadTask::loaded, this, &MainWindow::onLoaded);
   connect(task_, &CaseLoadTask::failed, this, &MainWindow::onFailed);
@@ -173,9 +474,9 @@ void MainWindow::openPaths(const QStringList& paths, bool quiet) {
 void MainWindow::onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings) {
   finishTask();
   setCase(std::move(loadedCase));
-  for (const Diagnostic& warning : warnings) {
-    std::fprintf(stderr, "%s\n", describe(warning).c_str());
-  }
+  casePath_ = pendingPaths_.size() == 1 && isCaseFile(pendingPaths_.first()) ? pendingPaths_.first() : QString();
+  recentFiles_->add(pendingPaths_);
+  for (const Diagnostic& warning : warnings) std::fprintf(stderr, "%s\n", describe(warning).c_str());
   statusBar()->showMessage(warnings.empty() ? tr("Case loaded")
                                             : tr("Case loaded with %n warning(s)", nullptr,
                                                  static_cast<int>(warnings.size())));
@@ -208,34 +509,39 @@ void MainWindow::finishTask() {
 
 void MainWindow::setCase(std::shared_ptr<Case> loadedCase) {
   case_ = std::move(loadedCase);
-  casePanel_->setCase(case_.get());
-  sliceView_->setCase(case_.get());
-  renderView_->setCase(case_.get());
   undoStack_->clear();
-  viewControls_->setEnabled(case_ != nullptr);
-  if (case_) viewControls_->showState(case_->visualState);
-  setWindowTitle(case_ && !case_->name.empty()
-                     ? tr("%1[*] - Diaphane").arg(QString::fromStdString(case_->name))
-                     : tr("Diaphane"));
+  for (SliceView* view : sliceViews_) view->setCase(case_.get());
+  renderView_->setCase(case_.get());
+  showCaseInPanels();
+  if (case_) setCrosshair(sliceViews_[0]->crosshair());
+  updateTitle();
+}
+
+void MainWindow::showCaseInPanels() {
+  casePanel_->setCase(case_.get());
+  volumePanel_->setVolume(case_ && case_->volume ? case_->volume.get() : nullptr);
+  volumePanel_->setSegments(case_.get());
+  volumePanel_->setEnabled(case_ != nullptr);
+  renderPanel_->setEnabled(case_ != nullptr);
+  if (!case_) return;
+  if (case_->volume) {
+    const glm::dvec3 spacing = case_->volume->spacing();
+    renderPanel_->setAutomaticStep(std::min({spacing.x, spacing.y, spacing.z}) / 2.0);
+  }
+  render::RendererSettings settings;
+  settings.stepMm = renderPanel_->stepMm();
+  renderView_->setRendererSettings(settings);
+  volumePanel_->showState(case_->visualState);
+  renderPanel_->showState(case_->visualState);
 }
 
 void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) {
-  if (task_ != nullptr) return;  // the loading message stays
-  if (statistics.fallbackActive) {
-    // Never silent: the node budget was too small and whole segments were left out.
-    statusBar()->showMessage(tr("Too many transparent layers for the GPU memory budget: %n segment(s) "
-                                "not drawn", nullptr, static_cast<int>(statistics.omittedSegments.size())));
-    return;
-  }
-  if (statistics.pixelsPastLayerLimit > 0) {
-    statusBar()->showMessage(tr("%n pixel(s) with more than 4096 layers: the deepest may be missing",
-                                nullptr, static_cast<int>(statistics.pixelsPastLayerLimit)));
-    return;
-  }
-  statusBar()->showMessage(tr("%1 fragments, up to %2 per pixel, %3 ms")
-                               .arg(statistics.fragments)
-                               .arg(statistics.maxListLength)
-                               .arg(statistics.totalGpuMs, 0, 'f', 0));
+  const FrameStatusText status = describeFrame(statistics);
+  // A long report must not widen the window: it is elided, and complete in the tooltip.
+  frameLabel_->setText(frameLabel_->fontMetrics().elidedText(status.text, Qt::ElideRight, kFrameLabelWidth));
+  frameLabel_->setToolTip(status.text);
+  frameLabel_->setStyleSheet(status.warning ? QStringLiteral("color: #d04040; font-weight: bold;") : QString());
+  if (status.warning && task_ == nullptr) statusBar()->showMessage(status.text);
 }
 
 }  // namespace diaphane::ui

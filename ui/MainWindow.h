@@ -1,15 +1,26 @@
 #pragma once
-// The workstation window. This version shows the loaded case: its metadata and segments in the
-// case panel, the 3D hybrid view (frame statistics and any node-budget fallback in the status
-// bar) and an axial slice view. Loading runs in a worker thread with progress and cancel;
-// a failed load reports what failed and why, and leaves the open case untouched.
+// The workstation window.
+// - Centre: the 3D hybrid view and the axial, coronal and sagittal slice views (ViewGrid
+//   layouts), with one crosshair linked across all four.
+// - Docks: Case (metadata, segments), Volume (window, transfer function, colour, ROI), Render
+//   (mode, quality, shading, background, camera bookmarks) and History (the undo stack).
+// - Every edit of the visual state goes through one QUndoStack (VisualStateCommand); its clean
+//   state drives the title's modified mark and the prompt on close.
+// - Loading runs in a worker thread with progress and cancel; a failed load reports what failed
+//   and why, and leaves the open case untouched. Files open from the menus, recent files and
+//   drag and drop.
+// - Switching language at run time rebuilds the menus and docks in the new language.
 #include <QMainWindow>
+#include <array>
 #include <memory>
 
+#include "ExportOptions.h"
 #include "FrameStatistics.h"
 #include "model/Case.h"
 #include "model/Diagnostic.h"
 
+class QLabel;
+class QMenu;
 class QProgressDialog;
 class QUndoStack;
 
@@ -17,9 +28,12 @@ namespace diaphane::ui {
 
 class CasePanel;
 class CaseLoadTask;
-class SliceView;
+class RecentFiles;
+class RenderPanel;
 class RenderView;
-class ViewControlsPanel;
+class SliceView;
+class ViewGrid;
+class VolumePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -30,36 +44,78 @@ class MainWindow : public QMainWindow {
   // Starts loading in the background; `quiet` suppresses dialogs (for tests and scripts).
   void openPaths(const QStringList& paths, bool quiet = false);
   void setCase(std::shared_ptr<Case> loadedCase);
+  // Writes the case to `path` (the case file stays the one to save to); false with a message in
+  // lastError() when it cannot.
+  bool saveCaseTo(const QString& path);
+  // Renders a view with its captions and writes it as PNG; false with lastError() on failure.
+  bool exportImage(const ExportOptions& options, const QString& path);
+  void setLanguage(const QString& code);
+  void setViewLayout(int layout);  // a ViewGrid::Layout
+
   [[nodiscard]] const Case* currentCase() const { return case_.get(); }
   [[nodiscard]] bool isLoading() const { return task_ != nullptr; }
   [[nodiscard]] QString lastError() const { return lastError_; }
   [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
+  [[nodiscard]] glm::dvec3 crosshair() const { return crosshair_; }
 
  signals:
   void loadFinished(bool succeeded);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
  private:
+  void createViews();
+  void createDocks();
+  void connectPanels();
   void createMenus();
+  void createFileMenu();
+  void createViewMenu();
+  void createHelpMenu();
+  void retranslate();
+  void updateTitle();
+  void showCaseInPanels();
   void chooseFiles();
   void chooseDicomFolder();
-  void saveCaseAs();
+  void save();
+  bool saveCaseAs();
+  void chooseExport();
   void onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings);
   void onFailed(const Diagnostic& error);
   void finishTask();
   void showFrameStatistics(const render::FrameStatistics& statistics);
-  void createDocks();
   void pushEdit(const VisualState& after, const QString& description, int editId, int editSerial);
+  void pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial);
+  void addBookmark();
+  void goToBookmark(int index);
+  void setSegmentVisible(int segment, bool visible);
+  void selectSegment(int segment);
+  void onSegmentPicked(int segment, const glm::dvec3& point);
   void applyVisualState(const VisualState& state);
-  void closeEvent(QCloseEvent* event) override;
+  void setCrosshair(const glm::dvec3& patient);
+  [[nodiscard]] QImage renderForExport(const ExportOptions& options);
 
   std::shared_ptr<Case> case_;
+  QString casePath_;  // the case file to save to; empty until loaded from or saved as one
+  QStringList pendingPaths_;
+  glm::dvec3 crosshair_{0.0};
   CasePanel* casePanel_ = nullptr;
-  SliceView* sliceView_ = nullptr;
+  VolumePanel* volumePanel_ = nullptr;
+  RenderPanel* renderPanel_ = nullptr;
   RenderView* renderView_ = nullptr;
-  ViewControlsPanel* viewControls_ = nullptr;
+  std::array<SliceView*, 3> sliceViews_{};
+  ViewGrid* viewGrid_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
+  RecentFiles* recentFiles_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
+  QLabel* readoutLabel_ = nullptr;
   CaseLoadTask* task_ = nullptr;
   QProgressDialog* progress_ = nullptr;
+  ExportOptions exportOptions_;
   bool quiet_ = false;
   QString lastError_;
 };

@@ -1,5 +1,6 @@
 #include "RenderView.h"
 
+#include <QMenu>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions_4_5_Core>
@@ -10,15 +11,21 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "CrosshairOverlay.h"
+#include "EditId.h"
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
 #include "model/Case.h"
+#include "reference/SegmentPicker.h"
 
 namespace diaphane::ui {
 namespace {
 
 constexpr double kDegreesPerPixel = 0.4;
 constexpr int kInteractiveDivisor = 2;
+constexpr int kClickTolerancePixels = 3;
+constexpr int kWheelRunMs = 300;
+constexpr double kCrosshairArmPixels = 14.0;
 
 QSurfaceFormat coreFormat() {
   QSurfaceFormat format;
@@ -36,7 +43,11 @@ QOpenGLFunctions_4_5_Core* functions(QOpenGLContext* context) {
 RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
   setObjectName(QStringLiteral("renderView"));
   setFormat(coreFormat());
-  setMinimumSize(320, 240);
+  setMinimumSize(160, 120);
+  overlay_ = new CrosshairOverlay(this);
+  wheelTimer_.setSingleShot(true);
+  wheelTimer_.setInterval(kWheelRunMs);
+  connect(&wheelTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
 }
 
 RenderView::~RenderView() { releaseGl(); }
@@ -52,22 +63,62 @@ void RenderView::releaseGl() {
 void RenderView::setCase(const Case* shownCase) {
   case_ = shownCase;
   uploaded_ = false;
-  resetCamera();
+  picker_.reset();
+  crosshair_.reset();
+  showCamera(case_ != nullptr ? case_->visualState.camera : std::nullopt);
+}
+
+void RenderView::showCamera(const std::optional<Camera>& camera) {
+  followsDefault_ = !camera.has_value();
+  camera_ = camera ? *camera : defaultCamera();
   update();
 }
 
-void RenderView::resetCamera() {
+void RenderView::setRendererSettings(const render::RendererSettings& settings) {
+  settings_ = settings;
+  if (renderer_) renderer_->setSettings(settings_);
+  update();
+}
+
+void RenderView::setCrosshair(const glm::dvec3& patient) {
+  crosshair_ = patient;
+  update();
+}
+
+double RenderView::aspect() const {
+  return height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+}
+
+Camera RenderView::defaultCamera() const {
+  if (case_ == nullptr) return Camera{};
+  return *Camera::named("anterior", case_->sceneBounds(), aspect());
+}
+
+void RenderView::goToStandardView(const QString& name, const QString& label) {
   if (case_ == nullptr) return;
-  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
-  if (case_->visualState.camera) camera_ = *case_->visualState.camera;
-  else camera_ = *Camera::named("anterior", case_->sceneBounds(), aspect);
+  const auto named = Camera::named(name.toStdString(), case_->sceneBounds(), aspect());
+  if (!named) return;
+  camera_ = *named;
+  update();
+  emit cameraEdited(camera_, tr("View from %1").arg(label), EditId::kNone, 0);
+}
+
+glm::dmat4 RenderView::viewProjection(double viewportAspect) const {
+  return camera_.projection(viewportAspect, case_->sceneBounds()) * camera_.view();
 }
 
 void RenderView::initializeGL() {
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &RenderView::releaseGl,
           Qt::DirectConnection);
+  if (auto* gl = functions(context())) {
+    const auto glText = [gl](GLenum name) {
+      return QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(name)));
+    };
+    glDescription_ = QStringLiteral("%1, %2, %3").arg(glText(GL_VENDOR), glText(GL_RENDERER), glText(GL_VERSION));
+  }
   try {
     renderer_ = std::make_unique<render::HybridRenderer>();
+    renderer_->setSettings(settings_);
     error_.clear();
   } catch (const std::exception& failure) {
     error_ = tr("The 3D view needs OpenGL 4.5: %1").arg(QString::fromUtf8(failure.what()));
@@ -89,18 +140,20 @@ void RenderView::paintGL() {
   gl->glClear(GL_COLOR_BUFFER_BIT);
   if (!renderer_ || case_ == nullptr) return;
   uploadIfNeeded();
+  if (followsDefault_) camera_ = defaultCamera();
   const qreal ratio = devicePixelRatioF();
   const glm::ivec2 size(std::max(1, static_cast<int>(std::lround(width() * ratio))),
                         std::max(1, static_cast<int>(std::lround(height() * ratio))));
-  renderScaled(size, dragFrom_ ? kInteractiveDivisor : 1);
+  renderScaled(size, isInteracting() ? kInteractiveDivisor : 1);
   statistics_ = renderer_->statistics();
+  placeCrosshair();
   emit frameRendered(statistics_);
 }
 
 // Renders at size / divisor and scales the frame up to the widget's framebuffer.
 void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
-  const double aspect = static_cast<double>(fullSize.x) / fullSize.y;
-  const glm::dmat4 projection = camera_.projection(aspect, case_->sceneBounds());
+  const glm::dmat4 projection = camera_.projection(static_cast<double>(fullSize.x) / fullSize.y,
+                                                   case_->sceneBounds());
   if (divisor == 1) {
     renderer_->render(case_->visualState, camera_.view(), projection, defaultFramebufferObject(), fullSize);
     return;
@@ -115,6 +168,65 @@ void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
                              small.y, 0, 0, fullSize.x, fullSize.y, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
+// The crosshair point as a small cross of the three patient axes, over the frame.
+void RenderView::placeCrosshair() {
+  std::vector<std::pair<QLineF, QColor>> arms;
+  const auto centre = crosshair_ ? toWidget(*crosshair_) : std::nullopt;
+  const std::array<std::pair<glm::dvec3, QColor>, 3> axes{
+      {{{1.0, 0.0, 0.0}, QColor(255, 80, 80)},
+       {{0.0, 1.0, 0.0}, QColor(80, 255, 80)},
+       {{0.0, 0.0, 1.0}, QColor(90, 160, 255)}}};
+  for (const auto& [axis, color] : axes) {
+    const auto tip = centre ? toWidget(*crosshair_ + axis) : std::nullopt;
+    if (!tip) continue;
+    QPointF direction = *tip - *centre;
+    const double length = std::hypot(direction.x(), direction.y());
+    if (length < 1e-9) continue;
+    direction *= kCrosshairArmPixels / length;
+    arms.emplace_back(QLineF(*centre - direction, *centre + direction), color);
+  }
+  overlay_->resize(size());
+  overlay_->setArms(std::move(arms));
+}
+
+std::optional<QPointF> RenderView::toWidget(const glm::dvec3& patient) const {
+  if (case_ == nullptr || width() <= 0 || height() <= 0) return std::nullopt;
+  const glm::dvec4 clip = viewProjection(aspect()) * glm::dvec4(patient, 1.0);
+  if (clip.w <= 0.0) return std::nullopt;  // behind the camera
+  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+  return QPointF((ndc.x + 1.0) * 0.5 * width(), (1.0 - ndc.y) * 0.5 * height());
+}
+
+int RenderView::segmentAt(QPointF widgetPoint, glm::dvec3* point) {
+  if (case_ == nullptr || case_->segments.empty()) return -1;
+  if (!picker_) picker_ = std::make_unique<reference::SegmentPicker>(*case_);
+  // The picker counts pixels from the bottom-left, as GL does.
+  const glm::dvec2 pixel(widgetPoint.x(), height() - widgetPoint.y());
+  const auto pick = picker_->pick(case_->visualState, pixel, {width(), height()}, viewProjection(aspect()));
+  if (!pick) return -1;
+  if (point != nullptr) *point = pick->point;
+  return static_cast<int>(pick->segment);
+}
+
+QImage RenderView::renderImage(QSize size) {
+  if (case_ == nullptr || size.isEmpty()) return {};
+  makeCurrent();
+  if (!renderer_) {
+    doneCurrent();
+    return {};
+  }
+  uploadIfNeeded();
+  const glm::ivec2 extent(size.width(), size.height());
+  render::OffscreenFramebuffer target(*functions(context()), extent);
+  const glm::dmat4 projection = camera_.projection(static_cast<double>(extent.x) / extent.y,
+                                                   case_->sceneBounds());
+  renderer_->render(case_->visualState, camera_.view(), projection, target.id(), extent);
+  const std::vector<std::uint8_t> pixels = target.readRgba8TopDown();
+  doneCurrent();
+  return QImage(pixels.data(), extent.x, extent.y, extent.x * 4, QImage::Format_RGBA8888)
+      .convertedTo(QImage::Format_RGB32);
+}
+
 void RenderView::orbit(QPoint delta) {
   const glm::dvec3 offset = camera_.position - camera_.focalPoint;
   const glm::dvec3 up = glm::normalize(camera_.viewUp);
@@ -125,29 +237,87 @@ void RenderView::orbit(QPoint delta) {
   camera_.viewUp = glm::normalize(glm::dvec3(rotation * glm::dvec4(up, 0.0)));
 }
 
+// Moves the camera and its focal point in the view plane, so that the point under the cursor
+// at the focal distance follows the cursor.
+void RenderView::pan(QPoint delta) {
+  const glm::dvec3 offset = camera_.position - camera_.focalPoint;
+  const double distance = glm::length(offset);
+  const double millimetresPerPixel =
+      2.0 * distance * std::tan(glm::radians(camera_.viewAngleDegrees) / 2.0) / std::max(1, height());
+  const glm::dvec3 up = glm::normalize(camera_.viewUp);
+  const glm::dvec3 right = glm::normalize(glm::cross(-offset, up));
+  const glm::dvec3 shift = (-static_cast<double>(delta.x()) * right + static_cast<double>(delta.y()) * up) * millimetresPerPixel;
+  camera_.position += shift;
+  camera_.focalPoint += shift;
+}
+
 void RenderView::mousePressEvent(QMouseEvent* event) {
-  if (event->button() == Qt::LeftButton) dragFrom_ = event->position().toPoint();
+  if (case_ == nullptr) return;
+  const bool panning = event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
+                       (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+  if (!panning && event->button() != Qt::LeftButton) return;
+  drag_ = panning ? Drag::Pan : Drag::Orbit;
+  dragFrom_ = event->position().toPoint();
+  pressedAt_ = *dragFrom_;
+  dragged_ = false;
+  followsDefault_ = false;
 }
 
 void RenderView::mouseMoveEvent(QMouseEvent* event) {
   if (!dragFrom_) return;
   const QPoint now = event->position().toPoint();
-  orbit(now - *dragFrom_);
+  if (!dragged_ && (now - pressedAt_).manhattanLength() <= kClickTolerancePixels) return;
+  dragged_ = true;
+  if (drag_ == Drag::Orbit) orbit(now - *dragFrom_);
+  else pan(now - *dragFrom_);
   dragFrom_ = now;
   update();
 }
 
 void RenderView::mouseReleaseEvent(QMouseEvent* event) {
-  if (event->button() != Qt::LeftButton) return;
+  if (!dragFrom_) return;
   dragFrom_.reset();
+  if (!dragged_) {
+    finishClick(event);
+    return;
+  }
   update();  // the full-resolution frame
+  const bool orbiting = drag_ == Drag::Orbit;
+  emit cameraEdited(camera_, orbiting ? tr("Rotate view") : tr("Pan view"),
+                    orbiting ? EditId::kCameraOrbit : EditId::kCameraPan, ++editSerial_);
+}
+
+void RenderView::finishClick(QMouseEvent* event) {
+  glm::dvec3 point(0.0);
+  const int segment = segmentAt(event->position(), &point);
+  if (event->button() == Qt::LeftButton) {
+    emit segmentPicked(segment, point);
+  } else if (event->button() == Qt::RightButton && segment >= 0) {
+    emit segmentPicked(segment, point);
+    showSegmentMenu(segment, event->globalPosition().toPoint());
+  }
+}
+
+void RenderView::showSegmentMenu(int segment, QPoint globalPosition) {
+  QMenu menu(this);
+  const QString name = QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
+  menu.addAction(tr("Hide %1").arg(name), this, [this, segment] { emit hideSegmentRequested(segment); });
+  menu.exec(globalPosition);
 }
 
 void RenderView::wheelEvent(QWheelEvent* event) {
+  event->accept();
+  if (case_ == nullptr) return;
   const double steps = event->angleDelta().y() / 120.0;
+  if (steps == 0.0) return;
+  // A run of wheel steps (none more than kWheelRunMs apart) is one history entry.
+  if (!wheelTimer_.isActive()) ++editSerial_;
+  wheelTimer_.start();
+  followsDefault_ = false;
   const glm::dvec3 offset = camera_.position - camera_.focalPoint;
   camera_.position = camera_.focalPoint + offset * std::pow(0.9, steps);
   update();
+  emit cameraEdited(camera_, tr("Zoom view"), EditId::kCameraZoom, editSerial_);
 }
 
 }  // namespace diaphane::ui

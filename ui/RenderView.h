@@ -1,19 +1,30 @@
 #pragma once
-// The 3D view: the hybrid renderer in a QOpenGLWidget (OpenGL 4.5 core). Left drag orbits the
-// camera about the scene centre, the wheel zooms. While dragging, frames are rendered at half
-// resolution and scaled up, so that the view follows the mouse on software GL; the full frame
-// follows on release. The case's visual state drives the image; nothing is uploaded again when
-// it changes.
+// The 3D view: the hybrid renderer in a QOpenGLWidget (OpenGL 4.5 core).
+// - Left drag orbits about the focal point, right or middle drag (or Shift + left) pans, the
+//   wheel zooms. Each drag, and each run of wheel steps, is reported as one camera edit, which
+//   the window makes undoable; undo comes back through showCamera().
+// - A left click (no drag) picks the nearest drawn segment under the cursor; a right click on a
+//   segment offers to hide it.
+// - While the user interacts the frame is rendered at half resolution and scaled up, so that the
+//   view follows the mouse on software GL; the full frame follows when the interaction stops.
+// - It renders only when asked (update()), that is when something it shows has changed.
+// - The linked crosshair of the slice views is drawn as a small 3D cross (CrosshairOverlay).
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 #include <memory>
 #include <optional>
 
 #include "FrameStatistics.h"
+#include "RendererSettings.h"
 #include "model/Camera.h"
 
 namespace diaphane {
 class Case;
+}
+
+namespace diaphane::reference {
+class SegmentPicker;
 }
 
 namespace diaphane::render {
@@ -23,6 +34,8 @@ class OffscreenFramebuffer;
 
 namespace diaphane::ui {
 
+class CrosshairOverlay;
+
 class RenderView : public QOpenGLWidget {
   Q_OBJECT
  public:
@@ -31,13 +44,37 @@ class RenderView : public QOpenGLWidget {
 
   // The case stays owned by the caller and must outlive the view or be replaced first.
   void setCase(const Case* shownCase);
+  // Shows a camera of the visual state (after undo, redo or loading); empty frames the case.
+  void showCamera(const std::optional<Camera>& camera);
+  void setRendererSettings(const render::RendererSettings& settings);
+  void setCrosshair(const glm::dvec3& patient);
+  // Reports a camera edit to a named view ("anterior", "left", ...) of the whole case; `label`
+  // is the translated name for the history.
+  void goToStandardView(const QString& name, const QString& label);
+
   [[nodiscard]] const render::FrameStatistics& statistics() const { return statistics_; }
   // Empty when the renderer works; otherwise why the view cannot draw.
   [[nodiscard]] QString rendererError() const { return error_; }
   [[nodiscard]] Camera camera() const { return camera_; }
+  // The GL implementation (vendor, renderer, version), once the view has been shown.
+  [[nodiscard]] QString openGlDescription() const { return glDescription_; }
+  // The default camera for this viewport: the anterior view framing the case.
+  [[nodiscard]] Camera defaultCamera() const;
+  [[nodiscard]] bool isInteracting() const { return dragFrom_.has_value() || wheelTimer_.isActive(); }
+  // Where a patient point appears in widget coordinates (for tests and overlays).
+  [[nodiscard]] std::optional<QPointF> toWidget(const glm::dvec3& patient) const;
+  // The nearest drawn segment under a widget point, or -1.
+  [[nodiscard]] int segmentAt(QPointF widgetPoint, glm::dvec3* point = nullptr);
+  // Renders the current view off screen at `size` (full quality) for export.
+  [[nodiscard]] QImage renderImage(QSize size);
 
  signals:
   void frameRendered(const diaphane::render::FrameStatistics& statistics);
+  void cameraEdited(const diaphane::Camera& after, const QString& description, int editId,
+                    int editSerial);
+  // -1 when the click hit no segment.
+  void segmentPicked(int segment, const glm::dvec3& point);
+  void hideSegmentRequested(int segment);
 
  protected:
   void initializeGL() override;
@@ -48,20 +85,38 @@ class RenderView : public QOpenGLWidget {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
+  enum class Drag { Orbit, Pan };
+
   void uploadIfNeeded();
-  void resetCamera();
   void orbit(QPoint delta);
+  void pan(QPoint delta);
   void renderScaled(glm::ivec2 fullSize, int divisor);
+  void placeCrosshair();
+  void finishClick(QMouseEvent* event);
+  void showSegmentMenu(int segment, QPoint globalPosition);
+  [[nodiscard]] glm::dmat4 viewProjection(double aspect) const;
+  [[nodiscard]] double aspect() const;
   void releaseGl();
 
   const Case* case_ = nullptr;
   bool uploaded_ = false;
   std::unique_ptr<render::HybridRenderer> renderer_;
   std::unique_ptr<render::OffscreenFramebuffer> interactiveTarget_;
+  std::unique_ptr<reference::SegmentPicker> picker_;  // built at the first click
+  render::RendererSettings settings_;
   render::FrameStatistics statistics_;
   Camera camera_;
+  bool followsDefault_ = true;  // no saved camera: frame the case for the current size
   std::optional<QPoint> dragFrom_;
+  QPoint pressedAt_;
+  Drag drag_ = Drag::Orbit;
+  bool dragged_ = false;
+  int editSerial_ = 0;
+  QTimer wheelTimer_;  // the wheel run ends, and the full frame follows, when it fires
+  std::optional<glm::dvec3> crosshair_;
+  CrosshairOverlay* overlay_ = nullptr;
   QString error_;
+  QString glDescription_;
 };
 
 }  // namespace diaphane::ui

@@ -191,6 +191,33 @@ RegionOfInterest roiFromJson(const json& value, const std::string& where) {
   return roi;
 }
 
+json bookmarksToJson(const std::vector<CameraBookmark>& bookmarks) {
+  json list = json::array();
+  for (const CameraBookmark& bookmark : bookmarks) {
+    list.push_back({{"name", bookmark.name}, {"camera", CameraFile::toJson(bookmark.camera)}});
+  }
+  return list;
+}
+
+std::vector<CameraBookmark> bookmarksFromJson(const json& value, const std::string& file,
+                                              const std::string& where) {
+  if (!value.is_array()) fail(where, "must be an array");
+  std::vector<CameraBookmark> bookmarks;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string entry = where + "[" + std::to_string(i) + "]";
+    jsonfields::requireObject(value[i], entry);
+    if (!value[i].contains("name") || !value[i].contains("camera")) {
+      fail(entry, "needs a name and a camera");
+    }
+    CameraBookmark bookmark;
+    bookmark.name = jsonfields::text(value[i].at("name"), entry + ".name");
+    bookmark.camera = CameraFile::fromJson(value[i].at("camera"), file,
+                                           DiagnosticCode::CaseFileInvalid, entry + ".camera");
+    bookmarks.push_back(std::move(bookmark));
+  }
+  return bookmarks;
+}
+
 json visualStateToJson(const VisualState& state) {
   json result{{"windowing", {{"level", state.windowing.level}, {"width", state.windowing.width}}},
               {"renderMode", renderModeName(state.renderMode)},
@@ -200,6 +227,7 @@ json visualStateToJson(const VisualState& state) {
               {"gradientShading", state.gradientShading},
               {"background", colorToJson(state.background)}};
   if (state.camera) result["camera"] = CameraFile::toJson(*state.camera);
+  if (!state.cameraBookmarks.empty()) result["cameraBookmarks"] = bookmarksToJson(state.cameraBookmarks);
   return result;
 }
 
@@ -231,6 +259,9 @@ void visualStateFromJson(const json& value, VisualState& state, const std::strin
   if (value.contains("camera") && !value.at("camera").is_null()) {
     state.camera = CameraFile::fromJson(value.at("camera"), file, DiagnosticCode::CaseFileInvalid,
                                         where + ".camera");
+  }
+  if (value.contains("cameraBookmarks")) {
+    state.cameraBookmarks = bookmarksFromJson(value.at("cameraBookmarks"), file, where + ".cameraBookmarks");
   }
 }
 

@@ -23,6 +23,14 @@ struct TransferFunction {
 
   // A soft-tissue / bone preset for CT, used for new cases.
   [[nodiscard]] static TransferFunction ctSoftTissue();
+  // CT presets for one tissue each: bone alone; contrast-filled vessels (with bone, which
+  // overlaps them in HU); the lung parenchyma with soft tissue cleared.
+  [[nodiscard]] static TransferFunction ctBone();
+  [[nodiscard]] static TransferFunction ctVessels();
+  [[nodiscard]] static TransferFunction ctLung();
+  // A ramp over typical MR intensities. MR values have no fixed scale (unlike HU), so this is
+  // a starting point to adjust, not a tissue classification.
+  [[nodiscard]] static TransferFunction mrDefault();
 };
 
 }  // namespace diaphane

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/Camera.h"
+#include "model/CameraBookmark.h"
 #include "model/ColorAdjustment.h"
 #include "model/RegionOfInterest.h"
 #include "model/TransferFunction.h"
@@ -37,6 +38,7 @@ struct VisualState {
   RenderMode renderMode = RenderMode::Hybrid;
   glm::vec3 background{0.0F};  // sRGB 0..1, behind everything
   std::optional<Camera> camera;  // empty: the anterior view of the whole case
+  std::vector<CameraBookmark> cameraBookmarks;
   std::vector<SegmentAppearance> segments;  // one per Case segment, same order
   bool operator==(const VisualState&) const = default;
 };

@@ -6,6 +6,7 @@
 
 #include "reference/ClassificationLut.h"
 #include "reference/Compositing.h"
+#include "reference/DrawnSegments.h"
 #include "reference/HeatColorScale.h"
 #include "reference/RayClipper.h"
 #include "reference/SurfaceShading.h"
@@ -59,12 +60,7 @@ class ReferenceRenderer::PixelTracer {
       sampler_ = std::make_unique<VolumeSampler>(*volume_);
       patientToIndex_ = volume_->patientToIndex();
     }
-    const auto& segments = renderer.case_.segments;
-    drawn_.resize(segments.size(), false);
-    for (std::size_t i = 0; i < segments.size() && i < state.segments.size(); ++i) {
-      drawn_[i] = usesMeshes(state.renderMode) && segments[i].mesh && state.segments[i].visible &&
-                  state.segments[i].opacity > 0.0F;
-    }
+    drawn_ = drawnSegments(renderer.case_, state);
   }
 
   // Returns the colour over the background, and the number of fragments on the ray.

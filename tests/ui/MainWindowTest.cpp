@@ -51,7 +51,7 @@ class MainWindowTest : public QObject {
     int visible = 0;
     for (int i = 0; i < list->topLevelItemCount(); ++i) visible += list->topLevelItem(i)->isHidden() ? 0 : 1;
     QCOMPARE(visible, 1);
-    auto* slices = window.findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceView"));
+    auto* slices = window.findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewAxial"));
     QVERIFY(slices != nullptr);
     QCOMPARE(slices->sliceCount(), shown->volume->dimensions().z);
   }

@@ -60,6 +60,8 @@ VisualState everyFieldSet() {
   state.renderMode = RenderMode::VolumeOnly;
   state.background = {0.1F, 0.2F, 1.0F / 3.0F};
   state.camera = Camera{{100.0, -400.0, 50.5}, {1.0, 2.0, 3.0}, {0.0, 0.1, 1.0}, 42.5};
+  state.cameraBookmarks = {{"Tumour from the left", Camera{{300.0, 0.0, 0.0}, {}, {0.0, 0.0, 1.0}, 25.0}},
+                           {"Überblick", Camera{}}};
   return state;
 }
 
@@ -206,6 +208,13 @@ class CaseFileTest : public QObject {
     row("up along view", R"({"camera": {"position": [0, -10, 0], "viewUp": [0, 3, 0]}})",
         "visualState.camera.viewUp");
     row("up zero", R"({"camera": {"viewUp": [0, 0, 0]}})", "visualState.camera.viewUp");
+    row("bookmarks not a list", R"({"cameraBookmarks": {}})", "visualState.cameraBookmarks");
+    row("bookmark without camera", R"({"cameraBookmarks": [{"name": "a"}]})",
+        "visualState.cameraBookmarks[0]");
+    row("bookmark camera", R"({"cameraBookmarks": [{"name": "a", "camera": {"viewAngle": 0}}]})",
+        "visualState.cameraBookmarks[0].camera.viewAngle");
+    row("bookmark name", R"({"cameraBookmarks": [{"name": 3, "camera": {}}]})",
+        "visualState.cameraBookmarks[0].name");
     // JSON has no NaN or infinity: the parser refuses an overflowing literal, and a float field
     // refuses what a float cannot hold.
     row("overflowing number", R"({"colorAdjustment": {"hue": 1e999}})", "overflow");

@@ -1,0 +1,223 @@
+#include "RenderPanel.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSettings>
+#include <QVBoxLayout>
+#include <array>
+
+#include "EditId.h"
+
+namespace diaphane::ui {
+namespace {
+
+constexpr std::array<RenderMode, 5> kModes{RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
+                                           RenderMode::MaximumIntensity, RenderMode::DepthComplexity};
+
+// Step multiples of the automatic step (half the smallest voxel spacing) for each quality.
+constexpr std::array<double, 3> kQualityFactors{2.0, 1.0, 0.5};
+constexpr int kCustomQuality = 3;
+
+struct BackgroundChoice {
+  const char* name;
+  glm::vec3 color;
+};
+constexpr std::array<BackgroundChoice, 4> kBackgrounds{
+    {{QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Black"), {0.0F, 0.0F, 0.0F}},
+     {QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Dark grey"), {0.2F, 0.2F, 0.2F}},
+     {QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Light grey"), {0.75F, 0.75F, 0.75F}},
+     {QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "White"), {1.0F, 1.0F, 1.0F}}}};
+
+}  // namespace
+
+RenderPanel::RenderPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("renderPanel"));
+  buildModeBox();
+  buildQualityControls();
+  shading_ = new QCheckBox(tr("Gradient shading of the volume"), this);
+  shading_->setObjectName(QStringLiteral("gradientShading"));
+  connect(shading_, &QCheckBox::toggled, this, [this](bool on) {
+    if (showing_) return;
+    state_.gradientShading = on;
+    emitEdit(on ? tr("Shading on") : tr("Shading off"));
+  });
+  buildBackgroundBox();
+  auto* form = new QFormLayout;
+  form->addRow(tr("Mode"), mode_);
+  form->addRow(tr("Quality"), quality_);
+  form->addRow(tr("Ray step"), step_);
+  form->addRow(QString(), shading_);
+  form->addRow(tr("Background"), background_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(buildBookmarks(), 1);
+}
+
+void RenderPanel::buildModeBox() {
+  mode_ = new QComboBox(this);
+  mode_->setObjectName(QStringLiteral("renderMode"));
+  mode_->addItems({tr("Meshes"), tr("Hybrid"), tr("Volume"), tr("Maximum intensity"), tr("Depth complexity")});
+  connect(mode_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    if (index < 0 || showing_) return;
+    state_.renderMode = kModes[static_cast<std::size_t>(index)];
+    emitEdit(tr("Render mode"));
+  });
+}
+
+// Quality and step are remembered across sessions: they depend on the machine, not the case.
+void RenderPanel::buildQualityControls() {
+  quality_ = new QComboBox(this);
+  quality_->setObjectName(QStringLiteral("renderQuality"));
+  quality_->addItems({tr("Fast"), tr("Standard"), tr("Fine"), tr("Custom")});
+  step_ = new QDoubleSpinBox(this);
+  step_->setObjectName(QStringLiteral("renderStep"));
+  step_->setRange(0.05, 10.0);
+  step_->setDecimals(2);
+  step_->setSingleStep(0.05);
+  step_->setSuffix(tr(" mm"));
+  const QSettings settings;
+  quality_->setCurrentIndex(settings.value(QStringLiteral("render/quality"), 1).toInt());
+  step_->setValue(settings.value(QStringLiteral("render/stepMm"), automaticStep_).toDouble());
+  step_->setEnabled(quality_->currentIndex() == kCustomQuality);
+  connect(quality_, &QComboBox::currentIndexChanged, this, &RenderPanel::applyQuality);
+  connect(step_, &QDoubleSpinBox::valueChanged, this, [this] {
+    if (showing_ || quality_->currentIndex() != kCustomQuality) return;
+    QSettings().setValue(QStringLiteral("render/stepMm"), step_->value());
+    emit stepChanged(stepMm());
+  });
+}
+
+void RenderPanel::applyQuality(int index) {
+  QSettings().setValue(QStringLiteral("render/quality"), index);
+  step_->setEnabled(index == kCustomQuality);
+  if (index != kCustomQuality) {
+    showing_ = true;
+    step_->setValue(automaticStep_ * kQualityFactors[static_cast<std::size_t>(index)]);
+    showing_ = false;
+  }
+  emit stepChanged(stepMm());
+}
+
+void RenderPanel::setAutomaticStep(double stepMm) {
+  automaticStep_ = stepMm;
+  const int index = quality_->currentIndex();
+  if (index == kCustomQuality) return;
+  showing_ = true;
+  step_->setValue(automaticStep_ * kQualityFactors[static_cast<std::size_t>(index)]);
+  showing_ = false;
+}
+
+double RenderPanel::stepMm() const {
+  if (quality_->currentIndex() == 1) return 0.0;  // the renderer's own default
+  return step_->value();
+}
+
+void RenderPanel::buildBackgroundBox() {
+  background_ = new QComboBox(this);
+  background_->setObjectName(QStringLiteral("background"));
+  for (const BackgroundChoice& choice : kBackgrounds) background_->addItem(tr(choice.name));
+  background_->addItem(tr("Other colour..."));
+  connect(background_, &QComboBox::activated, this, &RenderPanel::chooseBackground);
+}
+
+void RenderPanel::chooseBackground(int index) {
+  if (index < 0) return;
+  if (index < static_cast<int>(kBackgrounds.size())) {
+    state_.background = kBackgrounds[static_cast<std::size_t>(index)].color;
+  } else {
+    const glm::vec3& now = state_.background;
+    const QColor chosen = QColorDialog::getColor(QColor::fromRgbF(now.r, now.g, now.b), this,
+                                                 tr("Background colour"));
+    if (!chosen.isValid()) {
+      showState(state_);
+      return;
+    }
+    state_.background = {static_cast<float>(chosen.redF()), static_cast<float>(chosen.greenF()),
+                         static_cast<float>(chosen.blueF())};
+  }
+  emitEdit(tr("Background"));
+}
+
+QWidget* RenderPanel::buildBookmarks() {
+  auto* box = new QWidget(this);
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(0, 0, 0, 0);
+  bookmarks_ = new QListWidget(box);
+  bookmarks_->setObjectName(QStringLiteral("cameraBookmarks"));
+  bookmarks_->setToolTip(tr("Saved views: double-click to go there, edit a name to rename it"));
+  connect(bookmarks_, &QListWidget::itemDoubleClicked, this,
+          [this](QListWidgetItem* item) { emit goToBookmarkRequested(bookmarks_->row(item)); });
+  connect(bookmarks_, &QListWidget::itemChanged, this, &RenderPanel::renameBookmark);
+  auto* add = new QPushButton(tr("Bookmark view"), box);
+  add->setObjectName(QStringLiteral("addBookmark"));
+  connect(add, &QPushButton::clicked, this, &RenderPanel::addBookmarkRequested);
+  auto* go = new QPushButton(tr("Go"), box);
+  go->setObjectName(QStringLiteral("goToBookmark"));
+  connect(go, &QPushButton::clicked, this, [this] {
+    if (bookmarks_->currentRow() >= 0) emit goToBookmarkRequested(bookmarks_->currentRow());
+  });
+  auto* remove = new QPushButton(tr("Delete"), box);
+  remove->setObjectName(QStringLiteral("deleteBookmark"));
+  connect(remove, &QPushButton::clicked, this, &RenderPanel::deleteSelectedBookmark);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(add);
+  buttons->addWidget(go);
+  buttons->addWidget(remove);
+  layout->addWidget(bookmarks_, 1);
+  layout->addLayout(buttons);
+  return box;
+}
+
+void RenderPanel::renameBookmark(QListWidgetItem* item) {
+  const int row = bookmarks_->row(item);
+  if (showing_ || row < 0 || row >= static_cast<int>(state_.cameraBookmarks.size())) return;
+  const std::string name = item->text().trimmed().toStdString();
+  CameraBookmark& bookmark = state_.cameraBookmarks[static_cast<std::size_t>(row)];
+  if (name.empty() || name == bookmark.name) {
+    showState(state_);
+    return;
+  }
+  bookmark.name = name;
+  emitEdit(tr("Rename bookmark"));
+}
+
+void RenderPanel::deleteSelectedBookmark() {
+  const int row = bookmarks_->currentRow();
+  if (row < 0 || row >= static_cast<int>(state_.cameraBookmarks.size())) return;
+  state_.cameraBookmarks.erase(state_.cameraBookmarks.begin() + row);
+  emitEdit(tr("Delete bookmark"));
+}
+
+void RenderPanel::showState(const VisualState& state) {
+  state_ = state;
+  showing_ = true;
+  for (std::size_t i = 0; i < kModes.size(); ++i) {
+    if (kModes[i] == state.renderMode) mode_->setCurrentIndex(static_cast<int>(i));
+  }
+  shading_->setChecked(state.gradientShading);
+  int background = static_cast<int>(kBackgrounds.size());
+  for (std::size_t i = 0; i < kBackgrounds.size(); ++i) {
+    if (kBackgrounds[i].color == state.background) background = static_cast<int>(i);
+  }
+  background_->setCurrentIndex(background);
+  const int row = bookmarks_->currentRow();
+  bookmarks_->clear();
+  for (const CameraBookmark& bookmark : state.cameraBookmarks) {
+    auto* item = new QListWidgetItem(QString::fromStdString(bookmark.name), bookmarks_);
+    item->setFlags(item->flags() | Qt::ItemIsEditable);
+  }
+  bookmarks_->setCurrentRow(std::min(row, bookmarks_->count() - 1));
+  showing_ = false;
+}
+
+void RenderPanel::emitEdit(const QString& description) {
+  emit edited(state_, description, EditId::kNone, 0);
+}
+
+}  // namespace diaphane::ui
