@@ -5,6 +5,7 @@
 #include <QLocale>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "MainWindow.h"
 #include "MakeCaseCommand.h"
 #include "RenderCommand.h"
+#include "RenderView.h"
 
 namespace diaphane::app {
 namespace {
@@ -83,14 +85,28 @@ int runMakeCaseCommand(int argc, char** argv) {
   return runMakeCase(output, inputs, name);
 }
 
-// Saves the window to `path` once the case has loaded, then quits: for docs and smoke tests.
+// Saves the window to `path` once the case has loaded and the 3D view has shown its first frame
+// (and the status bar its report), then quits: for docs and smoke tests.
 void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
-  QObject::connect(&window, &ui::MainWindow::loadFinished, &window, [&window, path](bool ok) {
-    QTimer::singleShot(200, &window, [&window, path, ok] {
+  const auto save = [&window, path](bool ok) {
+    QTimer::singleShot(500, &window, [&window, path, ok] {
       const bool saved = window.grab().save(path);
       std::fprintf(stderr, "screenshot %s: %s\n", saved ? "saved" : "failed", qPrintable(path));
       QApplication::exit(ok && saved ? 0 : 1);
     });
+  };
+  QObject::connect(&window, &ui::MainWindow::loadFinished, &window, [&window, save](bool ok) {
+    auto* view = window.findChild<ui::RenderView*>(QStringLiteral("renderView"));
+    if (!ok || view == nullptr) {
+      save(ok);
+      return;
+    }
+    auto connection = std::make_shared<QMetaObject::Connection>();
+    *connection = QObject::connect(view, &ui::RenderView::frameRendered, &window, [connection, save] {
+      QObject::disconnect(*connection);
+      save(true);
+    });
+    view->update();
   });
 }
 
@@ -109,6 +125,10 @@ int runGui(int argc, char** argv) {
                                       QStringLiteral("Save a PNG of the window once loaded, then quit."),
                                       QStringLiteral("file"));
   parser.addOption(screenshot);
+  const QCommandLineOption layout(QStringLiteral("layout"),
+                                  QStringLiteral("Arrange the views: 3d, 2x2 or 1+3 (the default)."),
+                                  QStringLiteral("layout"));
+  parser.addOption(layout);
   parser.addPositionalArgument(QStringLiteral("paths"),
                                QStringLiteral("Case file, DICOM folder, volume, meshes or segmentation"));
   parser.process(application);
@@ -119,6 +139,15 @@ int runGui(int argc, char** argv) {
     if (!demo.empty()) paths.append(QString::fromStdString(demo));
   }
   ui::MainWindow window;
+  if (parser.isSet(layout)) {
+    const QStringList layouts{QStringLiteral("3d"), QStringLiteral("2x2"), QStringLiteral("1+3")};
+    const auto index = layouts.indexOf(parser.value(layout));
+    if (index < 0) {
+      std::fprintf(stderr, "unknown layout '%s': use 3d, 2x2 or 1+3\n", qPrintable(parser.value(layout)));
+      return 2;
+    }
+    window.setViewLayout(static_cast<int>(index));
+  }
   window.show();
   const bool scripted = parser.isSet(screenshot);
   if (scripted) screenshotWhenLoaded(window, parser.value(screenshot));

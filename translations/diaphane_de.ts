@@ -8,257 +8,416 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="62"/>
+        <source>file not found</source>
+        <translation>Datei nicht gefunden</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="63"/>
+        <source>cannot read: {reason}</source>
+        <translation>Lesen nicht möglich: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="64"/>
+        <source>unknown file format</source>
+        <translation>unbekanntes Dateiformat</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="65"/>
+        <source>truncated: {what} needs {expected} bytes, file has {actual}</source>
+        <translation>abgeschnitten: {what} benötigt {expected} Bytes, die Datei hat {actual}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="66"/>
+        <source>malformed: {reason}</source>
+        <translation>fehlerhaft: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="67"/>
+        <source>{what} needs {bytes} bytes, over the memory budget of {budget}</source>
+        <translation>{what} benötigt {bytes} Bytes, mehr als das Speicherbudget von {budget}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="68"/>
+        <source>size mismatch: {reason}</source>
+        <translation>Größe stimmt nicht überein: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="69"/>
+        <source>unsupported transfer syntax {uid} ({name})</source>
+        <translation>nicht unterstützte Transfersyntax {uid} ({name})</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="70"/>
+        <source>unsupported pixel data: {reason}</source>
+        <translation>nicht unterstützte Pixeldaten: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="71"/>
+        <source>cannot decode pixel data: {reason}</source>
+        <translation>Pixeldaten können nicht dekodiert werden: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="72"/>
+        <source>decompression stopped: {reason}</source>
+        <translation>Dekomprimierung abgebrochen: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="73"/>
+        <source>no image series found</source>
+        <translation>keine Bildserie gefunden</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="74"/>
+        <source>duplicate slice position at {position} mm along the normal</source>
+        <translation>doppelte Schichtposition bei {position} mm entlang der Normalen</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="75"/>
+        <source>slice spacing varies from {min} to {max} mm; slices are placed at their true positions</source>
+        <translation>Schichtabstand schwankt zwischen {min} und {max} mm; die Schichten werden an ihren tatsächlichen Positionen platziert</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="76"/>
+        <source>{count} slice(s) appear to be missing near {position} mm</source>
+        <translation>vermutlich {count} fehlende Schicht(en) bei {position} mm</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <source>gantry tilt of {degrees} degrees; the sheared geometry is kept</source>
+        <translation>Gantry-Neigung von {degrees} Grad; die gescherte Geometrie wird beibehalten</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="78"/>
+        <source>series split by geometry: {reason}</source>
+        <translation>Serie nach Geometrie aufgeteilt: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <source>file skipped: {reason}</source>
+        <translation>Datei übersprungen: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="80"/>
+        <source>{count} voxel value(s) outside the int16 range were clamped</source>
+        <translation>{count} Voxelwert(e) außerhalb des int16-Bereichs auf den Bereich begrenzt</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="81"/>
+        <source>DICOMDIR unusable, folder scanned instead: {reason}</source>
+        <translation>DICOMDIR unbrauchbar, stattdessen wurde der Ordner durchsucht: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="82"/>
+        <source>character set: {reason}</source>
+        <translation>Zeichensatz: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="83"/>
+        <source>{count} series found; using {chosen}</source>
+        <translation>{count} Serien gefunden; {chosen} wird verwendet</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="84"/>
+        <source>geometry mismatch: {reason}</source>
+        <translation>Geometrie stimmt nicht überein: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="85"/>
+        <source>mesh has no triangles</source>
+        <translation>Netz enthält keine Dreiecke</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="86"/>
+        <source>normals were missing and have been computed</source>
+        <translation>Normalen fehlten und wurden berechnet</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="87"/>
+        <source>coordinates: {reason}</source>
+        <translation>Koordinaten: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="88"/>
+        <source>units: {reason}</source>
+        <translation>Einheiten: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="89"/>
+        <source>segment &apos;{name}&apos; is empty</source>
+        <translation>Segment „{name}“ ist leer</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="90"/>
+        <source>invalid case file: {reason}</source>
+        <translation>ungültige Falldatei: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="91"/>
+        <source>cannot write: {reason}</source>
+        <translation>Schreiben nicht möglich: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="92"/>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="94"/>
+        <source>problem</source>
+        <translation>Problem</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message numerus="yes">
+        <location filename="../ui/RecentFiles.cpp" line="18"/>
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 und %n weitere</numerusform>
+            <numerusform>%1 und %n weitere</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::AboutBox</name>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="16"/>
+        <source>A workstation to review a CT or MR volume with the 3D models of the patient&apos;s tissues.</source>
+        <translation>Eine Arbeitsstation zur Betrachtung eines CT- oder MR-Volumens mit den 3D-Modellen der Gewebe des Patienten.</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="17"/>
+        <source>Not for diagnostic use.</source>
+        <translation>Nicht für diagnostische Zwecke.</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="18"/>
+        <source>Libraries:</source>
+        <translation>Bibliotheken:</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="19"/>
+        <source>OpenGL:</source>
+        <translation>OpenGL:</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="24"/>
+        <source>About Diaphane</source>
+        <translation>Über Diaphane</translation>
+    </message>
 </context>
 <context>
     <name>diaphane::ui::CasePanel</name>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="23"/>
+        <location filename="../ui/CasePanel.cpp" line="42"/>
         <source>Field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="23"/>
+        <location filename="../ui/CasePanel.cpp" line="42"/>
         <source>Value</source>
         <translation>Wert</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="27"/>
+        <location filename="../ui/CasePanel.cpp" line="71"/>
         <source>Filter segments</source>
         <translation>Segmente filtern</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="31"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
         <source>Segment</source>
         <translation>Segment</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="31"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
         <source>Triangles</source>
         <translation>Dreiecke</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="56"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
+        <source>Opacity</source>
+        <translation>Deckkraft</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="74"/>
+        <source>Show</source>
+        <translation>Einblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="76"/>
+        <source>Show every segment in the list</source>
+        <translation>Alle Segmente der Liste einblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="78"/>
+        <source>Hide</source>
+        <translation>Ausblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="80"/>
+        <source>Hide every segment in the list</source>
+        <translation>Alle Segmente der Liste ausblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="113"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="57"/>
+        <location filename="../ui/CasePanel.cpp" line="114"/>
         <source>Patient ID</source>
         <translation>Patienten-ID</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="58"/>
+        <location filename="../ui/CasePanel.cpp" line="115"/>
         <source>Study</source>
         <translation>Studie</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="59"/>
+        <location filename="../ui/CasePanel.cpp" line="116"/>
         <source>Study date</source>
         <translation>Studiendatum</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="60"/>
+        <location filename="../ui/CasePanel.cpp" line="117"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="61"/>
+        <location filename="../ui/CasePanel.cpp" line="118"/>
         <source>Modality</source>
         <translation>Modalität</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="62"/>
+        <location filename="../ui/CasePanel.cpp" line="119"/>
         <source>Manufacturer</source>
         <translation>Hersteller</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="63"/>
+        <location filename="../ui/CasePanel.cpp" line="120"/>
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="66"/>
+        <location filename="../ui/CasePanel.cpp" line="123"/>
         <source>Dimensions</source>
         <translation>Abmessungen</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="67"/>
+        <location filename="../ui/CasePanel.cpp" line="124"/>
         <source>Spacing (mm)</source>
         <translation>Abstand (mm)</translation>
     </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="152"/>
+        <source>Choose the colour of %1</source>
+        <translation>Farbe von %1 wählen</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="161"/>
+        <location filename="../ui/CasePanel.cpp" line="167"/>
+        <source>Opacity of %1</source>
+        <translation>Deckkraft von %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="197"/>
+        <source>%1 of %2 shown</source>
+        <translation>%1 von %2 angezeigt</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="209"/>
+        <source>Show %1</source>
+        <translation>%1 einblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="209"/>
+        <source>Hide %1</source>
+        <translation>%1 ausblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="215"/>
+        <location filename="../ui/CasePanel.cpp" line="221"/>
+        <source>Colour of %1</source>
+        <translation>Farbe von %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <source>Show listed segments</source>
+        <translation>Aufgelistete Segmente einblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <source>Hide listed segments</source>
+        <translation>Aufgelistete Segmente ausblenden</translation>
+    </message>
 </context>
 <context>
-    <name>diaphane::ui::MainWindow</name>
+    <name>diaphane::ui::ExportAnnotation</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="29"/>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
-        <source>Diaphane</source>
-        <translation>Diaphane</translation>
+        <location filename="../ui/ExportAnnotation.cpp" line="52"/>
+        <source>Not for diagnostic use</source>
+        <translation>Nicht für diagnostische Zwecke</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::ExportDialog</name>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="26"/>
+        <source>Export image</source>
+        <translation>Bild exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="51"/>
-        <source>Case</source>
-        <translation>Fall</translation>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>3D view</source>
+        <translation>3D-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="43"/>
-        <source>No case open</source>
-        <translation>Kein Fall geöffnet</translation>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Axial</source>
+        <translation>Axial</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="59"/>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Coronal</source>
+        <translation>Koronal</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Sagittal</source>
+        <translation>Sagittal</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="35"/>
+        <source>Patient and study text</source>
+        <translation>Patienten- und Studienangaben</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="38"/>
+        <source>&quot;Not for diagnostic use&quot; mark</source>
+        <translation>Vermerk „Nicht für diagnostische Zwecke“</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="45"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="63"/>
-        <source>History</source>
-        <translation>Verlauf</translation>
+        <location filename="../ui/ExportDialog.cpp" line="46"/>
+        <source>Width</source>
+        <translation>Breite</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="67"/>
-        <source>Opened</source>
-        <translation>Geöffnet</translation>
+        <location filename="../ui/ExportDialog.cpp" line="47"/>
+        <source>Height</source>
+        <translation>Höhe</translation>
     </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="95"/>
-        <source>Unsaved changes</source>
-        <translation>Ungespeicherte Änderungen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="95"/>
-        <source>The case has changes that are not saved. Save them first?</source>
-        <translation>Der Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="112"/>
-        <source>&amp;File</source>
-        <translation>&amp;Datei</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="113"/>
-        <source>&amp;Open files...</source>
-        <translation>Dateien ö&amp;ffnen...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="114"/>
-        <source>Open &amp;DICOM folder...</source>
-        <translation>&amp;DICOM-Ordner öffnen...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="115"/>
-        <source>Save case &amp;as...</source>
-        <translation>Fall speichern &amp;unter...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="117"/>
-        <source>&amp;Quit</source>
-        <translation>&amp;Beenden</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="118"/>
-        <source>&amp;Edit</source>
-        <translation>&amp;Bearbeiten</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
-        <source>&amp;Undo</source>
-        <translation>&amp;Rückgängig</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="122"/>
-        <source>&amp;Redo</source>
-        <translation>&amp;Wiederholen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="129"/>
-        <source>Open case, volume, meshes or segmentation</source>
-        <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
-        <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
-        <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="136"/>
-        <source>Open DICOM folder</source>
-        <translation>DICOM-Ordner öffnen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="142"/>
-        <source>Save case</source>
-        <translation>Fall speichern</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="143"/>
-        <source>Diaphane case (*.diaphane.json)</source>
-        <translation>Diaphane-Fall (*.diaphane.json)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="148"/>
-        <source>Saved %1</source>
-        <translation>%1 gespeichert</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="150"/>
-        <source>Cannot save the case</source>
-        <translation>Der Fall kann nicht gespeichert werden</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="162"/>
-        <source>Loading %1...</source>
-        <translation>%1 wird geladen...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="163"/>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="169"/>
-        <source>Loading...</source>
-        <translation>Wird geladen...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="179"/>
-        <source>Case loaded</source>
-        <translation>Fall geladen</translation>
-    </message>
+</context>
+<context>
+    <name>diaphane::ui::FrameStatusText</name>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="180"/>
-        <source>Case loaded with %n warning(s)</source>
-        <translation>
-            <numerusform>Fall mit %n Warnung geladen</numerusform>
-            <numerusform>Fall mit %n Warnungen geladen</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
-        <source>Loading cancelled</source>
-        <translation>Laden abgebrochen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
-        <source>Loading failed</source>
-        <translation>Laden fehlgeschlagen</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="192"/>
-        <source>Cannot open</source>
-        <translation>Öffnen nicht möglich</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
-        <source>%1[*] - Diaphane</source>
-        <translation>%1[*] - Diaphane</translation>
-    </message>
-    <message>
-        <source>%1 - Diaphane</source>
-        <translation type="vanished">%1 - Diaphane</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/FrameStatusText.cpp" line="14"/>
         <source>Too many transparent layers for the GPU memory budget: %n segment(s) not drawn</source>
         <translation>
             <numerusform>Zu viele transparente Schichten für das GPU-Speicherbudget: %n Segment nicht gezeichnet</numerusform>
@@ -266,7 +425,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/FrameStatusText.cpp" line="19"/>
         <source>%n pixel(s) with more than 4096 layers: the deepest may be missing</source>
         <translation>
             <numerusform>%n Pixel mit mehr als 4096 Schichten: die tiefsten fehlen womöglich</numerusform>
@@ -274,128 +433,921 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="235"/>
-        <source>%1 fragments, up to %2 per pixel, %3 ms</source>
-        <translation>%1 Fragmente, bis zu %2 pro Pixel, %3 ms</translation>
+        <location filename="../ui/FrameStatusText.cpp" line="24"/>
+        <source>Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB</source>
+        <translation>Bild %1 ms (Tiefe %2, Listen %3, Auflösung %4) · %5 Fragmente, ≤ %6 pro Pixel · Knoten %7/%8 MiB</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <source>Diaphane</source>
+        <translation>Diaphane</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <source>Case</source>
+        <translation>Fall</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="77"/>
+        <source>No case open</source>
+        <translation>Kein Fall geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="120"/>
+        <source>History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <source>Opened</source>
+        <translation>Geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <source>The case has changes that are not saved. Save them first?</source>
+        <translation>Der Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="157"/>
+        <location filename="../ui/MainWindow.cpp" line="236"/>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="158"/>
+        <source>&amp;Open files...</source>
+        <translation>Dateien ö&amp;ffnen...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="159"/>
+        <source>Open &amp;DICOM folder...</source>
+        <translation>&amp;DICOM-Ordner öffnen...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="165"/>
+        <source>Save case &amp;as...</source>
+        <translation>Fall speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <source>Volume</source>
+        <translation>Volumen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="115"/>
+        <source>Render</source>
+        <translation>Darstellung</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="149"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <source>&amp;Save case</source>
+        <translation>Fall &amp;speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="166"/>
+        <source>&amp;Export image...</source>
+        <translation>Bild &amp;exportieren...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>3D only</source>
+        <translation>Nur 3D</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>2 × 2</source>
+        <translation>2 × 2</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>3D with three slices</source>
+        <translation>3D mit drei Schichten</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <source>Standard &amp;views</source>
+        <translation>Standard&amp;ansichten</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="184"/>
+        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <source>Anterior</source>
+        <translation>Anterior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <source>Posterior</source>
+        <translation>Posterior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <source>Left</source>
+        <translation>Links</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <source>Right</source>
+        <translation>Rechts</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <source>Superior</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <source>Inferior</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <source>&amp;Reset 3D view</source>
+        <translation>3D-Ansicht &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="199"/>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="215"/>
+        <source>&amp;About Diaphane</source>
+        <translation>&amp;Über Diaphane</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <source>View %1</source>
+        <translation>Ansicht %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <source>Bookmark view</source>
+        <translation>Ansicht merken</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <source>Go to %1</source>
+        <translation>Zu %1 wechseln</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <source>Show %1</source>
+        <translation>%1 einblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <source>Hide %1</source>
+        <translation>%1 ausblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <source>No segment under the cursor</source>
+        <translation>Kein Segment unter dem Mauszeiger</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <source>Picked %1</source>
+        <translation>%1 ausgewählt</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <source>Open case, volume, meshes or segmentation</source>
+        <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="367"/>
+        <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
+        <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <source>Open DICOM folder</source>
+        <translation>DICOM-Ordner öffnen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="387"/>
+        <source>Save case</source>
+        <translation>Fall speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <source>Diaphane case (*.diaphane.json)</source>
+        <translation>Diaphane-Fall (*.diaphane.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="406"/>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="382"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <source>Cannot save the case</source>
+        <translation>Der Fall kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <source>Export image</source>
+        <translation>Bild exportieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="418"/>
+        <source>Cannot export the image</source>
+        <translation>Das Bild kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="441"/>
+        <source>The 3D view cannot render: %1</source>
+        <translation>Die 3D-Ansicht kann nicht dargestellt werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <source>Cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <source>The open case has changes that are not saved. Save them first?</source>
+        <translation>Der geöffnete Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="467"/>
+        <source>Loading %1...</source>
+        <translation>%1 wird geladen...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="468"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <source>Loading...</source>
+        <translation>Wird geladen...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="484"/>
+        <source>Case loaded</source>
+        <translation>Fall geladen</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="485"/>
+        <source>Case loaded with %n warning(s)</source>
+        <translation>
+            <numerusform>Fall mit %n Warnung geladen</numerusform>
+            <numerusform>Fall mit %n Warnungen geladen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="494"/>
+        <source>Loading cancelled</source>
+        <translation>Laden abgebrochen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="495"/>
+        <source>Loading failed</source>
+        <translation>Laden fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="497"/>
+        <source>Cannot open</source>
+        <translation>Öffnen nicht möglich</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <source>%1[*] - Diaphane</source>
+        <translation>%1[*] - Diaphane</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RecentFiles</name>
+    <message>
+        <location filename="../ui/RecentFiles.cpp" line="58"/>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecentFiles.cpp" line="62"/>
+        <source>Clear the list</source>
+        <translation>Liste leeren</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RenderPanel</name>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="32"/>
+        <source>Black</source>
+        <translation>Schwarz</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <source>Dark grey</source>
+        <translation>Dunkelgrau</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <source>Light grey</source>
+        <translation>Hellgrau</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <source>White</source>
+        <translation>Weiß</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="43"/>
+        <source>Gradient shading of the volume</source>
+        <translation>Gradientenschattierung des Volumens</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Shading on</source>
+        <translation>Schattierung ein</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Shading off</source>
+        <translation>Schattierung aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="52"/>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <source>Quality</source>
+        <translation>Qualität</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <source>Ray step</source>
+        <translation>Abtastschritt</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="56"/>
+        <location filename="../ui/RenderPanel.cpp" line="144"/>
+        <source>Background</source>
+        <translation>Hintergrund</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Meshes</source>
+        <translation>Netze</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Hybrid</source>
+        <translation>Hybrid</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Volume</source>
+        <translation>Volumen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Maximum intensity</source>
+        <translation>Maximale Intensität</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Depth complexity</source>
+        <translation>Tiefenkomplexität</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="69"/>
+        <source>Render mode</source>
+        <translation>Darstellungsmodus</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Fast</source>
+        <translation>Schnell</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Standard</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Fine</source>
+        <translation>Fein</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Custom</source>
+        <translation>Benutzerdefiniert</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="83"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="125"/>
+        <source>Other colour...</source>
+        <translation>Andere Farbe...</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="136"/>
+        <source>Background colour</source>
+        <translation>Hintergrundfarbe</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="153"/>
+        <source>Saved views: double-click to go there, edit a name to rename it</source>
+        <translation>Gespeicherte Ansichten: Doppelklick wechselt zur Ansicht, Namen bearbeiten benennt sie um</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="157"/>
+        <source>Bookmark view</source>
+        <translation>Ansicht merken</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="160"/>
+        <source>Go</source>
+        <translation>Aufrufen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="165"/>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="187"/>
+        <source>Rename bookmark</source>
+        <translation>Lesezeichen umbenennen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="194"/>
+        <source>Delete bookmark</source>
+        <translation>Lesezeichen löschen</translation>
     </message>
 </context>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="73"/>
+        <location filename="../ui/RenderView.cpp" line="103"/>
+        <source>View from %1</source>
+        <translation>Standardansicht: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="124"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="81"/>
+        <location filename="../ui/RenderView.cpp" line="132"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Das Volumen kann nicht angezeigt werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="286"/>
+        <source>Rotate view</source>
+        <translation>Ansicht drehen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="286"/>
+        <source>Pan view</source>
+        <translation>Ansicht verschieben</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="304"/>
+        <source>Hide %1</source>
+        <translation>%1 ausblenden</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="320"/>
+        <source>Zoom view</source>
+        <translation>Ansicht zoomen</translation>
     </message>
 </context>
 <context>
     <name>diaphane::ui::SliceView</name>
     <message>
-        <location filename="../ui/SliceView.cpp" line="79"/>
-        <source>Slice %1 / %2</source>
-        <translation>Schicht %1 / %2</translation>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Axial</source>
+        <translation>Axial</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Coronal</source>
+        <translation>Koronal</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Sagittal</source>
+        <translation>Sagittal</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="330"/>
+        <source>W %1  L %2</source>
+        <translation>B %1  Z %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="333"/>
+        <source>Slice %1 / %2 (%3 mm)</source>
+        <translation>Schicht %1 / %2 (%3 mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="413"/>
+        <source>HU %1 at (%2, %3, %4) mm</source>
+        <translation>HU %1 bei (%2, %3, %4) mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="450"/>
+        <source>Window and level</source>
+        <translation>Fensterbreite und -zentrum</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="459"/>
+        <source>Move region of interest</source>
+        <translation>Interessenbereich verschieben</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="459"/>
+        <source>Resize region of interest</source>
+        <translation>Größe des Interessenbereichs ändern</translation>
     </message>
 </context>
 <context>
-    <name>diaphane::ui::ViewControlsPanel</name>
+    <name>diaphane::ui::TransferFunctionEditor</name>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="22"/>
-        <source>Soft tissue</source>
-        <translation>Weichteil</translation>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="41"/>
+        <source>Drag a point to move it, click to add one, right-click or Delete to remove it, double-click to change its colour.</source>
+        <translation>Punkt ziehen, um ihn zu verschieben; klicken, um einen hinzuzufügen; Rechtsklick oder Entf, um ihn zu entfernen; Doppelklick, um seine Farbe zu ändern.</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="23"/>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="186"/>
+        <source>Transfer function point</source>
+        <translation>Transferfunktionspunkt</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="198"/>
+        <source>Add transfer function point</source>
+        <translation>Transferfunktionspunkt hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="208"/>
+        <source>Remove transfer function point</source>
+        <translation>Transferfunktionspunkt entfernen</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="213"/>
+        <source>Point colour</source>
+        <translation>Punktfarbe</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="225"/>
+        <source>Transfer function point colour</source>
+        <translation>Farbe des Transferfunktionspunkts</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="302"/>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="303"/>
+        <source>%1 HU</source>
+        <translation>%1 HU</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="306"/>
+        <source>Opacity</source>
+        <translation>Deckkraft</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::VolumePanel</name>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="38"/>
+        <source>Soft tissue</source>
+        <translation>Weichteile</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="39"/>
         <source>Lung</source>
         <translation>Lunge</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="24"/>
+        <location filename="../ui/VolumePanel.cpp" line="40"/>
         <source>Bone</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="25"/>
+        <location filename="../ui/VolumePanel.cpp" line="41"/>
         <source>Brain</source>
         <translation>Gehirn</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="26"/>
+        <location filename="../ui/VolumePanel.cpp" line="42"/>
         <source>Liver</source>
         <translation>Leber</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="53"/>
-        <source>Mode</source>
-        <translation>Modus</translation>
+        <location filename="../ui/VolumePanel.cpp" line="51"/>
+        <source>CT soft tissue</source>
+        <translation>CT-Weichteile</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="54"/>
-        <source>Window preset</source>
-        <translation>Fenster-Voreinstellung</translation>
+        <location filename="../ui/VolumePanel.cpp" line="52"/>
+        <source>CT bone</source>
+        <translation>CT-Knochen</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="58"/>
-        <source>Level</source>
-        <translation>Zentrum</translation>
+        <location filename="../ui/VolumePanel.cpp" line="53"/>
+        <source>CT vessels (contrast)</source>
+        <translation>CT-Gefäße (Kontrastmittel)</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="62"/>
-        <source>Width</source>
-        <translation>Breite</translation>
+        <location filename="../ui/VolumePanel.cpp" line="54"/>
+        <source>CT lung</source>
+        <translation>CT-Lunge</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Meshes</source>
-        <translation>Netze</translation>
+        <location filename="../ui/VolumePanel.cpp" line="55"/>
+        <source>MR default</source>
+        <translation>MR-Standard</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Hybrid</source>
-        <translation>Hybrid</translation>
+        <location filename="../ui/VolumePanel.cpp" line="119"/>
+        <source>Window</source>
+        <translation>Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Volume</source>
-        <translation>Volumen</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Maximum intensity</source>
-        <translation>Maximale Intensität</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Depth complexity</source>
-        <translation>Tiefenkomplexität</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="72"/>
-        <source>Render mode</source>
-        <translation>Darstellungsmodus</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="79"/>
+        <location filename="../ui/VolumePanel.cpp" line="122"/>
         <source>Choose...</source>
-        <translation>Auswählen …</translation>
+        <translation>Auswählen...</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="94"/>
+        <location filename="../ui/VolumePanel.cpp" line="135"/>
         <source>Window level</source>
         <translation>Fensterzentrum</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="100"/>
+        <location filename="../ui/VolumePanel.cpp" line="141"/>
         <source>Window width</source>
         <translation>Fensterbreite</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="113"/>
+        <location filename="../ui/VolumePanel.cpp" line="148"/>
+        <location filename="../ui/VolumePanel.cpp" line="207"/>
+        <source>Preset</source>
+        <translation>Voreinstellung</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="149"/>
+        <source>Level</source>
+        <translation>Zentrum</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="150"/>
+        <source>Width</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="160"/>
         <source>Window preset %1</source>
         <translation>Fenster-Voreinstellung %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="176"/>
+        <source>Transfer function</source>
+        <translation>Transferfunktion</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="177"/>
+        <source>Colour and opacity by value</source>
+        <translation>Farbe und Deckkraft nach Wert</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <source>Transfer function on</source>
+        <translation>Transferfunktion ein</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <source>Transfer function off</source>
+        <translation>Transferfunktion aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="187"/>
+        <source>Custom</source>
+        <translation>Benutzerdefiniert</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="200"/>
+        <location filename="../ui/VolumePanel.cpp" line="211"/>
+        <source>Greyscale opacity</source>
+        <translation>Graustufen-Deckkraft</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="226"/>
+        <source>Transfer function preset %1</source>
+        <translation>Transferfunktions-Voreinstellung %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="252"/>
+        <source>Colour</source>
+        <translation>Farbe</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="258"/>
+        <location filename="../ui/VolumePanel.cpp" line="275"/>
+        <source>Hue</source>
+        <translation>Farbton</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="260"/>
+        <location filename="../ui/VolumePanel.cpp" line="276"/>
+        <source>Saturation</source>
+        <translation>Sättigung</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="262"/>
+        <location filename="../ui/VolumePanel.cpp" line="277"/>
+        <source>Brightness</source>
+        <translation>Helligkeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="264"/>
+        <location filename="../ui/VolumePanel.cpp" line="278"/>
+        <source>Contrast</source>
+        <translation>Kontrast</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="266"/>
+        <location filename="../ui/VolumePanel.cpp" line="272"/>
+        <source>Reset colour</source>
+        <translation>Farbe zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="296"/>
+        <source>Region of interest</source>
+        <translation>Interessenbereich</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="297"/>
+        <source>Clip to the region</source>
+        <translation>Auf den Bereich zuschneiden</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <source>ROI on</source>
+        <translation>ROI ein</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <source>ROI off</source>
+        <translation>ROI aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <source>Box</source>
+        <translation>Quader</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <source>Sphere</source>
+        <translation>Kugel</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="312"/>
+        <source>ROI shape</source>
+        <translation>ROI-Form</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="314"/>
+        <source>Clip meshes too</source>
+        <translation>Auch Netze zuschneiden</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="320"/>
+        <source>ROI mesh clipping</source>
+        <translation>ROI-Zuschnitt der Netze</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="325"/>
+        <source>Shape</source>
+        <translation>Form</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>x (L)</source>
+        <translation>x (L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>y (P)</source>
+        <translation>y (P)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>z (S)</source>
+        <translation>z (S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Centre (mm)</source>
+        <translation>Mittelpunkt (mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Size (mm)</source>
+        <translation>Größe (mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Rotation (°)</source>
+        <translation>Drehung (°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="382"/>
+        <source>ROI centre</source>
+        <translation>ROI-Mittelpunkt</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="386"/>
+        <source>ROI size</source>
+        <translation>ROI-Größe</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="390"/>
+        <source>ROI rotation</source>
+        <translation>ROI-Drehung</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="406"/>
+        <source>Fit to segment</source>
+        <translation>An Segment anpassen</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="421"/>
+        <source>Segment %1</source>
+        <translation>Segment %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="444"/>
+        <source>Fit ROI to segment</source>
+        <translation>ROI an Segment anpassen</translation>
     </message>
 </context>
 </TS>

@@ -8,257 +8,416 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="62"/>
+        <source>file not found</source>
+        <translation>archivo no encontrado</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="63"/>
+        <source>cannot read: {reason}</source>
+        <translation>no se puede leer: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="64"/>
+        <source>unknown file format</source>
+        <translation>formato de archivo desconocido</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="65"/>
+        <source>truncated: {what} needs {expected} bytes, file has {actual}</source>
+        <translation>truncado: {what} necesita {expected} bytes, el archivo tiene {actual}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="66"/>
+        <source>malformed: {reason}</source>
+        <translation>mal formado: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="67"/>
+        <source>{what} needs {bytes} bytes, over the memory budget of {budget}</source>
+        <translation>{what} necesita {bytes} bytes, por encima del límite de memoria de {budget}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="68"/>
+        <source>size mismatch: {reason}</source>
+        <translation>tamaño no coincidente: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="69"/>
+        <source>unsupported transfer syntax {uid} ({name})</source>
+        <translation>sintaxis de transferencia no compatible {uid} ({name})</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="70"/>
+        <source>unsupported pixel data: {reason}</source>
+        <translation>datos de píxel no compatibles: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="71"/>
+        <source>cannot decode pixel data: {reason}</source>
+        <translation>no se pueden decodificar los datos de píxel: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="72"/>
+        <source>decompression stopped: {reason}</source>
+        <translation>descompresión detenida: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="73"/>
+        <source>no image series found</source>
+        <translation>no se encontró ninguna serie de imágenes</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="74"/>
+        <source>duplicate slice position at {position} mm along the normal</source>
+        <translation>posición de corte duplicada en {position} mm a lo largo de la normal</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="75"/>
+        <source>slice spacing varies from {min} to {max} mm; slices are placed at their true positions</source>
+        <translation>el espaciado entre cortes varía de {min} a {max} mm; los cortes se colocan en sus posiciones reales</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="76"/>
+        <source>{count} slice(s) appear to be missing near {position} mm</source>
+        <translation>posible falta de {count} corte(s) cerca de {position} mm</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <source>gantry tilt of {degrees} degrees; the sheared geometry is kept</source>
+        <translation>inclinación del gantry de {degrees} grados; se conserva la geometría cizallada</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="78"/>
+        <source>series split by geometry: {reason}</source>
+        <translation>serie dividida por geometría: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <source>file skipped: {reason}</source>
+        <translation>archivo omitido: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="80"/>
+        <source>{count} voxel value(s) outside the int16 range were clamped</source>
+        <translation>{count} valor(es) de vóxel fuera del rango int16 recortado(s)</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="81"/>
+        <source>DICOMDIR unusable, folder scanned instead: {reason}</source>
+        <translation>DICOMDIR inutilizable, se ha examinado la carpeta en su lugar: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="82"/>
+        <source>character set: {reason}</source>
+        <translation>juego de caracteres: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="83"/>
+        <source>{count} series found; using {chosen}</source>
+        <translation>{count} series encontradas; se usa {chosen}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="84"/>
+        <source>geometry mismatch: {reason}</source>
+        <translation>geometría no coincidente: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="85"/>
+        <source>mesh has no triangles</source>
+        <translation>la malla no tiene triángulos</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="86"/>
+        <source>normals were missing and have been computed</source>
+        <translation>faltaban las normales y se han calculado</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="87"/>
+        <source>coordinates: {reason}</source>
+        <translation>coordenadas: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="88"/>
+        <source>units: {reason}</source>
+        <translation>unidades: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="89"/>
+        <source>segment &apos;{name}&apos; is empty</source>
+        <translation>el segmento «{name}» está vacío</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="90"/>
+        <source>invalid case file: {reason}</source>
+        <translation>archivo de caso no válido: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="91"/>
+        <source>cannot write: {reason}</source>
+        <translation>no se puede escribir: {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="92"/>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="94"/>
+        <source>problem</source>
+        <translation>problema</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message numerus="yes">
+        <location filename="../ui/RecentFiles.cpp" line="18"/>
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 y %n más</numerusform>
+            <numerusform>%1 y %n más</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::AboutBox</name>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="16"/>
+        <source>A workstation to review a CT or MR volume with the 3D models of the patient&apos;s tissues.</source>
+        <translation>Una estación de trabajo para revisar un volumen de TC o RM con los modelos 3D de los tejidos del paciente.</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="17"/>
+        <source>Not for diagnostic use.</source>
+        <translation>No apto para uso diagnóstico.</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="18"/>
+        <source>Libraries:</source>
+        <translation>Bibliotecas:</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="19"/>
+        <source>OpenGL:</source>
+        <translation>OpenGL:</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="24"/>
+        <source>About Diaphane</source>
+        <translation>Acerca de Diaphane</translation>
+    </message>
 </context>
 <context>
     <name>diaphane::ui::CasePanel</name>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="23"/>
+        <location filename="../ui/CasePanel.cpp" line="42"/>
         <source>Field</source>
         <translation>Campo</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="23"/>
+        <location filename="../ui/CasePanel.cpp" line="42"/>
         <source>Value</source>
         <translation>Valor</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="27"/>
+        <location filename="../ui/CasePanel.cpp" line="71"/>
         <source>Filter segments</source>
         <translation>Filtrar segmentos</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="31"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
         <source>Segment</source>
         <translation>Segmento</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="31"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
         <source>Triangles</source>
         <translation>Triángulos</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="56"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
+        <source>Opacity</source>
+        <translation>Opacidad</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="74"/>
+        <source>Show</source>
+        <translation>Mostrar</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="76"/>
+        <source>Show every segment in the list</source>
+        <translation>Mostrar todos los segmentos de la lista</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="78"/>
+        <source>Hide</source>
+        <translation>Ocultar</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="80"/>
+        <source>Hide every segment in the list</source>
+        <translation>Ocultar todos los segmentos de la lista</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="113"/>
         <source>Patient</source>
         <translation>Paciente</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="57"/>
+        <location filename="../ui/CasePanel.cpp" line="114"/>
         <source>Patient ID</source>
         <translation>ID del paciente</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="58"/>
+        <location filename="../ui/CasePanel.cpp" line="115"/>
         <source>Study</source>
         <translation>Estudio</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="59"/>
+        <location filename="../ui/CasePanel.cpp" line="116"/>
         <source>Study date</source>
         <translation>Fecha del estudio</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="60"/>
+        <location filename="../ui/CasePanel.cpp" line="117"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="61"/>
+        <location filename="../ui/CasePanel.cpp" line="118"/>
         <source>Modality</source>
         <translation>Modalidad</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="62"/>
+        <location filename="../ui/CasePanel.cpp" line="119"/>
         <source>Manufacturer</source>
         <translation>Fabricante</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="63"/>
+        <location filename="../ui/CasePanel.cpp" line="120"/>
         <source>Format</source>
         <translation>Formato</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="66"/>
+        <location filename="../ui/CasePanel.cpp" line="123"/>
         <source>Dimensions</source>
         <translation>Dimensiones</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="67"/>
+        <location filename="../ui/CasePanel.cpp" line="124"/>
         <source>Spacing (mm)</source>
         <translation>Espaciado (mm)</translation>
     </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="152"/>
+        <source>Choose the colour of %1</source>
+        <translation>Elegir el color de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="161"/>
+        <location filename="../ui/CasePanel.cpp" line="167"/>
+        <source>Opacity of %1</source>
+        <translation>Opacidad de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="197"/>
+        <source>%1 of %2 shown</source>
+        <translation>%1 de %2 mostrados</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="209"/>
+        <source>Show %1</source>
+        <translation>Mostrar %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="209"/>
+        <source>Hide %1</source>
+        <translation>Ocultar %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="215"/>
+        <location filename="../ui/CasePanel.cpp" line="221"/>
+        <source>Colour of %1</source>
+        <translation>Color de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <source>Show listed segments</source>
+        <translation>Mostrar los segmentos listados</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <source>Hide listed segments</source>
+        <translation>Ocultar los segmentos listados</translation>
+    </message>
 </context>
 <context>
-    <name>diaphane::ui::MainWindow</name>
+    <name>diaphane::ui::ExportAnnotation</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="29"/>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
-        <source>Diaphane</source>
-        <translation>Diaphane</translation>
+        <location filename="../ui/ExportAnnotation.cpp" line="52"/>
+        <source>Not for diagnostic use</source>
+        <translation>No apto para uso diagnóstico</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::ExportDialog</name>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="26"/>
+        <source>Export image</source>
+        <translation>Exportar imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="51"/>
-        <source>Case</source>
-        <translation>Caso</translation>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>3D view</source>
+        <translation>Vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="43"/>
-        <source>No case open</source>
-        <translation>Ningún caso abierto</translation>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Axial</source>
+        <translation>Axial</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="59"/>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Coronal</source>
+        <translation>Coronal</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Sagittal</source>
+        <translation>Sagital</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="35"/>
+        <source>Patient and study text</source>
+        <translation>Datos del paciente y del estudio</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="38"/>
+        <source>&quot;Not for diagnostic use&quot; mark</source>
+        <translation>Marca «No apto para uso diagnóstico»</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="45"/>
         <source>View</source>
         <translation>Vista</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="63"/>
-        <source>History</source>
-        <translation>Historial</translation>
+        <location filename="../ui/ExportDialog.cpp" line="46"/>
+        <source>Width</source>
+        <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="67"/>
-        <source>Opened</source>
-        <translation>Abierto</translation>
+        <location filename="../ui/ExportDialog.cpp" line="47"/>
+        <source>Height</source>
+        <translation>Altura</translation>
     </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="95"/>
-        <source>Unsaved changes</source>
-        <translation>Cambios sin guardar</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="95"/>
-        <source>The case has changes that are not saved. Save them first?</source>
-        <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="112"/>
-        <source>&amp;File</source>
-        <translation>&amp;Archivo</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="113"/>
-        <source>&amp;Open files...</source>
-        <translation>&amp;Abrir archivos...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="114"/>
-        <source>Open &amp;DICOM folder...</source>
-        <translation>Abrir carpeta &amp;DICOM...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="115"/>
-        <source>Save case &amp;as...</source>
-        <translation>Guardar caso &amp;como...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="117"/>
-        <source>&amp;Quit</source>
-        <translation>&amp;Salir</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="118"/>
-        <source>&amp;Edit</source>
-        <translation>&amp;Editar</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
-        <source>&amp;Undo</source>
-        <translation>&amp;Deshacer</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="122"/>
-        <source>&amp;Redo</source>
-        <translation>&amp;Rehacer</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="129"/>
-        <source>Open case, volume, meshes or segmentation</source>
-        <translation>Abrir caso, volumen, mallas o segmentación</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
-        <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
-        <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="136"/>
-        <source>Open DICOM folder</source>
-        <translation>Abrir carpeta DICOM</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="142"/>
-        <source>Save case</source>
-        <translation>Guardar caso</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="143"/>
-        <source>Diaphane case (*.diaphane.json)</source>
-        <translation>Caso de Diaphane (*.diaphane.json)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="148"/>
-        <source>Saved %1</source>
-        <translation>Guardado %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="150"/>
-        <source>Cannot save the case</source>
-        <translation>No se puede guardar el caso</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="162"/>
-        <source>Loading %1...</source>
-        <translation>Cargando %1...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="163"/>
-        <source>Cancel</source>
-        <translation>Cancelar</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="169"/>
-        <source>Loading...</source>
-        <translation>Cargando...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="179"/>
-        <source>Case loaded</source>
-        <translation>Caso cargado</translation>
-    </message>
+</context>
+<context>
+    <name>diaphane::ui::FrameStatusText</name>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="180"/>
-        <source>Case loaded with %n warning(s)</source>
-        <translation>
-            <numerusform>Caso cargado con %n advertencia</numerusform>
-            <numerusform>Caso cargado con %n advertencias</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
-        <source>Loading cancelled</source>
-        <translation>Carga cancelada</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
-        <source>Loading failed</source>
-        <translation>La carga ha fallado</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="192"/>
-        <source>Cannot open</source>
-        <translation>No se puede abrir</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
-        <source>%1[*] - Diaphane</source>
-        <translation>%1[*] - Diaphane</translation>
-    </message>
-    <message>
-        <source>%1 - Diaphane</source>
-        <translation type="vanished">%1 - Diaphane</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/FrameStatusText.cpp" line="14"/>
         <source>Too many transparent layers for the GPU memory budget: %n segment(s) not drawn</source>
         <translation>
             <numerusform>Demasiadas capas transparentes para la memoria de la GPU: %n segmento no dibujado</numerusform>
@@ -266,7 +425,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/FrameStatusText.cpp" line="19"/>
         <source>%n pixel(s) with more than 4096 layers: the deepest may be missing</source>
         <translation>
             <numerusform>%n píxel con más de 4096 capas: pueden faltar las más profundas</numerusform>
@@ -274,128 +433,921 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="235"/>
-        <source>%1 fragments, up to %2 per pixel, %3 ms</source>
-        <translation>%1 fragmentos, hasta %2 por píxel, %3 ms</translation>
+        <location filename="../ui/FrameStatusText.cpp" line="24"/>
+        <source>Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB</source>
+        <translation>Imagen %1 ms (profundidad %2, listas %3, resolución %4) · %5 fragmentos, ≤ %6 por píxel · nodos %7/%8 MiB</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <source>Diaphane</source>
+        <translation>Diaphane</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <source>Case</source>
+        <translation>Caso</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="77"/>
+        <source>No case open</source>
+        <translation>Ningún caso abierto</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="120"/>
+        <source>History</source>
+        <translation>Historial</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <source>Opened</source>
+        <translation>Abierto</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <source>Unsaved changes</source>
+        <translation>Cambios sin guardar</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <source>The case has changes that are not saved. Save them first?</source>
+        <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="157"/>
+        <location filename="../ui/MainWindow.cpp" line="236"/>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="158"/>
+        <source>&amp;Open files...</source>
+        <translation>&amp;Abrir archivos...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="159"/>
+        <source>Open &amp;DICOM folder...</source>
+        <translation>Abrir carpeta &amp;DICOM...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="165"/>
+        <source>Save case &amp;as...</source>
+        <translation>Guardar caso &amp;como...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Editar</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <source>Volume</source>
+        <translation>Volumen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="115"/>
+        <source>Render</source>
+        <translation>Renderizado</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="149"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <source>Open &amp;recent</source>
+        <translation>Abrir &amp;reciente</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <source>&amp;Save case</source>
+        <translation>&amp;Guardar caso</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="166"/>
+        <source>&amp;Export image...</source>
+        <translation>&amp;Exportar imagen...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>3D only</source>
+        <translation>Solo 3D</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>2 × 2</source>
+        <translation>2 × 2</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>3D with three slices</source>
+        <translation>3D con tres cortes</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <source>Standard &amp;views</source>
+        <translation>&amp;Vistas estándar</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="184"/>
+        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <source>Anterior</source>
+        <translation>Anterior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <source>Posterior</source>
+        <translation>Posterior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <source>Left</source>
+        <translation>Izquierda</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <source>Right</source>
+        <translation>Derecha</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <source>Superior</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <source>Inferior</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <source>&amp;Reset 3D view</source>
+        <translation>&amp;Restablecer vista 3D</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Idioma</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="199"/>
+        <source>System language</source>
+        <translation>Idioma del sistema</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <source>&amp;Help</source>
+        <translation>Ay&amp;uda</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="215"/>
+        <source>&amp;About Diaphane</source>
+        <translation>&amp;Acerca de Diaphane</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <source>View %1</source>
+        <translation>Vista %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <source>Bookmark view</source>
+        <translation>Marcar vista</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <source>Go to %1</source>
+        <translation>Ir a %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <source>Show %1</source>
+        <translation>Mostrar %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <source>Hide %1</source>
+        <translation>Ocultar %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <source>No segment under the cursor</source>
+        <translation>Ningún segmento bajo el cursor</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <source>Picked %1</source>
+        <translation>Seleccionado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <source>Open case, volume, meshes or segmentation</source>
+        <translation>Abrir caso, volumen, mallas o segmentación</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="367"/>
+        <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
+        <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <source>Open DICOM folder</source>
+        <translation>Abrir carpeta DICOM</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="387"/>
+        <source>Save case</source>
+        <translation>Guardar caso</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <source>Diaphane case (*.diaphane.json)</source>
+        <translation>Caso de Diaphane (*.diaphane.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="406"/>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="382"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <source>Cannot save the case</source>
+        <translation>No se puede guardar el caso</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <source>Export image</source>
+        <translation>Exportar imagen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <source>PNG image (*.png)</source>
+        <translation>Imagen PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="418"/>
+        <source>Cannot export the image</source>
+        <translation>No se puede exportar la imagen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="441"/>
+        <source>The 3D view cannot render: %1</source>
+        <translation>La vista 3D no puede renderizar: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <source>Cannot write %1</source>
+        <translation>No se puede escribir %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <source>Exported %1</source>
+        <translation>Exportado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <source>The open case has changes that are not saved. Save them first?</source>
+        <translation>El caso abierto tiene cambios sin guardar. ¿Guardarlos primero?</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="467"/>
+        <source>Loading %1...</source>
+        <translation>Cargando %1...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="468"/>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <source>Loading...</source>
+        <translation>Cargando...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="484"/>
+        <source>Case loaded</source>
+        <translation>Caso cargado</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="485"/>
+        <source>Case loaded with %n warning(s)</source>
+        <translation>
+            <numerusform>Caso cargado con %n advertencia</numerusform>
+            <numerusform>Caso cargado con %n advertencias</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="494"/>
+        <source>Loading cancelled</source>
+        <translation>Carga cancelada</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="495"/>
+        <source>Loading failed</source>
+        <translation>La carga ha fallado</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="497"/>
+        <source>Cannot open</source>
+        <translation>No se puede abrir</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <source>%1[*] - Diaphane</source>
+        <translation>%1[*] - Diaphane</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RecentFiles</name>
+    <message>
+        <location filename="../ui/RecentFiles.cpp" line="58"/>
+        <source>No recent files</source>
+        <translation>No hay archivos recientes</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecentFiles.cpp" line="62"/>
+        <source>Clear the list</source>
+        <translation>Borrar la lista</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RenderPanel</name>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="32"/>
+        <source>Black</source>
+        <translation>Negro</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <source>Dark grey</source>
+        <translation>Gris oscuro</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <source>Light grey</source>
+        <translation>Gris claro</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <source>White</source>
+        <translation>Blanco</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="43"/>
+        <source>Gradient shading of the volume</source>
+        <translation>Sombreado por gradiente del volumen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Shading on</source>
+        <translation>Sombreado activado</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Shading off</source>
+        <translation>Sombreado desactivado</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="52"/>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <source>Quality</source>
+        <translation>Calidad</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <source>Ray step</source>
+        <translation>Paso del rayo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="56"/>
+        <location filename="../ui/RenderPanel.cpp" line="144"/>
+        <source>Background</source>
+        <translation>Fondo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Meshes</source>
+        <translation>Mallas</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Hybrid</source>
+        <translation>Híbrido</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Volume</source>
+        <translation>Volumen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Maximum intensity</source>
+        <translation>Intensidad máxima</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Depth complexity</source>
+        <translation>Complejidad de profundidad</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="69"/>
+        <source>Render mode</source>
+        <translation>Modo de renderizado</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Fast</source>
+        <translation>Rápida</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Standard</source>
+        <translation>Estándar</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Fine</source>
+        <translation>Fina</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Custom</source>
+        <translation>Personalizada</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="83"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="125"/>
+        <source>Other colour...</source>
+        <translation>Otro color...</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="136"/>
+        <source>Background colour</source>
+        <translation>Color de fondo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="153"/>
+        <source>Saved views: double-click to go there, edit a name to rename it</source>
+        <translation>Vistas guardadas: doble clic para ir a una, edite un nombre para cambiarlo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="157"/>
+        <source>Bookmark view</source>
+        <translation>Marcar vista</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="160"/>
+        <source>Go</source>
+        <translation>Ir</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="165"/>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="187"/>
+        <source>Rename bookmark</source>
+        <translation>Cambiar nombre del marcador</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="194"/>
+        <source>Delete bookmark</source>
+        <translation>Eliminar marcador</translation>
     </message>
 </context>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="73"/>
+        <location filename="../ui/RenderView.cpp" line="103"/>
+        <source>View from %1</source>
+        <translation>Vista estándar: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="124"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vista 3D necesita OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="81"/>
+        <location filename="../ui/RenderView.cpp" line="132"/>
         <source>The volume cannot be shown: %1</source>
         <translation>No se puede mostrar el volumen: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="286"/>
+        <source>Rotate view</source>
+        <translation>Girar la vista</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="286"/>
+        <source>Pan view</source>
+        <translation>Desplazar la vista</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="304"/>
+        <source>Hide %1</source>
+        <translation>Ocultar %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="320"/>
+        <source>Zoom view</source>
+        <translation>Hacer zoom en la vista</translation>
     </message>
 </context>
 <context>
     <name>diaphane::ui::SliceView</name>
     <message>
-        <location filename="../ui/SliceView.cpp" line="79"/>
-        <source>Slice %1 / %2</source>
-        <translation>Corte %1 / %2</translation>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Axial</source>
+        <translation>Axial</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Coronal</source>
+        <translation>Coronal</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Sagittal</source>
+        <translation>Sagital</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="330"/>
+        <source>W %1  L %2</source>
+        <translation>A %1  N %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="333"/>
+        <source>Slice %1 / %2 (%3 mm)</source>
+        <translation>Corte %1 / %2 (%3 mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="413"/>
+        <source>HU %1 at (%2, %3, %4) mm</source>
+        <translation>HU %1 en (%2, %3, %4) mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="450"/>
+        <source>Window and level</source>
+        <translation>Anchura y nivel de ventana</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="459"/>
+        <source>Move region of interest</source>
+        <translation>Mover la región de interés</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="459"/>
+        <source>Resize region of interest</source>
+        <translation>Cambiar el tamaño de la región de interés</translation>
     </message>
 </context>
 <context>
-    <name>diaphane::ui::ViewControlsPanel</name>
+    <name>diaphane::ui::TransferFunctionEditor</name>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="22"/>
-        <source>Soft tissue</source>
-        <translation>Tejido blando</translation>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="41"/>
+        <source>Drag a point to move it, click to add one, right-click or Delete to remove it, double-click to change its colour.</source>
+        <translation>Arrastre un punto para moverlo, haga clic para añadir uno, clic derecho o Supr para eliminarlo, doble clic para cambiar su color.</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="23"/>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="186"/>
+        <source>Transfer function point</source>
+        <translation>Punto de la función de transferencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="198"/>
+        <source>Add transfer function point</source>
+        <translation>Añadir punto a la función de transferencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="208"/>
+        <source>Remove transfer function point</source>
+        <translation>Eliminar punto de la función de transferencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="213"/>
+        <source>Point colour</source>
+        <translation>Color del punto</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="225"/>
+        <source>Transfer function point colour</source>
+        <translation>Color del punto de la función de transferencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="302"/>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="303"/>
+        <source>%1 HU</source>
+        <translation>%1 HU</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="306"/>
+        <source>Opacity</source>
+        <translation>Opacidad</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::VolumePanel</name>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="38"/>
+        <source>Soft tissue</source>
+        <translation>Partes blandas</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="39"/>
         <source>Lung</source>
         <translation>Pulmón</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="24"/>
+        <location filename="../ui/VolumePanel.cpp" line="40"/>
         <source>Bone</source>
         <translation>Hueso</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="25"/>
+        <location filename="../ui/VolumePanel.cpp" line="41"/>
         <source>Brain</source>
         <translation>Cerebro</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="26"/>
+        <location filename="../ui/VolumePanel.cpp" line="42"/>
         <source>Liver</source>
         <translation>Hígado</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="53"/>
-        <source>Mode</source>
-        <translation>Modo</translation>
+        <location filename="../ui/VolumePanel.cpp" line="51"/>
+        <source>CT soft tissue</source>
+        <translation>TC partes blandas</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="54"/>
-        <source>Window preset</source>
-        <translation>Ventana predefinida</translation>
+        <location filename="../ui/VolumePanel.cpp" line="52"/>
+        <source>CT bone</source>
+        <translation>TC hueso</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="58"/>
-        <source>Level</source>
-        <translation>Nivel</translation>
+        <location filename="../ui/VolumePanel.cpp" line="53"/>
+        <source>CT vessels (contrast)</source>
+        <translation>TC vasos (contraste)</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="62"/>
-        <source>Width</source>
-        <translation>Anchura</translation>
+        <location filename="../ui/VolumePanel.cpp" line="54"/>
+        <source>CT lung</source>
+        <translation>TC pulmón</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Meshes</source>
-        <translation>Mallas</translation>
+        <location filename="../ui/VolumePanel.cpp" line="55"/>
+        <source>MR default</source>
+        <translation>RM predeterminado</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Hybrid</source>
-        <translation>Híbrido</translation>
+        <location filename="../ui/VolumePanel.cpp" line="119"/>
+        <source>Window</source>
+        <translation>Ventana</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Volume</source>
-        <translation>Volumen</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Maximum intensity</source>
-        <translation>Intensidad máxima</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Depth complexity</source>
-        <translation>Complejidad de profundidad</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="72"/>
-        <source>Render mode</source>
-        <translation>Modo de render</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="79"/>
+        <location filename="../ui/VolumePanel.cpp" line="122"/>
         <source>Choose...</source>
         <translation>Elegir...</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="94"/>
+        <location filename="../ui/VolumePanel.cpp" line="135"/>
         <source>Window level</source>
         <translation>Nivel de ventana</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="100"/>
+        <location filename="../ui/VolumePanel.cpp" line="141"/>
         <source>Window width</source>
         <translation>Anchura de ventana</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="113"/>
+        <location filename="../ui/VolumePanel.cpp" line="148"/>
+        <location filename="../ui/VolumePanel.cpp" line="207"/>
+        <source>Preset</source>
+        <translation>Preajuste</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="149"/>
+        <source>Level</source>
+        <translation>Nivel</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="150"/>
+        <source>Width</source>
+        <translation>Anchura</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="160"/>
         <source>Window preset %1</source>
-        <translation>Ventana predefinida %1</translation>
+        <translation>Preajuste de ventana %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="176"/>
+        <source>Transfer function</source>
+        <translation>Función de transferencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="177"/>
+        <source>Colour and opacity by value</source>
+        <translation>Color y opacidad según el valor</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <source>Transfer function on</source>
+        <translation>Función de transferencia activada</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <source>Transfer function off</source>
+        <translation>Función de transferencia desactivada</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="187"/>
+        <source>Custom</source>
+        <translation>Personalizado</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="200"/>
+        <location filename="../ui/VolumePanel.cpp" line="211"/>
+        <source>Greyscale opacity</source>
+        <translation>Opacidad en escala de grises</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="226"/>
+        <source>Transfer function preset %1</source>
+        <translation>Preajuste de función de transferencia %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="252"/>
+        <source>Colour</source>
+        <translation>Color</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="258"/>
+        <location filename="../ui/VolumePanel.cpp" line="275"/>
+        <source>Hue</source>
+        <translation>Tono</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="260"/>
+        <location filename="../ui/VolumePanel.cpp" line="276"/>
+        <source>Saturation</source>
+        <translation>Saturación</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="262"/>
+        <location filename="../ui/VolumePanel.cpp" line="277"/>
+        <source>Brightness</source>
+        <translation>Brillo</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="264"/>
+        <location filename="../ui/VolumePanel.cpp" line="278"/>
+        <source>Contrast</source>
+        <translation>Contraste</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="266"/>
+        <location filename="../ui/VolumePanel.cpp" line="272"/>
+        <source>Reset colour</source>
+        <translation>Restablecer color</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="296"/>
+        <source>Region of interest</source>
+        <translation>Región de interés</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="297"/>
+        <source>Clip to the region</source>
+        <translation>Recortar a la región</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <source>ROI on</source>
+        <translation>ROI activada</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <source>ROI off</source>
+        <translation>ROI desactivada</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <source>Box</source>
+        <translation>Caja</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <source>Sphere</source>
+        <translation>Esfera</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="312"/>
+        <source>ROI shape</source>
+        <translation>Forma de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="314"/>
+        <source>Clip meshes too</source>
+        <translation>Recortar también las mallas</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="320"/>
+        <source>ROI mesh clipping</source>
+        <translation>Recorte de mallas por la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="325"/>
+        <source>Shape</source>
+        <translation>Forma</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>x (L)</source>
+        <translation>x (L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>y (P)</source>
+        <translation>y (P)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>z (S)</source>
+        <translation>z (S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Centre (mm)</source>
+        <translation>Centro (mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Size (mm)</source>
+        <translation>Tamaño (mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Rotation (°)</source>
+        <translation>Rotación (°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="382"/>
+        <source>ROI centre</source>
+        <translation>Centro de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="386"/>
+        <source>ROI size</source>
+        <translation>Tamaño de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="390"/>
+        <source>ROI rotation</source>
+        <translation>Rotación de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="406"/>
+        <source>Fit to segment</source>
+        <translation>Ajustar al segmento</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="421"/>
+        <source>Segment %1</source>
+        <translation>Segmento %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="444"/>
+        <source>Fit ROI to segment</source>
+        <translation>Ajustar la ROI al segmento</translation>
     </message>
 </context>
 </TS>

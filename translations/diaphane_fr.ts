@@ -8,257 +8,416 @@
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="62"/>
+        <source>file not found</source>
+        <translation>fichier introuvable</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="63"/>
+        <source>cannot read: {reason}</source>
+        <translation>lecture impossible : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="64"/>
+        <source>unknown file format</source>
+        <translation>format de fichier inconnu</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="65"/>
+        <source>truncated: {what} needs {expected} bytes, file has {actual}</source>
+        <translation>tronqué : {what} nécessite {expected} octets, le fichier en contient {actual}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="66"/>
+        <source>malformed: {reason}</source>
+        <translation>mal formé : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="67"/>
+        <source>{what} needs {bytes} bytes, over the memory budget of {budget}</source>
+        <translation>{what} nécessite {bytes} octets, au-delà du budget mémoire de {budget}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="68"/>
+        <source>size mismatch: {reason}</source>
+        <translation>taille incohérente : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="69"/>
+        <source>unsupported transfer syntax {uid} ({name})</source>
+        <translation>syntaxe de transfert non prise en charge {uid} ({name})</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="70"/>
+        <source>unsupported pixel data: {reason}</source>
+        <translation>données de pixels non prises en charge : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="71"/>
+        <source>cannot decode pixel data: {reason}</source>
+        <translation>impossible de décoder les données de pixels : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="72"/>
+        <source>decompression stopped: {reason}</source>
+        <translation>décompression interrompue : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="73"/>
+        <source>no image series found</source>
+        <translation>aucune série d&apos;images trouvée</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="74"/>
+        <source>duplicate slice position at {position} mm along the normal</source>
+        <translation>position de coupe en double à {position} mm le long de la normale</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="75"/>
+        <source>slice spacing varies from {min} to {max} mm; slices are placed at their true positions</source>
+        <translation>l&apos;espacement des coupes varie de {min} à {max} mm ; les coupes sont placées à leur position réelle</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="76"/>
+        <source>{count} slice(s) appear to be missing near {position} mm</source>
+        <translation>{count} coupe(s) semble(nt) manquer vers {position} mm</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <source>gantry tilt of {degrees} degrees; the sheared geometry is kept</source>
+        <translation>inclinaison du gantry de {degrees} degrés ; la géométrie cisaillée est conservée</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="78"/>
+        <source>series split by geometry: {reason}</source>
+        <translation>série scindée selon la géométrie : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <source>file skipped: {reason}</source>
+        <translation>fichier ignoré : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="80"/>
+        <source>{count} voxel value(s) outside the int16 range were clamped</source>
+        <translation>{count} valeur(s) de voxel hors de la plage int16 écrêtée(s)</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="81"/>
+        <source>DICOMDIR unusable, folder scanned instead: {reason}</source>
+        <translation>DICOMDIR inutilisable, le dossier a été parcouru à la place : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="82"/>
+        <source>character set: {reason}</source>
+        <translation>jeu de caractères : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="83"/>
+        <source>{count} series found; using {chosen}</source>
+        <translation>{count} séries trouvées ; utilisation de {chosen}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="84"/>
+        <source>geometry mismatch: {reason}</source>
+        <translation>géométrie incohérente : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="85"/>
+        <source>mesh has no triangles</source>
+        <translation>le maillage ne contient aucun triangle</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="86"/>
+        <source>normals were missing and have been computed</source>
+        <translation>les normales manquaient et ont été calculées</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="87"/>
+        <source>coordinates: {reason}</source>
+        <translation>coordonnées : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="88"/>
+        <source>units: {reason}</source>
+        <translation>unités : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="89"/>
+        <source>segment &apos;{name}&apos; is empty</source>
+        <translation>le segment « {name} » est vide</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="90"/>
+        <source>invalid case file: {reason}</source>
+        <translation>fichier de cas non valide : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="91"/>
+        <source>cannot write: {reason}</source>
+        <translation>écriture impossible : {reason}</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="92"/>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+    <message>
+        <location filename="../core/model/Diagnostic.cpp" line="94"/>
+        <source>problem</source>
+        <translation>problème</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message numerus="yes">
+        <location filename="../ui/RecentFiles.cpp" line="18"/>
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 et %n autre</numerusform>
+            <numerusform>%1 et %n autres</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::AboutBox</name>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="16"/>
+        <source>A workstation to review a CT or MR volume with the 3D models of the patient&apos;s tissues.</source>
+        <translation>Une station de travail pour examiner un volume TDM ou IRM avec les modèles 3D des tissus du patient.</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="17"/>
+        <source>Not for diagnostic use.</source>
+        <translation>Ne pas utiliser à des fins de diagnostic.</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="18"/>
+        <source>Libraries:</source>
+        <translation>Bibliothèques :</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="19"/>
+        <source>OpenGL:</source>
+        <translation>OpenGL :</translation>
+    </message>
+    <message>
+        <location filename="../ui/AboutBox.cpp" line="24"/>
+        <source>About Diaphane</source>
+        <translation>À propos de Diaphane</translation>
+    </message>
 </context>
 <context>
     <name>diaphane::ui::CasePanel</name>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="23"/>
+        <location filename="../ui/CasePanel.cpp" line="42"/>
         <source>Field</source>
         <translation>Champ</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="23"/>
+        <location filename="../ui/CasePanel.cpp" line="42"/>
         <source>Value</source>
         <translation>Valeur</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="27"/>
+        <location filename="../ui/CasePanel.cpp" line="71"/>
         <source>Filter segments</source>
         <translation>Filtrer les segments</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="31"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
         <source>Segment</source>
         <translation>Segment</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="31"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
         <source>Triangles</source>
         <translation>Triangles</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="56"/>
+        <location filename="../ui/CasePanel.cpp" line="46"/>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="74"/>
+        <source>Show</source>
+        <translation>Afficher</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="76"/>
+        <source>Show every segment in the list</source>
+        <translation>Afficher tous les segments de la liste</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="78"/>
+        <source>Hide</source>
+        <translation>Masquer</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="80"/>
+        <source>Hide every segment in the list</source>
+        <translation>Masquer tous les segments de la liste</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="113"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="57"/>
+        <location filename="../ui/CasePanel.cpp" line="114"/>
         <source>Patient ID</source>
         <translation>ID patient</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="58"/>
+        <location filename="../ui/CasePanel.cpp" line="115"/>
         <source>Study</source>
         <translation>Examen</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="59"/>
+        <location filename="../ui/CasePanel.cpp" line="116"/>
         <source>Study date</source>
         <translation>Date de l&apos;examen</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="60"/>
+        <location filename="../ui/CasePanel.cpp" line="117"/>
         <source>Series</source>
         <translation>Série</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="61"/>
+        <location filename="../ui/CasePanel.cpp" line="118"/>
         <source>Modality</source>
         <translation>Modalité</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="62"/>
+        <location filename="../ui/CasePanel.cpp" line="119"/>
         <source>Manufacturer</source>
         <translation>Fabricant</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="63"/>
+        <location filename="../ui/CasePanel.cpp" line="120"/>
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="66"/>
+        <location filename="../ui/CasePanel.cpp" line="123"/>
         <source>Dimensions</source>
         <translation>Dimensions</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="67"/>
+        <location filename="../ui/CasePanel.cpp" line="124"/>
         <source>Spacing (mm)</source>
         <translation>Espacement (mm)</translation>
     </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="152"/>
+        <source>Choose the colour of %1</source>
+        <translation>Choisir la couleur de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="161"/>
+        <location filename="../ui/CasePanel.cpp" line="167"/>
+        <source>Opacity of %1</source>
+        <translation>Opacité de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="197"/>
+        <source>%1 of %2 shown</source>
+        <translation>%1 affiché(s) sur %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="209"/>
+        <source>Show %1</source>
+        <translation>Afficher %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="209"/>
+        <source>Hide %1</source>
+        <translation>Masquer %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="215"/>
+        <location filename="../ui/CasePanel.cpp" line="221"/>
+        <source>Colour of %1</source>
+        <translation>Couleur de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <source>Show listed segments</source>
+        <translation>Afficher les segments listés</translation>
+    </message>
+    <message>
+        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <source>Hide listed segments</source>
+        <translation>Masquer les segments listés</translation>
+    </message>
 </context>
 <context>
-    <name>diaphane::ui::MainWindow</name>
+    <name>diaphane::ui::ExportAnnotation</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="29"/>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
-        <source>Diaphane</source>
-        <translation>Diaphane</translation>
+        <location filename="../ui/ExportAnnotation.cpp" line="52"/>
+        <source>Not for diagnostic use</source>
+        <translation>Ne pas utiliser à des fins de diagnostic</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::ExportDialog</name>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="26"/>
+        <source>Export image</source>
+        <translation>Exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="51"/>
-        <source>Case</source>
-        <translation>Cas</translation>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>3D view</source>
+        <translation>Vue 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="43"/>
-        <source>No case open</source>
-        <translation>Aucun cas ouvert</translation>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Axial</source>
+        <translation>Axiale</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="59"/>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Coronal</source>
+        <translation>Coronale</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="29"/>
+        <source>Sagittal</source>
+        <translation>Sagittale</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="35"/>
+        <source>Patient and study text</source>
+        <translation>Informations patient et examen</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="38"/>
+        <source>&quot;Not for diagnostic use&quot; mark</source>
+        <translation>Mention « Ne pas utiliser à des fins de diagnostic »</translation>
+    </message>
+    <message>
+        <location filename="../ui/ExportDialog.cpp" line="45"/>
         <source>View</source>
         <translation>Vue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="63"/>
-        <source>History</source>
-        <translation>Historique</translation>
+        <location filename="../ui/ExportDialog.cpp" line="46"/>
+        <source>Width</source>
+        <translation>Largeur</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="67"/>
-        <source>Opened</source>
-        <translation>Ouvert</translation>
+        <location filename="../ui/ExportDialog.cpp" line="47"/>
+        <source>Height</source>
+        <translation>Hauteur</translation>
     </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="95"/>
-        <source>Unsaved changes</source>
-        <translation>Modifications non enregistrées</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="95"/>
-        <source>The case has changes that are not saved. Save them first?</source>
-        <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="112"/>
-        <source>&amp;File</source>
-        <translation>&amp;Fichier</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="113"/>
-        <source>&amp;Open files...</source>
-        <translation>&amp;Ouvrir des fichiers...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="114"/>
-        <source>Open &amp;DICOM folder...</source>
-        <translation>Ouvrir un dossier &amp;DICOM...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="115"/>
-        <source>Save case &amp;as...</source>
-        <translation>Enregistrer le cas &amp;sous...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="117"/>
-        <source>&amp;Quit</source>
-        <translation>&amp;Quitter</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="118"/>
-        <source>&amp;Edit</source>
-        <translation>&amp;Édition</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
-        <source>&amp;Undo</source>
-        <translation>&amp;Annuler</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="122"/>
-        <source>&amp;Redo</source>
-        <translation>&amp;Rétablir</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="129"/>
-        <source>Open case, volume, meshes or segmentation</source>
-        <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
-        <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
-        <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="136"/>
-        <source>Open DICOM folder</source>
-        <translation>Ouvrir un dossier DICOM</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="142"/>
-        <source>Save case</source>
-        <translation>Enregistrer le cas</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="143"/>
-        <source>Diaphane case (*.diaphane.json)</source>
-        <translation>Cas Diaphane (*.diaphane.json)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="148"/>
-        <source>Saved %1</source>
-        <translation>Enregistré : %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="150"/>
-        <source>Cannot save the case</source>
-        <translation>Impossible d&apos;enregistrer le cas</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="162"/>
-        <source>Loading %1...</source>
-        <translation>Chargement de %1...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="163"/>
-        <source>Cancel</source>
-        <translation>Annuler</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="169"/>
-        <source>Loading...</source>
-        <translation>Chargement...</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="179"/>
-        <source>Case loaded</source>
-        <translation>Cas chargé</translation>
-    </message>
+</context>
+<context>
+    <name>diaphane::ui::FrameStatusText</name>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="180"/>
-        <source>Case loaded with %n warning(s)</source>
-        <translation>
-            <numerusform>Cas chargé avec %n avertissement</numerusform>
-            <numerusform>Cas chargé avec %n avertissements</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
-        <source>Loading cancelled</source>
-        <translation>Chargement annulé</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
-        <source>Loading failed</source>
-        <translation>Échec du chargement</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="192"/>
-        <source>Cannot open</source>
-        <translation>Impossible d&apos;ouvrir</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
-        <source>%1[*] - Diaphane</source>
-        <translation>%1[*] - Diaphane</translation>
-    </message>
-    <message>
-        <source>%1 - Diaphane</source>
-        <translation type="vanished">%1 - Diaphane</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/FrameStatusText.cpp" line="14"/>
         <source>Too many transparent layers for the GPU memory budget: %n segment(s) not drawn</source>
         <translation>
             <numerusform>Trop de couches transparentes pour le budget mémoire du GPU : %n segment non dessiné</numerusform>
@@ -266,7 +425,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/FrameStatusText.cpp" line="19"/>
         <source>%n pixel(s) with more than 4096 layers: the deepest may be missing</source>
         <translation>
             <numerusform>%n pixel avec plus de 4096 couches : les plus profondes peuvent manquer</numerusform>
@@ -274,128 +433,921 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="235"/>
-        <source>%1 fragments, up to %2 per pixel, %3 ms</source>
-        <translation>%1 fragments, jusqu’à %2 par pixel, %3 ms</translation>
+        <location filename="../ui/FrameStatusText.cpp" line="24"/>
+        <source>Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB</source>
+        <translation>Image %1 ms (profondeur %2, listes %3, résolution %4) · %5 fragments, ≤ %6 par pixel · nœuds %7/%8 Mio</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <source>Diaphane</source>
+        <translation>Diaphane</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <source>Case</source>
+        <translation>Cas</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="77"/>
+        <source>No case open</source>
+        <translation>Aucun cas ouvert</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="120"/>
+        <source>History</source>
+        <translation>Historique</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <source>Opened</source>
+        <translation>Ouvert</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <source>The case has changes that are not saved. Save them first?</source>
+        <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="157"/>
+        <location filename="../ui/MainWindow.cpp" line="236"/>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="158"/>
+        <source>&amp;Open files...</source>
+        <translation>&amp;Ouvrir des fichiers...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="159"/>
+        <source>Open &amp;DICOM folder...</source>
+        <translation>Ouvrir un dossier &amp;DICOM...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="165"/>
+        <source>Save case &amp;as...</source>
+        <translation>Enregistrer le cas &amp;sous...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Édition</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <source>Volume</source>
+        <translation>Volume</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="115"/>
+        <source>Render</source>
+        <translation>Rendu</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="149"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <source>Open &amp;recent</source>
+        <translation>Fichiers &amp;récents</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <source>&amp;Save case</source>
+        <translation>&amp;Enregistrer le cas</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="166"/>
+        <source>&amp;Export image...</source>
+        <translation>E&amp;xporter l&apos;image...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>3D only</source>
+        <translation>3D uniquement</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>2 × 2</source>
+        <translation>2 × 2</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <source>3D with three slices</source>
+        <translation>3D avec trois coupes</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <source>Standard &amp;views</source>
+        <translation>&amp;Vues standard</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="184"/>
+        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <source>Anterior</source>
+        <translation>Antérieure</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <source>Posterior</source>
+        <translation>Postérieure</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <source>Left</source>
+        <translation>Gauche</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <source>Right</source>
+        <translation>Droite</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <source>Superior</source>
+        <translation>Supérieure</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <source>Inferior</source>
+        <translation>Inférieure</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <source>&amp;Reset 3D view</source>
+        <translation>&amp;Réinitialiser la vue 3D</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="199"/>
+        <source>System language</source>
+        <translation>Langue du système</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <source>&amp;Help</source>
+        <translation>Ai&amp;de</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="215"/>
+        <source>&amp;About Diaphane</source>
+        <translation>À &amp;propos de Diaphane</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <source>View %1</source>
+        <translation>Vue %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <source>Bookmark view</source>
+        <translation>Mémoriser la vue</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <source>Go to %1</source>
+        <translation>Aller à %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <source>Show %1</source>
+        <translation>Afficher %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <source>Hide %1</source>
+        <translation>Masquer %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <source>No segment under the cursor</source>
+        <translation>Aucun segment sous le curseur</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <source>Picked %1</source>
+        <translation>Sélectionné : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <source>Open case, volume, meshes or segmentation</source>
+        <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="367"/>
+        <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
+        <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <source>Open DICOM folder</source>
+        <translation>Ouvrir un dossier DICOM</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="387"/>
+        <source>Save case</source>
+        <translation>Enregistrer le cas</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <source>Diaphane case (*.diaphane.json)</source>
+        <translation>Cas Diaphane (*.diaphane.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="406"/>
+        <source>Saved %1</source>
+        <translation>Enregistré : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="382"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <source>Cannot save the case</source>
+        <translation>Impossible d&apos;enregistrer le cas</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <source>Export image</source>
+        <translation>Exporter l&apos;image</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <source>PNG image (*.png)</source>
+        <translation>Image PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="418"/>
+        <source>Cannot export the image</source>
+        <translation>Impossible d&apos;exporter l&apos;image</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="441"/>
+        <source>The 3D view cannot render: %1</source>
+        <translation>La vue 3D ne peut pas effectuer le rendu : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <source>Cannot write %1</source>
+        <translation>Impossible d&apos;écrire %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <source>Exported %1</source>
+        <translation>Exporté : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <source>The open case has changes that are not saved. Save them first?</source>
+        <translation>Le cas ouvert a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="467"/>
+        <source>Loading %1...</source>
+        <translation>Chargement de %1...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="468"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <source>Loading...</source>
+        <translation>Chargement...</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="484"/>
+        <source>Case loaded</source>
+        <translation>Cas chargé</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="485"/>
+        <source>Case loaded with %n warning(s)</source>
+        <translation>
+            <numerusform>Cas chargé avec %n avertissement</numerusform>
+            <numerusform>Cas chargé avec %n avertissements</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="494"/>
+        <source>Loading cancelled</source>
+        <translation>Chargement annulé</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="495"/>
+        <source>Loading failed</source>
+        <translation>Échec du chargement</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="497"/>
+        <source>Cannot open</source>
+        <translation>Impossible d&apos;ouvrir</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <source>%1[*] - Diaphane</source>
+        <translation>%1[*] - Diaphane</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RecentFiles</name>
+    <message>
+        <location filename="../ui/RecentFiles.cpp" line="58"/>
+        <source>No recent files</source>
+        <translation>Aucun fichier récent</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecentFiles.cpp" line="62"/>
+        <source>Clear the list</source>
+        <translation>Effacer la liste</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::RenderPanel</name>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="32"/>
+        <source>Black</source>
+        <translation>Noir</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <source>Dark grey</source>
+        <translation>Gris foncé</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <source>Light grey</source>
+        <translation>Gris clair</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <source>White</source>
+        <translation>Blanc</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="43"/>
+        <source>Gradient shading of the volume</source>
+        <translation>Ombrage par gradient du volume</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Shading on</source>
+        <translation>Ombrage activé</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Shading off</source>
+        <translation>Ombrage désactivé</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="52"/>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <source>Quality</source>
+        <translation>Qualité</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <source>Ray step</source>
+        <translation>Pas d&apos;échantillonnage</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="56"/>
+        <location filename="../ui/RenderPanel.cpp" line="144"/>
+        <source>Background</source>
+        <translation>Arrière-plan</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Meshes</source>
+        <translation>Maillages</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Hybrid</source>
+        <translation>Hybride</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Volume</source>
+        <translation>Volume</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Maximum intensity</source>
+        <translation>Intensité maximale</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <source>Depth complexity</source>
+        <translation>Complexité de profondeur</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="69"/>
+        <source>Render mode</source>
+        <translation>Mode de rendu</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Fast</source>
+        <translation>Rapide</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Standard</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Fine</source>
+        <translation>Fine</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <source>Custom</source>
+        <translation>Personnalisée</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="83"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="125"/>
+        <source>Other colour...</source>
+        <translation>Autre couleur...</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="136"/>
+        <source>Background colour</source>
+        <translation>Couleur d&apos;arrière-plan</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="153"/>
+        <source>Saved views: double-click to go there, edit a name to rename it</source>
+        <translation>Vues enregistrées : double-cliquez pour y aller, modifiez un nom pour la renommer</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="157"/>
+        <source>Bookmark view</source>
+        <translation>Mémoriser la vue</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="160"/>
+        <source>Go</source>
+        <translation>Aller</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="165"/>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="187"/>
+        <source>Rename bookmark</source>
+        <translation>Renommer le signet</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="194"/>
+        <source>Delete bookmark</source>
+        <translation>Supprimer le signet</translation>
     </message>
 </context>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="73"/>
+        <location filename="../ui/RenderView.cpp" line="103"/>
+        <source>View from %1</source>
+        <translation>Vue standard : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="124"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="81"/>
+        <location filename="../ui/RenderView.cpp" line="132"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Le volume ne peut pas être affiché : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="286"/>
+        <source>Rotate view</source>
+        <translation>Faire pivoter la vue</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="286"/>
+        <source>Pan view</source>
+        <translation>Déplacer la vue</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="304"/>
+        <source>Hide %1</source>
+        <translation>Masquer %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="320"/>
+        <source>Zoom view</source>
+        <translation>Zoomer la vue</translation>
     </message>
 </context>
 <context>
     <name>diaphane::ui::SliceView</name>
     <message>
-        <location filename="../ui/SliceView.cpp" line="79"/>
-        <source>Slice %1 / %2</source>
-        <translation>Coupe %1 / %2</translation>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Axial</source>
+        <translation>Axiale</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Coronal</source>
+        <translation>Coronale</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="325"/>
+        <source>Sagittal</source>
+        <translation>Sagittale</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="330"/>
+        <source>W %1  L %2</source>
+        <translation>L %1  N %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="333"/>
+        <source>Slice %1 / %2 (%3 mm)</source>
+        <translation>Coupe %1 / %2 (%3 mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="413"/>
+        <source>HU %1 at (%2, %3, %4) mm</source>
+        <translation>HU %1 à (%2, %3, %4) mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="450"/>
+        <source>Window and level</source>
+        <translation>Largeur et niveau de fenêtre</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="459"/>
+        <source>Move region of interest</source>
+        <translation>Déplacer la région d&apos;intérêt</translation>
+    </message>
+    <message>
+        <location filename="../ui/SliceView.cpp" line="459"/>
+        <source>Resize region of interest</source>
+        <translation>Redimensionner la région d&apos;intérêt</translation>
     </message>
 </context>
 <context>
-    <name>diaphane::ui::ViewControlsPanel</name>
+    <name>diaphane::ui::TransferFunctionEditor</name>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="22"/>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="41"/>
+        <source>Drag a point to move it, click to add one, right-click or Delete to remove it, double-click to change its colour.</source>
+        <translation>Faites glisser un point pour le déplacer, cliquez pour en ajouter un, clic droit ou Suppr pour le supprimer, double-clic pour changer sa couleur.</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="186"/>
+        <source>Transfer function point</source>
+        <translation>Point de la fonction de transfert</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="198"/>
+        <source>Add transfer function point</source>
+        <translation>Ajouter un point à la fonction de transfert</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="208"/>
+        <source>Remove transfer function point</source>
+        <translation>Supprimer un point de la fonction de transfert</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="213"/>
+        <source>Point colour</source>
+        <translation>Couleur du point</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="225"/>
+        <source>Transfer function point colour</source>
+        <translation>Couleur du point de la fonction de transfert</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="302"/>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="303"/>
+        <source>%1 HU</source>
+        <translation>%1 HU</translation>
+    </message>
+    <message>
+        <location filename="../ui/TransferFunctionEditor.cpp" line="306"/>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::VolumePanel</name>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="38"/>
         <source>Soft tissue</source>
         <translation>Tissus mous</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="23"/>
+        <location filename="../ui/VolumePanel.cpp" line="39"/>
         <source>Lung</source>
         <translation>Poumon</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="24"/>
+        <location filename="../ui/VolumePanel.cpp" line="40"/>
         <source>Bone</source>
         <translation>Os</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="25"/>
+        <location filename="../ui/VolumePanel.cpp" line="41"/>
         <source>Brain</source>
         <translation>Cerveau</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="26"/>
+        <location filename="../ui/VolumePanel.cpp" line="42"/>
         <source>Liver</source>
         <translation>Foie</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="53"/>
-        <source>Mode</source>
-        <translation>Mode</translation>
+        <location filename="../ui/VolumePanel.cpp" line="51"/>
+        <source>CT soft tissue</source>
+        <translation>TDM tissus mous</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="54"/>
-        <source>Window preset</source>
-        <translation>Fenêtre prédéfinie</translation>
+        <location filename="../ui/VolumePanel.cpp" line="52"/>
+        <source>CT bone</source>
+        <translation>TDM os</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="58"/>
-        <source>Level</source>
-        <translation>Niveau</translation>
+        <location filename="../ui/VolumePanel.cpp" line="53"/>
+        <source>CT vessels (contrast)</source>
+        <translation>TDM vaisseaux (produit de contraste)</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="62"/>
-        <source>Width</source>
-        <translation>Largeur</translation>
+        <location filename="../ui/VolumePanel.cpp" line="54"/>
+        <source>CT lung</source>
+        <translation>TDM poumon</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Meshes</source>
-        <translation>Maillages</translation>
+        <location filename="../ui/VolumePanel.cpp" line="55"/>
+        <source>MR default</source>
+        <translation>IRM par défaut</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Hybrid</source>
-        <translation>Hybride</translation>
+        <location filename="../ui/VolumePanel.cpp" line="119"/>
+        <source>Window</source>
+        <translation>Fenêtre</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Volume</source>
-        <translation>Volume</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Maximum intensity</source>
-        <translation>Intensité maximale</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="68"/>
-        <source>Depth complexity</source>
-        <translation>Complexité de profondeur</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="72"/>
-        <source>Render mode</source>
-        <translation>Mode de rendu</translation>
-    </message>
-    <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="79"/>
+        <location filename="../ui/VolumePanel.cpp" line="122"/>
         <source>Choose...</source>
-        <translation>Choisir…</translation>
+        <translation>Choisir...</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="94"/>
+        <location filename="../ui/VolumePanel.cpp" line="135"/>
         <source>Window level</source>
         <translation>Niveau de fenêtre</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="100"/>
+        <location filename="../ui/VolumePanel.cpp" line="141"/>
         <source>Window width</source>
         <translation>Largeur de fenêtre</translation>
     </message>
     <message>
-        <location filename="../ui/ViewControlsPanel.cpp" line="113"/>
+        <location filename="../ui/VolumePanel.cpp" line="148"/>
+        <location filename="../ui/VolumePanel.cpp" line="207"/>
+        <source>Preset</source>
+        <translation>Préréglage</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="149"/>
+        <source>Level</source>
+        <translation>Niveau</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="150"/>
+        <source>Width</source>
+        <translation>Largeur</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="160"/>
         <source>Window preset %1</source>
-        <translation>Fenêtre prédéfinie %1</translation>
+        <translation>Préréglage de fenêtre %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="176"/>
+        <source>Transfer function</source>
+        <translation>Fonction de transfert</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="177"/>
+        <source>Colour and opacity by value</source>
+        <translation>Couleur et opacité selon la valeur</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <source>Transfer function on</source>
+        <translation>Fonction de transfert activée</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <source>Transfer function off</source>
+        <translation>Fonction de transfert désactivée</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="187"/>
+        <source>Custom</source>
+        <translation>Personnalisé</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="200"/>
+        <location filename="../ui/VolumePanel.cpp" line="211"/>
+        <source>Greyscale opacity</source>
+        <translation>Opacité en niveaux de gris</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="226"/>
+        <source>Transfer function preset %1</source>
+        <translation>Préréglage de fonction de transfert %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="252"/>
+        <source>Colour</source>
+        <translation>Couleur</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="258"/>
+        <location filename="../ui/VolumePanel.cpp" line="275"/>
+        <source>Hue</source>
+        <translation>Teinte</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="260"/>
+        <location filename="../ui/VolumePanel.cpp" line="276"/>
+        <source>Saturation</source>
+        <translation>Saturation</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="262"/>
+        <location filename="../ui/VolumePanel.cpp" line="277"/>
+        <source>Brightness</source>
+        <translation>Luminosité</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="264"/>
+        <location filename="../ui/VolumePanel.cpp" line="278"/>
+        <source>Contrast</source>
+        <translation>Contraste</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="266"/>
+        <location filename="../ui/VolumePanel.cpp" line="272"/>
+        <source>Reset colour</source>
+        <translation>Réinitialiser la couleur</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="296"/>
+        <source>Region of interest</source>
+        <translation>Région d&apos;intérêt</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="297"/>
+        <source>Clip to the region</source>
+        <translation>Découper selon la région</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <source>ROI on</source>
+        <translation>ROI activée</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <source>ROI off</source>
+        <translation>ROI désactivée</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <source>Box</source>
+        <translation>Boîte</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <source>Sphere</source>
+        <translation>Sphère</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="312"/>
+        <source>ROI shape</source>
+        <translation>Forme de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="314"/>
+        <source>Clip meshes too</source>
+        <translation>Découper aussi les maillages</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="320"/>
+        <source>ROI mesh clipping</source>
+        <translation>Découpe des maillages par la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="325"/>
+        <source>Shape</source>
+        <translation>Forme</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>x (L)</source>
+        <translation>x (L)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>y (P)</source>
+        <translation>y (P)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <source>z (S)</source>
+        <translation>z (S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Centre (mm)</source>
+        <translation>Centre (mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Size (mm)</source>
+        <translation>Taille (mm)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <source>Rotation (°)</source>
+        <translation>Rotation (°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="382"/>
+        <source>ROI centre</source>
+        <translation>Centre de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="386"/>
+        <source>ROI size</source>
+        <translation>Taille de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="390"/>
+        <source>ROI rotation</source>
+        <translation>Rotation de la ROI</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="406"/>
+        <source>Fit to segment</source>
+        <translation>Ajuster au segment</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="421"/>
+        <source>Segment %1</source>
+        <translation>Segment %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/VolumePanel.cpp" line="444"/>
+        <source>Fit ROI to segment</source>
+        <translation>Ajuster la ROI au segment</translation>
     </message>
 </context>
 </TS>

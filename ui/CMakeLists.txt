@@ -11,7 +11,7 @@ target_link_libraries(diaphane_ui PUBLIC diaphane_render diaphane_core Qt6::Widg
 # lupdate also reads core's diagnostic templates, marked with DIAPHANE_TRANSLATE_NOOP.
 qt_add_translations(diaphane_ui
   SOURCES ${DIAPHANE_UI_SOURCES} "${PROJECT_SOURCE_DIR}/core/model/Diagnostic.cpp"
-  LUPDATE_OPTIONS -tr-function-alias QT_TRANSLATE_NOOP+=DIAPHANE_TRANSLATE_NOOP
+  LUPDATE_OPTIONS -no-obsolete -tr-function-alias QT_TRANSLATE_NOOP+=DIAPHANE_TRANSLATE_NOOP
   TS_FILES "${PROJECT_SOURCE_DIR}/translations/diaphane_de.ts"
            "${PROJECT_SOURCE_DIR}/translations/diaphane_fr.ts"
            "${PROJECT_SOURCE_DIR}/translations/diaphane_es.ts"

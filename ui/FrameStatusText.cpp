@@ -1,35 +1,27 @@
 #include "FrameStatusText.h"
 
-#include <QCoreApplication>
-
 #include "NodeBuffer.h"
 
 namespace diaphane::ui {
 namespace {
 
-const char* const kContext = "diaphane::ui::FrameStatusText";
-
 QString megabytes(std::uint64_t bytes) { return QString::number(static_cast<double>(bytes) / (1 << 20), 'f', 1); }
 
 }  // namespace
 
-FrameStatusText describeFrame(const render::FrameStatistics& statistics) {
+FrameStatusText FrameStatusText::describe(const render::FrameStatistics& statistics) {
   if (statistics.fallbackActive) {
-    return {QCoreApplication::translate(kContext,
-                                        "Too many transparent layers for the GPU memory budget: "
-                                        "%n segment(s) not drawn",
-                                        nullptr, static_cast<int>(statistics.omittedSegments.size())),
+    return {tr("Too many transparent layers for the GPU memory budget: %n segment(s) not drawn", nullptr,
+               static_cast<int>(statistics.omittedSegments.size())),
             true};
   }
   if (statistics.pixelsPastLayerLimit > 0) {
-    return {QCoreApplication::translate(kContext, "%n pixel(s) with more than 4096 layers: the deepest may be missing",
-                                        nullptr, static_cast<int>(statistics.pixelsPastLayerLimit)),
+    return {tr("%n pixel(s) with more than 4096 layers: the deepest may be missing", nullptr,
+               static_cast<int>(statistics.pixelsPastLayerLimit)),
             true};
   }
   const QString text =
-      QCoreApplication::translate(kContext,
-                                  "Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per "
-                                  "pixel · nodes %7/%8 MiB")
+      tr("Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB")
           .arg(statistics.totalGpuMs, 0, 'f', 0)
           .arg(statistics.depthPassMs, 0, 'f', 0)
           .arg(statistics.listPassMs, 0, 'f', 0)

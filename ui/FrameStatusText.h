@@ -2,6 +2,7 @@
 // The status bar's account of a frame: frame time, the GPU time of each pass, fragments and node
 // memory; or the renderer's warning when the node budget or the layer limit was hit (never
 // silent).
+#include <QCoreApplication>
 #include <QString>
 
 #include "FrameStatistics.h"
@@ -9,10 +10,13 @@
 namespace diaphane::ui {
 
 struct FrameStatusText {
+  Q_DECLARE_TR_FUNCTIONS(diaphane::ui::FrameStatusText)
+
+ public:
   QString text;
   bool warning = false;
-};
 
-[[nodiscard]] FrameStatusText describeFrame(const render::FrameStatistics& statistics);
+  [[nodiscard]] static FrameStatusText describe(const render::FrameStatistics& statistics);
+};
 
 }  // namespace diaphane::ui

@@ -111,6 +111,7 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::RightDockWidgetArea, makeDock(tr("Volume"), QStringLiteral("volumeDock"), volumePanel_, this));
   renderPanel_ = new RenderPanel(this);
   renderPanel_->setEnabled(false);
+  auto* volumeDock = findChild<QDockWidget*>(QStringLiteral("volumeDock"));
   auto* renderDock = makeDock(tr("Render"), QStringLiteral("renderDock"), renderPanel_, this);
   addDockWidget(Qt::RightDockWidgetArea, renderDock);
   auto* history = new QUndoView(undoStack_, this);
@@ -119,6 +120,9 @@ void MainWindow::createDocks() {
   auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this);
   addDockWidget(Qt::LeftDockWidgetArea, historyDock);
   tabifyDockWidget(renderDock, historyDock);
+  // The volume tools are the tallest; the render settings and the history share the rest.
+  resizeDocks({volumeDock, renderDock}, {640, 260}, Qt::Vertical);
+  resizeDocks({volumeDock}, {380}, Qt::Horizontal);
   connectPanels();
 }
 
@@ -208,7 +212,7 @@ void MainWindow::createViewMenu() {
 
 void MainWindow::createHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Diaphane"), this, [this] { showAboutBox(this, renderView_->openGlDescription()); });
+  help->addAction(tr("&About Diaphane"), this, [this] { AboutBox::show(this, renderView_->openGlDescription()); });
 }
 
 void MainWindow::setViewLayout(int layout) {
@@ -536,7 +540,7 @@ void MainWindow::showCaseInPanels() {
 }
 
 void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) {
-  const FrameStatusText status = describeFrame(statistics);
+  const FrameStatusText status = FrameStatusText::describe(statistics);
   // A long report must not widen the window: it is elided, and complete in the tooltip.
   frameLabel_->setText(frameLabel_->fontMetrics().elidedText(status.text, Qt::ElideRight, kFrameLabelWidth));
   frameLabel_->setToolTip(status.text);

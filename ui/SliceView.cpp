@@ -310,21 +310,34 @@ void SliceView::paintLetters(QPainter& painter) const {
   painter.setFont(font);
 }
 
+// The texts keep to the corners, clear of the letters at the edge midpoints: each may take
+// a little less than half the width and is elided beyond it (the readout is in the status bar
+// too).
 void SliceView::paintText(QPainter& painter) const {
   painter.setPen(QColor(255, 220, 120));
   const int inset = static_cast<int>(kMargin) + 4;  // clear of the edge letters
   const QRect area = rect().adjusted(inset, 4, -inset, -4);
+  const QFontMetrics metrics = painter.fontMetrics();
+  const int corner = std::max(0, area.width() / 2 - metrics.horizontalAdvance(QLatin1Char('M')));
+  const auto fitted = [&metrics, corner](const QString& text) {
+    return metrics.elidedText(text, Qt::ElideRight, corner);
+  };
   const char* names[] = {QT_TR_NOOP("Axial"), QT_TR_NOOP("Coronal"), QT_TR_NOOP("Sagittal")};
-  painter.drawText(area, Qt::AlignLeft | Qt::AlignTop, tr(names[static_cast<int>(orientation())]));
+  painter.drawText(area, Qt::AlignLeft | Qt::AlignTop, fitted(tr(names[static_cast<int>(orientation())])));
   const Windowing& window = case_->visualState.windowing;
-  painter.drawText(area, Qt::AlignRight | Qt::AlignTop,
+  // The second line is below the top letter, so it may use the whole width.
+  painter.drawText(area.adjusted(0, metrics.height(), 0, 0), Qt::AlignLeft | Qt::AlignTop,
                    tr("W %1  L %2").arg(window.width, 0, 'f', 0).arg(window.level, 0, 'f', 0));
   if (range_.count > 0) {
     const double coordinate = crosshair_[plane_.normalAxis()];
-    painter.drawText(area, Qt::AlignLeft | Qt::AlignBottom,
-                     tr("Slice %1 / %2 (%3 mm)").arg(slice() + 1).arg(range_.count).arg(coordinate, 0, 'f', 1));
+    QString position = tr("Slice %1 / %2 (%3 mm)").arg(slice() + 1).arg(range_.count).arg(coordinate, 0, 'f', 1);
+    // Narrow views show the bare slice numbers rather than a cut-off sentence.
+    if (metrics.horizontalAdvance(position) > corner) {
+      position = QStringLiteral("%1 / %2").arg(slice() + 1).arg(range_.count);
+    }
+    painter.drawText(area, Qt::AlignLeft | Qt::AlignBottom, fitted(position));
   }
-  if (!readout_.isEmpty()) painter.drawText(area, Qt::AlignRight | Qt::AlignBottom, readout_);
+  if (!readout_.isEmpty()) painter.drawText(area, Qt::AlignRight | Qt::AlignBottom, fitted(readout_));
 }
 
 void SliceView::resizeEvent(QResizeEvent* event) {

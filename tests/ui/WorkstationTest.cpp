@@ -3,6 +3,7 @@
 // state and image, redo re-applies, a drag is one history entry; picking, camera edits and
 // bookmarks, layouts, save / reopen, export, recent files, drag and drop, and switching
 // language at run time.
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QListWidget>
@@ -225,6 +226,35 @@ class WorkstationTest : public QObject {
     QVERIFY(view_->camera() == start);
     QVERIFY(window_->currentCase()->visualState.cameraBookmarks.empty());
     QCOMPARE(renderedFrame(view_), front);
+  }
+
+  void renderToolsChangeTheFrame() {
+    auto* mode = window_->findChild<QComboBox*>(QStringLiteral("renderMode"));
+    mode->setCurrentIndex(2);  // the volume alone shows the step and the shading best
+    const QImage volume = renderedFrame(view_);
+    // Quality is a preference of the workstation, not an edit of the case.
+    auto* quality = window_->findChild<QComboBox*>(QStringLiteral("renderQuality"));
+    const int entries = window_->undoStack()->count();
+    quality->setCurrentIndex(0);
+    QCOMPARE(window_->undoStack()->count(), entries);
+    const QImage fast = renderedFrame(view_);
+    QVERIFY(fast != volume);
+    quality->setCurrentIndex(1);
+    QCOMPARE(renderedFrame(view_), volume);
+    // Shading and background are undoable edits.
+    auto* shading = window_->findChild<QCheckBox*>(QStringLiteral("gradientShading"));
+    shading->click();
+    QVERIFY(window_->currentCase()->visualState.gradientShading);
+    QVERIFY(renderedFrame(view_) != volume);
+    auto* background = window_->findChild<QComboBox*>(QStringLiteral("background"));
+    background->setCurrentIndex(3);
+    emit background->activated(3);
+    QCOMPARE(window_->currentCase()->visualState.background, glm::vec3(1.0F));
+    const QImage white = renderedFrame(view_);
+    QCOMPARE(QColor(white.pixel(2, 2)), QColor(Qt::white));
+    window_->undoStack()->undo();
+    window_->undoStack()->undo();
+    QCOMPARE(renderedFrame(view_), volume);
   }
 
   void layoutsShowTheSliceViews() {
