@@ -65,6 +65,7 @@ void RenderView::setCase(const Case* shownCase) {
   uploaded_ = false;
   picker_.reset();
   crosshair_.reset();
+  overlay_->setArms({});
   showCamera(case_ != nullptr ? case_->visualState.camera : std::nullopt);
 }
 
@@ -80,9 +81,10 @@ void RenderView::setRendererSettings(const render::RendererSettings& settings) {
   update();
 }
 
+// Only the overlay moves: the frame itself does not change, so it is not rendered again.
 void RenderView::setCrosshair(const glm::dvec3& patient) {
   crosshair_ = patient;
-  update();
+  placeCrosshair();
 }
 
 double RenderView::aspect() const {
@@ -170,6 +172,8 @@ void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
 
 // The crosshair point as a small cross of the three patient axes, over the frame.
 void RenderView::placeCrosshair() {
+  if (case_ == nullptr) return;
+  if (followsDefault_) camera_ = defaultCamera();
   std::vector<std::pair<QLineF, QColor>> arms;
   const auto centre = crosshair_ ? toWidget(*crosshair_) : std::nullopt;
   const std::array<std::pair<glm::dvec3, QColor>, 3> axes{

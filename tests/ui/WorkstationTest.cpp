@@ -18,6 +18,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "CrosshairOverlay.h"
 #include "ExportOptions.h"
 #include "MainWindow.h"
 #include "RecentFiles.h"
@@ -255,6 +256,76 @@ class WorkstationTest : public QObject {
     window_->undoStack()->undo();
     window_->undoStack()->undo();
     QCOMPARE(renderedFrame(view_), volume);
+  }
+
+  void volumeToolsChangeTheFrame() {
+    window_->findChild<QComboBox*>(QStringLiteral("renderMode"))->setCurrentIndex(1);  // hybrid
+    QUndoStack* history = window_->undoStack();
+    const QImage start = renderedFrame(view_);
+    // Transfer function preset.
+    auto* presets = window_->findChild<QComboBox*>(QStringLiteral("transferFunctionPresets"));
+    QVERIFY(presets != nullptr && presets->count() >= 5);
+    presets->setCurrentIndex(presets->findText(QStringLiteral("CT bone")));
+    QVERIFY(window_->currentCase()->visualState.transferFunction == diaphane::TransferFunction::ctBone());
+    const QImage bone = renderedFrame(view_);
+    QVERIFY(bone != start);
+    // A hue drag: one entry, a new image.
+    auto* hue = window_->findChild<QSlider*>(QStringLiteral("hue"));
+    const int entries = history->count();
+    hue->setSliderDown(true);
+    for (const int value : {30, 60, 90}) hue->setValue(value);
+    hue->setSliderDown(false);
+    QCOMPARE(history->count(), entries + 1);
+    QCOMPARE(window_->currentCase()->visualState.colorAdjustment.hueDegrees, 90.0);
+    const QImage hued = renderedFrame(view_);
+    QVERIFY(hued != bone);
+    // The ROI fitted to the liver, clipping the meshes: the image changes outside the liver.
+    const int liver = segmentNamed(*window_->currentCase(), "Liver");
+    auto* segment = window_->findChild<QComboBox*>(QStringLiteral("roiSegment"));
+    segment->setCurrentIndex(segment->findText(QStringLiteral("Liver")));
+    window_->findChild<QPushButton*>(QStringLiteral("roiFitToSegment"))->click();
+    const diaphane::RegionOfInterest& roi = window_->currentCase()->visualState.roi;
+    QVERIFY(roi.enabled);
+    const diaphane::Bounds bounds = window_->currentCase()->segments[static_cast<std::size_t>(liver)].mesh->bounds();
+    QVERIFY(std::abs(roi.center.x - (bounds.min.x + bounds.max.x) / 2.0) < 1e-6);
+    QVERIFY(renderedFrame(view_) != hued);
+    // Undo all three: the first image again.
+    while (history->count() > 0 && history->canUndo()) history->undo();
+    QCOMPARE(renderedFrame(view_), start);
+  }
+
+  void theCrosshairIsLinkedAcrossTheViews() {
+    window_->setViewLayout(1);
+    QTest::qWait(50);
+    auto* axial = window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewAxial"));
+    auto* coronal = window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewCoronal"));
+    auto* sagittal = window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewSagittal"));
+    const glm::dvec3 before = window_->crosshair();
+    renderedFrame(view_);
+    QSignalSpy frames(view_, &RenderView::frameRendered);
+    // A click in the axial view moves the coronal and sagittal slices to that point.
+    const QPointF target = axial->toWidget(before) + QPointF(25.0, -15.0);
+    QTest::mouseClick(axial, Qt::LeftButton, {}, target.toPoint());
+    // The 3D frame did not change, so it is not rendered again (only its overlay moves).
+    QTest::qWait(300);
+    QCOMPARE(frames.count(), 0);
+    const glm::dvec3 clicked = window_->crosshair();
+    QVERIFY(glm::length(clicked - before) > 5.0);
+    QVERIFY(std::abs(clicked.z - before.z) < 1e-6);  // within the axial plane
+    QVERIFY(glm::length(coronal->crosshair() - clicked) < 1e-6);
+    QVERIFY(glm::length(sagittal->crosshair() - clicked) < 1e-6);
+    // The wheel in the coronal view moves the axial view's crosshair along y.
+    QWheelEvent wheel(QPointF(50, 50), coronal->mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(coronal, &wheel);
+    QVERIFY(std::abs(window_->crosshair().y - clicked.y) > 1.0);
+    QVERIFY(glm::length(axial->crosshair() - window_->crosshair()) < 1e-6);
+    // The 3D view draws the crosshair where the point projects.
+    const auto projected = view_->toWidget(window_->crosshair());
+    QVERIFY(projected.has_value());
+    auto* overlay = view_->findChild<diaphane::ui::CrosshairOverlay*>();
+    QVERIFY(overlay != nullptr && !overlay->arms().empty());
+    QVERIFY(std::abs(overlay->arms().front().first.center().x() - projected->x()) < 1e-6);
   }
 
   void layoutsShowTheSliceViews() {
