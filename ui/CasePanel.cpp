@@ -159,7 +159,7 @@ QSlider* CasePanel::makeOpacitySlider(int index) {
   slider->setObjectName(QStringLiteral("segmentOpacity%1").arg(index));
   slider->setRange(0, 100);
   slider->setToolTip(tr("Opacity of %1").arg(segmentName(index)));
-  connect(slider, &QSlider::sliderPressed, this, [this] { ++editSerial_; });
+  connect(slider, &QSlider::sliderPressed, this, [this] { editSerial_ = EditId::nextEditSerial(); });
   connect(slider, &QSlider::valueChanged, this, [this, index, slider](int value) {
     if (showing_ || case_ == nullptr) return;
     VisualState after = state_;
@@ -211,9 +211,11 @@ void CasePanel::onItemChanged(QTreeWidgetItem* item, int column) {
 
 void CasePanel::chooseColor(int index) {
   if (case_ == nullptr) return;
+  const Case* asked = case_;
   const glm::vec3 now = state_.segments[static_cast<std::size_t>(index)].color;
   const QColor chosen = QColorDialog::getColor(toQColor(now), this, tr("Colour of %1").arg(segmentName(index)));
-  if (!chosen.isValid()) return;
+  // The dialog runs its own event loop: a load may have replaced the case meanwhile.
+  if (!chosen.isValid() || case_ != asked || index >= static_cast<int>(state_.segments.size())) return;
   VisualState after = state_;
   after.segments[static_cast<std::size_t>(index)].color = {
       static_cast<float>(chosen.redF()), static_cast<float>(chosen.greenF()), static_cast<float>(chosen.blueF())};

@@ -24,4 +24,12 @@ enum : int {
   kGreyscaleOpacity,
 };
 
+// A new serial for the next continuous edit, from one counter for the whole process: panels are
+// rebuilt when the language changes, and a serial reused by a new panel would merge its first
+// drag into an old entry of the same kind.
+inline int nextEditSerial() {
+  static int serial = 0;
+  return ++serial;
+}
+
 }  // namespace diaphane::ui::EditId

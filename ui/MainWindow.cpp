@@ -143,10 +143,10 @@ void MainWindow::connectPanels() {
 void MainWindow::createMenus() {
   createFileMenu();
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  QAction* undo = undoStack_->createUndoAction(edit, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
   edit->addAction(undo);
-  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+  QAction* redo = undoStack_->createRedoAction(edit, tr("&Redo"));
   redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
   edit->addAction(redo);
   createViewMenu();
@@ -161,7 +161,7 @@ void MainWindow::createFileMenu() {
   recentMenu_->setObjectName(QStringLiteral("recentMenu"));
   connect(recentMenu_, &QMenu::aboutToShow, this, [this] { recentFiles_->fillMenu(recentMenu_); });
   file->addSeparator();
-  file->addAction(tr("&Save case"), QKeySequence::Save, this, &MainWindow::save);
+  file->addAction(tr("&Save case"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save case &as..."), QKeySequence::SaveAs, this, [this] { saveCaseAs(); });
   file->addAction(tr("&Export image..."), QKeySequence(QStringLiteral("Ctrl+E")), this, &MainWindow::chooseExport);
   file->addSeparator();
@@ -170,7 +170,8 @@ void MainWindow::createFileMenu() {
 
 void MainWindow::createViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  auto* layouts = new QActionGroup(this);
+  auto* layouts = new QActionGroup(view);  // dies with the menu when it is rebuilt
+  layoutActions_.clear();
   const std::array<QString, 3> layoutNames{tr("3D only"), tr("2 × 2"), tr("3D with three slices")};
   for (int i = 0; i < 3; ++i) {
     QAction* action = view->addAction(layoutNames[static_cast<std::size_t>(i)], this, [this, i] { setViewLayout(i); });
@@ -178,6 +179,7 @@ void MainWindow::createViewMenu() {
     action->setChecked(static_cast<int>(viewGrid_->layoutKind()) == i);
     action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(i + 1)));
     layouts->addAction(action);
+    layoutActions_.push_back(action);
   }
   view->addSeparator();
   QMenu* standard = view->addMenu(tr("Standard &views"));
@@ -195,7 +197,7 @@ void MainWindow::createViewMenu() {
   view->addSeparator();
   QMenu* language = view->addMenu(tr("&Language"));
   language->setObjectName(QStringLiteral("languageMenu"));
-  auto* languages = new QActionGroup(this);
+  auto* languages = new QActionGroup(language);
   QAction* system = language->addAction(tr("System language"), this, [this] { setLanguage(QString()); });
   system->setCheckable(true);
   system->setChecked(Language::saved().isEmpty());
@@ -217,6 +219,9 @@ void MainWindow::createHelpMenu() {
 
 void MainWindow::setViewLayout(int layout) {
   viewGrid_->setLayoutKind(static_cast<ViewGrid::Layout>(layout));
+  if (layout >= 0 && layout < static_cast<int>(layoutActions_.size())) {
+    layoutActions_[static_cast<std::size_t>(layout)]->setChecked(true);
+  }
 }
 
 void MainWindow::setLanguage(const QString& code) {
@@ -240,6 +245,8 @@ void MainWindow::retranslate() {
     removeDockWidget(dock);
     delete dock;
   }
+  // The menus own their actions and groups; deleting them leaves nothing connected behind.
+  qDeleteAll(menuBar()->findChildren<QMenu*>(Qt::FindDirectChildrenOnly));
   menuBar()->clear();
   createDocks();
   createMenus();
@@ -341,7 +348,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   const auto answer = QMessageBox::question(
       this, tr("Unsaved changes"), tr("The case has changes that are not saved. Save them first?"),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-  if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveCaseAs())) {
+  if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) {
     event->ignore();
     return;
   }
@@ -374,12 +381,12 @@ void MainWindow::chooseDicomFolder() {
   if (!folder.isEmpty()) openPaths({folder});
 }
 
-void MainWindow::save() {
-  if (casePath_.isEmpty()) {
-    saveCaseAs();
-    return;
-  }
-  if (!saveCaseTo(casePath_)) QMessageBox::warning(this, tr("Cannot save the case"), lastError_);
+// Saves to the case file it came from (or asks where); false when not saved.
+bool MainWindow::save() {
+  if (casePath_.isEmpty()) return saveCaseAs();
+  if (saveCaseTo(casePath_)) return true;
+  QMessageBox::warning(this, tr("Cannot save the case"), lastError_);
+  return false;
 }
 
 bool MainWindow::saveCaseAs() {
@@ -455,7 +462,7 @@ void MainWindow::openPaths(const QStringList& paths, bool quiet) {
     const auto answer = QMessageBox::question(
         this, tr("Unsaved changes"), tr("The open case has changes that are not saved. Save them first?"),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveCaseAs())) return;
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) return;
   }
   quiet_ = quiet;
   lastError_.clear();
@@ -518,6 +525,7 @@ void MainWindow::setCase(std::shared_ptr<Case> loadedCase) {
   renderView_->setCase(case_.get());
   showCaseInPanels();
   if (case_) setCrosshair(sliceViews_[0]->crosshair());
+  selectSegment(-1);
   updateTitle();
 }
 

@@ -80,7 +80,7 @@ class MainWindow : public QMainWindow {
   void showCaseInPanels();
   void chooseFiles();
   void chooseDicomFolder();
-  void save();
+  bool save();
   bool saveCaseAs();
   void chooseExport();
   void onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings);
@@ -111,6 +111,7 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack_ = nullptr;
   RecentFiles* recentFiles_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  std::vector<QAction*> layoutActions_;  // in ViewGrid::Layout order
   QLabel* frameLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;
   CaseLoadTask* task_ = nullptr;

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <array>
 
 #include "EditId.h"
@@ -82,7 +83,8 @@ void RenderPanel::buildQualityControls() {
   step_->setSingleStep(0.05);
   step_->setSuffix(tr(" mm"));
   const QSettings settings;
-  quality_->setCurrentIndex(settings.value(QStringLiteral("render/quality"), 1).toInt());
+  // A settings file edited by hand may hold anything.
+  quality_->setCurrentIndex(std::clamp(settings.value(QStringLiteral("render/quality"), 1).toInt(), 0, kCustomQuality));
   step_->setValue(settings.value(QStringLiteral("render/stepMm"), automaticStep_).toDouble());
   step_->setEnabled(quality_->currentIndex() == kCustomQuality);
   connect(quality_, &QComboBox::currentIndexChanged, this, &RenderPanel::applyQuality);

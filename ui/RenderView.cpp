@@ -264,7 +264,6 @@ void RenderView::mousePressEvent(QMouseEvent* event) {
   dragFrom_ = event->position().toPoint();
   pressedAt_ = *dragFrom_;
   dragged_ = false;
-  followsDefault_ = false;
 }
 
 void RenderView::mouseMoveEvent(QMouseEvent* event) {
@@ -272,6 +271,7 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
   const QPoint now = event->position().toPoint();
   if (!dragged_ && (now - pressedAt_).manhattanLength() <= kClickTolerancePixels) return;
   dragged_ = true;
+  followsDefault_ = false;  // from now on the view is the user's, not the default framing
   if (drag_ == Drag::Orbit) orbit(now - *dragFrom_);
   else pan(now - *dragFrom_);
   dragFrom_ = now;
@@ -288,7 +288,7 @@ void RenderView::mouseReleaseEvent(QMouseEvent* event) {
   update();  // the full-resolution frame
   const bool orbiting = drag_ == Drag::Orbit;
   emit cameraEdited(camera_, orbiting ? tr("Rotate view") : tr("Pan view"),
-                    orbiting ? EditId::kCameraOrbit : EditId::kCameraPan, ++editSerial_);
+                    orbiting ? EditId::kCameraOrbit : EditId::kCameraPan, EditId::nextEditSerial());
 }
 
 void RenderView::finishClick(QMouseEvent* event) {
@@ -315,7 +315,7 @@ void RenderView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0.0) return;
   // A run of wheel steps (none more than kWheelRunMs apart) is one history entry.
-  if (!wheelTimer_.isActive()) ++editSerial_;
+  if (!wheelTimer_.isActive()) editSerial_ = EditId::nextEditSerial();
   wheelTimer_.start();
   followsDefault_ = false;
   const glm::dvec3 offset = camera_.position - camera_.focalPoint;

@@ -20,13 +20,6 @@ constexpr double kHandleRadius = 4.0;   // px, drawn
 constexpr double kHandleReach = 7.0;    // px, where a press still grabs a handle
 constexpr int kMaxSlicePixels = 2048;   // per side: finer sampling would not show anyway
 
-// Serials are shared by all slice views, so a drag in one view never merges with the previous
-// drag in another.
-int nextEditSerial() {
-  static int serial = 0;
-  return ++serial;
-}
-
 int dominantAxis(const glm::dvec3& v) {
   const glm::dvec3 a = glm::abs(v);
   if (a.x >= a.y && a.x >= a.z) return 0;
@@ -89,7 +82,7 @@ void SliceView::setCase(const Case* shownCase) {
     const Bounds scene = case_->sceneBounds();
     crosshair_ = (scene.min + scene.max) * 0.5;
   }
-  plane_.passThrough(crosshair_);
+  placePlane();
   updateFit();
   update();
 }
@@ -129,8 +122,16 @@ void SliceView::updateFit() {
 
 void SliceView::setCrosshair(const glm::dvec3& patient) {
   crosshair_ = patient;
-  plane_.passThrough(patient);
+  placePlane();
   update();
+}
+
+// The plane goes through the crosshair, moved to the nearest voxel plane inside the volume: what
+// is drawn is then one slice of the data (not a blend of two), the one the overlay names, even
+// when the crosshair lies between voxel planes or outside the volume.
+void SliceView::placePlane() {
+  plane_.passThrough(crosshair_);
+  if (range_.count > 0) plane_.setPosition(range_.positionOf(range_.indexOf(plane_.position())));
 }
 
 void SliceView::setSelectedSegment(int index) {
@@ -152,7 +153,7 @@ void SliceView::moveAlongNormal(double distance) {
   const double moved = target - plane_.position();
   if (std::abs(moved) < 1e-9) return;
   crosshair_ += plane_.normal() * moved;
-  plane_.passThrough(crosshair_);
+  placePlane();
   update();
   emit crosshairChanged(crosshair_);
 }
@@ -366,7 +367,7 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
       drag_ = Drag::Roi;
       handle_ = *handle;
       roiAtPress_ = case_->visualState.roi;
-      editSerial_ = nextEditSerial();
+      editSerial_ = EditId::nextEditSerial();
       return;
     }
     drag_ = Drag::Crosshair;
@@ -375,7 +376,7 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
   } else if (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton) {
     drag_ = Drag::Window;
     windowAtPress_ = case_->visualState.windowing;
-    editSerial_ = nextEditSerial();
+    editSerial_ = EditId::nextEditSerial();
   }
 }
 

@@ -88,6 +88,7 @@ class SliceView : public QWidget {
   enum class Drag { None, Crosshair, Window, Roi };
 
   void computeRange();
+  void placePlane();
   void updateFit();
   void moveAlongNormal(double distance);
   void ensureSlice();

@@ -143,7 +143,7 @@ void TransferFunctionEditor::mousePressEvent(QMouseEvent* event) {
   }
   selected_ = hit;
   dragged_ = hit;
-  ++serial_;  // a new drag is a new history entry
+  serial_ = EditId::nextEditSerial();  // a new drag is a new history entry
   update();
 }
 
@@ -221,7 +221,7 @@ void TransferFunctionEditor::setPointColor(int index, const QColor& color) {
   if (recoloured == rgba) return;
   rgba = recoloured;
   selected_ = index;
-  ++serial_;  // each colour choice is its own history entry
+  serial_ = EditId::nextEditSerial();  // each colour choice is its own history entry
   emitEdit(tr("Transfer function point colour"), EditId::kTransferPointColor);
 }
 

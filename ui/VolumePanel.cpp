@@ -124,21 +124,24 @@ QGroupBox* VolumePanel::buildWindowSection() {
   connect(windowPresets_, &QComboBox::activated, this, &VolumePanel::applyWindowPreset);
   level_ = makeSlider(QStringLiteral("windowLevel"), -1024, 3071, box);
   width_ = makeSlider(QStringLiteral("windowWidth"), 1, 4000, box);
-  levelBox_ = makeHuSpinBox(QStringLiteral("windowLevelValue"), -1024, 3071, box);
-  widthBox_ = makeHuSpinBox(QStringLiteral("windowWidthValue"), 1, 4000, box);
+  // The fields take any window a case can hold (a drag in a slice view, an MR case); the sliders
+  // cover the usual CT range.
+  levelBox_ = makeHuSpinBox(QStringLiteral("windowLevelValue"), -32768, 32767, box);
+  widthBox_ = makeHuSpinBox(QStringLiteral("windowWidthValue"), 1, 65535, box);
   trackSliderDrags(level_);
   trackSliderDrags(width_);
   const auto onLevel = [this](int value, bool fromSlider) {
     if (showing_) return;
     state_.windowing.level = value;
     showState(state_);
-    emitEdit(tr("Window level"), fromSlider ? EditId::kWindowLevel : EditId::kNone);
+    // Only a drag merges: a click on the groove or an arrow key is an entry of its own.
+    emitEdit(tr("Window level"), fromSlider && level_->isSliderDown() ? EditId::kWindowLevel : EditId::kNone);
   };
   const auto onWidth = [this](int value, bool fromSlider) {
     if (showing_) return;
     state_.windowing.width = value;
     showState(state_);
-    emitEdit(tr("Window width"), fromSlider ? EditId::kWindowWidth : EditId::kNone);
+    emitEdit(tr("Window width"), fromSlider && width_->isSliderDown() ? EditId::kWindowWidth : EditId::kNone);
   };
   connect(level_, &QSlider::valueChanged, this, [onLevel](int value) { onLevel(value, true); });
   connect(levelBox_, &QSpinBox::valueChanged, this, [onLevel](int value) { onLevel(value, false); });
@@ -482,7 +485,9 @@ void VolumePanel::connectValueControl(const ValueControl& control, const QString
     set(state_, value);
     const int serial = serialFor(source);
     showState(state_);
-    emit edited(state_, description, editId, serial);
+    // A slider step that is not a drag (groove click, arrow key, wheel) merges with nothing.
+    const auto* slider = qobject_cast<const QSlider*>(source);
+    emit edited(state_, description, slider != nullptr && !slider->isSliderDown() ? EditId::kNone : editId, serial);
   };
   connect(control.slider, &QSlider::valueChanged, this,
           [apply, slider = control.slider, scale = control.scale](int value) { apply(value / scale, slider); });
@@ -493,7 +498,7 @@ void VolumePanel::connectValueControl(const ValueControl& control, const QString
 // A slider drag is one history entry: each press starts a new one.
 void VolumePanel::trackSliderDrags(QSlider* slider) {
   connect(slider, &QSlider::sliderPressed, this, [this, slider] {
-    ++editSerial_;
+    editSerial_ = EditId::nextEditSerial();
     lastSource_ = slider;
   });
 }
@@ -513,7 +518,7 @@ void VolumePanel::showValue(QDoubleSpinBox* box, double value) {
 
 int VolumePanel::serialFor(QObject* source) {
   if (source != lastSource_) {
-    ++editSerial_;
+    editSerial_ = EditId::nextEditSerial();
     lastSource_ = source;
   }
   return editSerial_;

@@ -195,6 +195,27 @@ double ReferenceRenderer::defaultStepMm(const Volume* volume) {
   return smallestSpacing(volume) / 2.0;
 }
 
+std::vector<glm::dvec3> ReferenceRenderer::renderPixels(const VisualState& state, const glm::dmat4& view,
+                                                       const glm::dmat4& projection, glm::ivec2 size,
+                                                       const ReferenceSettings& settings,
+                                                       const std::vector<glm::ivec2>& pixels) const {
+  std::vector<glm::dvec3> colors(pixels.size(), glm::dvec3(0.0));
+  const PixelTracer tracer(*this, state, glm::inverse(projection * view), size, settings);
+  const unsigned threads = settings.threads > 0 ? settings.threads
+                                                : std::max(1U, std::thread::hardware_concurrency());
+  std::vector<std::thread> workers;
+  for (unsigned worker = 0; worker < threads; ++worker) {
+    workers.emplace_back([&, worker] {
+      std::uint32_t fragments = 0;
+      for (std::size_t i = worker; i < pixels.size(); i += threads) {
+        colors[i] = tracer.trace(pixels[i].x, pixels[i].y, fragments);
+      }
+    });
+  }
+  for (std::thread& worker : workers) worker.join();
+  return colors;
+}
+
 ReferenceImage ReferenceRenderer::render(const VisualState& state, const glm::dmat4& view,
                                          const glm::dmat4& projection, glm::ivec2 size,
                                          const ReferenceSettings& settings) const {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
+#include <vector>
 
 #include "model/Case.h"
 #include "reference/ReferenceImage.h"
@@ -38,6 +39,14 @@ class ReferenceRenderer {
   [[nodiscard]] ReferenceImage render(const VisualState& state, const glm::dmat4& view,
                                       const glm::dmat4& projection, glm::ivec2 size,
                                       const ReferenceSettings& settings) const;
+
+  // The colours of some pixels only (x, y from the bottom-left), as render() would give them,
+  // for large images where the whole reference would take too long: a random subset of pixels
+  // estimates the error. Not for the depth-complexity mode, whose colours depend on every pixel.
+  [[nodiscard]] std::vector<glm::dvec3> renderPixels(const VisualState& state, const glm::dmat4& view,
+                                                     const glm::dmat4& projection, glm::ivec2 size,
+                                                     const ReferenceSettings& settings,
+                                                     const std::vector<glm::ivec2>& pixels) const;
 
   // 1/8 of the smallest voxel spacing (1/8 mm without a volume).
   [[nodiscard]] static double fineStepMm(const Volume* volume);

@@ -211,6 +211,7 @@ class SliceViewTest : public QObject {
       std::vector<glm::dvec3> moves;
       connect(view.get(), &SliceView::crosshairChanged, this, [&moves](const glm::dvec3& p) { moves.push_back(p); });
       const glm::dvec3 before = view->crosshair();
+      const double planeBefore = view->plane().position();
       const QPoint at(150, 110);
       const glm::dvec3 expected = view->toPatient(QPointF(at));
       QTest::mouseClick(view.get(), Qt::LeftButton, {}, at);
@@ -218,8 +219,11 @@ class SliceViewTest : public QObject {
       QVERIFY(glm::length(moves[0] - expected) < 1e-9);
       QVERIFY(glm::length(view->crosshair() - expected) < 1e-9);
       QVERIFY(glm::length(expected - before) > 1.0);
-      // The slice stays where it was: the point moved within the plane.
-      QCOMPARE(view->plane().signedDistance(before), 0.0);
+      // The slice stays where it was: the point moved within the plane (the voxel plane nearest
+      // the old crosshair, which the view shows).
+      QCOMPARE(view->plane().position(), planeBefore);
+      QVERIFY(std::abs(view->plane().signedDistance(before)) <= 0.5 * view->sliceStep() + 1e-9);
+      QCOMPARE(view->plane().signedDistance(expected) + 1.0, 1.0);
       const QPointF back = view->toWidget(expected);
       QVERIFY(std::abs(back.x() - at.x()) < 1e-9 && std::abs(back.y() - at.y()) < 1e-9);
       view->disconnect(this);

@@ -311,7 +311,8 @@ class WorkstationTest : public QObject {
     QCOMPARE(frames.count(), 0);
     const glm::dvec3 clicked = window_->crosshair();
     QVERIFY(glm::length(clicked - before) > 5.0);
-    QVERIFY(std::abs(clicked.z - before.z) < 1e-6);  // within the axial plane
+    QVERIFY(std::abs(axial->plane().signedDistance(clicked)) < 1e-6);  // on the axial plane shown
+    QVERIFY(std::abs(clicked.z - before.z) <= 0.5 * axial->sliceStep() + 1e-6);
     QVERIFY(glm::length(coronal->crosshair() - clicked) < 1e-6);
     QVERIFY(glm::length(sagittal->crosshair() - clicked) < 1e-6);
     // The wheel in the coronal view moves the axial view's crosshair along y.
