@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "FrameStatistics.h"
+#include "GlFrameTimer.h"
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
 #include "OffscreenGlContext.h"
@@ -59,7 +60,11 @@ using namespace diaphane;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::Configuration;
+using bench::millisecondsSince;
+using bench::TimedRun;
+using Summary = bench::TimingSummary;
 
 constexpr float kTranslucentOpacity = 0.4F;
 constexpr double kStepFactors[] = {2.0, 1.0, 0.5, 0.25};
@@ -123,25 +128,6 @@ Options parseOptions(int argc, char** argv) {
   return options;
 }
 
-struct Summary {
-  double median = 0.0;
-  double min = 0.0;
-  double max = 0.0;
-};
-
-Summary summarize(std::vector<double> values) {
-  if (values.empty()) return {};
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  const double median =
-      values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-  return {median, values.front(), values.back()};
-}
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 // Milliseconds with a precision that suits their size.
 std::string ms(double value) {
   const int decimals = value >= 100.0 ? 0 : value >= 10.0 ? 1 : 2;
@@ -160,134 +146,6 @@ std::string fixed(double value, int decimals) {
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
 }
-
-// One measured configuration of the GL renderer.
-struct TimedRun {
-  Summary wall;
-  Summary depth;
-  Summary list;
-  Summary resolve;
-  Summary gpuTotal;
-  render::FrameStatistics last;  // of the last timed frame (counts are the same every frame)
-  int maxAttempts = 0;
-  unsigned glErrors = 0;
-  std::vector<std::uint8_t> image;  // the last frame, RGBA8 top-down
-  int frameToFrameMaxAbs = 0;       // the first timed frame against the last: 0 if deterministic
-};
-
-// One configuration to time: which renderer (each keeps its own programs, node buffer and
-// classification table, so that switching between configurations costs nothing), the state and
-// the settings.
-struct Configuration {
-  std::size_t renderer = 0;
-  VisualState state;
-  render::RendererSettings settings;
-};
-
-class Bench {
- public:
-  Bench(const Case& shownCase, const Camera& camera)
-      : case_(shownCase), camera_(camera) {
-    if (!context_.isValid()) throw std::runtime_error(context_.error());
-    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_.context());
-    if (gl_ == nullptr) throw std::runtime_error("no OpenGL 4.5 core functions");
-    (void)renderer(0);
-  }
-  ~Bench() {
-    if (context_.isValid()) (void)context_.makeCurrent();
-    renderers_.clear();
-  }
-  Bench(const Bench&) = delete;
-  Bench& operator=(const Bench&) = delete;
-
-  // The context's limits: they hold the GL_RENDERER string.
-  [[nodiscard]] render::GlLimits limits() const { return context_.limits(); }
-  // The step of the default settings (half the smallest voxel spacing).
-  [[nodiscard]] double defaultStepMm() {
-    render::HybridRenderer& first = renderer(0);
-    const render::RendererSettings kept = first.settings();
-    first.setSettings({});
-    const double step = first.stepMm();
-    first.setSettings(kept);
-    return step;
-  }
-
-  [[nodiscard]] glm::dmat4 projection(glm::ivec2 size) const {
-    return camera_.projection(static_cast<double>(size.x) / size.y, case_.sceneBounds());
-  }
-
-  // Times the configurations interleaved, frame by frame in turn, so that they share whatever
-  // else the machine is doing: `warmup` untimed rounds, then `frames` timed ones.
-  std::vector<TimedRun> time(const std::vector<Configuration>& configurations, glm::ivec2 size,
-                             int warmup, int frames) {
-    struct Track {
-      std::unique_ptr<render::OffscreenFramebuffer> target;
-      std::vector<double> wall, depth, list, resolve, total;
-      std::vector<std::uint8_t> firstImage;
-      TimedRun run;
-    };
-    std::vector<Track> tracks(configurations.size());
-    for (Track& track : tracks) {
-      track.target = std::make_unique<render::OffscreenFramebuffer>(*gl_, size);
-    }
-    const glm::dmat4 view = camera_.view();
-    const glm::dmat4 projection = this->projection(size);
-    for (int frame = 0; frame < warmup + frames; ++frame) {
-      for (std::size_t i = 0; i < configurations.size(); ++i) {
-        const Configuration& configuration = configurations[i];
-        Track& track = tracks[i];
-        render::HybridRenderer& chosen = renderer(configuration.renderer);
-        chosen.setSettings(configuration.settings);
-        gl_->glFinish();
-        const Clock::time_point start = Clock::now();
-        chosen.render(configuration.state, view, projection, track.target->id(), size);
-        gl_->glFinish();
-        const double elapsed = millisecondsSince(start);
-        const render::FrameStatistics& statistics = chosen.statistics();
-        track.run.glErrors += statistics.glErrors;
-        if (frame < warmup) continue;
-        track.wall.push_back(elapsed);
-        track.depth.push_back(statistics.depthPassMs);
-        track.list.push_back(statistics.listPassMs);
-        track.resolve.push_back(statistics.resolvePassMs);
-        track.total.push_back(statistics.totalGpuMs);
-        track.run.maxAttempts = std::max(track.run.maxAttempts, statistics.attempts);
-        track.run.last = statistics;
-        if (frame == warmup) track.firstImage = track.target->readRgba8TopDown();  // not timed
-      }
-    }
-    std::vector<TimedRun> runs;
-    for (Track& track : tracks) {
-      TimedRun& run = track.run;
-      run.wall = summarize(track.wall);
-      run.depth = summarize(track.depth);
-      run.list = summarize(track.list);
-      run.resolve = summarize(track.resolve);
-      run.gpuTotal = summarize(track.total);
-      run.image = track.target->readRgba8TopDown();
-      run.frameToFrameMaxAbs =
-          reference::ImageDifference::between(track.firstImage, run.image).maxAbs;
-      runs.push_back(std::move(run));
-    }
-    return runs;
-  }
-
- private:
-  render::HybridRenderer& renderer(std::size_t index) {
-    while (renderers_.size() <= index) {
-      auto added = std::make_unique<render::HybridRenderer>();
-      if (!added->setCase(case_)) throw std::runtime_error(added->sceneError());
-      renderers_.push_back(std::move(added));
-    }
-    return *renderers_[index];
-  }
-
-  const Case& case_;
-  Camera camera_;
-  render::OffscreenGlContext context_;
-  QOpenGLFunctions_4_5_Core* gl_ = nullptr;
-  std::vector<std::unique_ptr<render::HybridRenderer>> renderers_;
-};
 
 // Every row of every table, for --csv. Empty fields where a column does not apply.
 class CsvWriter {
@@ -452,13 +310,15 @@ void keepDifference(const Options& options, const std::string& name, glm::ivec2 
   keepImage(options, name, size, difference);
 }
 
+Camera anteriorCamera(const Case& shownCase) { return *Camera::named("anterior", shownCase.sceneBounds()); }
+
 struct ModeRow {
   const char* name;
   RenderMode mode;
   float opacity;  // every segment's opacity; < 0: the case's own
 };
 
-void printTiming(Bench& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
+void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
   const ModeRow rows[] = {
       {"meshes", RenderMode::MeshesOnly, -1.0F},
       {"hybrid", RenderMode::Hybrid, -1.0F},
@@ -491,7 +351,7 @@ void printTiming(Bench& bench, const Case& shownCase, const Options& options, Cs
   }
   const double step = bench.defaultStepMm();
   const std::vector<TimedRun> runs =
-      bench.time(configurations, options.size, options.warmup, options.frames);
+      bench.time(configurations, options.size, {anteriorCamera(shownCase)}, options.warmup, options.frames);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     csv.timing("frame", rows[i].name, "corrected", step, 0.5, options.size, options.frames,
                runs[i]);
@@ -519,7 +379,7 @@ void printTiming(Bench& bench, const Case& shownCase, const Options& options, Cs
   }
 }
 
-void printError(Bench& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
+void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
   const Volume* volume = shownCase.volume.get();
   const glm::dvec3 spacing = volume->spacing();
   const double smallest = std::min({spacing.x, spacing.y, spacing.z});
@@ -529,7 +389,7 @@ void printError(Bench& bench, const Case& shownCase, const Options& options, Csv
   for (SegmentAppearance& look : state.segments) look.opacity = kTranslucentOpacity;
   const Camera camera = *Camera::named("anterior", shownCase.sceneBounds());
   const glm::dmat4 view = camera.view();
-  const glm::dmat4 projection = bench.projection(size);
+  const glm::dmat4 projection = bench.projection(camera, size);
 
   const reference::ReferenceRenderer reference(shownCase);
   reference::ReferenceSettings fine;
@@ -560,7 +420,7 @@ void printError(Bench& bench, const Case& shownCase, const Options& options, Csv
       configurations.push_back(std::move(configuration));
     }
   }
-  std::vector<TimedRun> runs = bench.time(configurations, size, options.warmup, options.frames);
+  std::vector<TimedRun> runs = bench.time(configurations, size, {camera}, options.warmup, options.frames);
   std::vector<Measured> corrected;
   std::vector<Measured> paper;
   for (std::size_t i = 0; i < configurations.size(); ++i) {
@@ -666,8 +526,7 @@ int run(const Options& options) {
   Diagnostics diagnostics;
   Case shownCase = CaseLoader::open({options.casePath}, diagnostics);
   shownCase.syncAppearances();
-  const std::optional<Camera> camera = Camera::named("anterior", shownCase.sceneBounds());
-  Bench bench(shownCase, *camera);
+  bench::GlFrameTimer bench(shownCase);
   const render::GlLimits limits = bench.limits();
 
   std::size_t triangles = 0;

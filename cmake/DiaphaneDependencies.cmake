@@ -8,8 +8,10 @@ find_package(DCMTK REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OPENJPEG REQUIRED IMPORTED_TARGET libopenjp2)
 find_package(assimp REQUIRED)
-# File I/O modules for core. CommonSystem must be named for Debian's VTK to link.
+# File I/O modules for core; the rendering modules are for bench/ only (the VTK peer of the
+# render benchmark), never for core or render. CommonSystem must be named for Debian's VTK to link.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonSystem CommonExecutionModel
-  IOGeometry IOPLY IOLegacy IOXML FiltersCore)
+  IOGeometry IOPLY IOLegacy IOXML FiltersCore
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test LinguistTools)

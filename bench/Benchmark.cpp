@@ -1,0 +1,303 @@
+// diaphane-bench: run time against error, side by side with the peers, in one run.
+//
+// For each scene (SceneLibrary), size and step (a number of samples across the scene box's
+// diagonal), each method renders the same frames over a short orbit of the scene's camera:
+// - diaphane: the hybrid renderer (corrected resolve), jitter on;
+// - paper: the paper's Algorithm 2 as written (RendererSettings::paperVariant);
+// - vtk-ddp-4, vtk-ddp-20: VTK 9.1's GPU ray caster with dual depth peeling, 4 and 20 peels.
+// Time is the median wall time per frame after warm-up (and the GL timer's for ours); error is
+// measured on the first camera against the fine CPU reference (1/8 voxel, no jitter), on every
+// pixel or a seeded random subset (--reference-pixels). Writes results.json, results.csv,
+// results.md and one plot per scene (plots/<scene>.png) to --out, and prints the Markdown.
+//
+// Usage: diaphane-bench [--quick] [--out DIR] [--scenes a,b,...] [--sizes WxH,...]
+//                       [--samples N,...] [--frames N] [--warmup N] [--reference-pixels N]
+//                       [--no-vtk] [--case PATH] [--shared-data DIR]
+// Needs X for GL: QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1920x1080x24" build/bench/diaphane-bench
+#include <QDateTime>
+#include <QDir>
+#include <QGuiApplication>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "BenchRecord.h"
+#include "BenchScene.h"
+#include "ErrorTimePlot.h"
+#include "GlFrameTimer.h"
+#include "GoalSummary.h"
+#include "ReferenceSample.h"
+#include "ResultWriter.h"
+#include "SceneLibrary.h"
+#include "VtkPeerRenderer.h"
+#include "model/Diagnostic.h"
+#include "model/LoadError.h"
+#include "util/ImageSize.h"
+
+using namespace diaphane;
+using namespace diaphane::bench;
+
+namespace {
+
+struct Options {
+  bool quick = false;
+  bool vtk = true;
+  std::string out = "bench-results";
+  std::vector<std::string> scenes;  // empty: the default set of the mode
+  std::vector<glm::ivec2> sizes;
+  std::vector<int> samples;
+  int frames = 0;
+  int warmup = 0;
+  std::size_t referencePixels = 0;
+  std::string casePath = DIAPHANE_DEMO_CASE_DEFAULT;
+  std::string sharedData = DIAPHANE_SHARED_DATA_DEFAULT;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+int positive(const std::string& text) {
+  const int value = std::atoi(text.c_str());
+  if (value <= 0) throw UsageError("not a positive number: " + text);
+  return value;
+}
+
+// --quick: two scenes, one size, three steps, in a few minutes on a 2-core llvmpipe machine.
+void applyDefaults(Options& options) {
+  if (options.scenes.empty()) {
+    options.scenes = options.quick ? std::vector<std::string>{"demo", "analytic-nested-spheres"}
+                                   : std::vector<std::string>{"demo", "philips-nested", "paper-case-1", "paper-case-2",
+                                                              "analytic-nested-spheres", "analytic-crossing-bars",
+                                                              "analytic-slab"};
+  }
+  if (options.sizes.empty()) {
+    options.sizes = options.quick ? std::vector<glm::ivec2>{{320, 180}}
+                                  : std::vector<glm::ivec2>{{320, 180}, {640, 360}, {1280, 720}};
+  }
+  if (options.samples.empty()) {
+    options.samples = options.quick ? std::vector<int>{64, 256, 1024} : std::vector<int>{64, 128, 256, 512, 1024, 2048};
+  }
+  if (options.frames == 0) options.frames = options.quick ? 5 : 10;
+  if (options.warmup == 0) options.warmup = options.quick ? 2 : 3;
+  if (options.referencePixels == 0) options.referencePixels = options.quick ? 6000 : 20000;
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(argument + " needs a value");
+      return argv[++i];
+    };
+    if (argument == "--quick") options.quick = true;
+    else if (argument == "--no-vtk") options.vtk = false;
+    else if (argument == "--out") options.out = value();
+    else if (argument == "--scenes") options.scenes = splitList(value());
+    else if (argument == "--sizes") {
+      for (const std::string& size : splitList(value())) {
+        const auto parsed = parseImageSize(size);
+        if (!parsed) throw UsageError("not a size WxH: " + size);
+        options.sizes.push_back(*parsed);
+      }
+    } else if (argument == "--samples") {
+      for (const std::string& count : splitList(value())) options.samples.push_back(positive(count));
+    } else if (argument == "--frames") options.frames = positive(value());
+    else if (argument == "--warmup") options.warmup = positive(value());
+    else if (argument == "--reference-pixels") options.referencePixels = static_cast<std::size_t>(positive(value()));
+    else if (argument == "--case") options.casePath = value();
+    else if (argument == "--shared-data") options.sharedData = value();
+    else throw UsageError("unknown option " + argument);
+  }
+  applyDefaults(options);
+  return options;
+}
+
+std::optional<BenchScene> loadScene(const std::string& name, const Options& options) {
+  if (name == "demo") return SceneLibrary::demo(options.casePath);
+  if (name == "philips-nested") return SceneLibrary::philipsNested(options.sharedData);
+  if (name == "paper-case-1") return SceneLibrary::paperCase(1);
+  if (name == "paper-case-2") return SceneLibrary::paperCase(2);
+  for (BenchScene& scene : SceneLibrary::analytic()) {
+    if (scene.name == name) return std::move(scene);
+  }
+  throw UsageError("unknown scene " + name);
+}
+
+// The first camera, then ±5° and ±10° about the view-up axis through the focal point: the same
+// path for every method.
+std::vector<Camera> orbitPath(const Camera& start) {
+  std::vector<Camera> path;
+  for (const double degrees : {0.0, 5.0, 10.0, -5.0, -10.0}) {
+    Camera camera = start;
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(start.viewUp));
+    camera.position = start.focalPoint + glm::dvec3(turn * glm::dvec4(start.position - start.focalPoint, 0.0));
+    path.push_back(camera);
+  }
+  return path;
+}
+
+double diagonalMm(const Case& sceneCase) {
+  const Bounds box = sceneCase.sceneBounds();
+  return glm::length(box.max - box.min);
+}
+
+BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::ivec2 size, double stepMm, int samples,
+                     const reference::ImageDifference& error, std::size_t referencePixels) {
+  BenchRecord record;
+  record.scene = scene.name;
+  record.method = method;
+  record.width = size.x;
+  record.height = size.y;
+  record.stepMm = stepMm;
+  record.samples = samples;
+  record.rmseLsb = error.rmse;
+  record.psnrDb = error.psnr;
+  record.maxLsb = error.maxAbs;
+  record.p999Lsb = error.percentile999;
+  record.over1Percent = 100.0 * error.fractionOver1;
+  record.referencePixels = referencePixels;
+  return record;
+}
+
+// Ours and the paper's variant, all steps interleaved frame by frame (one renderer each).
+void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& options, glm::ivec2 size,
+                 const std::vector<Camera>& path, const ReferenceSample& reference, std::vector<BenchRecord>& records) {
+  std::vector<Configuration> configurations;
+  const double diagonal = diagonalMm(*scene.sceneCase);
+  for (const bool paper : {false, true}) {
+    for (const int samples : options.samples) {
+      Configuration configuration;
+      configuration.renderer = paper ? 1 : 0;
+      configuration.state = scene.sceneCase->visualState;
+      configuration.settings.stepMm = diagonal / samples;
+      configuration.settings.paperVariant = paper;
+      configurations.push_back(configuration);
+    }
+  }
+  const std::vector<TimedRun> runs = timer.time(configurations, size, path, options.warmup, options.frames);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const int samples = options.samples[i % options.samples.size()];
+    BenchRecord record = recordOf(scene, configurations[i].settings.paperVariant ? "paper" : "diaphane", size,
+                                  configurations[i].settings.stepMm, samples, reference.errorOf(runs[i].image),
+                                  reference.pixelCount());
+    record.medianMs = runs[i].wall.median;
+    record.gpuMs = runs[i].gpuTotal.median;
+    record.nodeBytes = runs[i].last.nodeBytes;
+    record.textureBytes = runs[i].last.textureBytes;
+    records.push_back(record);
+  }
+}
+
+// VTK's depth peeling: each step timed over the same path (its wall time includes the read back).
+void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size, const std::vector<Camera>& path,
+                const ReferenceSample& reference, std::vector<BenchRecord>& records) {
+  const double diagonal = diagonalMm(*scene.sceneCase);
+  for (const int peels : {4, 20}) {
+    VtkPeerRenderer peer(*scene.sceneCase, peels);
+    for (const int samples : options.samples) {
+      const double step = diagonal / samples;
+      std::vector<double> times;
+      for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
+        const PeerFrame rendered =
+            peer.render(scene.sceneCase->visualState, path[static_cast<std::size_t>(frame) % path.size()], size, step);
+        if (frame >= options.warmup) times.push_back(rendered.wallMs);
+      }
+      // The error is measured on the path's first camera, as for ours.
+      const PeerFrame first = peer.render(scene.sceneCase->visualState, path.front(), size, step);
+      BenchRecord record = recordOf(scene, "vtk-ddp-" + std::to_string(peels), size, step, samples,
+                                    reference.errorOf(first.rgba8TopDown), reference.pixelCount());
+      record.medianMs = TimingSummary::of(times).median;
+      records.push_back(record);
+    }
+  }
+}
+
+void measureScene(const BenchScene& scene, const Options& options, std::vector<BenchRecord>& records) {
+  std::fprintf(stderr, "scene %s: %s\n", scene.name.c_str(), scene.description.c_str());
+  GlFrameTimer timer(*scene.sceneCase);
+  const std::vector<Camera> path = orbitPath(scene.camera);
+  for (const glm::ivec2 size : options.sizes) {
+    const ReferenceSample reference(*scene.sceneCase, scene.sceneCase->visualState, path.front(), size,
+                                    options.referencePixels);
+    std::fprintf(stderr, "  %dx%d: reference on %zu pixels in %.1f s\n", size.x, size.y, reference.pixelCount(),
+                 reference.milliseconds() / 1000.0);
+    measureOurs(timer, scene, options, size, path, reference, records);
+    if (options.vtk) measureVtk(scene, options, size, path, reference, records);
+  }
+}
+
+std::string cpuModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find_first_not_of(" \t", line.find(':') + 1));
+  }
+  return "unknown CPU";
+}
+
+int run(const Options& options) {
+  std::vector<BenchRecord> records;
+  MachineInfo machine;
+  machine.cpu = cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+  machine.date = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+  for (const std::string& name : options.scenes) {
+    const std::optional<BenchScene> scene = loadScene(name, options);
+    if (!scene) {
+      std::fprintf(stderr, "scene %s: skipped (no shared data)\n", name.c_str());
+      continue;
+    }
+    if (machine.gl.empty()) {
+      const render::GlLimits limits = GlFrameTimer(*scene->sceneCase).limits();
+      machine.gl = limits.renderer + " (" + limits.vendor + ", " + limits.version + ")";
+    }
+    measureScene(*scene, options, records);
+  }
+  QDir().mkpath(QString::fromStdString(options.out + "/plots"));
+  bool written = ResultWriter::writeJson(options.out + "/results.json", machine, records) &&
+                 ResultWriter::writeCsv(options.out + "/results.csv", records);
+  const std::string table = "# diaphane-bench\n\n- GL: " + machine.gl + "\n- CPU: " + machine.cpu + "\n- date: " +
+                            machine.date + "\n" + GoalSummary::markdown(records) + ResultWriter::markdown(records);
+  std::ofstream(options.out + "/results.md") << table;
+  std::printf("%s", table.c_str());
+  for (const std::string& name : options.scenes) {
+    (void)ErrorTimePlot::write(options.out + "/plots/" + name + ".png", name, records);
+  }
+  return written ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parseOptions(argc, argv);
+    QGuiApplication application(argc, argv);
+    return run(options);
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "diaphane-bench: %s\n", error.what());
+    return 2;
+  } catch (const LoadError& error) {
+    std::fprintf(stderr, "diaphane-bench: %s\n", describe(error.diagnostic()).c_str());
+    return 1;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "diaphane-bench: %s\n", error.what());
+    return 1;
+  }
+}

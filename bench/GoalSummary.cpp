@@ -1,0 +1,116 @@
+#include "GoalSummary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <tuple>
+
+namespace diaphane::bench {
+namespace {
+
+using Group = std::vector<const BenchRecord*>;
+
+std::vector<const BenchRecord*> ofMethod(const Group& group, const std::string& method) {
+  std::vector<const BenchRecord*> chosen;
+  for (const BenchRecord* r : group) {
+    if (r->method == method) chosen.push_back(r);
+  }
+  std::sort(chosen.begin(), chosen.end(), [](const BenchRecord* a, const BenchRecord* b) { return a->medianMs < b->medianMs; });
+  return chosen;
+}
+
+std::string fixed(double value, int decimals, const char* sign = "") {
+  char text[48];
+  std::snprintf(text, sizeof text, *sign == '+' ? "%+.*f" : "%.*f", decimals, value);
+  return text;
+}
+
+// Min and max over the VTK points of (VTK time / our fastest time at no more error).
+std::string speedAgainst(const Group& group, const std::string& peer) {
+  const auto ours = ofMethod(group, "diaphane");
+  double lowest = INFINITY;
+  double highest = 0.0;
+  int unmatched = 0;
+  for (const BenchRecord* theirs : ofMethod(group, peer)) {
+    const auto match = std::find_if(ours.begin(), ours.end(), [&](const BenchRecord* r) { return r->rmseLsb <= theirs->rmseLsb; });
+    if (match == ours.end()) {
+      ++unmatched;
+      continue;
+    }
+    const double ratio = theirs->medianMs / (*match)->medianMs;
+    lowest = std::min(lowest, ratio);
+    highest = std::max(highest, ratio);
+  }
+  if (!std::isfinite(lowest)) return unmatched > 0 ? "no point of ours as accurate" : "–";
+  std::string text = fixed(lowest, 1) + "× – " + fixed(highest, 1) + "×";
+  if (unmatched > 0) text += " (" + std::to_string(unmatched) + " more accurate than all of ours)";
+  return text;
+}
+
+// Paper PSNR at `ms`, interpolated in log time between its two neighbours.
+std::optional<double> paperPsnrAt(const std::vector<const BenchRecord*>& paper, double ms) {
+  for (std::size_t i = 1; i < paper.size(); ++i) {
+    const BenchRecord* a = paper[i - 1];
+    const BenchRecord* b = paper[i];
+    if (ms < a->medianMs || ms > b->medianMs || !std::isfinite(a->psnrDb) || !std::isfinite(b->psnrDb)) continue;
+    const double span = std::log(b->medianMs) - std::log(a->medianMs);
+    const double t = span > 0.0 ? (std::log(ms) - std::log(a->medianMs)) / span : 0.0;
+    return a->psnrDb + t * (b->psnrDb - a->psnrDb);
+  }
+  return std::nullopt;
+}
+
+std::string gainOverPaper(const Group& group) {
+  const auto paper = ofMethod(group, "paper");
+  double lowest = INFINITY;
+  double highest = -INFINITY;
+  for (const BenchRecord* ours : ofMethod(group, "diaphane")) {
+    const auto theirs = paperPsnrAt(paper, ours->medianMs);
+    if (!theirs || !std::isfinite(ours->psnrDb)) continue;
+    lowest = std::min(lowest, ours->psnrDb - *theirs);
+    highest = std::max(highest, ours->psnrDb - *theirs);
+  }
+  if (!std::isfinite(lowest)) return "times do not overlap";
+  return fixed(lowest, 1, "+") + " to " + fixed(highest, 1, "+") + " dB";
+}
+
+std::string order(const Group& group) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const BenchRecord* r : ofMethod(group, "diaphane")) {
+    if (r->rmseLsb <= 0.0) continue;
+    const double x = std::log(r->stepMm);
+    const double y = std::log(r->rmseLsb);
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+  }
+  if (n < 2 || n * sxx - sx * sx <= 0.0) return "–";
+  return fixed((n * sxy - sx * sy) / (n * sxx - sx * sx), 2);
+}
+
+}  // namespace
+
+std::string GoalSummary::markdown(const std::vector<BenchRecord>& records) {
+  std::map<std::tuple<std::string, int, int>, Group> groups;
+  std::vector<std::tuple<std::string, int, int>> order_;
+  for (const BenchRecord& r : records) {
+    const auto key = std::make_tuple(r.scene, r.width, r.height);
+    if (groups[key].empty()) order_.push_back(key);
+    groups[key].push_back(&r);
+  }
+  std::string text =
+      "\n## Goals\n\nSpeed-up: VTK's time over our fastest time at no more RMSE, over VTK's points (min – max). "
+      "Gain over the paper: our PSNR minus the paper variant's at our frame time. Order: slope of log RMSE "
+      "against log step (ours).\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at equal time | order |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const auto& key : order_) {
+    const Group& group = groups[key];
+    text += "| " + std::get<0>(key) + " | " + std::to_string(std::get<1>(key)) + "×" + std::to_string(std::get<2>(key)) +
+            " | " + speedAgainst(group, "vtk-ddp-4") + " | " + speedAgainst(group, "vtk-ddp-20") + " | " +
+            gainOverPaper(group) + " | " + order(group) + " |\n";
+  }
+  return text;
+}
+
+}  // namespace diaphane::bench
