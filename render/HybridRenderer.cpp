@@ -20,6 +20,10 @@ constexpr int kModeComposite = 0;
 constexpr int kModeMaximumIntensity = 1;
 constexpr int kModeDepthComplexity = 2;
 constexpr double kGrowth = 1.25;  // headroom when sizing the node buffer
+// How far the opaque depth pre-pass is pushed back (glPolygonOffset: times the depth slope, and
+// in units of the depth buffer's resolution at the triangle's depth).
+constexpr float kPrePassOffsetFactor = 1.0F;
+constexpr float kPrePassOffsetUnits = 4.0F;
 
 int shaderMode(RenderMode mode) {
   if (mode == RenderMode::MaximumIntensity) return kModeMaximumIntensity;
@@ -259,9 +263,17 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
   if (depthPrePass) {
     depthProgram_->use();
     gl_->glDepthFunc(GL_LESS);
+    // Window z cannot order surfaces closer than its resolution (with a 0.01 mm near plane,
+    // about 0.5 mm at 300 mm and 6 mm at a metre), and the list pass must never reject a
+    // fragment in front of an opaque surface; so the pre-pass depth is pushed back a few units.
+    // A fragment kept just behind an opaque surface costs a node and no colour: the resolve
+    // sorts by t, and the opaque one in front hides it exactly (alpha 255).
+    gl_->glEnable(GL_POLYGON_OFFSET_FILL);
+    gl_->glPolygonOffset(kPrePassOffsetFactor, kPrePassOffsetUnits);
     for (const std::size_t segment : drawn) {
       if (frame.state.segments[segment].opacity >= 1.0F) drawSegment(segment);
     }
+    gl_->glDisable(GL_POLYGON_OFFSET_FILL);
   }
   gl_->glQueryCounter(timers_[1], GL_TIMESTAMP);
   // Cleared as a colour attachment: llvmpipe orders such a clear with the draws that follow,

@@ -26,6 +26,8 @@ diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} ZLIB::ZLIB VTK::IOIm
 diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersCore
   VTK::CommonDataModel VTK::CommonSystem)
 diaphane_add_test_group(render diaphane_rendertestsupport)
+# Numerical stability under extreme inputs (issue 5), GL vs the CPU reference and closed forms.
+diaphane_add_test_group(stress diaphane_rendertestsupport)
 diaphane_add_test_group(ui diaphane_ui)
 # Command-line tests run the real executable.
 diaphane_add_test_group(app Qt6::Core Qt6::Gui)

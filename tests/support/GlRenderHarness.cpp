@@ -42,10 +42,16 @@ glm::dmat4 GlRenderHarness::projectionFor(const Camera& camera, glm::ivec2 size,
 
 GlFrame GlRenderHarness::render(const VisualState& state, const Camera& camera, glm::ivec2 size,
                                 const render::RendererSettings& settings) {
+  return render(state, camera.view(), projectionFor(camera, size, *case_), size, settings);
+}
+
+GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view,
+                                const glm::dmat4& projection, glm::ivec2 size,
+                                const render::RendererSettings& settings) {
   renderer_->setSettings(settings);
   auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
   render::OffscreenFramebuffer target(*gl, size);
-  renderer_->render(state, camera.view(), projectionFor(camera, size, *case_), target.id(), size);
+  renderer_->render(state, view, projection, target.id(), size);
   GlFrame frame;
   frame.size = size;
   frame.rgba = target.readRgba8TopDown();
@@ -58,6 +64,12 @@ double GlRenderHarness::stepMm() const { return renderer_->stepMm(); }
 reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
     const VisualState& state, const Camera& camera, glm::ivec2 size,
     const render::RendererSettings& settings) {
+  return referenceAtGpuSampling(state, camera.view(), projectionFor(camera, size, *case_), size, settings);
+}
+
+reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
+    const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection, glm::ivec2 size,
+    const render::RendererSettings& settings) {
   renderer_->setSettings(settings);
   reference::ReferenceSettings matched;
   matched.stepMm = renderer_->stepMm();
@@ -65,14 +77,22 @@ reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
   matched.jitterSeed = settings.jitterSeed;
   matched.quantizeFragments = true;
   const reference::ReferenceRenderer reference(*case_);
-  return reference.render(state, camera.view(), projectionFor(camera, size, *case_), size, matched);
+  return reference.render(state, view, projection, size, matched);
 }
 
 GlRenderHarness::ReferenceCheck GlRenderHarness::compareWithReference(
     const std::string& name, const VisualState& state, const Camera& camera, glm::ivec2 size,
     const render::RendererSettings& settings, int maxAbs, double within1) {
-  const GlFrame frame = render(state, camera, size, settings);
-  const auto expected = referenceAtGpuSampling(state, camera, size, settings).toRgba8TopDown();
+  return compareWithReference(name, state, camera.view(), projectionFor(camera, size, *case_), size,
+                              settings, maxAbs, within1);
+}
+
+GlRenderHarness::ReferenceCheck GlRenderHarness::compareWithReference(
+    const std::string& name, const VisualState& state, const glm::dmat4& view,
+    const glm::dmat4& projection, glm::ivec2 size, const render::RendererSettings& settings,
+    int maxAbs, double within1) {
+  const GlFrame frame = render(state, view, projection, size, settings);
+  const auto expected = referenceAtGpuSampling(state, view, projection, size, settings).toRgba8TopDown();
   ReferenceCheck check;
   const auto difference = compareAndKeep(name, frame, expected, check.passed, maxAbs, within1);
   check.summary = name + ": " + difference.summary();

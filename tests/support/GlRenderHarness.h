@@ -40,10 +40,17 @@ class GlRenderHarness {
   void setCase(const Case& scene);
   [[nodiscard]] GlFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size,
                                const render::RendererSettings& settings = {});
+  // The same with the matrices given, for cameras whose planes are not fitted to the scene.
+  [[nodiscard]] GlFrame render(const VisualState& state, const glm::dmat4& view,
+                               const glm::dmat4& projection, glm::ivec2 size,
+                               const render::RendererSettings& settings = {});
   // The reference at the GL renderer's sampling for `settings` (step, jitter, RGBA8 nodes).
   [[nodiscard]] reference::ReferenceImage referenceAtGpuSampling(
       const VisualState& state, const Camera& camera, glm::ivec2 size,
       const render::RendererSettings& settings = {});
+  [[nodiscard]] reference::ReferenceImage referenceAtGpuSampling(
+      const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+      glm::ivec2 size, const render::RendererSettings& settings = {});
   [[nodiscard]] double stepMm() const;
 
   struct ReferenceCheck {
@@ -55,6 +62,11 @@ class GlRenderHarness {
   // and at least `within1` of the pixels within 1 LSB. Keeps the images on failure.
   [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name, const VisualState& state,
                                                     const Camera& camera, glm::ivec2 size,
+                                                    const render::RendererSettings& settings = {},
+                                                    int maxAbs = 2, double within1 = 0.999);
+  [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name, const VisualState& state,
+                                                    const glm::dmat4& view, const glm::dmat4& projection,
+                                                    glm::ivec2 size,
                                                     const render::RendererSettings& settings = {},
                                                     int maxAbs = 2, double within1 = 0.999);
 
