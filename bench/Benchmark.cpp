@@ -28,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "BenchCommandLine.h"
 #include "BenchRecord.h"
 #include "BenchScene.h"
 #include "ErrorTimePlot.h"
@@ -60,11 +61,6 @@ struct Options {
   std::string sharedData = DIAPHANE_SHARED_DATA_DEFAULT;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream stream(text);
@@ -74,11 +70,7 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-int positive(const std::string& text) {
-  const int value = std::atoi(text.c_str());
-  if (value <= 0) throw UsageError("not a positive number: " + text);
-  return value;
-}
+int positive(const std::string& text) { return parseCount(text, 1, 1 << 24); }
 
 // --quick: two scenes, one size, three steps, in a few minutes on a 2-core llvmpipe machine.
 void applyDefaults(Options& options) {
@@ -114,9 +106,7 @@ Options parseOptions(int argc, char** argv) {
     else if (argument == "--scenes") options.scenes = splitList(value());
     else if (argument == "--sizes") {
       for (const std::string& size : splitList(value())) {
-        const auto parsed = parseImageSize(size);
-        if (!parsed) throw UsageError("not a size WxH: " + size);
-        options.sizes.push_back(*parsed);
+        options.sizes.push_back(parseSize(size));
       }
     } else if (argument == "--samples") {
       for (const std::string& count : splitList(value())) options.samples.push_back(positive(count));
@@ -245,18 +235,10 @@ void measureScene(const BenchScene& scene, const Options& options, std::vector<B
   }
 }
 
-std::string cpuModel() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find_first_not_of(" \t", line.find(':') + 1));
-  }
-  return "unknown CPU";
-}
-
 int run(const Options& options) {
   std::vector<BenchRecord> records;
   MachineInfo machine;
-  machine.cpu = cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+  machine.cpu = cpuDescription();
   machine.date = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
   for (const std::string& name : options.scenes) {
     const std::optional<BenchScene> scene = loadScene(name, options);
@@ -286,18 +268,9 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return guardedMain("diaphane-bench", [&] {
     const Options options = parseOptions(argc, argv);
     QGuiApplication application(argc, argv);
     return run(options);
-  } catch (const UsageError& error) {
-    std::fprintf(stderr, "diaphane-bench: %s\n", error.what());
-    return 2;
-  } catch (const LoadError& error) {
-    std::fprintf(stderr, "diaphane-bench: %s\n", describe(error.diagnostic()).c_str());
-    return 1;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "diaphane-bench: %s\n", error.what());
-    return 1;
-  }
+  });
 }

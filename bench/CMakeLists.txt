@@ -13,7 +13,7 @@ target_compile_definitions(diaphane_bench_dicom PRIVATE
 # the corrected and the paper's resolve against the CPU reference. Needs a GL 4.5 context (X).
 # Shared by the render benchmarks: interleaved GL frame timing.
 add_library(diaphane_benchsupport STATIC GlFrameTimer.cpp GlFrameTimer.h TimingSummary.cpp
-  TimingSummary.h)
+  TimingSummary.h BenchCommandLine.cpp BenchCommandLine.h UsageError.h)
 diaphane_set_warnings(diaphane_benchsupport)
 target_include_directories(diaphane_benchsupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(diaphane_benchsupport PUBLIC diaphane_render Qt6::Gui)
@@ -43,7 +43,7 @@ vtk_module_autoinit(TARGETS diaphane_vtk_peer
 add_executable(diaphane_bench_vtk_check VtkPeerCheck.cpp)
 set_target_properties(diaphane_bench_vtk_check PROPERTIES OUTPUT_NAME diaphane-bench-vtk-check)
 diaphane_set_warnings(diaphane_bench_vtk_check)
-target_link_libraries(diaphane_bench_vtk_check PRIVATE diaphane_vtk_peer Qt6::Gui)
+target_link_libraries(diaphane_bench_vtk_check PRIVATE diaphane_vtk_peer diaphane_benchsupport Qt6::Gui)
 target_compile_definitions(diaphane_bench_vtk_check PRIVATE
   DIAPHANE_DEMO_CASE_DEFAULT="${PROJECT_SOURCE_DIR}/data/demo/demo.diaphane.json")
 

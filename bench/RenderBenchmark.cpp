@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "FrameStatistics.h"
+#include "BenchCommandLine.h"
 #include "GlFrameTimer.h"
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
@@ -85,45 +86,25 @@ struct Options {
   bool error = true;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-glm::ivec2 parseSize(const std::string& text) {
-  const auto size = parseImageSize(text, 8192);
-  if (!size) throw UsageError("a size is WxH, e.g. 640x360");
-  return *size;
-}
-
-int parseCount(const std::string& text, int lowest) {
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (end == text.c_str() || *end != '\0' || value < lowest || value > 10000) {
-    throw UsageError("a count is a whole number from " + std::to_string(lowest) + " to 10000");
-  }
-  return static_cast<int>(value);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(argument + " needs a value");
+      if (i + 1 >= argc) throw bench::UsageError(argument + " needs a value");
       return argv[++i];
     };
     if (argument == "--case") options.casePath = value();
-    else if (argument == "--size") options.size = parseSize(value());
-    else if (argument == "--error-size") options.errorSize = parseSize(value());
-    else if (argument == "--frames") options.frames = parseCount(value(), 1);
-    else if (argument == "--warmup") options.warmup = parseCount(value(), 0);
+    else if (argument == "--size") options.size = bench::parseSize(value());
+    else if (argument == "--error-size") options.errorSize = bench::parseSize(value());
+    else if (argument == "--frames") options.frames = bench::parseCount(value(), 1, 10000);
+    else if (argument == "--warmup") options.warmup = bench::parseCount(value(), 0, 10000);
     else if (argument == "--csv") options.csvPath = value();
     else if (argument == "--images") options.imageFolder = value();
-    else if (argument == "--diagonal-band") options.diagonalBand = parseCount(value(), 0);
+    else if (argument == "--diagonal-band") options.diagonalBand = bench::parseCount(value(), 0, 10000);
     else if (argument == "--no-timing") options.timing = false;
     else if (argument == "--no-error") options.error = false;
-    else throw UsageError("unknown option " + argument);
+    else throw bench::UsageError("unknown option " + argument);
   }
   return options;
 }
@@ -239,18 +220,6 @@ class CsvWriter {
   }
   std::vector<Line> lines_;
 };
-
-std::string cpuModel() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const std::size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  }
-  return "unknown CPU";
-}
 
 // Writes a top-down RGBA8 image as PNG under --images, when given.
 void keepImage(const Options& options, const std::string& name, glm::ivec2 size,
@@ -534,8 +503,7 @@ int run(const Options& options) {
   std::printf("# diaphane-bench-render\n\n");
   std::printf("- GL: %s (%s, %s)\n", limits.renderer.c_str(), limits.vendor.c_str(),
               limits.version.c_str());
-  std::printf("- CPU: %s, %u hardware threads\n", cpuModel().c_str(),
-              std::thread::hardware_concurrency());
+  std::printf("- CPU: %s\n", bench::cpuDescription().c_str());
   std::printf("- case: %s (%s)", shownCase.name.c_str(), options.casePath.c_str());
   if (shownCase.volume) {
     const glm::ivec3 d = shownCase.volume->dimensions();
@@ -565,18 +533,9 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return bench::guardedMain("diaphane-bench-render", [&] {
     const Options options = parseOptions(argc, argv);
     QGuiApplication application(argc, argv);
     return run(options);
-  } catch (const UsageError& error) {
-    std::fprintf(stderr, "diaphane-bench-render: %s\n", error.what());
-    return 2;
-  } catch (const LoadError& error) {
-    std::fprintf(stderr, "diaphane-bench-render: %s\n", describe(error.diagnostic()).c_str());
-    return 1;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "diaphane-bench-render: %s\n", error.what());
-    return 1;
-  }
+  });
 }

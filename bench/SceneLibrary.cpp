@@ -106,7 +106,8 @@ BenchScene SceneLibrary::paperCase(int number) {
   sceneCase.volume = phantomVolume({512, 512, first ? 661 : 178}, {0.7, 0.7, first ? 0.5 : 1.25});
   addOrgans(sceneCase, first ? 13 : 20, sceneCase.sceneBounds());
   const std::string size = first ? "512x512x661, 13 spheres (266 k triangles)" : "512x512x178, 20 spheres (410 k triangles)";
-  return made(sceneCase.name, "generated at the paper's Case " + std::to_string(number) + " size: " + size,
+  std::string name = sceneCase.name;  // copied before the case is moved from
+  return made(std::move(name), "generated at the paper's Case " + std::to_string(number) + " size: " + size,
               std::move(sceneCase));
 }
 

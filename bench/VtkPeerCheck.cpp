@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchCommandLine.h"
 #include "VtkPeerRenderer.h"
 #include "io/CaseLoader.h"
 #include "model/Camera.h"
@@ -45,42 +46,28 @@ struct Options {
   std::string imageFolder;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-int parseCount(const std::string& text, int lowest) {
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (end == text.c_str() || *end != '\0' || value < lowest || value > 1000) {
-    throw UsageError("a count is a whole number from " + std::to_string(lowest) + " to 1000");
-  }
-  return static_cast<int>(value);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(argument + " needs a value");
+      if (i + 1 >= argc) throw bench::UsageError(argument + " needs a value");
       return argv[++i];
     };
     if (argument == "--case") {
       options.casePath = value();
     } else if (argument == "--size") {
       const auto size = parseImageSize(value(), 8192);
-      if (!size) throw UsageError("a size is WxH, e.g. 320x180");
+      if (!size) throw bench::UsageError("a size is WxH, e.g. 320x180");
       options.size = *size;
     } else if (argument == "--frames") {
-      options.frames = parseCount(value(), 1);
+      options.frames = bench::parseCount(value(), 1);
     } else if (argument == "--warmup") {
-      options.warmup = parseCount(value(), 0);
+      options.warmup = bench::parseCount(value(), 0);
     } else if (argument == "--images") {
       options.imageFolder = value();
     } else {
-      throw UsageError("unknown option " + argument);
+      throw bench::UsageError("unknown option " + argument);
     }
   }
   return options;
@@ -203,16 +190,5 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parseOptions(argc, argv));
-  } catch (const UsageError& error) {
-    std::fprintf(stderr, "diaphane-bench-vtk-check: %s\n", error.what());
-    return 2;
-  } catch (const LoadError& error) {
-    std::fprintf(stderr, "diaphane-bench-vtk-check: %s\n", describe(error.diagnostic()).c_str());
-    return 1;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "diaphane-bench-vtk-check: %s\n", error.what());
-    return 1;
-  }
+  return diaphane::bench::guardedMain("diaphane-bench-vtk-check", [&] { return run(parseOptions(argc, argv)); });
 }

@@ -1,6 +1,7 @@
 #include "reference/ReferenceRenderer.h"
 
 #include <algorithm>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -15,6 +16,14 @@
 
 namespace diaphane::reference {
 namespace {
+
+// Runs work(worker, threads) on `requested` threads (0: one per core) and waits for them all.
+void onThreads(unsigned requested, const std::function<void(unsigned, unsigned)>& work) {
+  const unsigned threads = requested > 0 ? requested : std::max(1U, std::thread::hardware_concurrency());
+  std::vector<std::thread> workers;
+  for (unsigned worker = 0; worker < threads; ++worker) workers.emplace_back(work, worker, threads);
+  for (std::thread& worker : workers) worker.join();
+}
 
 struct Fragment {
   double t = 0.0;
@@ -201,18 +210,12 @@ std::vector<glm::dvec3> ReferenceRenderer::renderPixels(const VisualState& state
                                                        const std::vector<glm::ivec2>& pixels) const {
   std::vector<glm::dvec3> colors(pixels.size(), glm::dvec3(0.0));
   const PixelTracer tracer(*this, state, glm::inverse(projection * view), size, settings);
-  const unsigned threads = settings.threads > 0 ? settings.threads
-                                                : std::max(1U, std::thread::hardware_concurrency());
-  std::vector<std::thread> workers;
-  for (unsigned worker = 0; worker < threads; ++worker) {
-    workers.emplace_back([&, worker] {
-      std::uint32_t fragments = 0;
-      for (std::size_t i = worker; i < pixels.size(); i += threads) {
-        colors[i] = tracer.trace(pixels[i].x, pixels[i].y, fragments);
-      }
-    });
-  }
-  for (std::thread& worker : workers) worker.join();
+  onThreads(settings.threads, [&](unsigned worker, unsigned threads) {
+    std::uint32_t fragments = 0;
+    for (std::size_t i = worker; i < pixels.size(); i += threads) {
+      colors[i] = tracer.trace(pixels[i].x, pixels[i].y, fragments);
+    }
+  });
   return colors;
 }
 
@@ -225,20 +228,14 @@ ReferenceImage ReferenceRenderer::render(const VisualState& state, const glm::dm
   image.color.assign(pixels, glm::dvec3(0.0));
   image.fragmentCounts.assign(pixels, 0);
   const PixelTracer tracer(*this, state, glm::inverse(projection * view), size, settings);
-  const unsigned threads = settings.threads > 0 ? settings.threads
-                                                : std::max(1U, std::thread::hardware_concurrency());
-  std::vector<std::thread> workers;
-  for (unsigned worker = 0; worker < threads; ++worker) {
-    workers.emplace_back([&, worker] {
-      for (int y = static_cast<int>(worker); y < size.y; y += static_cast<int>(threads)) {
-        for (int x = 0; x < size.x; ++x) {
-          const auto i = static_cast<std::size_t>(x + size.x * y);
-          image.color[i] = tracer.trace(x, y, image.fragmentCounts[i]);
-        }
+  onThreads(settings.threads, [&](unsigned worker, unsigned threads) {
+    for (int y = static_cast<int>(worker); y < size.y; y += static_cast<int>(threads)) {
+      for (int x = 0; x < size.x; ++x) {
+        const auto i = static_cast<std::size_t>(x + size.x * y);
+        image.color[i] = tracer.trace(x, y, image.fragmentCounts[i]);
       }
-    });
-  }
-  for (std::thread& worker : workers) worker.join();
+    }
+  });
   for (const std::uint32_t count : image.fragmentCounts) {
     image.maxFragmentCount = std::max(image.maxFragmentCount, count);
     image.totalFragments += count;

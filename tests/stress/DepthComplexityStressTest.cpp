@@ -52,8 +52,7 @@ class DepthComplexityStressTest : public QObject {
 
  private slots:
   void initTestCase() {
-    harness_ = std::make_unique<GlRenderHarness>();
-    if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
+    DIAPHANE_START_GL_HARNESS(harness_);
   }
 
   void layersMatchTheReference_data() {

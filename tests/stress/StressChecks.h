@@ -5,13 +5,22 @@
 // and a second frame that is bit-identical to the first (no flicker, nothing uninitialised).
 // A failing image comparison keeps the GL image, the expected one and a difference image under
 // <build>/test-output/ (GlRenderHarness::compareAndKeep).
+#include <QtTest>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "GlRenderHarness.h"
+
+// In initTestCase: makes the harness, or skips the whole suite on a machine without GL 4.5.
+#define DIAPHANE_START_GL_HARNESS(harness)                                            \
+  do {                                                                                \
+    (harness) = std::make_unique<diaphane::test::GlRenderHarness>();                  \
+    if (!(harness)->isValid()) QSKIP(("no usable GL 4.5: " + (harness)->error()).c_str()); \
+  } while (false)
 
 namespace diaphane::test::stress {
 

@@ -1,0 +1,20 @@
+#pragma once
+// What the benchmark programs share around their work: parsing counts and sizes (throwing
+// UsageError), naming the CPU, and a main() that reports errors the same way in each.
+#include <functional>
+#include <glm/glm.hpp>
+#include <string>
+
+#include "UsageError.h"
+
+namespace diaphane::bench {
+
+[[nodiscard]] int parseCount(const std::string& text, int lowest, int highest = 1000);
+[[nodiscard]] glm::ivec2 parseSize(const std::string& text);
+// The CPU's model name and its hardware threads.
+[[nodiscard]] std::string cpuDescription();
+// Runs `body`: a UsageError exits 2, a load error or any other exception exits 1, each printed
+// after the program's name.
+int guardedMain(const char* program, const std::function<int()>& body);
+
+}  // namespace diaphane::bench
