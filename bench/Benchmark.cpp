@@ -180,6 +180,7 @@ void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& op
       configuration.state = scene.sceneCase->visualState;
       configuration.settings.stepMm = diagonal / samples;
       configuration.settings.paperVariant = paper;
+      configuration.settings.reuseUnchangedFrames = false;  // every frame is rendered and timed
       configurations.push_back(configuration);
     }
   }

@@ -285,6 +285,9 @@ struct ModeRow {
   const char* name;
   RenderMode mode;
   float opacity;  // every segment's opacity; < 0: the case's own
+  bool reuse = false;  // RendererSettings::reuseUnchangedFrames: the same inputs every frame
+  bool transparentVolume = false;  // a transfer function at opacity 0 everywhere
+  bool skipTransparentVolume = true;
 };
 
 void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
@@ -296,6 +299,9 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       {"volume", RenderMode::VolumeOnly, -1.0F},
       {"mip", RenderMode::MaximumIntensity, -1.0F},
       {"depth-complexity", RenderMode::DepthComplexity, -1.0F},
+      {"hybrid, unchanged inputs (frame reused)", RenderMode::Hybrid, -1.0F, true},
+      {"hybrid, transparent TF, marched", RenderMode::Hybrid, -1.0F, false, true, false},
+      {"hybrid, transparent TF, not marched", RenderMode::Hybrid, -1.0F, false, true, true},
   };
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
@@ -315,6 +321,11 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
     configuration.state.renderMode = row.mode;
     if (row.opacity >= 0.0F) {
       for (SegmentAppearance& look : configuration.state.segments) look.opacity = row.opacity;
+    }
+    configuration.settings.reuseUnchangedFrames = row.reuse;
+    configuration.settings.skipTransparentVolume = row.skipTransparentVolume;
+    if (row.transparentVolume) {
+      for (TransferFunctionPoint& point : configuration.state.transferFunction.points) point.rgba.a = 0.0F;
     }
     configurations.push_back(std::move(configuration));
   }
@@ -386,6 +397,7 @@ void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options
       configuration.settings.stepMm = factor * smallest;
       configuration.settings.jitter = true;
       configuration.settings.paperVariant = paperVariant;
+      configuration.settings.reuseUnchangedFrames = false;
       configurations.push_back(std::move(configuration));
     }
   }

@@ -25,6 +25,10 @@ struct FrameStatistics {
   std::vector<std::size_t> omittedSegments;
   std::uint64_t fragmentsNeeded = 0;  // the counter of the first attempt
   unsigned glErrors = 0;
+  // The inputs equalled the previous frame's: its result was copied, no pass ran (the counts
+  // above are that frame's, the pass times 0).
+  bool reusedPreviousFrame = false;
+  bool volumeMarched = false;  // the resolve sampled the volume this frame
 };
 
 }  // namespace diaphane::render

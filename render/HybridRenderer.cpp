@@ -104,6 +104,7 @@ void HybridRenderer::queryLimits() {
 bool HybridRenderer::setCase(const Case& shownCase) {
   const bool ok = scene_->upload(shownCase, limits_.max3dTextureSize);
   previousFragments_ = 0;
+  lastFrame_.reset();  // a new case: nothing kept applies
   return ok;
 }
 
@@ -177,6 +178,11 @@ void HybridRenderer::updateClassification(const VisualState& state) {
   gl_->glTextureStorage1D(lut_, 1, GL_RGBA32F, lutEntries_);
   gl_->glTextureSubImage1D(lut_, 0, 0, lutEntries_, GL_RGBA, GL_FLOAT, table.entries().data());
   lutBytes_ = static_cast<std::uint64_t>(lutEntries_) * 16U;
+  // Outside the table a compositing sample is transparent too: with every entry transparent the
+  // volume adds nothing anywhere, and the march can be left out.
+  lutTransparent_ = table.purpose() == reference::LutPurpose::Compositing &&
+                    std::all_of(table.entries().begin(), table.entries().end(),
+                                [](const glm::vec4& entry) { return entry.a == 0.0F; });
   for (ShaderProgram* program : {resolveProgram_.get(), paperProgram_.get()}) {
     if (program == nullptr) continue;
     program->set("uLutFirstHu", static_cast<float>(table.firstHu()));
@@ -203,8 +209,28 @@ std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state)
   return drawn;
 }
 
+bool HybridRenderer::canReuse(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                              glm::ivec2 size) const {
+  return settings_.reuseUnchangedFrames && lastFrame_ && lastFrame_->size == size && lastFrame_->view == view &&
+         lastFrame_->projection == projection && lastFrame_->settings == settings_ && lastFrame_->state == state;
+}
+
 void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
                             const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {
+  if (canReuse(state, view, projection, size)) {
+    // Nothing it depends on changed: the kept result (and, for the heat map, the kept counts)
+    // give the same pixels without running a pass.
+    while (gl_->glGetError() != GL_NO_ERROR) {}
+    presentResolved(state, framebuffer, size);
+    statistics_.reusedPreviousFrame = true;
+    statistics_.depthPassMs = statistics_.listPassMs = statistics_.resolvePassMs = statistics_.totalGpuMs = 0.0;
+    statistics_.attempts = 0;
+    statistics_.volumeMarched = false;
+    statistics_.glErrors = 0;
+    while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+    return;
+  }
+  lastFrame_.reset();  // kept only once this frame has completed
   statistics_ = FrameStatistics{};
   while (gl_->glGetError() != GL_NO_ERROR) {}  // errors before this frame are not ours
   ensureFrameTargets(size);
@@ -223,6 +249,7 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
                              std::uint64_t{12} * static_cast<std::uint64_t>(size.x) *
                                  static_cast<std::uint64_t>(size.y);
   while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+  lastFrame_ = LastFrame{state, view, projection, size, settings_};
 }
 
 void HybridRenderer::setCommonUniforms(const Frame& frame) {
@@ -379,7 +406,9 @@ std::vector<std::size_t> HybridRenderer::leaveOutUntilFits(const Frame& frame,
 
 void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLists) {
   ShaderProgram& program = settings_.paperVariant ? *paperProgram_ : *resolveProgram_;
-  const bool hasVolume = scene_->hasVolume() && usesVolume(frame.state.renderMode);
+  const bool hasVolume = scene_->hasVolume() && usesVolume(frame.state.renderMode) &&
+                         !(settings_.skipTransparentVolume && lutTransparent_);
+  statistics_.volumeMarched = hasVolume;
   const glm::dmat4& toIndex = scene_->patientToIndex();
   const glm::dvec3 dimensions(scene_->dimensions());
   const glm::dmat4 toTexture = glm::scale(glm::dmat4(1.0), 1.0 / glm::max(dimensions, 1.0)) *
@@ -414,19 +443,28 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   gl_->glDispatchCompute(static_cast<GLuint>((frame.size.x + 7) / 8), static_cast<GLuint>((frame.size.y + 7) / 8), 1);
   gl_->glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                        GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-  gl_->glBlitNamedFramebuffer(resolvedFramebuffer_, framebuffer, 0, 0, frame.size.x, frame.size.y, 0, 0,
-                              frame.size.x, frame.size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  presentResolved(frame.state, framebuffer, frame.size);
+  gl_->glQueryCounter(timers_[4], GL_TIMESTAMP);
+}
+
+// Copies the resolve's output to the target; the depth-complexity mode then draws its heat map
+// from the per-pixel counts over it.
+void HybridRenderer::presentResolved(const VisualState& state, GLuint framebuffer, glm::ivec2 size) {
+  gl_->glBlitNamedFramebuffer(resolvedFramebuffer_, framebuffer, 0, 0, size.x, size.y, 0, 0, size.x, size.y,
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl_->glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  gl_->glViewport(0, 0, frame.size.x, frame.size.y);
+  gl_->glViewport(0, 0, size.x, size.y);
   gl_->glDisable(GL_DEPTH_TEST);
   gl_->glDisable(GL_BLEND);
   gl_->glBindVertexArray(emptyVertexArray_);
-  if (frame.state.renderMode == RenderMode::DepthComplexity) {
-    heatProgram_->set("uBackground", frame.state.background);
+  if (state.renderMode == RenderMode::DepthComplexity) {
+    // Bound again: another renderer in the same context may have used the units since.
+    gl_->glBindImageTexture(1, counts_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, listStatistics_);
+    heatProgram_->set("uBackground", state.background);
     heatProgram_->use();
     gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
   }
-  gl_->glQueryCounter(timers_[4], GL_TIMESTAMP);
 }
 
 void HybridRenderer::collectStatistics(bool listsRan) {

@@ -72,6 +72,9 @@ class HybridRenderer {
   void drawSegment(std::size_t segment);
   void resolve(const Frame& frame, GLuint framebuffer, bool useLists);
   void collectStatistics(bool listsRan);
+  [[nodiscard]] bool canReuse(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                              glm::ivec2 size) const;
+  void presentResolved(const VisualState& state, GLuint framebuffer, glm::ivec2 size);
   [[nodiscard]] std::uint64_t budgetNodes() const;
 
   QOpenGLFunctions_4_5_Core* gl_ = nullptr;
@@ -98,6 +101,16 @@ class HybridRenderer {
   GLuint emptyVertexArray_ = 0;
   std::array<GLuint, 5> timers_{};  // timestamps around the passes
   int lutEntries_ = 0;
+  bool lutTransparent_ = false;  // every entry of the compositing table has alpha 0
+  // The inputs of the last frame rendered, for reuseUnchangedFrames; reset by setCase.
+  struct LastFrame {
+    VisualState state;
+    glm::dmat4 view{1.0};
+    glm::dmat4 projection{1.0};
+    glm::ivec2 size{0};
+    RendererSettings settings;
+  };
+  std::optional<LastFrame> lastFrame_;
   std::uint64_t lutBytes_ = 0;
   std::optional<VisualState> lutState_;  // what the classification table was built from
   std::uint64_t previousFragments_ = 0;

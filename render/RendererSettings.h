@@ -21,6 +21,15 @@ struct RendererSettings {
   // The order segments are drawn in (indices into the case's segments); empty: natural order.
   // The image must not depend on it.
   std::vector<std::size_t> drawOrder;
+  // A frame whose inputs (state, matrices, size, settings, case) equal the last one's is not
+  // rendered again: its kept result is copied to the target. Benchmarks that time repeated
+  // frames switch it off.
+  bool reuseUnchangedFrames = true;
+  // A classification that is transparent at every HU (opacity 0 everywhere, or a greyscale
+  // opacity of 0) adds nothing: the volume is not marched. Off only to prove that in tests.
+  bool skipTransparentVolume = true;
+
+  bool operator==(const RendererSettings&) const = default;
 };
 
 }  // namespace diaphane::render

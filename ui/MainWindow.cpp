@@ -548,6 +548,7 @@ void MainWindow::showCaseInPanels() {
 }
 
 void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) {
+  if (statistics.reusedPreviousFrame) return;  // the shown frame's report still holds
   const FrameStatusText status = FrameStatusText::describe(statistics);
   // A long report must not widen the window: it is elided, and complete in the tooltip.
   frameLabel_->setText(frameLabel_->fontMetrics().elidedText(status.text, Qt::ElideRight, kFrameLabelWidth));

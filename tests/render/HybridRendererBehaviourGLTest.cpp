@@ -38,6 +38,87 @@ class HybridRendererBehaviourGLTest : public QObject {
     if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
   }
 
+  // A frame whose inputs did not change runs no pass and gives the same pixels, in any mode and
+  // into a new target; any change of the state, camera, size or settings renders again.
+  void anUnchangedFrameIsNotRenderedAgain_data() {
+    QTest::addColumn<int>("mode");
+    QTest::newRow("hybrid") << static_cast<int>(RenderMode::Hybrid);
+    QTest::newRow("depth complexity") << static_cast<int>(RenderMode::DepthComplexity);
+    QTest::newRow("mip") << static_cast<int>(RenderMode::MaximumIntensity);
+  }
+  void anUnchangedFrameIsNotRenderedAgain() {
+    QFETCH(int, mode);
+    const Case scene = test::nestedSpheres();
+    harness_->setCase(scene);
+    harness_->allowFrameReuse(true);
+    VisualState state = scene.visualState;
+    state.renderMode = static_cast<RenderMode>(mode);
+    const test::GlFrame first = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(!first.statistics.reusedPreviousFrame);
+    const test::GlFrame again = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(again.statistics.reusedPreviousFrame);
+    QCOMPARE(again.statistics.totalGpuMs, 0.0);
+    QCOMPARE(again.statistics.fragments, first.statistics.fragments);
+    QVERIFY2(again.rgba == first.rgba, "a reused frame differs from the one it reuses");
+    // Each input, changed alone, renders a new frame; setting it back renders again (the kept
+    // frame is the last one).
+    VisualState faded = state;
+    faded.segments[0].opacity = 0.2F;
+    QVERIFY(!harness_->render(faded, test::frontCamera(), kSize).statistics.reusedPreviousFrame);
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize).statistics.reusedPreviousFrame);
+    QVERIFY(!harness_->render(state, test::frontCamera(301.0), kSize).statistics.reusedPreviousFrame);
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize + glm::ivec2(8, 0)).statistics.reusedPreviousFrame);
+    render::RendererSettings finer;
+    finer.stepMm = 0.25;
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize, finer).statistics.reusedPreviousFrame);
+    const test::GlFrame back = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(!back.statistics.reusedPreviousFrame);
+    QVERIFY(back.rgba == first.rgba);
+    // Switched off, the same inputs run every pass again.
+    render::RendererSettings always;
+    always.reuseUnchangedFrames = false;
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize, always).statistics.reusedPreviousFrame);
+    // A new case forgets the kept frame.
+    harness_->setCase(scene);
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize).statistics.reusedPreviousFrame);
+    harness_->allowFrameReuse(false);
+  }
+
+  // A classification transparent at every HU is not marched, and the image is bit-identical to
+  // marching it: with a transparent TF, with the TF off and a greyscale opacity of 0, and not
+  // in MIP (whose table is not about opacity).
+  void aTransparentVolumeIsNotMarched_data() {
+    QTest::addColumn<bool>("transferFunction");
+    QTest::newRow("transfer function at opacity 0") << true;
+    QTest::newRow("greyscale at opacity 0") << false;
+  }
+  void aTransparentVolumeIsNotMarched() {
+    QFETCH(bool, transferFunction);
+    const Case scene = test::nestedSpheres();
+    harness_->setCase(scene);
+    VisualState state = scene.visualState;
+    if (transferFunction) {
+      test::useConstantTransferFunction(state, {1.0F, 0.5F, 0.2F}, 0.0F);
+    } else {
+      state.transferFunction.enabled = false;
+      state.transferFunction.greyscaleOpacity = 0.0F;
+    }
+    render::RendererSettings marching;
+    marching.skipTransparentVolume = false;
+    const test::GlFrame marched = harness_->render(state, test::frontCamera(), kSize, marching);
+    const test::GlFrame skipped = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(marched.statistics.volumeMarched);
+    QVERIFY(!skipped.statistics.volumeMarched);
+    const reference::ImageDifference difference = reference::ImageDifference::between(marched.rgba, skipped.rgba);
+    QVERIFY2(difference.maxAbs == 0, qPrintable(QString::fromStdString(difference.summary())));
+    // An opaque-enough table is marched as before.
+    const test::GlFrame visible = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    QVERIFY(visible.statistics.volumeMarched);
+    VisualState mip = state;
+    mip.renderMode = RenderMode::MaximumIntensity;
+    QVERIFY(harness_->render(mip, test::frontCamera(), kSize).statistics.volumeMarched);
+  }
+
   void shuffledDrawOrderGivesTheSameImage() {
     const Case scene = test::nestedSpheres();
     harness_->setCase(scene);

@@ -48,7 +48,11 @@ GlFrame GlRenderHarness::render(const VisualState& state, const Camera& camera, 
 GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view,
                                 const glm::dmat4& projection, glm::ivec2 size,
                                 const render::RendererSettings& settings) {
-  renderer_->setSettings(settings);
+  // Tests render the same inputs again to check determinism: that must run every pass, unless
+  // a test asks for the reuse itself.
+  render::RendererSettings used = settings;
+  used.reuseUnchangedFrames = settings.reuseUnchangedFrames && frameReuse_;
+  renderer_->setSettings(used);
   auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
   render::OffscreenFramebuffer target(*gl, size);
   renderer_->render(state, view, projection, target.id(), size);

@@ -40,6 +40,8 @@ class GlRenderHarness {
   void setCase(const Case& scene);
   [[nodiscard]] GlFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size,
                                const render::RendererSettings& settings = {});
+  // Off by default: every render() runs every pass (RendererSettings::reuseUnchangedFrames).
+  void allowFrameReuse(bool allowed) { frameReuse_ = allowed; }
   // The same with the matrices given, for cameras whose planes are not fitted to the scene.
   [[nodiscard]] GlFrame render(const VisualState& state, const glm::dmat4& view,
                                const glm::dmat4& projection, glm::ivec2 size,
@@ -73,6 +75,7 @@ class GlRenderHarness {
   static glm::dmat4 projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene);
 
  private:
+  bool frameReuse_ = false;
   std::unique_ptr<render::OffscreenGlContext> context_;
   std::unique_ptr<render::HybridRenderer> renderer_;
   const Case* case_ = nullptr;
