@@ -288,7 +288,25 @@ struct ModeRow {
   bool reuse = false;  // RendererSettings::reuseUnchangedFrames: the same inputs every frame
   bool transparentVolume = false;  // a transfer function at opacity 0 everywhere
   bool skipTransparentVolume = true;
+  bool liverRoi = false;  // a ROI around the liver that clips the meshes
+  bool skipMeshesOutsideRoi = true;
 };
+
+// The liver's box plus 2 mm (or the middle third of the scene), clipping the meshes.
+RegionOfInterest liverRoi(const Case& shownCase) {
+  Bounds box = shownCase.sceneBounds();
+  const glm::dvec3 third = (box.max - box.min) / 3.0;
+  box = {box.min + third, box.max - third, false};
+  for (const Segment& segment : shownCase.segments) {
+    if (segment.name == "Liver" && segment.mesh) box = segment.mesh->bounds();
+  }
+  RegionOfInterest roi;
+  roi.enabled = true;
+  roi.clipMeshes = true;
+  roi.center = 0.5 * (box.min + box.max);
+  roi.halfSize = 0.5 * (box.max - box.min) + glm::dvec3(2.0);
+  return roi;
+}
 
 void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
   const ModeRow rows[] = {
@@ -302,6 +320,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       {"hybrid, unchanged inputs (frame reused)", RenderMode::Hybrid, -1.0F, true},
       {"hybrid, transparent TF, marched", RenderMode::Hybrid, -1.0F, false, true, false},
       {"hybrid, transparent TF, not marched", RenderMode::Hybrid, -1.0F, false, true, true},
+      {"hybrid, liver ROI clipping meshes, all drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, false},
+      {"hybrid, liver ROI clipping meshes, outside not drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, true},
   };
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
@@ -324,6 +344,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
     }
     configuration.settings.reuseUnchangedFrames = row.reuse;
     configuration.settings.skipTransparentVolume = row.skipTransparentVolume;
+    configuration.settings.skipMeshesOutsideRoi = row.skipMeshesOutsideRoi;
+    if (row.liverRoi) configuration.state.roi = liverRoi(shownCase);
     if (row.transparentVolume) {
       for (TransferFunctionPoint& point : configuration.state.transferFunction.points) point.rgba.a = 0.0F;
     }

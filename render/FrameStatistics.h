@@ -29,6 +29,7 @@ struct FrameStatistics {
   // above are that frame's, the pass times 0).
   bool reusedPreviousFrame = false;
   bool volumeMarched = false;  // the resolve sampled the volume this frame
+  std::size_t segmentsDrawn = 0;  // rasterised into the lists this frame
 };
 
 }  // namespace diaphane::render

@@ -59,6 +59,7 @@ void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
       range.baseVertex = static_cast<GLint>(vertices.size() / 6);
       range.firstIndexByte = indices.size() * sizeof(std::uint32_t);
       range.indexCount = static_cast<GLsizei>(mesh.indices.size());
+      range.bounds = mesh.bounds();
       for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         const glm::vec3 normal = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0F);
         vertices.insert(vertices.end(), {mesh.positions[v].x, mesh.positions[v].y,

@@ -17,6 +17,7 @@ struct SegmentRange {
   GLsizei indexCount = 0;
   std::uint64_t firstIndexByte = 0;
   GLint baseVertex = 0;
+  Bounds bounds;  // of the mesh, patient mm
 };
 
 class GpuScene {

@@ -194,6 +194,11 @@ void HybridRenderer::updateClassification(const VisualState& state) {
   lutState_ = state;
 }
 
+// Whether the ROI's mesh clipping would discard every fragment of a segment with this box.
+bool HybridRenderer::clipsAway(const RegionOfInterest& roi, const Bounds& bounds) const {
+  return settings_.skipMeshesOutsideRoi && roi.enabled && roi.clipMeshes && !roi.mayOverlap(bounds);
+}
+
 std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state) const {
   std::vector<std::size_t> order = settings_.drawOrder;
   if (order.empty()) {
@@ -204,7 +209,10 @@ std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state)
   for (const std::size_t i : order) {
     if (i >= scene_->segments().size() || i >= state.segments.size()) continue;
     const SegmentAppearance& look = state.segments[i];
-    if (look.visible && look.opacity > 0.0F && scene_->segments()[i].indexCount > 0) drawn.push_back(i);
+    const SegmentRange& range = scene_->segments()[i];
+    if (!look.visible || look.opacity <= 0.0F || range.indexCount == 0) continue;
+    if (clipsAway(state.roi, range.bounds)) continue;
+    drawn.push_back(i);
   }
   return drawn;
 }
@@ -240,6 +248,7 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
                     state.renderMode != RenderMode::DepthComplexity};
   setCommonUniforms(frame);
   const std::vector<std::size_t> drawn = drawnSegments(state);
+  statistics_.segmentsDrawn = drawn.size();
   const bool useLists = !drawn.empty();
   if (useLists) buildLists(frame, drawn);
   resolve(frame, framebuffer, useLists);

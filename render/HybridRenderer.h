@@ -62,6 +62,7 @@ class HybridRenderer {
   void ensureFrameTargets(glm::ivec2 size);
   void updateClassification(const VisualState& state);
   [[nodiscard]] std::vector<std::size_t> drawnSegments(const VisualState& state) const;
+  [[nodiscard]] bool clipsAway(const RegionOfInterest& roi, const Bounds& bounds) const;
   void setCommonUniforms(const Frame& frame);
   void buildLists(const Frame& frame, std::vector<std::size_t> drawn);
   void runListPass(const Frame& frame, const std::vector<std::size_t>& drawn, bool depthPrePass);

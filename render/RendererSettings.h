@@ -28,6 +28,9 @@ struct RendererSettings {
   // A classification that is transparent at every HU (opacity 0 everywhere, or a greyscale
   // opacity of 0) adds nothing: the volume is not marched. Off only to prove that in tests.
   bool skipTransparentVolume = true;
+  // With the ROI clipping the meshes, a segment whose box lies outside the ROI is not drawn
+  // (every fragment of it would be discarded). Off only to prove that in tests.
+  bool skipMeshesOutsideRoi = true;
 
   bool operator==(const RendererSettings&) const = default;
 };

@@ -4,6 +4,8 @@
 #include <glm/glm.hpp>
 #include <string>
 
+#include "model/Mesh.h"
+
 namespace diaphane {
 
 enum class RoiShape { Box, Sphere };
@@ -19,6 +21,9 @@ struct RegionOfInterest {
 
   // Patient -> ROI frame, where the region is the unit cube [-1, 1]^3 or the unit ball.
   [[nodiscard]] glm::dmat4 patientToUnit() const;
+  // False only when no point of `box` (patient mm) can be inside the region: conservative, with
+  // a margin of 1e-3 of the region's size for the GPU's float positions.
+  [[nodiscard]] bool mayOverlap(const Bounds& box) const;
 };
 
 [[nodiscard]] const char* roiShapeName(RoiShape shape);

@@ -119,6 +119,35 @@ class HybridRendererBehaviourGLTest : public QObject {
     QVERIFY(harness_->render(mip, test::frontCamera(), kSize).statistics.volumeMarched);
   }
 
+  // With the ROI clipping the meshes, segments outside it are not drawn, and the image is
+  // bit-identical to drawing them (their fragments were all discarded).
+  void meshesOutsideTheRoiAreNotDrawn() {
+    const Case scene = test::nestedSpheres();  // radii 12, 24, 36 mm about the origin
+    harness_->setCase(scene);
+    VisualState state = scene.visualState;
+    state.roi.enabled = true;
+    state.roi.clipMeshes = true;
+    // Above the middle sphere's box (z <= 24) and inside the outer one's (z <= 36).
+    state.roi.center = {0.0, 0.0, 30.0};
+    state.roi.halfSize = {20.0, 20.0, 4.0};
+    render::RendererSettings drawing;
+    drawing.skipMeshesOutsideRoi = false;
+    const test::GlFrame drawn = harness_->render(state, test::frontCamera(), kSize, drawing);
+    const test::GlFrame skipped = harness_->render(state, test::frontCamera(), kSize);
+    QCOMPARE(drawn.statistics.segmentsDrawn, std::size_t{3});
+    QCOMPARE(skipped.statistics.segmentsDrawn, std::size_t{1});
+    QVERIFY(skipped.statistics.fragments > 0);  // the outer sphere's cap is still there
+    QVERIFY2(drawn.rgba == skipped.rgba, "skipping meshes outside the ROI changed the image");
+    // Entirely outside every sphere's box: nothing is drawn, the same image again.
+    state.roi.center = {0.0, 0.0, 45.0};
+    const test::GlFrame none = harness_->render(state, test::frontCamera(), kSize);
+    QCOMPARE(none.statistics.segmentsDrawn, std::size_t{0});
+    QVERIFY(none.rgba == harness_->render(state, test::frontCamera(), kSize, drawing).rgba);
+    // Without mesh clipping, the ROI removes nothing.
+    state.roi.clipMeshes = false;
+    QCOMPARE(harness_->render(state, test::frontCamera(), kSize).statistics.segmentsDrawn, std::size_t{3});
+  }
+
   void shuffledDrawOrderGivesTheSameImage() {
     const Case scene = test::nestedSpheres();
     harness_->setCase(scene);
