@@ -39,6 +39,7 @@
 #include "SceneLibrary.h"
 #include "VtkPeerRenderer.h"
 #include "model/Diagnostic.h"
+#include "reference/ReferenceRenderer.h"
 #include "model/LoadError.h"
 #include "util/ImageSize.h"
 
@@ -222,18 +223,22 @@ void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size
   }
 }
 
-void measureScene(const BenchScene& scene, const Options& options, std::vector<BenchRecord>& records) {
+// Returns the GL implementation that ran it.
+std::string measureScene(const BenchScene& scene, const Options& options, std::vector<BenchRecord>& records) {
   std::fprintf(stderr, "scene %s: %s\n", scene.name.c_str(), scene.description.c_str());
   GlFrameTimer timer(*scene.sceneCase);
+  const reference::ReferenceRenderer fine(*scene.sceneCase);  // one BVH for every size
   const std::vector<Camera> path = orbitPath(scene.camera);
   for (const glm::ivec2 size : options.sizes) {
-    const ReferenceSample reference(*scene.sceneCase, scene.sceneCase->visualState, path.front(), size,
+    const ReferenceSample reference(fine, *scene.sceneCase, scene.sceneCase->visualState, path.front(), size,
                                     options.referencePixels);
     std::fprintf(stderr, "  %dx%d: reference on %zu pixels in %.1f s\n", size.x, size.y, reference.pixelCount(),
                  reference.milliseconds() / 1000.0);
     measureOurs(timer, scene, options, size, path, reference, records);
     if (options.vtk) measureVtk(scene, options, size, path, reference, records);
   }
+  const render::GlLimits limits = timer.limits();
+  return limits.renderer + " (" + limits.vendor + ", " + limits.version + ")";
 }
 
 int run(const Options& options) {
@@ -247,11 +252,7 @@ int run(const Options& options) {
       std::fprintf(stderr, "scene %s: skipped (no shared data)\n", name.c_str());
       continue;
     }
-    if (machine.gl.empty()) {
-      const render::GlLimits limits = GlFrameTimer(*scene->sceneCase).limits();
-      machine.gl = limits.renderer + " (" + limits.vendor + ", " + limits.version + ")";
-    }
-    measureScene(*scene, options, records);
+    machine.gl = measureScene(*scene, options, records);
   }
   QDir().mkpath(QString::fromStdString(options.out + "/plots"));
   bool written = ResultWriter::writeJson(options.out + "/results.json", machine, records) &&

@@ -30,10 +30,10 @@ std::vector<glm::ivec2> choosePixels(glm::ivec2 size, std::size_t maxPixels) {
 
 }  // namespace
 
-ReferenceSample::ReferenceSample(const Case& sceneCase, const VisualState& state, const Camera& camera,
-                                 glm::ivec2 size, std::size_t maxPixels)
+ReferenceSample::ReferenceSample(const reference::ReferenceRenderer& renderer, const Case& sceneCase,
+                                 const VisualState& state, const Camera& camera, glm::ivec2 size,
+                                 std::size_t maxPixels)
     : size_(size), pixels_(choosePixels(size, maxPixels)) {
-  const reference::ReferenceRenderer renderer(sceneCase);
   reference::ReferenceSettings fine;
   fine.stepMm = reference::ReferenceRenderer::fineStepMm(sceneCase.volume.get());
   stepMm_ = fine.stepMm;

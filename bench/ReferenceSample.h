@@ -8,14 +8,15 @@
 #include "model/Camera.h"
 #include "model/Case.h"
 #include "reference/ImageDifference.h"
+#include "reference/ReferenceRenderer.h"
 
 namespace diaphane::bench {
 
 class ReferenceSample {
  public:
   // At most `maxPixels` pixels of a `size` image, rendered with the fine reference settings.
-  ReferenceSample(const Case& sceneCase, const VisualState& state, const Camera& camera, glm::ivec2 size,
-                  std::size_t maxPixels);
+  ReferenceSample(const reference::ReferenceRenderer& renderer, const Case& sceneCase, const VisualState& state,
+                  const Camera& camera, glm::ivec2 size, std::size_t maxPixels);
 
   // The error of a top-down RGBA8 image of the same view and size, on the sampled pixels.
   [[nodiscard]] reference::ImageDifference errorOf(const std::vector<std::uint8_t>& rgbaTopDown) const;
