@@ -26,6 +26,16 @@ glm::ivec2 parseSize(const std::string& text) {
   return *size;
 }
 
+void forEachArgument(int argc, char** argv, const std::function<void(const std::string&, const OptionValue&)>& handle) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    handle(argument, [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(argument + " needs a value");
+      return argv[++i];
+    });
+  }
+}
+
 std::string cpuDescription() {
   std::ifstream cpuinfo("/proc/cpuinfo");
   std::string model = "unknown CPU";

@@ -41,7 +41,6 @@
 #include "model/Diagnostic.h"
 #include "reference/ReferenceRenderer.h"
 #include "model/LoadError.h"
-#include "util/ImageSize.h"
 
 using namespace diaphane;
 using namespace diaphane::bench;
@@ -95,12 +94,7 @@ void applyDefaults(Options& options) {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(argument + " needs a value");
-      return argv[++i];
-    };
+  forEachArgument(argc, argv, [&](const std::string& argument, const OptionValue& value) {
     if (argument == "--quick") options.quick = true;
     else if (argument == "--no-vtk") options.vtk = false;
     else if (argument == "--out") options.out = value();
@@ -117,7 +111,7 @@ Options parseOptions(int argc, char** argv) {
     else if (argument == "--case") options.casePath = value();
     else if (argument == "--shared-data") options.sharedData = value();
     else throw UsageError("unknown option " + argument);
-  }
+  });
   applyDefaults(options);
   return options;
 }

@@ -49,7 +49,6 @@
 #include "OffscreenGlContext.h"
 #include "RendererSettings.h"
 #include "io/CaseLoader.h"
-#include "util/ImageSize.h"
 #include "model/Camera.h"
 #include "model/Diagnostic.h"
 #include "model/Diagnostics.h"
@@ -88,12 +87,7 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw bench::UsageError(argument + " needs a value");
-      return argv[++i];
-    };
+  bench::forEachArgument(argc, argv, [&](const std::string& argument, const bench::OptionValue& value) {
     if (argument == "--case") options.casePath = value();
     else if (argument == "--size") options.size = bench::parseSize(value());
     else if (argument == "--error-size") options.errorSize = bench::parseSize(value());
@@ -105,7 +99,7 @@ Options parseOptions(int argc, char** argv) {
     else if (argument == "--no-timing") options.timing = false;
     else if (argument == "--no-error") options.error = false;
     else throw bench::UsageError("unknown option " + argument);
-  }
+  });
   return options;
 }
 

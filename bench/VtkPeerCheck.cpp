@@ -28,7 +28,6 @@
 #include "model/LoadError.h"
 #include "reference/ImageDifference.h"
 #include "reference/ReferenceRenderer.h"
-#include "util/ImageSize.h"
 
 using namespace diaphane;
 
@@ -48,18 +47,11 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string argument = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw bench::UsageError(argument + " needs a value");
-      return argv[++i];
-    };
+  bench::forEachArgument(argc, argv, [&](const std::string& argument, const bench::OptionValue& value) {
     if (argument == "--case") {
       options.casePath = value();
     } else if (argument == "--size") {
-      const auto size = parseImageSize(value(), 8192);
-      if (!size) throw bench::UsageError("a size is WxH, e.g. 320x180");
-      options.size = *size;
+      options.size = bench::parseSize(value());
     } else if (argument == "--frames") {
       options.frames = bench::parseCount(value(), 1);
     } else if (argument == "--warmup") {
@@ -69,7 +61,7 @@ Options parseOptions(int argc, char** argv) {
     } else {
       throw bench::UsageError("unknown option " + argument);
     }
-  }
+  });
   return options;
 }
 
