@@ -1,6 +1,11 @@
 #include "GpuScene.h"
 
+#include <algorithm>
+
 namespace diaphane::render {
+namespace {
+constexpr std::size_t kUploadSlabVoxels = std::size_t{1} << 22;  // 16 MiB of float per slab
+}  // namespace
 
 GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {}
 
@@ -36,17 +41,33 @@ void GpuScene::uploadVolume(const Volume& volume, int max3dTextureSize) {
   patientToIndex_ = volume.patientToIndex();
   spacing_ = volume.spacing();
   gl_.glCreateTextures(GL_TEXTURE_3D, 1, &volumeTexture_);
-  gl_.glTextureStorage3D(volumeTexture_, 1, GL_R16_SNORM, size.x, size.y, size.z);
-  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 2);  // rows of int16 need not be 4-byte aligned
-  gl_.glTextureSubImage3D(volumeTexture_, 0, 0, 0, 0, size.x, size.y, size.z, GL_RED, GL_SHORT,
-                          volume.voxels().data());
-  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  // R32F holds every int16 HU exactly. A 16-bit normalized format cannot: SNORM maps both
+  // -32768 and -32767 to -1, and UNORM with an offset loses about 0.004 HU near 0 HU to float
+  // rounding. On llvmpipe R32F measured no slower than R16_SNORM (docs/benchmarks.md).
+  gl_.glTextureStorage3D(volumeTexture_, 1, GL_R32F, size.x, size.y, size.z);
+  uploadSlabs(volume);
   gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (const GLenum wrap : {GLenum{GL_TEXTURE_WRAP_S}, GLenum{GL_TEXTURE_WRAP_T}, GLenum{GL_TEXTURE_WRAP_R}}) {
     gl_.glTextureParameteri(volumeTexture_, wrap, GL_CLAMP_TO_EDGE);
   }
-  textureBytes_ = volume.voxelCount() * sizeof(std::int16_t);
+  textureBytes_ = volume.voxelCount() * sizeof(float);
+}
+
+void GpuScene::uploadSlabs(const Volume& volume) {
+  // Converted to float a few slices at a time, so the upload never holds a float copy of
+  // the whole volume. GL would normalise GL_SHORT data on the way into a float format.
+  const glm::ivec3 size = volume.dimensions();
+  const std::size_t sliceVoxels = static_cast<std::size_t>(size.x) * static_cast<std::size_t>(size.y);
+  const int slicesPerSlab = std::max(1, static_cast<int>(kUploadSlabVoxels / std::max<std::size_t>(sliceVoxels, 1)));
+  std::vector<float> slab;
+  for (int firstSlice = 0; firstSlice < size.z; firstSlice += slicesPerSlab) {
+    const int slices = std::min(slicesPerSlab, size.z - firstSlice);
+    const auto begin = volume.voxels().begin() + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(firstSlice));
+    slab.assign(begin, begin + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(slices)));
+    gl_.glTextureSubImage3D(volumeTexture_, 0, 0, 0, firstSlice, size.x, size.y, slices, GL_RED, GL_FLOAT,
+                            slab.data());
+  }
 }
 
 void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {

@@ -1,6 +1,6 @@
 #pragma once
 // The case's data on the GPU, uploaded once by `upload` and never again for a change of the
-// visual state: the volume as a 16-bit 3D texture holding HU (R16_SNORM, HU / 32767), and all
+// visual state: the volume as a 3D texture holding HU exactly (R32F), and all
 // segment meshes in one vertex buffer (position + normal) and one index buffer, with each
 // segment's range.
 #include <QOpenGLFunctions_4_5_Core>
@@ -44,6 +44,7 @@ class GpuScene {
 
  private:
   void uploadVolume(const Volume& volume, int max3dTextureSize);
+  void uploadSlabs(const Volume& volume);
   void uploadMeshes(const std::vector<Segment>& segments);
   void release();
 

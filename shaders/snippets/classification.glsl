@@ -4,7 +4,7 @@
 #ifndef DIAPHANE_CLASSIFICATION_GLSL
 #define DIAPHANE_CLASSIFICATION_GLSL
 
-uniform sampler3D uVolume;      // R16_SNORM holding HU / 32767
+uniform sampler3D uVolume;      // R32F holding HU
 uniform sampler1D uLut;         // RGBA32F, premultiplied
 uniform mat4 uPatientToTexture; // patient -> [0, 1]^3 texture coordinates
 uniform vec3 uTexelSize;        // 1 / dimensions
@@ -13,7 +13,7 @@ uniform float uLutSpacingHu;
 uniform int uLutEntries;
 uniform bool uLutClamps;        // maximum intensity: clamp to the window instead of clearing
 
-float sampleHu(vec3 textureCoordinate) { return texture(uVolume, textureCoordinate).r * 32767.0; }
+float sampleHu(vec3 textureCoordinate) { return texture(uVolume, textureCoordinate).r; }
 
 vec4 classify(float hu) {
   float position = (hu - uLutFirstHu) / uLutSpacingHu;

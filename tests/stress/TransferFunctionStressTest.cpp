@@ -100,13 +100,8 @@ class TransferFunctionStressTest : public QObject {
                                                              state, obliqueCamera(), kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.otherProblems.empty(), outcome.otherProblems.c_str());
-    // Renderer bug: the volume texture is R16_SNORM (render/GpuScene.cpp), which maps both
-    // -32768 and -32767 to -1.0, so the GPU reads every -32768 voxel as -32767 HU. Through a
-    // 1 HU window at the bottom of int16 those voxels turn from transparent black to opaque
-    // white (worst pixel about 220 LSB off). R16 holding HU + 32768 fixes it but costs about
-    // 0.004 HU near 0 HU, 3 LSB on spikeOneHuWide; R32F or an integer texture with trilinear
-    // interpolation in the shader would fix it without that loss.
-    QEXPECT_FAIL("at the bottom of int16", "R16_SNORM volume texture reads -32768 HU as -32767 HU", Continue);
+    // At the bottom of int16 this needs -32768 HU read back exactly: a 16-bit normalized
+    // volume texture (SNORM) reads it as -32767, which turns those voxels opaque white here.
     QVERIFY2(outcome.imageProblems.empty(), outcome.imageProblems.c_str());
   }
 
