@@ -113,6 +113,8 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
       {"attempts", s.attempts}, {"fallbackActive", s.fallbackActive},
       {"pixelsPastLayerLimit", s.pixelsPastLayerLimit},
       {"omittedSegments", omitted}, {"glErrors", s.glErrors},
+      {"volumeMarched", s.volumeMarched}, {"segmentsDrawn", s.segmentsDrawn},
+      {"sampledBrickFraction", s.sampledBrickFraction},
       {"glRenderer", limits.renderer}};
   return document.dump(2) + "\n";
 }

@@ -11,13 +11,15 @@
 //     (jitter on), each 8-bit image against the CPU fine reference (fineStepMm, no jitter,
 //     unquantised fragments); and the implementation error: the corrected renderer against the
 //     reference at the GPU's exact sampling (same step and jitter seed, RGBA8 fragments).
+//  3. Frame time against the occupied part of a generated volume, empty-space skipping on and
+//     off (OccupancyScaling).
 //
 // The configurations of a table are rendered in turn, one frame each per round, each mode and
 // variant on its own HybridRenderer, so that their ratios share whatever else the machine does.
 // Prints markdown tables (and the machine) to stdout; --csv writes every row as CSV.
 // Usage: diaphane-bench-render [--case PATH] [--size WxH] [--frames N] [--warmup N]
 //                              [--error-size WxH] [--csv OUT.csv] [--images DIR]
-//                              [--diagonal-band PX] [--no-timing] [--no-error]
+//                              [--diagonal-band PX] [--no-timing] [--no-error] [--no-occupancy]
 // Needs a GL 4.5 context: QT_QPA_PLATFORM=xcb xvfb-run -a build/bench/diaphane-bench-render
 #include <QDir>
 #include <QGuiApplication>
@@ -30,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -45,6 +48,7 @@
 #include "BenchCommandLine.h"
 #include "GlFrameTimer.h"
 #include "HybridRenderer.h"
+#include "OccupancyScaling.h"
 #include "OffscreenFramebuffer.h"
 #include "OffscreenGlContext.h"
 #include "RendererSettings.h"
@@ -83,6 +87,7 @@ struct Options {
   double diagonalBand = 0.0;
   bool timing = true;
   bool error = true;
+  bool occupancy = true;
 };
 
 Options parseOptions(int argc, char** argv) {
@@ -98,6 +103,7 @@ Options parseOptions(int argc, char** argv) {
     else if (argument == "--diagonal-band") options.diagonalBand = bench::parseCount(value(), 0, 10000);
     else if (argument == "--no-timing") options.timing = false;
     else if (argument == "--no-error") options.error = false;
+    else if (argument == "--no-occupancy") options.occupancy = false;
     else throw bench::UsageError("unknown option " + argument);
   });
   return options;
@@ -284,6 +290,7 @@ struct ModeRow {
   bool skipTransparentVolume = true;
   bool liverRoi = false;  // a ROI around the liver that clips the meshes
   bool skipMeshesOutsideRoi = true;
+  bool skipEmptyBricks = true;
 };
 
 // The liver's box plus 2 mm (or the middle third of the scene), clipping the meshes.
@@ -316,6 +323,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       {"hybrid, transparent TF, not marched", RenderMode::Hybrid, -1.0F, false, true, true},
       {"hybrid, liver ROI clipping meshes, all drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, false},
       {"hybrid, liver ROI clipping meshes, outside not drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, true},
+      {.name = "hybrid, every brick sampled", .mode = RenderMode::Hybrid, .opacity = -1.0F, .skipEmptyBricks = false},
+      {.name = "volume, every brick sampled", .mode = RenderMode::VolumeOnly, .opacity = -1.0F, .skipEmptyBricks = false},
   };
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
@@ -325,8 +334,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
               "(one renderer each). Wall: glFinish, render(), glFinish. GPU passes: the GL timer "
               "queries of FrameStatistics.\n\n");
   std::printf("| mode | wall | vs hybrid | depth pre-pass | list pass | resolve | GPU total | "
-              "fragments | max list | mean list | attempts | frame-to-frame max LSB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "fragments | max list | mean list | attempts | frame-to-frame max LSB | bricks sampled |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Configuration> configurations;
   for (const ModeRow& row : rows) {
     Configuration configuration;
@@ -339,6 +348,7 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
     configuration.settings.reuseUnchangedFrames = row.reuse;
     configuration.settings.skipTransparentVolume = row.skipTransparentVolume;
     configuration.settings.skipMeshesOutsideRoi = row.skipMeshesOutsideRoi;
+    configuration.settings.skipEmptyBricks = row.skipEmptyBricks;
     if (row.liverRoi) configuration.state.roi = liverRoi(shownCase);
     if (row.transparentVolume) {
       for (TransferFunctionPoint& point : configuration.state.transferFunction.points) point.rgba.a = 0.0F;
@@ -356,13 +366,14 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
   const double hybridMedian = runs[1].wall.median;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const TimedRun& run = runs[i];
-    std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d |\n",
+    std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d | %.1f %% |\n",
                 rows[i].name,
                 msRange(run.wall).c_str(), run.wall.median / hybridMedian,
                 msRange(run.depth).c_str(), msRange(run.list).c_str(),
                 msRange(run.resolve).c_str(), msRange(run.gpuTotal).c_str(),
                 static_cast<unsigned long long>(run.last.fragments), run.last.maxListLength,
-                run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs);
+                run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs,
+                100.0 * run.last.sampledBrickFraction);
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].glErrors > 0) {
@@ -532,7 +543,8 @@ int run(const Options& options) {
   std::printf("- GL: %s (%s, %s)\n", limits.renderer.c_str(), limits.vendor.c_str(),
               limits.version.c_str());
   std::printf("- CPU: %s\n", bench::cpuDescription().c_str());
-  std::printf("- case: %s (%s)", shownCase.name.c_str(), options.casePath.c_str());
+  // The file name only: the output goes into docs, which name no paths of the machine.
+  std::printf("- case: %s (%s)", shownCase.name.c_str(), std::filesystem::path(options.casePath).filename().c_str());
   if (shownCase.volume) {
     const glm::ivec3 d = shownCase.volume->dimensions();
     const glm::dvec3 s = shownCase.volume->spacing();
@@ -551,6 +563,8 @@ int run(const Options& options) {
     if (shownCase.volume) printError(bench, shownCase, options, csv);
     else std::printf("\n(no volume: no error measurement)\n");
   }
+  // Each frame of its full-volume rows takes about 2 s on llvmpipe: a shorter run.
+  if (options.occupancy) bench::OccupancyScaling(options.size, std::min(options.warmup, 1), std::min(options.frames, 5)).run();
   if (!options.csvPath.empty() && !csv.write(options.csvPath)) {
     std::fprintf(stderr, "diaphane-bench-render: cannot write %s\n", options.csvPath.c_str());
     return 1;

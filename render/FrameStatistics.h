@@ -29,6 +29,9 @@ struct FrameStatistics {
   // above are that frame's, the pass times 0).
   bool reusedPreviousFrame = false;
   bool volumeMarched = false;  // the resolve sampled the volume this frame
+  // The share of the volume's bricks that the march samples (the rest classify as transparent
+  // and are stepped over); 1 when empty-space skipping is off or not possible.
+  double sampledBrickFraction = 1.0;
   std::size_t segmentsDrawn = 0;  // rasterised into the lists this frame
 };
 

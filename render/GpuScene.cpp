@@ -13,10 +13,13 @@ GpuScene::~GpuScene() { release(); }
 
 void GpuScene::release() {
   if (volumeTexture_ != 0) gl_.glDeleteTextures(1, &volumeTexture_);
+  if (brickTexture_ != 0) gl_.glDeleteTextures(1, &brickTexture_);
+  brickRanges_.reset();
+  contributingBrickFraction_ = 1.0;
   if (vertexArray_ != 0) gl_.glDeleteVertexArrays(1, &vertexArray_);
   if (vertexBuffer_ != 0) gl_.glDeleteBuffers(1, &vertexBuffer_);
   if (indexBuffer_ != 0) gl_.glDeleteBuffers(1, &indexBuffer_);
-  volumeTexture_ = vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
+  volumeTexture_ = brickTexture_ = vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
   segments_.clear();
   textureBytes_ = meshBytes_ = 0;
 }
@@ -52,6 +55,36 @@ void GpuScene::uploadVolume(const Volume& volume, int max3dTextureSize) {
     gl_.glTextureParameteri(volumeTexture_, wrap, GL_CLAMP_TO_EDGE);
   }
   textureBytes_ = volume.voxelCount() * sizeof(float);
+  createBrickTexture(volume);
+}
+
+void GpuScene::createBrickTexture(const Volume& volume) {
+  brickRanges_.emplace(volume);
+  const glm::ivec3 bricks = brickRanges_->bricks();
+  gl_.glCreateTextures(GL_TEXTURE_3D, 1, &brickTexture_);
+  gl_.glTextureStorage3D(brickTexture_, 1, GL_R8UI, bricks.x, bricks.y, bricks.z);
+  gl_.glTextureParameteri(brickTexture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.glTextureParameteri(brickTexture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  textureBytes_ += brickRanges_->brickCount();
+  // Until a classification says otherwise, every brick may contribute.
+  const std::vector<std::uint8_t> all(brickRanges_->brickCount(), 1);
+  uploadBrickFlags(all);
+}
+
+void GpuScene::classifyBricks(const reference::ClassificationLut& table) {
+  if (!brickRanges_) return;
+  const std::vector<std::uint8_t> flags = brickRanges_->contributing(table);
+  uploadBrickFlags(flags);
+  const auto contributing = static_cast<double>(std::count(flags.begin(), flags.end(), std::uint8_t{1}));
+  contributingBrickFraction_ = flags.empty() ? 1.0 : contributing / static_cast<double>(flags.size());
+}
+
+void GpuScene::uploadBrickFlags(const std::vector<std::uint8_t>& flags) {
+  const glm::ivec3 bricks = brickRanges_->bricks();
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.glTextureSubImage3D(brickTexture_, 0, 0, 0, 0, bricks.x, bricks.y, bricks.z, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                          flags.data());
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
 void GpuScene::uploadSlabs(const Volume& volume) {

@@ -2,14 +2,19 @@
 // The case's data on the GPU, uploaded once by `upload` and never again for a change of the
 // visual state: the volume as a 3D texture holding HU exactly (R32F), and all
 // segment meshes in one vertex buffer (position + normal) and one index buffer, with each
-// segment's range.
+// segment's range. Beside the volume, its per-brick value range (built once) and which bricks
+// can contribute under the current classification (an R8UI 3D texture, one texel per brick,
+// rewritten by `classifyBricks` whenever the classification changes).
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model/Case.h"
+#include "reference/BrickValueRange.h"
+#include "reference/ClassificationLut.h"
 
 namespace diaphane::render {
 
@@ -39,17 +44,29 @@ class GpuScene {
   [[nodiscard]] const std::vector<SegmentRange>& segments() const { return segments_; }
   [[nodiscard]] GLuint vertexArray() const { return vertexArray_; }
   [[nodiscard]] std::uint64_t textureBytes() const { return textureBytes_; }
+
+  // Marks, per brick, whether any sample in it may be visible under this table.
+  void classifyBricks(const reference::ClassificationLut& table);
+  [[nodiscard]] GLuint brickTexture() const { return brickTexture_; }
+  [[nodiscard]] int brickSize() const { return brickRanges_ ? brickRanges_->brickSize() : 1; }
+  // The share of bricks that may contribute after the last classifyBricks; 1 before it.
+  [[nodiscard]] double contributingBrickFraction() const { return contributingBrickFraction_; }
   [[nodiscard]] std::uint64_t meshBytes() const { return meshBytes_; }
   [[nodiscard]] const std::string& error() const { return error_; }
 
  private:
   void uploadVolume(const Volume& volume, int max3dTextureSize);
   void uploadSlabs(const Volume& volume);
+  void createBrickTexture(const Volume& volume);
+  void uploadBrickFlags(const std::vector<std::uint8_t>& flags);
   void uploadMeshes(const std::vector<Segment>& segments);
   void release();
 
   QOpenGLFunctions_4_5_Core& gl_;
   GLuint volumeTexture_ = 0;
+  GLuint brickTexture_ = 0;
+  std::optional<reference::BrickValueRange> brickRanges_;
+  double contributingBrickFraction_ = 1.0;
   GLuint vertexArray_ = 0;
   GLuint vertexBuffer_ = 0;
   GLuint indexBuffer_ = 0;

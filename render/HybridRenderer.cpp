@@ -70,10 +70,9 @@ HybridRenderer::HybridRenderer() {
   fragmentsProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag");
   resolveProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp");
   heatProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "heatmap.frag");
-  for (ShaderProgram* program : {resolveProgram_.get()}) {
-    program->set("uVolume", 0);
-    program->set("uLut", 1);
-  }
+  resolveProgram_->set("uVolume", 0);
+  resolveProgram_->set("uLut", 1);
+  resolveProgram_->set("uBricks", 2);
   gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
   gl_->glCreateBuffers(1, &listStatistics_);
   gl_->glNamedBufferData(listStatistics_, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
@@ -105,6 +104,7 @@ bool HybridRenderer::setCase(const Case& shownCase) {
   const bool ok = scene_->upload(shownCase, limits_.max3dTextureSize);
   previousFragments_ = 0;
   lastFrame_.reset();  // a new case: nothing kept applies
+  lutState_.reset();   // its bricks need classifying
   return ok;
 }
 
@@ -123,6 +123,7 @@ void HybridRenderer::setSettings(const RendererSettings& settings) {
                                                     std::vector<std::string>{"PAPER_VARIANT"});
     paperProgram_->set("uVolume", 0);
     paperProgram_->set("uLut", 1);
+    paperProgram_->set("uBricks", 2);
     lutState_.reset();  // the new program needs the table's uniforms too
   }
 }
@@ -180,9 +181,8 @@ void HybridRenderer::updateClassification(const VisualState& state) {
   lutBytes_ = static_cast<std::uint64_t>(lutEntries_) * 16U;
   // Outside the table a compositing sample is transparent too: with every entry transparent the
   // volume adds nothing anywhere, and the march can be left out.
-  lutTransparent_ = table.purpose() == reference::LutPurpose::Compositing &&
-                    std::all_of(table.entries().begin(), table.entries().end(),
-                                [](const glm::vec4& entry) { return entry.a == 0.0F; });
+  lutTransparent_ = table.transparentEverywhere();
+  scene_->classifyBricks(table);
   for (ShaderProgram* program : {resolveProgram_.get(), paperProgram_.get()}) {
     if (program == nullptr) continue;
     program->set("uLutFirstHu", static_cast<float>(table.firstHu()));
@@ -418,6 +418,9 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   const bool hasVolume = scene_->hasVolume() && usesVolume(frame.state.renderMode) &&
                          !(settings_.skipTransparentVolume && lutTransparent_);
   statistics_.volumeMarched = hasVolume;
+  // Maximum intensity reads every sample; its table never marks a brick empty anyway.
+  const bool skipBricks = hasVolume && settings_.skipEmptyBricks && frame.state.renderMode != RenderMode::MaximumIntensity;
+  statistics_.sampledBrickFraction = skipBricks ? scene_->contributingBrickFraction() : 1.0;
   const glm::dmat4& toIndex = scene_->patientToIndex();
   const glm::dvec3 dimensions(scene_->dimensions());
   const glm::dmat4 toTexture = glm::scale(glm::dmat4(1.0), 1.0 / glm::max(dimensions, 1.0)) *
@@ -429,6 +432,8 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   program.set("uJitter", settings_.jitter);
   program.set("uJitterSeed", static_cast<unsigned>(settings_.jitterSeed));
   program.set("uEarlyStop", settings_.earlyStop);
+  program.set("uSkipEmpty", skipBricks);
+  program.set("uBrickSize", scene_->brickSize());
   program.set("uStepMm", static_cast<float>(stepMm()));
   program.set("uBackground", frame.state.background);
   program.set("uPatientToIndex", glm::mat4(toIndex));
@@ -445,6 +450,7 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   gl_->glBindImageTexture(1, counts_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   gl_->glBindTextureUnit(0, scene_->volumeTexture());
   gl_->glBindTextureUnit(1, lut_);
+  gl_->glBindTextureUnit(2, scene_->brickTexture());
   gl_->glBindImageTexture(2, resolved_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
   program.set("uSize", frame.size);
   gl_->glQueryCounter(timers_[3], GL_TIMESTAMP);

@@ -31,6 +31,9 @@ struct RendererSettings {
   // With the ROI clipping the meshes, a segment whose box lies outside the ROI is not drawn
   // (every fragment of it would be discarded). Off only to prove that in tests.
   bool skipMeshesOutsideRoi = true;
+  // The march steps over bricks of the volume where every sample classifies as transparent, in
+  // whole steps, so the image is bit-identical to sampling them. Off only to prove that.
+  bool skipEmptyBricks = true;
 
   bool operator==(const RendererSettings&) const = default;
 };

@@ -1,6 +1,8 @@
 // Pass 2: one resolve per pixel. Sorts the pixel's fragment list, clips the ray to the volume box
 // and the ROI, and marches front to back, compositing every mesh fragment exactly at its depth
-// (the step it falls in is split there).
+// (the step it falls in is split there). Runs of steps through bricks that classify as
+// transparent are left out in whole steps (snippets/emptyspace.glsl); fragments inside them are
+// still composited at their depth.
 //
 // A compute shader writing an RGBA8 image that the renderer blits to the target: written as a
 // fragment shader, the same code gave wrong images on llvmpipe (Mesa 22.3) in whole 4x2 pixel
@@ -14,6 +16,7 @@
 #include "shading.glsl"
 #include "classification.glsl"
 #include "fraglist.glsl"
+#include "emptyspace.glsl"
 
 const int kModeComposite = 0;        // meshes only, hybrid or volume only
 const int kModeMaximumIntensity = 1;
@@ -48,10 +51,13 @@ layout(std430, binding = 5) buffer ListStatistics {
 layout(rgba8, binding = 2) uniform writeonly image2D uOutput;
 uniform ivec2 uSize;
 
+IndexRay toIndexRay(Ray ray) {
+  return IndexRay((uPatientToIndex * vec4(ray.origin, 1.0)).xyz, (uPatientToIndex * vec4(ray.direction, 0.0)).xyz);
+}
+
 vec2 volumeInterval(Ray ray) {
-  vec3 origin = (uPatientToIndex * vec4(ray.origin, 1.0)).xyz;
-  vec3 direction = (uPatientToIndex * vec4(ray.direction, 0.0)).xyz;
-  vec2 box = intersectBox(origin, direction, vec3(-0.5), uDimensions - 0.5);
+  IndexRay indexRay = toIndexRay(ray);
+  vec2 box = intersectBox(indexRay.origin, indexRay.direction, vec3(-0.5), uDimensions - 0.5);
   vec2 roi = intersectRoi(ray);
   vec2 interval = vec2(max(max(box.x, roi.x), 0.0), min(min(box.y, roi.y), ray.farT));
   return uHasVolume ? interval : vec2(1.0, -1.0);
@@ -78,6 +84,30 @@ void addVolume(inout vec4 accumulated, vec4 classified, float lengthMm) {
 
 bool mayStop(vec4 accumulated) { return uEarlyStop && restCannotChange8Bit(accumulated); }
 
+// Where step k of the march ends before the interval's end clips it. `precise`, so that the
+// march and the empty-space jump below compute it with the same rounding.
+float stepEnd(float first, float jitter, int k) {
+  precise float end = first + (jitter + float(k)) * uStepMm;
+  return end;
+}
+
+// The last step after step k that the march may leave out: every step up to it samples the same
+// empty brick (its middle before brickEnd), holds no mesh fragment and ends before the interval
+// does, so leaving them out changes no bit. Returns k when there is none.
+int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, float fragmentDepth) {
+  float byBrick = (brickEnd - interval.x) / uStepMm - jitter + 0.5;
+  float byLimit = (min(fragmentDepth, interval.y) - interval.x) / uStepMm - jitter;
+  float bound = min(byBrick, byLimit);
+  if (!(bound > float(k + 1))) return k;
+  int m = int(bound);
+  for (int tries = 0; tries < 3 && m > k; ++tries, --m) {  // the estimate is off by one at most
+    float end = stepEnd(interval.x, jitter, m);
+    float middle = 0.5 * (stepEnd(interval.x, jitter, m - 1) + end);
+    if (middle < brickEnd && end <= fragmentDepth && end < interval.y) return m;
+  }
+  return k;
+}
+
 vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
   vec4 accumulated = vec4(0.0);
   bool stopped = false;
@@ -88,11 +118,15 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
       advance(fragment);
       stopped = mayStop(accumulated);
     }
+    IndexRay indexRay = toIndexRay(ray);
     float start = interval.x;
     for (int k = 0; start < interval.y && !stopped; ++k) {
-      float end = min(interval.x + (jitter + float(k)) * uStepMm, interval.y);
+      float end = min(stepEnd(interval.x, jitter, k), interval.y);
       if (end > start) {
-        vec4 value = volumeSample(ray, 0.5 * (start + end));
+        float middle = 0.5 * (start + end);
+        float brickEnd;
+        bool empty = inEmptyBrick(indexRay, middle, uDimensions, brickEnd);
+        vec4 value = empty ? vec4(0.0) : volumeSample(ray, middle);
         float from = start;
         while (fragment.valid && fragment.depth < end) {
           addVolume(accumulated, value, fragment.depth - from);
@@ -103,6 +137,13 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
         addVolume(accumulated, value, end - from);
         start = end;
         stopped = mayStop(accumulated);
+        if (empty && !stopped) {
+          int last = lastStepInEmptyBrick(k, interval, jitter, brickEnd, fragment.valid ? fragment.depth : 3.0e38);
+          if (last > k) {
+            k = last;
+            start = stepEnd(interval.x, jitter, k);
+          }
+        }
       }
     }
   }

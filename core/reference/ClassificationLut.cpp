@@ -34,6 +34,10 @@ ClassificationLut::ClassificationLut(const VisualState& state, LutPurpose purpos
   for (int i = 0; i <= intervals; ++i) {
     entries_[static_cast<std::size_t>(i)] = glm::vec4(classify(firstHu_ + spacingHu_ * i, state));
   }
+  visibleBefore_.assign(entries_.size() + 1, 0);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    visibleBefore_[i + 1] = visibleBefore_[i] + (entries_[i].a > 0.0F ? 1 : 0);
+  }
 }
 
 glm::dvec4 ClassificationLut::classify(double hu, const VisualState& state) const {
@@ -59,6 +63,20 @@ glm::dvec4 ClassificationLut::sample(double hu) const {
   const double fraction = clamped - lower;
   const auto at = [this](int i) { return glm::dvec4(entries_[static_cast<std::size_t>(i)]); };
   return glm::mix(at(lower), at(lower + 1), fraction);
+}
+
+bool ClassificationLut::transparentBetween(double lowHu, double highHu) const {
+  if (purpose_ != LutPurpose::Compositing) return false;
+  const double last = static_cast<double>(entryCount() - 1);
+  // Outside the table a sample is transparent; inside, it mixes the two entries around it.
+  const double from = std::max(0.0, std::floor((lowHu - firstHu_) / spacingHu_) - 1.0);
+  const double to = std::min(last, std::ceil((highHu - firstHu_) / spacingHu_) + 1.0);
+  if (from > to) return true;
+  return visibleBefore_[static_cast<std::size_t>(to) + 1] == visibleBefore_[static_cast<std::size_t>(from)];
+}
+
+bool ClassificationLut::transparentEverywhere() const {
+  return purpose_ == LutPurpose::Compositing && visibleBefore_.back() == 0;
 }
 
 }  // namespace diaphane::reference

@@ -37,6 +37,13 @@ class ClassificationLut {
   // Linear interpolation of the float entries, exactly as the shader does it.
   [[nodiscard]] glm::dvec4 sample(double hu) const;
 
+  // Whether every compositing sample with a HU in [lowHu, highHu] is transparent as the shader
+  // interpolates it, allowing one entry either side for its float arithmetic. Always false for
+  // maximum intensity, where nothing is skipped.
+  [[nodiscard]] bool transparentBetween(double lowHu, double highHu) const;
+  // Whether every compositing sample is transparent: the volume adds nothing anywhere.
+  [[nodiscard]] bool transparentEverywhere() const;
+
  private:
   [[nodiscard]] glm::dvec4 classify(double hu, const VisualState& state) const;
 
@@ -45,6 +52,7 @@ class ClassificationLut {
   double spacingHu_ = 1.0;
   double unitDistanceMm_ = 1.0;
   std::vector<glm::vec4> entries_;
+  std::vector<int> visibleBefore_;  // entries with alpha > 0 before each index, and in all
 };
 
 }  // namespace diaphane::reference
