@@ -176,6 +176,7 @@ void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& op
       configuration.settings.stepMm = diagonal / samples;
       configuration.settings.paperVariant = paper;
       configuration.settings.reuseUnchangedFrames = false;  // every frame is rendered and timed
+      configuration.settings.reuseUnchangedLists = false;   // with every pass
       configurations.push_back(configuration);
     }
   }

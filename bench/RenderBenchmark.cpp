@@ -291,6 +291,7 @@ struct ModeRow {
   bool liverRoi = false;  // a ROI around the liver that clips the meshes
   bool skipMeshesOutsideRoi = true;
   bool skipEmptyBricks = true;
+  bool reuseLists = false;  // RendererSettings::reuseUnchangedLists: the same camera every frame
 };
 
 // The liver's box plus 2 mm (or the middle third of the scene), clipping the meshes.
@@ -325,6 +326,10 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       {"hybrid, liver ROI clipping meshes, outside not drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, true},
       {.name = "hybrid, every brick sampled", .mode = RenderMode::Hybrid, .opacity = -1.0F, .skipEmptyBricks = false},
       {.name = "volume, every brick sampled", .mode = RenderMode::VolumeOnly, .opacity = -1.0F, .skipEmptyBricks = false},
+      // What a window, transfer-function or colour drag costs: the camera and meshes stay, so
+      // the lists are kept and only the resolve runs.
+      {.name = "hybrid, lists kept (camera and meshes unchanged)", .mode = RenderMode::Hybrid, .opacity = -1.0F,
+       .reuseLists = true},
   };
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
@@ -346,6 +351,7 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       for (SegmentAppearance& look : configuration.state.segments) look.opacity = row.opacity;
     }
     configuration.settings.reuseUnchangedFrames = row.reuse;
+    configuration.settings.reuseUnchangedLists = row.reuseLists;
     configuration.settings.skipTransparentVolume = row.skipTransparentVolume;
     configuration.settings.skipMeshesOutsideRoi = row.skipMeshesOutsideRoi;
     configuration.settings.skipEmptyBricks = row.skipEmptyBricks;
@@ -425,6 +431,7 @@ void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options
       configuration.settings.jitter = true;
       configuration.settings.paperVariant = paperVariant;
       configuration.settings.reuseUnchangedFrames = false;
+      configuration.settings.reuseUnchangedLists = false;
       configurations.push_back(std::move(configuration));
     }
   }

@@ -33,6 +33,9 @@ struct FrameStatistics {
   // and are stepped over); 1 when empty-space skipping is off or not possible.
   double sampledBrickFraction = 1.0;
   std::size_t segmentsDrawn = 0;  // rasterised into the lists this frame
+  // The previous frame's fragment lists were resolved again (the list figures above are theirs,
+  // the depth and list pass times 0).
+  bool listsReused = false;
 };
 
 }  // namespace diaphane::render

@@ -105,6 +105,7 @@ bool HybridRenderer::setCase(const Case& shownCase) {
   previousFragments_ = 0;
   lastFrame_.reset();  // a new case: nothing kept applies
   lutState_.reset();   // its bricks need classifying
+  keptLists_.reset();
   return ok;
 }
 
@@ -117,6 +118,7 @@ void HybridRenderer::setSettings(const RendererSettings& settings) {
     const auto limit = static_cast<std::uint64_t>(limits_.maxShaderStorageBlockSize);
     const std::uint64_t chunk = settings.maxChunkBytes > 0 ? std::min(settings.maxChunkBytes, limit) : limit;
     nodes_ = std::make_unique<NodeBuffer>(*gl_, chunk);
+    keptLists_.reset();  // a new node buffer holds no lists
   }
   if (settings_.paperVariant && !paperProgram_) {  // compiled once, on first use
     paperProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp",
@@ -250,9 +252,9 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
   const std::vector<std::size_t> drawn = drawnSegments(state);
   statistics_.segmentsDrawn = drawn.size();
   const bool useLists = !drawn.empty();
-  if (useLists) buildLists(frame, drawn);
+  const bool listsRan = useLists && provideLists(frame, drawn);
   resolve(frame, framebuffer, useLists);
-  collectStatistics(useLists);
+  collectStatistics(listsRan);
   statistics_.meshBytes = scene_->meshBytes();
   statistics_.textureBytes = scene_->textureBytes() + lutBytes_ +
                              std::uint64_t{12} * static_cast<std::uint64_t>(size.x) *
@@ -333,6 +335,45 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
   gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
   gl_->glDepthMask(GL_TRUE);
   gl_->glDisable(GL_DEPTH_TEST);
+}
+
+HybridRenderer::ListInputs HybridRenderer::listInputs(const Frame& frame, const std::vector<std::size_t>& drawn) const {
+  ListInputs inputs;
+  inputs.viewProjection = frame.viewProjection;
+  inputs.size = frame.size;
+  inputs.drawn = drawn;
+  for (const std::size_t segment : drawn) {
+    const SegmentAppearance& look = frame.state.segments[segment];
+    inputs.colors.emplace_back(look.color, look.opacity);
+  }
+  inputs.depthPrePass = frame.depthPrePass;
+  inputs.clipMeshes = frame.state.roi.enabled && frame.state.roi.clipMeshes;
+  if (inputs.clipMeshes) inputs.roi = frame.state.roi;
+  inputs.nodeBudgetBytes = settings_.nodeBudgetBytes;
+  inputs.maxChunkBytes = settings_.maxChunkBytes;
+  return inputs;
+}
+
+bool HybridRenderer::provideLists(const Frame& frame, const std::vector<std::size_t>& drawn) {
+  ListInputs inputs = listInputs(frame, drawn);
+  if (settings_.reuseUnchangedLists && keptLists_ && keptLists_->inputs == inputs) {
+    // The resolve leaves the lists as it found them (long ones sorted in place, with their new
+    // heads written back), so resolving them again gives the same fragments in the same order.
+    const FrameStatistics& kept = keptLists_->statistics;
+    statistics_.fragments = kept.fragments;
+    statistics_.fragmentsNeeded = kept.fragmentsNeeded;
+    statistics_.fallbackActive = kept.fallbackActive;
+    statistics_.omittedSegments = kept.omittedSegments;
+    statistics_.nodeCapacity = kept.nodeCapacity;
+    statistics_.nodeBytes = kept.nodeBytes;
+    statistics_.nodeChunks = kept.nodeChunks;
+    statistics_.listsReused = true;
+    return false;
+  }
+  keptLists_.reset();
+  buildLists(frame, drawn);
+  keptLists_ = KeptLists{std::move(inputs), statistics_};
+  return true;
 }
 
 void HybridRenderer::buildLists(const Frame& frame, std::vector<std::size_t> drawn) {

@@ -65,6 +65,11 @@ class HybridRenderer {
   [[nodiscard]] bool clipsAway(const RegionOfInterest& roi, const Bounds& bounds) const;
   void setCommonUniforms(const Frame& frame);
   void buildLists(const Frame& frame, std::vector<std::size_t> drawn);
+  struct ListInputs;
+  [[nodiscard]] ListInputs listInputs(const Frame& frame, const std::vector<std::size_t>& drawn) const;
+  // Builds the lists, or keeps the last ones when their inputs are the same; true when it ran
+  // the list pass.
+  bool provideLists(const Frame& frame, const std::vector<std::size_t>& drawn);
   void runListPass(const Frame& frame, const std::vector<std::size_t>& drawn, bool depthPrePass);
   [[nodiscard]] std::vector<std::uint64_t> countPerSegment(const Frame& frame,
                                                            const std::vector<std::size_t>& drawn);
@@ -112,6 +117,25 @@ class HybridRenderer {
     RendererSettings settings;
   };
   std::optional<LastFrame> lastFrame_;
+  // What the fragment lists in the node buffer were built from, for reuseUnchangedLists, and
+  // the figures of that build; reset whenever the lists may no longer be there.
+  struct ListInputs {
+    glm::mat4 viewProjection{1.0F};
+    glm::ivec2 size{0};
+    std::vector<std::size_t> drawn;
+    std::vector<glm::vec4> colors;  // of the drawn segments, with their opacities
+    bool depthPrePass = false;
+    bool clipMeshes = false;
+    RegionOfInterest roi;  // only when clipMeshes
+    std::uint64_t nodeBudgetBytes = 0;
+    std::uint64_t maxChunkBytes = 0;
+    bool operator==(const ListInputs&) const = default;
+  };
+  struct KeptLists {
+    ListInputs inputs;
+    FrameStatistics statistics;
+  };
+  std::optional<KeptLists> keptLists_;
   std::uint64_t lutBytes_ = 0;
   std::optional<VisualState> lutState_;  // what the classification table was built from
   std::uint64_t previousFragments_ = 0;

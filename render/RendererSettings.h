@@ -34,6 +34,11 @@ struct RendererSettings {
   // The march steps over bricks of the volume where every sample classifies as transparent, in
   // whole steps, so the image is bit-identical to sampling them. Off only to prove that.
   bool skipEmptyBricks = true;
+  // The fragment lists are kept when nothing they depend on changed (camera, size, the drawn
+  // segments with their colours and opacities, the ROI's mesh clipping, the mode's pre-pass and
+  // the node settings): a change of window, transfer function, colour adjustment, background,
+  // shading or step runs the resolve alone. Off only to prove that.
+  bool reuseUnchangedLists = true;
 
   bool operator==(const RendererSettings&) const = default;
 };

@@ -40,7 +40,7 @@ uniform mat4 uPatientToIndex;
 uniform vec3 uDimensions;
 uniform mat4 uViewProjection;  // the paper variant compares depths in clip space
 
-layout(r32ui, binding = 0) uniform readonly uimage2D uHeads;
+layout(r32ui, binding = 0) uniform uimage2D uHeads;  // written back where a sort moved the head
 layout(r32ui, binding = 1) uniform writeonly uimage2D uCounts;
 layout(std430, binding = 5) buffer ListStatistics {
   uint maxListLength;
@@ -206,6 +206,9 @@ void main() {
   if (all(lessThan(pixel, uSize))) {
     Ray ray = pixelRay(vec2(pixel) + 0.5);
     FragmentCursor fragment = beginList(uUseLists ? imageLoad(uHeads, pixel).r : kEndOfList);
+    // A long list was sorted in place: its head goes back to the heads image, so that the lists
+    // stay whole for the next frame that resolves them again (reuseUnchangedLists).
+    if (fragment.linked) imageStore(uHeads, pixel, uvec4(fragment.head));
     atomicMax(maxListLength, fragment.length);
     atomicAdd(nonEmptyPixels, fragment.length > 0u ? 1u : 0u);
     atomicAdd(pixelsPastLayerLimit, fragment.length > kLayerLimit ? 1u : 0u);

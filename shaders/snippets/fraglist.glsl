@@ -22,6 +22,7 @@ uint localNode[LOCAL_CAPACITY];
 struct FragmentCursor {
   uint length;  // nodes in the list
   bool linked;  // a long list, sorted in place: follow `node`
+  uint head;    // the list's first node after sorting (a long list's head changes)
   uint node;
   uint slot;    // a short list: the next entry of the local arrays
   bool valid;   // depth and color hold the current fragment
@@ -130,6 +131,7 @@ FragmentCursor beginList(uint head) {
   for (uint node = head; node != kEndOfList; node = loadNode(node).z) cursor.length++;
   cursor.linked = cursor.length > uint(LOCAL_CAPACITY);
   cursor.node = cursor.linked ? sortLinkedList(head, cursor.length) : kEndOfList;
+  cursor.head = cursor.linked ? cursor.node : head;
   if (!cursor.linked) sortIntoLocalArrays(head);
   cursor.slot = 0u;
   cursor.valid = false;

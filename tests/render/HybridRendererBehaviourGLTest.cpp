@@ -38,6 +38,12 @@ class HybridRendererBehaviourGLTest : public QObject {
     if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
   }
 
+  // A test that failed half-way must not leave reuse on for the next one.
+  void init() {
+    harness_->allowFrameReuse(false);
+    harness_->allowListReuse(false);
+  }
+
   // A frame whose inputs did not change runs no pass and gives the same pixels, in any mode and
   // into a new target; any change of the state, camera, size or settings renders again.
   void anUnchangedFrameIsNotRenderedAgain_data() {
@@ -117,6 +123,98 @@ class HybridRendererBehaviourGLTest : public QObject {
     VisualState mip = state;
     mip.renderMode = RenderMode::MaximumIntensity;
     QVERIFY(harness_->render(mip, test::frontCamera(), kSize).statistics.volumeMarched);
+  }
+
+  // With the camera and the meshes unchanged, a change of the volume's inputs (window, transfer
+  // function, colour adjustment, shading, background, step) resolves the kept lists again, and
+  // the image is bit-identical to building them anew; a change of anything the lists depend on
+  // builds them again.
+  void listsAreKeptWhenOnlyTheVolumeChanges() {
+    const Case scene = test::nestedSpheres();
+    harness_->setCase(scene);
+    harness_->allowListReuse(true);
+    const VisualState state = scene.visualState;
+    const test::GlFrame first = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(!first.statistics.listsReused);
+    render::RendererSettings rebuild;
+    rebuild.reuseUnchangedLists = false;
+    const auto expectKeptAndIdentical = [&](const char* what, const VisualState& changed,
+                                            render::RendererSettings settings) {
+      const test::GlFrame kept = harness_->render(changed, test::frontCamera(), kSize, settings);
+      QVERIFY2(kept.statistics.listsReused, what);
+      QCOMPARE(kept.statistics.listPassMs, 0.0);
+      QCOMPARE(kept.statistics.fragments, first.statistics.fragments);
+      settings.reuseUnchangedLists = false;
+      const test::GlFrame built = harness_->render(changed, test::frontCamera(), kSize, settings);
+      QVERIFY2(!built.statistics.listsReused, what);
+      QVERIFY2(kept.rgba == built.rgba, what);
+      QVERIFY2(kept.rgba != first.rgba, what);  // the change shows
+      (void)harness_->render(state, test::frontCamera(), kSize);  // the lists of `state` again
+    };
+    VisualState changed = state;
+    changed.windowing.width *= 0.5;
+    expectKeptAndIdentical("window", changed, {});
+    changed = state;
+    changed.transferFunction.points.back().rgba.a = 0.6F;
+    expectKeptAndIdentical("transfer function", changed, {});
+    changed = state;
+    changed.colorAdjustment.hueDegrees = 90.0;
+    changed.gradientShading = true;
+    changed.background = {0.1F, 0.2F, 0.3F};
+    expectKeptAndIdentical("colour, shading and background", changed, {});
+    render::RendererSettings finer;
+    finer.stepMm = 0.3;
+    expectKeptAndIdentical("step", state, finer);
+    // Each input of the lists, changed alone, builds them again.
+    const auto expectBuilt = [&](const char* what, const VisualState& changedLists, const Camera& camera,
+                                 glm::ivec2 size) {
+      (void)harness_->render(state, test::frontCamera(), kSize);
+      QVERIFY2(!harness_->render(changedLists, camera, size).statistics.listsReused, what);
+    };
+    expectBuilt("camera", state, test::frontCamera(301.0), kSize);
+    expectBuilt("size", state, test::frontCamera(), kSize + glm::ivec2(8, 0));
+    changed = state;
+    changed.segments[1].opacity = 0.5F;
+    expectBuilt("opacity", changed, test::frontCamera(), kSize);
+    changed = state;
+    changed.segments[2].color = {1.0F, 1.0F, 0.0F};
+    expectBuilt("colour", changed, test::frontCamera(), kSize);
+    changed = state;
+    changed.segments[0].visible = false;
+    expectBuilt("visibility", changed, test::frontCamera(), kSize);
+    changed = state;
+    changed.roi.enabled = true;
+    changed.roi.clipMeshes = true;
+    changed.roi.halfSize = glm::dvec3(20.0);
+    expectBuilt("roi clipping", changed, test::frontCamera(), kSize);
+    changed = state;
+    changed.renderMode = RenderMode::DepthComplexity;
+    expectBuilt("mode without pre-pass", changed, test::frontCamera(), kSize);
+    harness_->allowListReuse(false);
+  }
+
+  // Lists longer than the local sort are sorted in place; the resolve writes their new heads
+  // back, so kept lists stay whole however often they are resolved again.
+  void longListsStayWholeWhenKept() {
+    const Case scene = test::planeStack(100, 0.06F);
+    harness_->setCase(scene);
+    harness_->allowListReuse(true);
+    VisualState state = scene.visualState;
+    const test::GlFrame first = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(first.statistics.maxListLength >= 100);
+    for (const glm::vec3 background : {glm::vec3(0.2F, 0.1F, 0.0F), glm::vec3(0.0F, 0.3F, 0.6F), glm::vec3(0.0F)}) {
+      state.background = background;
+      const test::GlFrame kept = harness_->render(state, test::frontCamera(), kSize);
+      QVERIFY(kept.statistics.listsReused);
+      QCOMPARE(kept.statistics.maxListLength, first.statistics.maxListLength);
+      render::RendererSettings rebuild;
+      rebuild.reuseUnchangedLists = false;
+      const test::GlFrame built = harness_->render(state, test::frontCamera(), kSize, rebuild);
+      QVERIFY(kept.rgba == built.rgba);
+      (void)harness_->render(state, test::frontCamera(), kSize);  // kept again, resolved once more
+    }
+    QVERIFY(harness_->render(state, test::frontCamera(), kSize).rgba == first.rgba);
+    harness_->allowListReuse(false);
   }
 
   // With the ROI clipping the meshes, segments outside it are not drawn, and the image is

@@ -52,6 +52,7 @@ GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view
   // a test asks for the reuse itself.
   render::RendererSettings used = settings;
   used.reuseUnchangedFrames = settings.reuseUnchangedFrames && frameReuse_;
+  used.reuseUnchangedLists = settings.reuseUnchangedLists && listReuse_;
   renderer_->setSettings(used);
   auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
   render::OffscreenFramebuffer target(*gl, size);

@@ -40,8 +40,10 @@ class GlRenderHarness {
   void setCase(const Case& scene);
   [[nodiscard]] GlFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size,
                                const render::RendererSettings& settings = {});
-  // Off by default: every render() runs every pass (RendererSettings::reuseUnchangedFrames).
+  // Off by default: every render() runs every pass (RendererSettings::reuseUnchangedFrames and
+  // reuseUnchangedLists).
   void allowFrameReuse(bool allowed) { frameReuse_ = allowed; }
+  void allowListReuse(bool allowed) { listReuse_ = allowed; }
   // The same with the matrices given, for cameras whose planes are not fitted to the scene.
   [[nodiscard]] GlFrame render(const VisualState& state, const glm::dmat4& view,
                                const glm::dmat4& projection, glm::ivec2 size,
@@ -76,6 +78,7 @@ class GlRenderHarness {
 
  private:
   bool frameReuse_ = false;
+  bool listReuse_ = false;
   std::unique_ptr<render::OffscreenGlContext> context_;
   std::unique_ptr<render::HybridRenderer> renderer_;
   const Case* case_ = nullptr;
