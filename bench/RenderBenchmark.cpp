@@ -292,6 +292,8 @@ struct ModeRow {
   bool skipMeshesOutsideRoi = true;
   bool skipEmptyBricks = true;
   bool reuseLists = false;  // RendererSettings::reuseUnchangedLists: the same camera every frame
+  int localSort = 0;        // RendererSettings::localSortCapacity; 0: automatic
+  bool earlyStop = true;
 };
 
 // The liver's box plus 2 mm (or the middle third of the scene), clipping the meshes.
@@ -330,6 +332,16 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       // the lists are kept and only the resolve runs.
       {.name = "hybrid, lists kept (camera and meshes unchanged)", .mode = RenderMode::Hybrid, .opacity = -1.0F,
        .reuseLists = true},
+      {.name = "hybrid, no early stop", .mode = RenderMode::Hybrid, .opacity = -1.0F, .earlyStop = false},
+      // The local sort's size, fixed (the rows above choose it from the last frame's lists).
+      {.name = "hybrid, local sort 16", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 16},
+      {.name = "hybrid, local sort 32", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 32},
+      {.name = "hybrid, local sort 64", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 64},
+      {.name = "hybrid, local sort 128", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 128},
+      {.name = "hybrid, translucent (0.4), local sort 16", .mode = RenderMode::Hybrid, .opacity = kTranslucentOpacity,
+       .localSort = 16},
+      {.name = "hybrid, translucent (0.4), local sort 64", .mode = RenderMode::Hybrid, .opacity = kTranslucentOpacity,
+       .localSort = 64},
   };
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
@@ -339,8 +351,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
               "(one renderer each). Wall: glFinish, render(), glFinish. GPU passes: the GL timer "
               "queries of FrameStatistics.\n\n");
   std::printf("| mode | wall | vs hybrid | depth pre-pass | list pass | resolve | GPU total | "
-              "fragments | max list | mean list | attempts | frame-to-frame max LSB | bricks sampled |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "fragments | max list | mean list | attempts | frame-to-frame max LSB | bricks sampled | local sort |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Configuration> configurations;
   for (const ModeRow& row : rows) {
     Configuration configuration;
@@ -352,6 +364,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
     }
     configuration.settings.reuseUnchangedFrames = row.reuse;
     configuration.settings.reuseUnchangedLists = row.reuseLists;
+    configuration.settings.localSortCapacity = row.localSort;
+    configuration.settings.earlyStop = row.earlyStop;
     configuration.settings.skipTransparentVolume = row.skipTransparentVolume;
     configuration.settings.skipMeshesOutsideRoi = row.skipMeshesOutsideRoi;
     configuration.settings.skipEmptyBricks = row.skipEmptyBricks;
@@ -372,14 +386,14 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
   const double hybridMedian = runs[1].wall.median;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const TimedRun& run = runs[i];
-    std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d | %.1f %% |\n",
+    std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d | %.1f %% | %d |\n",
                 rows[i].name,
                 msRange(run.wall).c_str(), run.wall.median / hybridMedian,
                 msRange(run.depth).c_str(), msRange(run.list).c_str(),
                 msRange(run.resolve).c_str(), msRange(run.gpuTotal).c_str(),
                 static_cast<unsigned long long>(run.last.fragments), run.last.maxListLength,
                 run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs,
-                100.0 * run.last.sampledBrickFraction);
+                100.0 * run.last.sampledBrickFraction, run.last.localSortCapacity);
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].glErrors > 0) {

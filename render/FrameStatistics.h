@@ -36,6 +36,7 @@ struct FrameStatistics {
   // The previous frame's fragment lists were resolved again (the list figures above are theirs,
   // the depth and list pass times 0).
   bool listsReused = false;
+  int localSortCapacity = 0;  // the resolve variant used (RendererSettings::localSortCapacity)
 };
 
 }  // namespace diaphane::render

@@ -20,6 +20,8 @@ constexpr int kModeComposite = 0;
 constexpr int kModeMaximumIntensity = 1;
 constexpr int kModeDepthComplexity = 2;
 constexpr double kGrowth = 1.25;  // headroom when sizing the node buffer
+// The resolve's local sort size unless the settings choose one (fraglist.glsl, LOCAL_CAPACITY).
+constexpr int kDefaultLocalSort = 64;
 // How far the opaque depth pre-pass is pushed back (glPolygonOffset: times the depth slope, and
 // in units of the depth buffer's resolution at the triangle's depth).
 constexpr float kPrePassOffsetFactor = 1.0F;
@@ -68,11 +70,8 @@ HybridRenderer::HybridRenderer() {
   scene_ = std::make_unique<GpuScene>(*gl_);
   depthProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "depth.frag");
   fragmentsProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag");
-  resolveProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp");
   heatProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "heatmap.frag");
-  resolveProgram_->set("uVolume", 0);
-  resolveProgram_->set("uLut", 1);
-  resolveProgram_->set("uBricks", 2);
+  (void)resolveProgram({false, kDefaultLocalSort});  // the usual variant, compiled up front
   gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
   gl_->glCreateBuffers(1, &listStatistics_);
   gl_->glNamedBufferData(listStatistics_, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
@@ -120,14 +119,35 @@ void HybridRenderer::setSettings(const RendererSettings& settings) {
     nodes_ = std::make_unique<NodeBuffer>(*gl_, chunk);
     keptLists_.reset();  // a new node buffer holds no lists
   }
-  if (settings_.paperVariant && !paperProgram_) {  // compiled once, on first use
-    paperProgram_ = std::make_unique<ShaderProgram>(*gl_, "resolve.comp",
-                                                    std::vector<std::string>{"PAPER_VARIANT"});
-    paperProgram_->set("uVolume", 0);
-    paperProgram_->set("uLut", 1);
-    paperProgram_->set("uBricks", 2);
-    lutState_.reset();  // the new program needs the table's uniforms too
+}
+
+ShaderProgram& HybridRenderer::resolveProgram(ResolveVariant variant) {
+  auto& program = resolvePrograms_[variant];
+  if (!program) {  // compiled once, on first use
+    std::vector<std::string> defines{"LOCAL_CAPACITY " + std::to_string(variant.localSortCapacity)};
+    if (variant.paper) defines.emplace_back("PAPER_VARIANT");
+    program = std::make_unique<ShaderProgram>(*gl_, "resolve.comp", defines);
+    program->set("uVolume", 0);
+    program->set("uLut", 1);
+    program->set("uBricks", 2);
+    if (lutUniforms_) applyLutUniforms(*program);
   }
+  return *program;
+}
+
+// The local sort's size: lists up to it are insertion-sorted in local arrays, longer ones
+// merge-sorted in place. 16, 32, 64 and 128 measured the same within noise on llvmpipe
+// (docs/benchmarks.md), so 64 unless the settings fix another.
+int HybridRenderer::localSortCapacity() const {
+  return settings_.localSortCapacity > 0 ? settings_.localSortCapacity : kDefaultLocalSort;
+}
+
+void HybridRenderer::applyLutUniforms(ShaderProgram& program) const {
+  program.set("uLutFirstHu", lutUniforms_->firstHu);
+  program.set("uLutSpacingHu", lutUniforms_->spacingHu);
+  program.set("uLutEntries", lutUniforms_->entries);
+  program.set("uLutClamps", lutUniforms_->clamps);
+  program.set("uUnitDistanceMm", lutUniforms_->unitDistanceMm);
 }
 
 double HybridRenderer::stepMm() const {
@@ -185,14 +205,10 @@ void HybridRenderer::updateClassification(const VisualState& state) {
   // volume adds nothing anywhere, and the march can be left out.
   lutTransparent_ = table.transparentEverywhere();
   scene_->classifyBricks(table);
-  for (ShaderProgram* program : {resolveProgram_.get(), paperProgram_.get()}) {
-    if (program == nullptr) continue;
-    program->set("uLutFirstHu", static_cast<float>(table.firstHu()));
-    program->set("uLutSpacingHu", static_cast<float>(table.spacingHu()));
-    program->set("uLutEntries", lutEntries_);
-    program->set("uLutClamps", table.purpose() == reference::LutPurpose::MaximumIntensity);
-    program->set("uUnitDistanceMm", static_cast<float>(table.unitDistanceMm()));
-  }
+  lutUniforms_ = LutUniforms{static_cast<float>(table.firstHu()), static_cast<float>(table.spacingHu()), lutEntries_,
+                             table.purpose() == reference::LutPurpose::MaximumIntensity,
+                             static_cast<float>(table.unitDistanceMm())};
+  for (auto& [variant, program] : resolvePrograms_) applyLutUniforms(*program);
   lutState_ = state;
 }
 
@@ -248,6 +264,7 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
   const glm::dmat4 viewProjection = projection * view;
   const Frame frame{state, size, glm::mat4(viewProjection), glm::mat4(glm::inverse(viewProjection)),
                     state.renderMode != RenderMode::DepthComplexity};
+  (void)resolveProgram({settings_.paperVariant, localSortCapacity()});  // compiled before its uniforms are set
   setCommonUniforms(frame);
   const std::vector<std::size_t> drawn = drawnSegments(state);
   statistics_.segmentsDrawn = drawn.size();
@@ -267,9 +284,9 @@ void HybridRenderer::setCommonUniforms(const Frame& frame) {
   const RegionOfInterest& roi = frame.state.roi;
   const glm::mat4 patientToRoi(roi.patientToUnit());
   const glm::vec2 viewport(frame.size);
-  for (ShaderProgram* program : {depthProgram_.get(), fragmentsProgram_.get(), resolveProgram_.get(),
-                                 paperProgram_.get()}) {
-    if (program == nullptr) continue;
+  std::vector<ShaderProgram*> programs{depthProgram_.get(), fragmentsProgram_.get()};
+  for (auto& [variant, program] : resolvePrograms_) programs.push_back(program.get());
+  for (ShaderProgram* program : programs) {
     program->set("uViewProjection", frame.viewProjection);
     program->set("uInverseViewProjection", frame.inverseViewProjection);
     program->set("uViewport", viewport);
@@ -455,7 +472,9 @@ std::vector<std::size_t> HybridRenderer::leaveOutUntilFits(const Frame& frame,
 }
 
 void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLists) {
-  ShaderProgram& program = settings_.paperVariant ? *paperProgram_ : *resolveProgram_;
+  const int capacity = localSortCapacity();
+  statistics_.localSortCapacity = capacity;
+  ShaderProgram& program = resolveProgram({settings_.paperVariant, capacity});
   const bool hasVolume = scene_->hasVolume() && usesVolume(frame.state.renderMode) &&
                          !(settings_.skipTransparentVolume && lutTransparent_);
   statistics_.volumeMarched = hasVolume;

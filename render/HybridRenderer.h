@@ -17,6 +17,7 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <array>
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,10 @@ class HybridRenderer {
   void queryLimits();
   void ensureFrameTargets(glm::ivec2 size);
   void updateClassification(const VisualState& state);
+  struct ResolveVariant;
+  ShaderProgram& resolveProgram(ResolveVariant variant);
+  [[nodiscard]] int localSortCapacity() const;
+  void applyLutUniforms(ShaderProgram& program) const;
   [[nodiscard]] std::vector<std::size_t> drawnSegments(const VisualState& state) const;
   [[nodiscard]] bool clipsAway(const RegionOfInterest& roi, const Bounds& bounds) const;
   void setCommonUniforms(const Frame& frame);
@@ -91,8 +96,22 @@ class HybridRenderer {
   std::unique_ptr<NodeBuffer> nodes_;
   std::unique_ptr<ShaderProgram> depthProgram_;
   std::unique_ptr<ShaderProgram> fragmentsProgram_;
-  std::unique_ptr<ShaderProgram> resolveProgram_;
-  std::unique_ptr<ShaderProgram> paperProgram_;
+  // The resolve, compiled per variant on first use.
+  struct ResolveVariant {
+    bool paper = false;
+    int localSortCapacity = 64;
+    auto operator<=>(const ResolveVariant&) const = default;
+  };
+  std::map<ResolveVariant, std::unique_ptr<ShaderProgram>> resolvePrograms_;
+  struct LutUniforms {
+    float firstHu;
+    float spacingHu;
+    int entries;
+    bool clamps;
+    float unitDistanceMm;
+  };
+  std::optional<LutUniforms> lutUniforms_;  // of the current table, for programs compiled later
+
   std::unique_ptr<ShaderProgram> heatProgram_;
   glm::ivec2 targetSize_{0};
   GLuint heads_ = 0;

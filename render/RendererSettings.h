@@ -39,6 +39,9 @@ struct RendererSettings {
   // the node settings): a change of window, transfer function, colour adjustment, background,
   // shading or step runs the resolve alone. Off only to prove that.
   bool reuseUnchangedLists = true;
+  // The resolve's local sort size (lists longer than it are merge-sorted in place); 0: 64. The
+  // image does not depend on it; the benchmark measures the sizes against each other.
+  int localSortCapacity = 0;
 
   bool operator==(const RendererSettings&) const = default;
 };

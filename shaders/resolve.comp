@@ -119,13 +119,18 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
       stopped = mayStop(accumulated);
     }
     IndexRay indexRay = toIndexRay(ray);
+    float occupiedUntil = -3.0e38;  // steps before this t lie in a brick known to contribute
     float start = interval.x;
     for (int k = 0; start < interval.y && !stopped; ++k) {
       float end = min(stepEnd(interval.x, jitter, k), interval.y);
       if (end > start) {
         float middle = 0.5 * (start + end);
-        float brickEnd;
-        bool empty = inEmptyBrick(indexRay, middle, uDimensions, brickEnd);
+        float brickEnd = middle;
+        bool empty = false;
+        if (uSkipEmpty && !(middle < occupiedUntil)) {
+          empty = inEmptyBrick(indexRay, middle, uDimensions, brickEnd);
+          if (!empty) occupiedUntil = brickEnd;
+        }
         vec4 value = empty ? vec4(0.0) : volumeSample(ray, middle);
         float from = start;
         while (fragment.valid && fragment.depth < end) {

@@ -28,7 +28,8 @@ diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersC
 diaphane_add_test_group(render diaphane_rendertestsupport)
 # Numerical stability under extreme inputs (issue 5), GL vs the CPU reference and closed forms.
 diaphane_add_test_group(stress diaphane_rendertestsupport)
-diaphane_add_test_group(ui diaphane_ui)
+# The ui tests compare the view with an independent renderer (GlRenderHarness).
+diaphane_add_test_group(ui diaphane_ui diaphane_rendertestsupport)
 # Command-line tests run the real executable.
 diaphane_add_test_group(app Qt6::Core Qt6::Gui)
 foreach(_target IN ITEMS app_CommandLineTest)

@@ -158,9 +158,11 @@ void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
                                                    case_->sceneBounds());
   if (divisor == 1) {
     renderer_->render(case_->visualState, camera_.view(), projection, defaultFramebufferObject(), fullSize);
+    lastFrameSize_ = fullSize;
     return;
   }
   const glm::ivec2 small = glm::max(fullSize / divisor, glm::ivec2(1));
+  lastFrameSize_ = small;
   auto* gl = functions(context());
   if (!interactiveTarget_ || interactiveTarget_->size() != small) {
     interactiveTarget_ = std::make_unique<render::OffscreenFramebuffer>(*gl, small);

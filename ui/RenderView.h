@@ -53,6 +53,9 @@ class RenderView : public QOpenGLWidget {
   void goToStandardView(const QString& name, const QString& label);
 
   [[nodiscard]] const render::FrameStatistics& statistics() const { return statistics_; }
+  [[nodiscard]] const render::RendererSettings& rendererSettings() const { return settings_; }
+  // The size the last frame was rendered at: half the view's while the user interacts.
+  [[nodiscard]] glm::ivec2 lastFrameSize() const { return lastFrameSize_; }
   // Empty when the renderer works; otherwise why the view cannot draw.
   [[nodiscard]] QString rendererError() const { return error_; }
   [[nodiscard]] Camera camera() const { return camera_; }
@@ -105,6 +108,7 @@ class RenderView : public QOpenGLWidget {
   std::unique_ptr<reference::SegmentPicker> picker_;  // built at the first click
   render::RendererSettings settings_;
   render::FrameStatistics statistics_;
+  glm::ivec2 lastFrameSize_{0};
   Camera camera_;
   bool followsDefault_ = true;  // no saved camera: frame the case for the current size
   std::optional<QPoint> dragFrom_;

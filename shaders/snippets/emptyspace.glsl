@@ -16,22 +16,19 @@ struct IndexRay {
   vec3 direction;
 };
 
-// Whether the sample at t lies in a brick that classifies as transparent everywhere; if so,
+// Whether the sample at t lies in a brick that classifies as transparent everywhere. Either way
 // `brickEnd` is where the ray leaves that brick's box (for a ray parallel to a face, that axis
-// never ends it).
+// never ends it), so that the march looks the next brick up only once it has left this one.
 bool inEmptyBrick(IndexRay ray, float t, vec3 dimensions, out float brickEnd) {
-  brickEnd = t;
-  if (!uSkipEmpty) return false;
   vec3 position = ray.origin + ray.direction * t;
   ivec3 brick = ivec3(clamp(position, vec3(0.0), dimensions - 1.0)) / uBrickSize;
-  if (texelFetch(uBricks, brick, 0).r != 0u) return false;
   vec3 low = vec3(brick * uBrickSize);
   vec3 high = low + float(uBrickSize);
   vec3 face = mix(low, high, greaterThan(ray.direction, vec3(0.0)));
   bvec3 moving = greaterThan(abs(ray.direction), vec3(1e-12));
   vec3 exitT = mix(vec3(3.0e38), (face - ray.origin) / mix(vec3(1.0), ray.direction, moving), moving);
   brickEnd = min(min(exitT.x, exitT.y), exitT.z);
-  return true;
+  return texelFetch(uBricks, brick, 0).r == 0u;
 }
 
 #endif

@@ -217,6 +217,50 @@ class HybridRendererBehaviourGLTest : public QObject {
     harness_->allowListReuse(false);
   }
 
+  // The local sort's size only decides which lists are sorted in local arrays and which in
+  // place; the order, and so the image, is the same.
+  void localSortSizeDoesNotChangeTheImage_data() {
+    QTest::addColumn<int>("planes");
+    QTest::newRow("nested spheres, short lists") << 0;
+    QTest::newRow("40 planes") << 40;
+    QTest::newRow("100 planes") << 100;
+  }
+  void localSortSizeDoesNotChangeTheImage() {
+    QFETCH(int, planes);
+    const Case scene = planes == 0 ? test::nestedSpheres() : test::planeStack(planes, 0.05F);
+    harness_->setCase(scene);
+    render::RendererSettings fixed;
+    fixed.localSortCapacity = 64;
+    const test::GlFrame reference = harness_->render(scene.visualState, test::frontCamera(), kSize, fixed);
+    QCOMPARE(reference.statistics.localSortCapacity, 64);
+    for (const int capacity : {16, 32, 128}) {
+      fixed.localSortCapacity = capacity;
+      const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, fixed);
+      QCOMPARE(frame.statistics.localSortCapacity, capacity);
+      QVERIFY2(frame.rgba == reference.rgba, qPrintable(QString("local sort %1").arg(capacity)));
+    }
+    const test::GlFrame automatic = harness_->render(scene.visualState, test::frontCamera(), kSize);
+    QCOMPARE(automatic.statistics.localSortCapacity, 64);
+    QVERIFY(automatic.rgba == reference.rgba);
+  }
+
+  // Meshes only: the volume is never sampled, and the image equals the same case without one.
+  void meshesOnlyNeverSamplesTheVolume() {
+    const Case scene = test::nestedSpheres();
+    Case withoutVolume = scene;
+    withoutVolume.volume.reset();
+    VisualState state = scene.visualState;
+    state.renderMode = RenderMode::MeshesOnly;
+    harness_->setCase(scene);
+    const test::GlFrame meshes = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(!meshes.statistics.volumeMarched);
+    harness_->setCase(withoutVolume);
+    state.renderMode = RenderMode::Hybrid;
+    const test::GlFrame bare = harness_->render(state, test::frontCamera(), kSize);
+    QVERIFY(!bare.statistics.volumeMarched);
+    QVERIFY(meshes.rgba == bare.rgba);
+  }
+
   // With the ROI clipping the meshes, segments outside it are not drawn, and the image is
   // bit-identical to drawing them (their fragments were all discarded).
   void meshesOutsideTheRoiAreNotDrawn() {

@@ -19,6 +19,7 @@
 #include <QtTest>
 
 #include "CrosshairOverlay.h"
+#include "GlRenderHarness.h"
 #include "ExportOptions.h"
 #include "MainWindow.h"
 #include "RecentFiles.h"
@@ -227,6 +228,42 @@ class WorkstationTest : public QObject {
     QVERIFY(view_->camera() == start);
     QVERIFY(window_->currentCase()->visualState.cameraBookmarks.empty());
     QCOMPARE(renderedFrame(view_), front);
+  }
+
+  // While the user drags, frames are rendered at half size; when the drag ends, the view shows
+  // a frame identical, byte for byte, to a full-quality render of the same state and camera by
+  // an independent renderer in its own context.
+  void anInteractionEndsInTheFullQualityFrame() {
+    (void)renderedFrame(view_);
+    const glm::ivec2 full = view_->lastFrameSize();
+    QSignalSpy frames(view_, &RenderView::frameRendered);
+    QTest::mousePress(view_, Qt::LeftButton, {}, QPoint(300, 300));
+    QTest::mouseMove(view_, QPoint(330, 310));
+    QVERIFY(frames.wait(60000));
+    QVERIFY(view_->isInteracting());
+    QCOMPARE(view_->lastFrameSize(), full / 2);
+    QTest::mouseMove(view_, QPoint(380, 330));
+    QTest::mouseRelease(view_, Qt::LeftButton, {}, QPoint(380, 330));
+    const QImage shown = renderedFrame(view_);
+    QCOMPARE(view_->lastFrameSize(), full);
+    QCOMPARE(shown.size(), QSize(full.x, full.y));
+
+    diaphane::test::GlRenderHarness independent;
+    QVERIFY2(independent.isValid(), independent.error().c_str());
+    independent.setCase(*window_->currentCase());
+    const diaphane::test::GlFrame expected = independent.render(window_->currentCase()->visualState, view_->camera(),
+                                                                full, view_->rendererSettings());
+    int differing = 0;
+    for (int y = 0; y < full.y; ++y) {
+      for (int x = 0; x < full.x; ++x) {
+        const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(full.x) + static_cast<std::size_t>(x));
+        const QRgb pixel = shown.pixel(x, y);
+        if (qRed(pixel) != expected.rgba[i] || qGreen(pixel) != expected.rgba[i + 1] || qBlue(pixel) != expected.rgba[i + 2]) {
+          ++differing;
+        }
+      }
+    }
+    QCOMPARE(differing, 0);
   }
 
   void renderToolsChangeTheFrame() {
