@@ -294,6 +294,7 @@ struct ModeRow {
   bool reuseLists = false;  // RendererSettings::reuseUnchangedLists: the same camera every frame
   int localSort = 0;        // RendererSettings::localSortCapacity; 0: automatic
   bool earlyStop = true;
+  bool skipListsForOpaque = true;
 };
 
 // The liver's box plus 2 mm (or the middle third of the scene), clipping the meshes.
@@ -317,6 +318,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       {"meshes", RenderMode::MeshesOnly, -1.0F},
       {"hybrid", RenderMode::Hybrid, -1.0F},
       {"hybrid, opaque (1.0)", RenderMode::Hybrid, 1.0F},
+      {.name = "hybrid, opaque (1.0), through the lists", .mode = RenderMode::Hybrid, .opacity = 1.0F,
+       .skipListsForOpaque = false},
       {"hybrid, translucent (0.4)", RenderMode::Hybrid, kTranslucentOpacity},
       {"volume", RenderMode::VolumeOnly, -1.0F},
       {"mip", RenderMode::MaximumIntensity, -1.0F},
@@ -366,6 +369,7 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
     configuration.settings.reuseUnchangedLists = row.reuseLists;
     configuration.settings.localSortCapacity = row.localSort;
     configuration.settings.earlyStop = row.earlyStop;
+    configuration.settings.skipListsForOpaqueMeshes = row.skipListsForOpaque;
     configuration.settings.skipTransparentVolume = row.skipTransparentVolume;
     configuration.settings.skipMeshesOutsideRoi = row.skipMeshesOutsideRoi;
     configuration.settings.skipEmptyBricks = row.skipEmptyBricks;

@@ -3,6 +3,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLVersionFunctionsFactory>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
@@ -70,6 +71,8 @@ HybridRenderer::HybridRenderer() {
   scene_ = std::make_unique<GpuScene>(*gl_);
   depthProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "depth.frag");
   fragmentsProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag");
+  surfacesProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag",
+                                                     std::vector<std::string>{"OPAQUE_SURFACES"});
   heatProgram_ = std::make_unique<ShaderProgram>(*gl_, "fullscreen.vert", "heatmap.frag");
   (void)resolveProgram({false, kDefaultLocalSort});  // the usual variant, compiled up front
   gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
@@ -81,8 +84,9 @@ HybridRenderer::HybridRenderer() {
 }
 
 HybridRenderer::~HybridRenderer() {
-  const GLuint textures[] = {heads_, counts_, depth_, lut_};
-  gl_->glDeleteTextures(4, textures);
+  const GLuint textures[] = {heads_, counts_, depth_, lut_, surfaces_};
+  gl_->glDeleteTextures(5, textures);
+  gl_->glDeleteFramebuffers(1, &surfacesFramebuffer_);
   gl_->glDeleteFramebuffers(1, &depthFramebuffer_);
   gl_->glDeleteFramebuffers(1, &headsFramebuffer_);
   gl_->glDeleteFramebuffers(1, &resolvedFramebuffer_);
@@ -183,6 +187,13 @@ void HybridRenderer::ensureFrameTargets(glm::ivec2 size) {
   gl_->glDeleteFramebuffers(1, &headsFramebuffer_);
   gl_->glCreateFramebuffers(1, &headsFramebuffer_);
   gl_->glNamedFramebufferTexture(headsFramebuffer_, GL_COLOR_ATTACHMENT0, heads_, 0);
+  gl_->glDeleteTextures(1, &surfaces_);
+  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &surfaces_);
+  gl_->glTextureStorage2D(surfaces_, 1, GL_RG32UI, size.x, size.y);
+  gl_->glDeleteFramebuffers(1, &surfacesFramebuffer_);
+  gl_->glCreateFramebuffers(1, &surfacesFramebuffer_);
+  gl_->glNamedFramebufferTexture(surfacesFramebuffer_, GL_COLOR_ATTACHMENT0, surfaces_, 0);
+  gl_->glNamedFramebufferTexture(surfacesFramebuffer_, GL_DEPTH_ATTACHMENT, depth_, 0);
   targetSize_ = size;
 }
 
@@ -268,10 +279,13 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
   setCommonUniforms(frame);
   const std::vector<std::size_t> drawn = drawnSegments(state);
   statistics_.segmentsDrawn = drawn.size();
-  const bool useLists = !drawn.empty();
+  const bool surfacesOnly = drawsOpaqueSurfacesOnly(frame, drawn);
+  statistics_.opaqueSurfacesOnly = surfacesOnly;
+  const bool useLists = !drawn.empty() && !surfacesOnly;
+  if (surfacesOnly) drawOpaqueSurfaces(frame, drawn);
   const bool listsRan = useLists && provideLists(frame, drawn);
-  resolve(frame, framebuffer, useLists);
-  collectStatistics(listsRan);
+  resolve(frame, framebuffer, useLists, surfacesOnly);
+  collectStatistics(listsRan || surfacesOnly);
   statistics_.meshBytes = scene_->meshBytes();
   statistics_.textureBytes = scene_->textureBytes() + lutBytes_ +
                              std::uint64_t{12} * static_cast<std::uint64_t>(size.x) *
@@ -284,7 +298,7 @@ void HybridRenderer::setCommonUniforms(const Frame& frame) {
   const RegionOfInterest& roi = frame.state.roi;
   const glm::mat4 patientToRoi(roi.patientToUnit());
   const glm::vec2 viewport(frame.size);
-  std::vector<ShaderProgram*> programs{depthProgram_.get(), fragmentsProgram_.get()};
+  std::vector<ShaderProgram*> programs{depthProgram_.get(), fragmentsProgram_.get(), surfacesProgram_.get()};
   for (auto& [variant, program] : resolvePrograms_) programs.push_back(program.get());
   for (ShaderProgram* program : programs) {
     program->set("uViewProjection", frame.viewProjection);
@@ -351,6 +365,39 @@ void HybridRenderer::runListPass(const Frame& frame, const std::vector<std::size
   gl_->glQueryCounter(timers_[2], GL_TIMESTAMP);
   gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
   gl_->glDepthMask(GL_TRUE);
+  gl_->glDisable(GL_DEPTH_TEST);
+}
+
+// Every drawn segment opaque (and a mode with the pre-pass): the nearest fragment per pixel is all
+// the resolve needs, and the depth test finds it without a list.
+bool HybridRenderer::drawsOpaqueSurfacesOnly(const Frame& frame, const std::vector<std::size_t>& drawn) const {
+  if (!settings_.skipListsForOpaqueMeshes || !frame.depthPrePass || drawn.empty()) return false;
+  return std::all_of(drawn.begin(), drawn.end(),
+                     [&](std::size_t segment) { return frame.state.segments[segment].opacity >= 1.0F; });
+}
+
+void HybridRenderer::drawOpaqueSurfaces(const Frame& frame, const std::vector<std::size_t>& drawn) {
+  gl_->glBindFramebuffer(GL_FRAMEBUFFER, surfacesFramebuffer_);
+  gl_->glViewport(0, 0, frame.size.x, frame.size.y);
+  gl_->glDisable(GL_CULL_FACE);  // two-sided, as in the list pass
+  gl_->glDisable(GL_BLEND);
+  gl_->glEnable(GL_DEPTH_TEST);
+  gl_->glDepthMask(GL_TRUE);
+  gl_->glDepthFunc(GL_LESS);
+  const GLuint none[4] = {0U, 0x7F800000U, 0U, 0U};  // t = +inf: no surface
+  gl_->glClearNamedFramebufferuiv(surfacesFramebuffer_, GL_COLOR, 0, none);
+  gl_->glClearNamedFramebufferfv(surfacesFramebuffer_, GL_DEPTH, 0, std::array<GLfloat, 1>{1.0F}.data());
+  gl_->glBindVertexArray(scene_->vertexArray());
+  gl_->glQueryCounter(timers_[0], GL_TIMESTAMP);
+  surfacesProgram_->use();
+  for (const std::size_t segment : drawn) {
+    const SegmentAppearance& look = frame.state.segments[segment];
+    surfacesProgram_->set("uColor", glm::vec4(look.color, look.opacity));
+    drawSegment(segment);
+  }
+  gl_->glQueryCounter(timers_[1], GL_TIMESTAMP);
+  gl_->glQueryCounter(timers_[2], GL_TIMESTAMP);
+  gl_->glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
   gl_->glDisable(GL_DEPTH_TEST);
 }
 
@@ -471,7 +518,7 @@ std::vector<std::size_t> HybridRenderer::leaveOutUntilFits(const Frame& frame,
   return kept;
 }
 
-void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLists) {
+void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLists, bool opaqueSurfaces) {
   const int capacity = localSortCapacity();
   statistics_.localSortCapacity = capacity;
   ShaderProgram& program = resolveProgram({settings_.paperVariant, capacity});
@@ -487,6 +534,7 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
                                glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * toIndex;
   program.set("uMode", shaderMode(frame.state.renderMode));
   program.set("uUseLists", useLists);
+  program.set("uOpaqueSurfaces", opaqueSurfaces);
   program.set("uHasVolume", hasVolume);
   program.set("uGradientShading", frame.state.gradientShading);
   program.set("uJitter", settings_.jitter);
@@ -512,6 +560,7 @@ void HybridRenderer::resolve(const Frame& frame, GLuint framebuffer, bool useLis
   gl_->glBindTextureUnit(1, lut_);
   gl_->glBindTextureUnit(2, scene_->brickTexture());
   gl_->glBindImageTexture(2, resolved_, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  gl_->glBindImageTexture(3, surfaces_, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
   program.set("uSize", frame.size);
   gl_->glQueryCounter(timers_[3], GL_TIMESTAMP);
   program.use();

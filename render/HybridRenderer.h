@@ -81,7 +81,9 @@ class HybridRenderer {
   std::vector<std::size_t> leaveOutUntilFits(const Frame& frame, std::vector<std::size_t> drawn,
                                              std::uint64_t budgetNodes);
   void drawSegment(std::size_t segment);
-  void resolve(const Frame& frame, GLuint framebuffer, bool useLists);
+  void resolve(const Frame& frame, GLuint framebuffer, bool useLists, bool opaqueSurfaces);
+  [[nodiscard]] bool drawsOpaqueSurfacesOnly(const Frame& frame, const std::vector<std::size_t>& drawn) const;
+  void drawOpaqueSurfaces(const Frame& frame, const std::vector<std::size_t>& drawn);
   void collectStatistics(bool listsRan);
   [[nodiscard]] bool canReuse(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
                               glm::ivec2 size) const;
@@ -96,6 +98,7 @@ class HybridRenderer {
   std::unique_ptr<NodeBuffer> nodes_;
   std::unique_ptr<ShaderProgram> depthProgram_;
   std::unique_ptr<ShaderProgram> fragmentsProgram_;
+  std::unique_ptr<ShaderProgram> surfacesProgram_;  // fragments.frag with OPAQUE_SURFACES
   // The resolve, compiled per variant on first use.
   struct ResolveVariant {
     bool paper = false;
@@ -119,6 +122,8 @@ class HybridRenderer {
   GLuint depth_ = 0;
   GLuint depthFramebuffer_ = 0;
   GLuint headsFramebuffer_ = 0;
+  GLuint surfaces_ = 0;             // RG32UI (colour, t) of the nearest opaque fragment
+  GLuint surfacesFramebuffer_ = 0;
   GLuint resolved_ = 0;             // the resolve's RGBA8 output, blitted to the target
   GLuint resolvedFramebuffer_ = 0;
   GLuint lut_ = 0;

@@ -39,6 +39,9 @@ struct RendererSettings {
   // the node settings): a change of window, transfer function, colour adjustment, background,
   // shading or step runs the resolve alone. Off only to prove that.
   bool reuseUnchangedLists = true;
+  // With every drawn segment opaque, no list is built: the depth test keeps each pixel's nearest
+  // fragment and the resolve composites that one. Off only to prove it equal to the lists.
+  bool skipListsForOpaqueMeshes = true;
   // The resolve's local sort size (lists longer than it are merge-sorted in place); 0: 64. The
   // image does not depend on it; the benchmark measures the sizes against each other.
   int localSortCapacity = 0;

@@ -28,6 +28,7 @@ const uint kLayerLimit = 4096u;
 
 uniform int uMode;
 uniform bool uUseLists;
+uniform bool uOpaqueSurfaces;  // no lists: the nearest opaque fragment per pixel, in uSurfaces
 uniform bool uHasVolume;
 uniform bool uGradientShading;
 uniform bool uJitter;
@@ -49,6 +50,7 @@ layout(std430, binding = 5) buffer ListStatistics {
 };
 
 layout(rgba8, binding = 2) uniform writeonly image2D uOutput;
+layout(rg32ui, binding = 3) uniform readonly uimage2D uSurfaces;
 uniform ivec2 uSize;
 
 IndexRay toIndexRay(Ray ray) {
@@ -210,7 +212,8 @@ void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (all(lessThan(pixel, uSize))) {
     Ray ray = pixelRay(vec2(pixel) + 0.5);
-    FragmentCursor fragment = beginList(uUseLists ? imageLoad(uHeads, pixel).r : kEndOfList);
+    FragmentCursor fragment = uOpaqueSurfaces ? singleFragment(imageLoad(uSurfaces, pixel).xy)
+                                              : beginList(uUseLists ? imageLoad(uHeads, pixel).r : kEndOfList);
     // A long list was sorted in place: its head goes back to the heads image, so that the lists
     // stay whole for the next frame that resolves them again (reuseUnchangedLists).
     if (fragment.linked) imageStore(uHeads, pixel, uvec4(fragment.head));

@@ -337,18 +337,18 @@
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="215"/>
-        <location filename="../ui/CasePanel.cpp" line="221"/>
+        <location filename="../ui/CasePanel.cpp" line="216"/>
+        <location filename="../ui/CasePanel.cpp" line="223"/>
         <source>Colour of %1</source>
         <translation>Color de %1</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <location filename="../ui/CasePanel.cpp" line="236"/>
         <source>Show listed segments</source>
         <translation>Mostrar los segmentos listados</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <location filename="../ui/CasePanel.cpp" line="236"/>
         <source>Hide listed segments</source>
         <translation>Ocultar los segmentos listados</translation>
     </message>
@@ -434,6 +434,11 @@
     </message>
     <message>
         <location filename="../ui/FrameStatusText.cpp" line="24"/>
+        <source>Frame %1 ms (surfaces %2, resolve %3) · every mesh opaque: no fragment lists</source>
+        <translation>Imagen %1 ms (superficies %2, resolución %3) · todas las mallas opacas: sin listas de fragmentos</translation>
+    </message>
+    <message>
+        <location filename="../ui/FrameStatusText.cpp" line="31"/>
         <source>Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB</source>
         <translation>Imagen %1 ms (profundidad %2, listas %3, resolución %4) · %5 fragmentos, ≤ %6 por píxel · nodos %7/%8 MiB</translation>
     </message>
@@ -441,7 +446,7 @@
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
@@ -466,19 +471,19 @@
         <translation>Abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="157"/>
-        <location filename="../ui/MainWindow.cpp" line="236"/>
+        <location filename="../ui/MainWindow.cpp" line="241"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
@@ -548,209 +553,209 @@
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>3D only</source>
         <translation>Solo 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>3D with three slices</source>
         <translation>3D con tres cortes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vistas estándar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="184"/>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
         <source>Left</source>
         <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>Right</source>
         <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Restablecer vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="199"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="215"/>
+        <location filename="../ui/MainWindow.cpp" line="217"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Acerca de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
         <source>View %1</source>
         <translation>Vista %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <location filename="../ui/MainWindow.cpp" line="287"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <location filename="../ui/MainWindow.cpp" line="293"/>
         <source>Go to %1</source>
         <translation>Ir a %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>Show %1</source>
         <translation>Mostrar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>No segment under the cursor</source>
         <translation>Ningún segmento bajo el cursor</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <location filename="../ui/MainWindow.cpp" line="319"/>
         <source>Picked %1</source>
         <translation>Seleccionado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <location filename="../ui/MainWindow.cpp" line="373"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Abrir caso, volumen, mallas o segmentación</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="367"/>
+        <location filename="../ui/MainWindow.cpp" line="374"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <location filename="../ui/MainWindow.cpp" line="380"/>
         <source>Open DICOM folder</source>
         <translation>Abrir carpeta DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="387"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Save case</source>
         <translation>Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <location filename="../ui/MainWindow.cpp" line="395"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Caso de Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="406"/>
+        <location filename="../ui/MainWindow.cpp" line="413"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="382"/>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <location filename="../ui/MainWindow.cpp" line="398"/>
         <source>Cannot save the case</source>
         <translation>No se puede guardar el caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <location filename="../ui/MainWindow.cpp" line="423"/>
         <source>Export image</source>
         <translation>Exportar imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <location filename="../ui/MainWindow.cpp" line="423"/>
         <source>PNG image (*.png)</source>
         <translation>Imagen PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="418"/>
+        <location filename="../ui/MainWindow.cpp" line="425"/>
         <source>Cannot export the image</source>
         <translation>No se puede exportar la imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="441"/>
+        <location filename="../ui/MainWindow.cpp" line="448"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vista 3D no puede renderizar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <location filename="../ui/MainWindow.cpp" line="452"/>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <location filename="../ui/MainWindow.cpp" line="455"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>El caso abierto tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="467"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>Loading %1...</source>
         <translation>Cargando %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="468"/>
+        <location filename="../ui/MainWindow.cpp" line="475"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="481"/>
         <source>Loading...</source>
         <translation>Cargando...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="484"/>
+        <location filename="../ui/MainWindow.cpp" line="491"/>
         <source>Case loaded</source>
         <translation>Caso cargado</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="485"/>
+        <location filename="../ui/MainWindow.cpp" line="492"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Caso cargado con %n advertencia</numerusform>
@@ -758,22 +763,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="494"/>
+        <location filename="../ui/MainWindow.cpp" line="501"/>
         <source>Loading cancelled</source>
         <translation>Carga cancelada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="495"/>
+        <location filename="../ui/MainWindow.cpp" line="502"/>
         <source>Loading failed</source>
         <translation>La carga ha fallado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="497"/>
+        <location filename="../ui/MainWindow.cpp" line="504"/>
         <source>Cannot open</source>
         <translation>No se puede abrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <location filename="../ui/MainWindow.cpp" line="264"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -794,153 +799,153 @@
 <context>
     <name>diaphane::ui::RenderPanel</name>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="32"/>
+        <location filename="../ui/RenderPanel.cpp" line="33"/>
         <source>Black</source>
         <translation>Negro</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
         <source>Dark grey</source>
         <translation>Gris oscuro</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
         <source>Light grey</source>
         <translation>Gris claro</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <location filename="../ui/RenderPanel.cpp" line="36"/>
         <source>White</source>
         <translation>Blanco</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="43"/>
+        <location filename="../ui/RenderPanel.cpp" line="44"/>
         <source>Gradient shading of the volume</source>
         <translation>Sombreado por gradiente del volumen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <location filename="../ui/RenderPanel.cpp" line="49"/>
         <source>Shading on</source>
         <translation>Sombreado activado</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <location filename="../ui/RenderPanel.cpp" line="49"/>
         <source>Shading off</source>
         <translation>Sombreado desactivado</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="52"/>
+        <location filename="../ui/RenderPanel.cpp" line="53"/>
         <source>Mode</source>
         <translation>Modo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <location filename="../ui/RenderPanel.cpp" line="54"/>
         <source>Quality</source>
         <translation>Calidad</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <location filename="../ui/RenderPanel.cpp" line="55"/>
         <source>Ray step</source>
         <translation>Paso del rayo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="56"/>
-        <location filename="../ui/RenderPanel.cpp" line="144"/>
+        <location filename="../ui/RenderPanel.cpp" line="57"/>
+        <location filename="../ui/RenderPanel.cpp" line="146"/>
         <source>Background</source>
         <translation>Fondo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Meshes</source>
         <translation>Mallas</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Hybrid</source>
         <translation>Híbrido</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Maximum intensity</source>
         <translation>Intensidad máxima</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Depth complexity</source>
         <translation>Complejidad de profundidad</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="69"/>
+        <location filename="../ui/RenderPanel.cpp" line="70"/>
         <source>Render mode</source>
         <translation>Modo de renderizado</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Fast</source>
         <translation>Rápida</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Standard</source>
         <translation>Estándar</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Fine</source>
         <translation>Fina</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Custom</source>
         <translation>Personalizada</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="83"/>
+        <location filename="../ui/RenderPanel.cpp" line="84"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="125"/>
+        <location filename="../ui/RenderPanel.cpp" line="127"/>
         <source>Other colour...</source>
         <translation>Otro color...</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="136"/>
+        <location filename="../ui/RenderPanel.cpp" line="138"/>
         <source>Background colour</source>
         <translation>Color de fondo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="153"/>
+        <location filename="../ui/RenderPanel.cpp" line="155"/>
         <source>Saved views: double-click to go there, edit a name to rename it</source>
         <translation>Vistas guardadas: doble clic para ir a una, edite un nombre para cambiarlo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="157"/>
+        <location filename="../ui/RenderPanel.cpp" line="159"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="160"/>
+        <location filename="../ui/RenderPanel.cpp" line="162"/>
         <source>Go</source>
         <translation>Ir</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="165"/>
+        <location filename="../ui/RenderPanel.cpp" line="167"/>
         <source>Delete</source>
         <translation>Eliminar</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="187"/>
+        <location filename="../ui/RenderPanel.cpp" line="189"/>
         <source>Rename bookmark</source>
         <translation>Cambiar nombre del marcador</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="194"/>
+        <location filename="../ui/RenderPanel.cpp" line="196"/>
         <source>Delete bookmark</source>
         <translation>Eliminar marcador</translation>
     </message>
@@ -948,37 +953,37 @@
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="103"/>
+        <location filename="../ui/RenderView.cpp" line="105"/>
         <source>View from %1</source>
         <translation>Vista estándar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="124"/>
+        <location filename="../ui/RenderView.cpp" line="126"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vista 3D necesita OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="132"/>
+        <location filename="../ui/RenderView.cpp" line="134"/>
         <source>The volume cannot be shown: %1</source>
         <translation>No se puede mostrar el volumen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="286"/>
+        <location filename="../ui/RenderView.cpp" line="292"/>
         <source>Rotate view</source>
         <translation>Girar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="286"/>
+        <location filename="../ui/RenderView.cpp" line="292"/>
         <source>Pan view</source>
         <translation>Desplazar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="304"/>
+        <location filename="../ui/RenderView.cpp" line="310"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="320"/>
+        <location filename="../ui/RenderView.cpp" line="326"/>
         <source>Zoom view</source>
         <translation>Hacer zoom en la vista</translation>
     </message>
@@ -986,47 +991,47 @@
 <context>
     <name>diaphane::ui::SliceView</name>
     <message>
-        <location filename="../ui/SliceView.cpp" line="325"/>
+        <location filename="../ui/SliceView.cpp" line="326"/>
         <source>Axial</source>
         <translation>Axial</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="325"/>
+        <location filename="../ui/SliceView.cpp" line="326"/>
         <source>Coronal</source>
         <translation>Coronal</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="325"/>
+        <location filename="../ui/SliceView.cpp" line="326"/>
         <source>Sagittal</source>
         <translation>Sagital</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="330"/>
+        <location filename="../ui/SliceView.cpp" line="331"/>
         <source>W %1  L %2</source>
         <translation>A %1  N %2</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="333"/>
+        <location filename="../ui/SliceView.cpp" line="334"/>
         <source>Slice %1 / %2 (%3 mm)</source>
         <translation>Corte %1 / %2 (%3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="413"/>
+        <location filename="../ui/SliceView.cpp" line="414"/>
         <source>HU %1 at (%2, %3, %4) mm</source>
         <translation>HU %1 en (%2, %3, %4) mm</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="450"/>
+        <location filename="../ui/SliceView.cpp" line="451"/>
         <source>Window and level</source>
         <translation>Anchura y nivel de ventana</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="459"/>
+        <location filename="../ui/SliceView.cpp" line="460"/>
         <source>Move region of interest</source>
         <translation>Mover la región de interés</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="459"/>
+        <location filename="../ui/SliceView.cpp" line="460"/>
         <source>Resize region of interest</source>
         <translation>Cambiar el tamaño de la región de interés</translation>
     </message>
@@ -1138,214 +1143,214 @@
         <translation>Elegir...</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="135"/>
+        <location filename="../ui/VolumePanel.cpp" line="138"/>
         <source>Window level</source>
         <translation>Nivel de ventana</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="141"/>
+        <location filename="../ui/VolumePanel.cpp" line="144"/>
         <source>Window width</source>
         <translation>Anchura de ventana</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="148"/>
-        <location filename="../ui/VolumePanel.cpp" line="207"/>
+        <location filename="../ui/VolumePanel.cpp" line="151"/>
+        <location filename="../ui/VolumePanel.cpp" line="210"/>
         <source>Preset</source>
         <translation>Preajuste</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="149"/>
+        <location filename="../ui/VolumePanel.cpp" line="152"/>
         <source>Level</source>
         <translation>Nivel</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="150"/>
+        <location filename="../ui/VolumePanel.cpp" line="153"/>
         <source>Width</source>
         <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="160"/>
+        <location filename="../ui/VolumePanel.cpp" line="163"/>
         <source>Window preset %1</source>
         <translation>Preajuste de ventana %1</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="176"/>
+        <location filename="../ui/VolumePanel.cpp" line="179"/>
         <source>Transfer function</source>
         <translation>Función de transferencia</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="177"/>
+        <location filename="../ui/VolumePanel.cpp" line="180"/>
         <source>Colour and opacity by value</source>
         <translation>Color y opacidad según el valor</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <location filename="../ui/VolumePanel.cpp" line="186"/>
         <source>Transfer function on</source>
         <translation>Función de transferencia activada</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <location filename="../ui/VolumePanel.cpp" line="186"/>
         <source>Transfer function off</source>
         <translation>Función de transferencia desactivada</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="187"/>
+        <location filename="../ui/VolumePanel.cpp" line="190"/>
         <source>Custom</source>
         <translation>Personalizado</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="200"/>
-        <location filename="../ui/VolumePanel.cpp" line="211"/>
+        <location filename="../ui/VolumePanel.cpp" line="203"/>
+        <location filename="../ui/VolumePanel.cpp" line="214"/>
         <source>Greyscale opacity</source>
         <translation>Opacidad en escala de grises</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="226"/>
+        <location filename="../ui/VolumePanel.cpp" line="229"/>
         <source>Transfer function preset %1</source>
         <translation>Preajuste de función de transferencia %1</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="252"/>
+        <location filename="../ui/VolumePanel.cpp" line="255"/>
         <source>Colour</source>
         <translation>Color</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="258"/>
-        <location filename="../ui/VolumePanel.cpp" line="275"/>
+        <location filename="../ui/VolumePanel.cpp" line="261"/>
+        <location filename="../ui/VolumePanel.cpp" line="278"/>
         <source>Hue</source>
         <translation>Tono</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="260"/>
-        <location filename="../ui/VolumePanel.cpp" line="276"/>
+        <location filename="../ui/VolumePanel.cpp" line="263"/>
+        <location filename="../ui/VolumePanel.cpp" line="279"/>
         <source>Saturation</source>
         <translation>Saturación</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="262"/>
-        <location filename="../ui/VolumePanel.cpp" line="277"/>
+        <location filename="../ui/VolumePanel.cpp" line="265"/>
+        <location filename="../ui/VolumePanel.cpp" line="280"/>
         <source>Brightness</source>
         <translation>Brillo</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="264"/>
-        <location filename="../ui/VolumePanel.cpp" line="278"/>
+        <location filename="../ui/VolumePanel.cpp" line="267"/>
+        <location filename="../ui/VolumePanel.cpp" line="281"/>
         <source>Contrast</source>
         <translation>Contraste</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="266"/>
-        <location filename="../ui/VolumePanel.cpp" line="272"/>
+        <location filename="../ui/VolumePanel.cpp" line="269"/>
+        <location filename="../ui/VolumePanel.cpp" line="275"/>
         <source>Reset colour</source>
         <translation>Restablecer color</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="296"/>
+        <location filename="../ui/VolumePanel.cpp" line="299"/>
         <source>Region of interest</source>
         <translation>Región de interés</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="297"/>
+        <location filename="../ui/VolumePanel.cpp" line="300"/>
         <source>Clip to the region</source>
         <translation>Recortar a la región</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <location filename="../ui/VolumePanel.cpp" line="306"/>
         <source>ROI on</source>
         <translation>ROI activada</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <location filename="../ui/VolumePanel.cpp" line="306"/>
         <source>ROI off</source>
         <translation>ROI desactivada</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <location filename="../ui/VolumePanel.cpp" line="310"/>
         <source>Box</source>
         <translation>Caja</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <location filename="../ui/VolumePanel.cpp" line="310"/>
         <source>Sphere</source>
         <translation>Esfera</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="312"/>
+        <location filename="../ui/VolumePanel.cpp" line="315"/>
         <source>ROI shape</source>
         <translation>Forma de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="314"/>
+        <location filename="../ui/VolumePanel.cpp" line="317"/>
         <source>Clip meshes too</source>
         <translation>Recortar también las mallas</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="320"/>
+        <location filename="../ui/VolumePanel.cpp" line="323"/>
         <source>ROI mesh clipping</source>
         <translation>Recorte de mallas por la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="325"/>
+        <location filename="../ui/VolumePanel.cpp" line="328"/>
         <source>Shape</source>
         <translation>Forma</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <location filename="../ui/VolumePanel.cpp" line="341"/>
         <source>x (L)</source>
         <translation>x (L)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <location filename="../ui/VolumePanel.cpp" line="341"/>
         <source>y (P)</source>
         <translation>y (P)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <location filename="../ui/VolumePanel.cpp" line="341"/>
         <source>z (S)</source>
         <translation>z (S)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <location filename="../ui/VolumePanel.cpp" line="345"/>
         <source>Centre (mm)</source>
         <translation>Centro (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <location filename="../ui/VolumePanel.cpp" line="345"/>
         <source>Size (mm)</source>
         <translation>Tamaño (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <location filename="../ui/VolumePanel.cpp" line="345"/>
         <source>Rotation (°)</source>
         <translation>Rotación (°)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="382"/>
+        <location filename="../ui/VolumePanel.cpp" line="385"/>
         <source>ROI centre</source>
         <translation>Centro de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="386"/>
+        <location filename="../ui/VolumePanel.cpp" line="389"/>
         <source>ROI size</source>
         <translation>Tamaño de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="390"/>
+        <location filename="../ui/VolumePanel.cpp" line="393"/>
         <source>ROI rotation</source>
         <translation>Rotación de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="406"/>
+        <location filename="../ui/VolumePanel.cpp" line="409"/>
         <source>Fit to segment</source>
         <translation>Ajustar al segmento</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="421"/>
+        <location filename="../ui/VolumePanel.cpp" line="424"/>
         <source>Segment %1</source>
         <translation>Segmento %1</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="444"/>
+        <location filename="../ui/VolumePanel.cpp" line="447"/>
         <source>Fit ROI to segment</source>
         <translation>Ajustar la ROI al segmento</translation>
     </message>

@@ -337,18 +337,18 @@
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="215"/>
-        <location filename="../ui/CasePanel.cpp" line="221"/>
+        <location filename="../ui/CasePanel.cpp" line="216"/>
+        <location filename="../ui/CasePanel.cpp" line="223"/>
         <source>Colour of %1</source>
         <translation>Couleur de %1</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <location filename="../ui/CasePanel.cpp" line="236"/>
         <source>Show listed segments</source>
         <translation>Afficher les segments listés</translation>
     </message>
     <message>
-        <location filename="../ui/CasePanel.cpp" line="234"/>
+        <location filename="../ui/CasePanel.cpp" line="236"/>
         <source>Hide listed segments</source>
         <translation>Masquer les segments listés</translation>
     </message>
@@ -434,6 +434,11 @@
     </message>
     <message>
         <location filename="../ui/FrameStatusText.cpp" line="24"/>
+        <source>Frame %1 ms (surfaces %2, resolve %3) · every mesh opaque: no fragment lists</source>
+        <translation>Image %1 ms (surfaces %2, résolution %3) · tous les maillages opaques : pas de listes de fragments</translation>
+    </message>
+    <message>
+        <location filename="../ui/FrameStatusText.cpp" line="31"/>
         <source>Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB</source>
         <translation>Image %1 ms (profondeur %2, listes %3, résolution %4) · %5 fragments, ≤ %6 par pixel · nœuds %7/%8 Mio</translation>
     </message>
@@ -441,7 +446,7 @@
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
@@ -466,19 +471,19 @@
         <translation>Ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
         <location filename="../ui/MainWindow.cpp" line="157"/>
-        <location filename="../ui/MainWindow.cpp" line="236"/>
+        <location filename="../ui/MainWindow.cpp" line="241"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -548,209 +553,209 @@
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>3D only</source>
         <translation>3D uniquement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>3D with three slices</source>
         <translation>3D avec trois coupes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vues standard</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="184"/>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
         <source>Anterior</source>
         <translation>Antérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>Posterior</source>
         <translation>Postérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
         <source>Left</source>
         <translation>Gauche</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>Right</source>
         <translation>Droite</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>Superior</source>
         <translation>Supérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>Inferior</source>
         <translation>Inférieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Réinitialiser la vue 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="199"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
         <source>System language</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="215"/>
+        <location filename="../ui/MainWindow.cpp" line="217"/>
         <source>&amp;About Diaphane</source>
         <translation>À &amp;propos de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
         <source>View %1</source>
         <translation>Vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <location filename="../ui/MainWindow.cpp" line="287"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <location filename="../ui/MainWindow.cpp" line="293"/>
         <source>Go to %1</source>
         <translation>Aller à %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>Show %1</source>
         <translation>Afficher %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>No segment under the cursor</source>
         <translation>Aucun segment sous le curseur</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <location filename="../ui/MainWindow.cpp" line="319"/>
         <source>Picked %1</source>
         <translation>Sélectionné : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <location filename="../ui/MainWindow.cpp" line="373"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="367"/>
+        <location filename="../ui/MainWindow.cpp" line="374"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <location filename="../ui/MainWindow.cpp" line="380"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="387"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Save case</source>
         <translation>Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <location filename="../ui/MainWindow.cpp" line="395"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Cas Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="406"/>
+        <location filename="../ui/MainWindow.cpp" line="413"/>
         <source>Saved %1</source>
         <translation>Enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="382"/>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="388"/>
+        <location filename="../ui/MainWindow.cpp" line="398"/>
         <source>Cannot save the case</source>
         <translation>Impossible d&apos;enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <location filename="../ui/MainWindow.cpp" line="423"/>
         <source>Export image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="416"/>
+        <location filename="../ui/MainWindow.cpp" line="423"/>
         <source>PNG image (*.png)</source>
         <translation>Image PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="418"/>
+        <location filename="../ui/MainWindow.cpp" line="425"/>
         <source>Cannot export the image</source>
         <translation>Impossible d&apos;exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="441"/>
+        <location filename="../ui/MainWindow.cpp" line="448"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vue 3D ne peut pas effectuer le rendu : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <location filename="../ui/MainWindow.cpp" line="452"/>
         <source>Cannot write %1</source>
         <translation>Impossible d&apos;écrire %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <location filename="../ui/MainWindow.cpp" line="455"/>
         <source>Exported %1</source>
         <translation>Exporté : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Le cas ouvert a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="467"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>Loading %1...</source>
         <translation>Chargement de %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="468"/>
+        <location filename="../ui/MainWindow.cpp" line="475"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="481"/>
         <source>Loading...</source>
         <translation>Chargement...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="484"/>
+        <location filename="../ui/MainWindow.cpp" line="491"/>
         <source>Case loaded</source>
         <translation>Cas chargé</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="485"/>
+        <location filename="../ui/MainWindow.cpp" line="492"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Cas chargé avec %n avertissement</numerusform>
@@ -758,22 +763,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="494"/>
+        <location filename="../ui/MainWindow.cpp" line="501"/>
         <source>Loading cancelled</source>
         <translation>Chargement annulé</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="495"/>
+        <location filename="../ui/MainWindow.cpp" line="502"/>
         <source>Loading failed</source>
         <translation>Échec du chargement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="497"/>
+        <location filename="../ui/MainWindow.cpp" line="504"/>
         <source>Cannot open</source>
         <translation>Impossible d&apos;ouvrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <location filename="../ui/MainWindow.cpp" line="264"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -794,153 +799,153 @@
 <context>
     <name>diaphane::ui::RenderPanel</name>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="32"/>
+        <location filename="../ui/RenderPanel.cpp" line="33"/>
         <source>Black</source>
         <translation>Noir</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
         <source>Dark grey</source>
         <translation>Gris foncé</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
         <source>Light grey</source>
         <translation>Gris clair</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <location filename="../ui/RenderPanel.cpp" line="36"/>
         <source>White</source>
         <translation>Blanc</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="43"/>
+        <location filename="../ui/RenderPanel.cpp" line="44"/>
         <source>Gradient shading of the volume</source>
         <translation>Ombrage par gradient du volume</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <location filename="../ui/RenderPanel.cpp" line="49"/>
         <source>Shading on</source>
         <translation>Ombrage activé</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <location filename="../ui/RenderPanel.cpp" line="49"/>
         <source>Shading off</source>
         <translation>Ombrage désactivé</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="52"/>
+        <location filename="../ui/RenderPanel.cpp" line="53"/>
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <location filename="../ui/RenderPanel.cpp" line="54"/>
         <source>Quality</source>
         <translation>Qualité</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <location filename="../ui/RenderPanel.cpp" line="55"/>
         <source>Ray step</source>
         <translation>Pas d&apos;échantillonnage</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="56"/>
-        <location filename="../ui/RenderPanel.cpp" line="144"/>
+        <location filename="../ui/RenderPanel.cpp" line="57"/>
+        <location filename="../ui/RenderPanel.cpp" line="146"/>
         <source>Background</source>
         <translation>Arrière-plan</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Meshes</source>
         <translation>Maillages</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Hybrid</source>
         <translation>Hybride</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Volume</source>
         <translation>Volume</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Maximum intensity</source>
         <translation>Intensité maximale</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="65"/>
+        <location filename="../ui/RenderPanel.cpp" line="66"/>
         <source>Depth complexity</source>
         <translation>Complexité de profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="69"/>
+        <location filename="../ui/RenderPanel.cpp" line="70"/>
         <source>Render mode</source>
         <translation>Mode de rendu</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Fast</source>
         <translation>Rapide</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Standard</source>
         <translation>Standard</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Fine</source>
         <translation>Fine</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="77"/>
+        <location filename="../ui/RenderPanel.cpp" line="78"/>
         <source>Custom</source>
         <translation>Personnalisée</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="83"/>
+        <location filename="../ui/RenderPanel.cpp" line="84"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="125"/>
+        <location filename="../ui/RenderPanel.cpp" line="127"/>
         <source>Other colour...</source>
         <translation>Autre couleur...</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="136"/>
+        <location filename="../ui/RenderPanel.cpp" line="138"/>
         <source>Background colour</source>
         <translation>Couleur d&apos;arrière-plan</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="153"/>
+        <location filename="../ui/RenderPanel.cpp" line="155"/>
         <source>Saved views: double-click to go there, edit a name to rename it</source>
         <translation>Vues enregistrées : double-cliquez pour y aller, modifiez un nom pour la renommer</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="157"/>
+        <location filename="../ui/RenderPanel.cpp" line="159"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="160"/>
+        <location filename="../ui/RenderPanel.cpp" line="162"/>
         <source>Go</source>
         <translation>Aller</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="165"/>
+        <location filename="../ui/RenderPanel.cpp" line="167"/>
         <source>Delete</source>
         <translation>Supprimer</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="187"/>
+        <location filename="../ui/RenderPanel.cpp" line="189"/>
         <source>Rename bookmark</source>
         <translation>Renommer le signet</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="194"/>
+        <location filename="../ui/RenderPanel.cpp" line="196"/>
         <source>Delete bookmark</source>
         <translation>Supprimer le signet</translation>
     </message>
@@ -948,37 +953,37 @@
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="103"/>
+        <location filename="../ui/RenderView.cpp" line="105"/>
         <source>View from %1</source>
         <translation>Vue standard : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="124"/>
+        <location filename="../ui/RenderView.cpp" line="126"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="132"/>
+        <location filename="../ui/RenderView.cpp" line="134"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Le volume ne peut pas être affiché : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="286"/>
+        <location filename="../ui/RenderView.cpp" line="292"/>
         <source>Rotate view</source>
         <translation>Faire pivoter la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="286"/>
+        <location filename="../ui/RenderView.cpp" line="292"/>
         <source>Pan view</source>
         <translation>Déplacer la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="304"/>
+        <location filename="../ui/RenderView.cpp" line="310"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="320"/>
+        <location filename="../ui/RenderView.cpp" line="326"/>
         <source>Zoom view</source>
         <translation>Zoomer la vue</translation>
     </message>
@@ -986,47 +991,47 @@
 <context>
     <name>diaphane::ui::SliceView</name>
     <message>
-        <location filename="../ui/SliceView.cpp" line="325"/>
+        <location filename="../ui/SliceView.cpp" line="326"/>
         <source>Axial</source>
         <translation>Axiale</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="325"/>
+        <location filename="../ui/SliceView.cpp" line="326"/>
         <source>Coronal</source>
         <translation>Coronale</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="325"/>
+        <location filename="../ui/SliceView.cpp" line="326"/>
         <source>Sagittal</source>
         <translation>Sagittale</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="330"/>
+        <location filename="../ui/SliceView.cpp" line="331"/>
         <source>W %1  L %2</source>
         <translation>L %1  N %2</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="333"/>
+        <location filename="../ui/SliceView.cpp" line="334"/>
         <source>Slice %1 / %2 (%3 mm)</source>
         <translation>Coupe %1 / %2 (%3 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="413"/>
+        <location filename="../ui/SliceView.cpp" line="414"/>
         <source>HU %1 at (%2, %3, %4) mm</source>
         <translation>HU %1 à (%2, %3, %4) mm</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="450"/>
+        <location filename="../ui/SliceView.cpp" line="451"/>
         <source>Window and level</source>
         <translation>Largeur et niveau de fenêtre</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="459"/>
+        <location filename="../ui/SliceView.cpp" line="460"/>
         <source>Move region of interest</source>
         <translation>Déplacer la région d&apos;intérêt</translation>
     </message>
     <message>
-        <location filename="../ui/SliceView.cpp" line="459"/>
+        <location filename="../ui/SliceView.cpp" line="460"/>
         <source>Resize region of interest</source>
         <translation>Redimensionner la région d&apos;intérêt</translation>
     </message>
@@ -1138,214 +1143,214 @@
         <translation>Choisir...</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="135"/>
+        <location filename="../ui/VolumePanel.cpp" line="138"/>
         <source>Window level</source>
         <translation>Niveau de fenêtre</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="141"/>
+        <location filename="../ui/VolumePanel.cpp" line="144"/>
         <source>Window width</source>
         <translation>Largeur de fenêtre</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="148"/>
-        <location filename="../ui/VolumePanel.cpp" line="207"/>
+        <location filename="../ui/VolumePanel.cpp" line="151"/>
+        <location filename="../ui/VolumePanel.cpp" line="210"/>
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="149"/>
+        <location filename="../ui/VolumePanel.cpp" line="152"/>
         <source>Level</source>
         <translation>Niveau</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="150"/>
+        <location filename="../ui/VolumePanel.cpp" line="153"/>
         <source>Width</source>
         <translation>Largeur</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="160"/>
+        <location filename="../ui/VolumePanel.cpp" line="163"/>
         <source>Window preset %1</source>
         <translation>Préréglage de fenêtre %1</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="176"/>
+        <location filename="../ui/VolumePanel.cpp" line="179"/>
         <source>Transfer function</source>
         <translation>Fonction de transfert</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="177"/>
+        <location filename="../ui/VolumePanel.cpp" line="180"/>
         <source>Colour and opacity by value</source>
         <translation>Couleur et opacité selon la valeur</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <location filename="../ui/VolumePanel.cpp" line="186"/>
         <source>Transfer function on</source>
         <translation>Fonction de transfert activée</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="183"/>
+        <location filename="../ui/VolumePanel.cpp" line="186"/>
         <source>Transfer function off</source>
         <translation>Fonction de transfert désactivée</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="187"/>
+        <location filename="../ui/VolumePanel.cpp" line="190"/>
         <source>Custom</source>
         <translation>Personnalisé</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="200"/>
-        <location filename="../ui/VolumePanel.cpp" line="211"/>
+        <location filename="../ui/VolumePanel.cpp" line="203"/>
+        <location filename="../ui/VolumePanel.cpp" line="214"/>
         <source>Greyscale opacity</source>
         <translation>Opacité en niveaux de gris</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="226"/>
+        <location filename="../ui/VolumePanel.cpp" line="229"/>
         <source>Transfer function preset %1</source>
         <translation>Préréglage de fonction de transfert %1</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="252"/>
+        <location filename="../ui/VolumePanel.cpp" line="255"/>
         <source>Colour</source>
         <translation>Couleur</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="258"/>
-        <location filename="../ui/VolumePanel.cpp" line="275"/>
+        <location filename="../ui/VolumePanel.cpp" line="261"/>
+        <location filename="../ui/VolumePanel.cpp" line="278"/>
         <source>Hue</source>
         <translation>Teinte</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="260"/>
-        <location filename="../ui/VolumePanel.cpp" line="276"/>
+        <location filename="../ui/VolumePanel.cpp" line="263"/>
+        <location filename="../ui/VolumePanel.cpp" line="279"/>
         <source>Saturation</source>
         <translation>Saturation</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="262"/>
-        <location filename="../ui/VolumePanel.cpp" line="277"/>
+        <location filename="../ui/VolumePanel.cpp" line="265"/>
+        <location filename="../ui/VolumePanel.cpp" line="280"/>
         <source>Brightness</source>
         <translation>Luminosité</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="264"/>
-        <location filename="../ui/VolumePanel.cpp" line="278"/>
+        <location filename="../ui/VolumePanel.cpp" line="267"/>
+        <location filename="../ui/VolumePanel.cpp" line="281"/>
         <source>Contrast</source>
         <translation>Contraste</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="266"/>
-        <location filename="../ui/VolumePanel.cpp" line="272"/>
+        <location filename="../ui/VolumePanel.cpp" line="269"/>
+        <location filename="../ui/VolumePanel.cpp" line="275"/>
         <source>Reset colour</source>
         <translation>Réinitialiser la couleur</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="296"/>
+        <location filename="../ui/VolumePanel.cpp" line="299"/>
         <source>Region of interest</source>
         <translation>Région d&apos;intérêt</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="297"/>
+        <location filename="../ui/VolumePanel.cpp" line="300"/>
         <source>Clip to the region</source>
         <translation>Découper selon la région</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <location filename="../ui/VolumePanel.cpp" line="306"/>
         <source>ROI on</source>
         <translation>ROI activée</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="303"/>
+        <location filename="../ui/VolumePanel.cpp" line="306"/>
         <source>ROI off</source>
         <translation>ROI désactivée</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <location filename="../ui/VolumePanel.cpp" line="310"/>
         <source>Box</source>
         <translation>Boîte</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="307"/>
+        <location filename="../ui/VolumePanel.cpp" line="310"/>
         <source>Sphere</source>
         <translation>Sphère</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="312"/>
+        <location filename="../ui/VolumePanel.cpp" line="315"/>
         <source>ROI shape</source>
         <translation>Forme de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="314"/>
+        <location filename="../ui/VolumePanel.cpp" line="317"/>
         <source>Clip meshes too</source>
         <translation>Découper aussi les maillages</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="320"/>
+        <location filename="../ui/VolumePanel.cpp" line="323"/>
         <source>ROI mesh clipping</source>
         <translation>Découpe des maillages par la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="325"/>
+        <location filename="../ui/VolumePanel.cpp" line="328"/>
         <source>Shape</source>
         <translation>Forme</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <location filename="../ui/VolumePanel.cpp" line="341"/>
         <source>x (L)</source>
         <translation>x (L)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <location filename="../ui/VolumePanel.cpp" line="341"/>
         <source>y (P)</source>
         <translation>y (P)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="338"/>
+        <location filename="../ui/VolumePanel.cpp" line="341"/>
         <source>z (S)</source>
         <translation>z (S)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <location filename="../ui/VolumePanel.cpp" line="345"/>
         <source>Centre (mm)</source>
         <translation>Centre (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <location filename="../ui/VolumePanel.cpp" line="345"/>
         <source>Size (mm)</source>
         <translation>Taille (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="342"/>
+        <location filename="../ui/VolumePanel.cpp" line="345"/>
         <source>Rotation (°)</source>
         <translation>Rotation (°)</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="382"/>
+        <location filename="../ui/VolumePanel.cpp" line="385"/>
         <source>ROI centre</source>
         <translation>Centre de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="386"/>
+        <location filename="../ui/VolumePanel.cpp" line="389"/>
         <source>ROI size</source>
         <translation>Taille de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="390"/>
+        <location filename="../ui/VolumePanel.cpp" line="393"/>
         <source>ROI rotation</source>
         <translation>Rotation de la ROI</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="406"/>
+        <location filename="../ui/VolumePanel.cpp" line="409"/>
         <source>Fit to segment</source>
         <translation>Ajuster au segment</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="421"/>
+        <location filename="../ui/VolumePanel.cpp" line="424"/>
         <source>Segment %1</source>
         <translation>Segment %1</translation>
     </message>
     <message>
-        <location filename="../ui/VolumePanel.cpp" line="444"/>
+        <location filename="../ui/VolumePanel.cpp" line="447"/>
         <source>Fit ROI to segment</source>
         <translation>Ajuster la ROI au segment</translation>
     </message>

@@ -20,6 +20,13 @@ FrameStatusText FrameStatusText::describe(const render::FrameStatistics& statist
                static_cast<int>(statistics.pixelsPastLayerLimit)),
             true};
   }
+  if (statistics.opaqueSurfacesOnly) {
+    return {tr("Frame %1 ms (surfaces %2, resolve %3) · every mesh opaque: no fragment lists")
+                .arg(statistics.totalGpuMs, 0, 'f', 0)
+                .arg(statistics.depthPassMs, 0, 'f', 0)
+                .arg(statistics.resolvePassMs, 0, 'f', 0),
+            false};
+  }
   const QString text =
       tr("Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB")
           .arg(statistics.totalGpuMs, 0, 'f', 0)

@@ -141,4 +141,17 @@ FragmentCursor beginList(uint head) {
   return cursor;
 }
 
+// The one fragment of an opaque-surfaces frame (colour, t as bits); t = +inf: none.
+FragmentCursor singleFragment(uvec2 surface) {
+  FragmentCursor cursor = beginList(kEndOfList);
+  float depth = uintBitsToFloat(surface.y);
+  if (!isinf(depth)) {
+    cursor.length = 1u;
+    cursor.valid = true;
+    cursor.depth = depth;
+    cursor.color = surface.x;
+    cursor.slot = 1u;
+  }
+  return cursor;
+}
 #endif

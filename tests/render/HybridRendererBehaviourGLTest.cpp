@@ -8,6 +8,8 @@
 
 #include "GlRenderHarness.h"
 #include "SyntheticScenes.h"
+#include "TestData.h"
+#include "io/CaseLoader.h"
 
 using namespace diaphane;
 using diaphane::test::GlRenderHarness;
@@ -242,6 +244,54 @@ class HybridRendererBehaviourGLTest : public QObject {
     const test::GlFrame automatic = harness_->render(scene.visualState, test::frontCamera(), kSize);
     QCOMPARE(automatic.statistics.localSortCapacity, 64);
     QVERIFY(automatic.rgba == reference.rgba);
+  }
+
+  // With every drawn segment opaque no list is built: the depth test keeps the nearest fragment.
+  // The image equals the list path's wherever two surfaces are farther apart than the depth
+  // buffer resolves (where they are not, the lists order by t and the depth test by window z);
+  // these scenes, the demo's real meshes included, have no such pixel, so they must be equal.
+  void opaqueMeshesNeedNoLists_data() {
+    QTest::addColumn<QString>("scene");
+    QTest::newRow("nested spheres") << QString("spheres");
+    QTest::newRow("crossing bars") << QString("bars");
+    QTest::newRow("demo case") << QString("demo");
+  }
+  void opaqueMeshesNeedNoLists() {
+    QFETCH(QString, scene);
+    Case shown;
+    Camera camera = test::frontCamera();
+    glm::ivec2 size = kSize;
+    if (scene == "spheres") shown = test::nestedSpheres();
+    if (scene == "bars") shown = test::crossingBars();
+    if (scene == "demo") {
+      Diagnostics diagnostics;
+      shown = CaseLoader::open({test::repoPath("data/demo/demo.diaphane.json")}, diagnostics);
+      if (!shown.volume) QSKIP("the demo case did not load");
+      shown.syncAppearances();
+      size = {160, 90};
+      camera = *Camera::named("anterior", shown.sceneBounds(), static_cast<double>(size.x) / size.y);
+    }
+    VisualState state = shown.visualState;
+    for (SegmentAppearance& look : state.segments) look.opacity = 1.0F;
+    harness_->setCase(shown);
+    const test::GlFrame surfaces = harness_->render(state, camera, size);
+    QVERIFY(surfaces.statistics.opaqueSurfacesOnly);
+    QCOMPARE(surfaces.statistics.glErrors, 0U);
+    render::RendererSettings lists;
+    lists.skipListsForOpaqueMeshes = false;
+    const test::GlFrame listed = harness_->render(state, camera, size, lists);
+    QVERIFY(!listed.statistics.opaqueSurfacesOnly);
+    QVERIFY(listed.statistics.fragments > 0);
+    bool passed = true;
+    const auto difference = test::compareAndKeep("opaque-surfaces-" + scene.toStdString(), surfaces, listed.rgba, passed, 0, 1.0);
+    QVERIFY2(surfaces.rgba == listed.rgba, difference.summary().c_str());
+    if (scene != "demo") {  // and against the CPU reference at the GPU's sampling
+      const auto check = harness_->compareWithReference("opaque-reference-" + scene.toStdString(), state, camera, size);
+      QVERIFY2(check.passed, check.summary.c_str());
+    }
+    // One translucent segment brings the lists back.
+    state.segments[0].opacity = 0.5F;
+    QVERIFY(!harness_->render(state, camera, size).statistics.opaqueSurfacesOnly);
   }
 
   // Meshes only: the volume is never sampled, and the image equals the same case without one.

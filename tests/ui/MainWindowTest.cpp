@@ -7,6 +7,7 @@
 #include <QtTest>
 #include <fstream>
 
+#include "FrameStatusText.h"
 #include "MainWindow.h"
 #include "RenderView.h"
 #include "SliceView.h"
@@ -82,6 +83,27 @@ class MainWindowTest : public QObject {
     QTest::mouseMove(view, QPoint(160, 110));
     QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(160, 110));
     QVERIFY(!(view->camera() == before));
+  }
+
+  // The status bar says what the frame cost, and when no list was needed, that it was not built.
+  void theStatusTextDescribesTheFrame() {
+    diaphane::render::FrameStatistics listed;
+    listed.totalGpuMs = 250.0;
+    listed.listPassMs = 90.0;
+    listed.fragments = 85691;
+    listed.maxListLength = 14;
+    const auto withLists = diaphane::ui::FrameStatusText::describe(listed);
+    QVERIFY2(withLists.text.contains(QStringLiteral("85691 fragments")), qPrintable(withLists.text));
+    QVERIFY(!withLists.warning);
+    diaphane::render::FrameStatistics opaque;
+    opaque.opaqueSurfacesOnly = true;
+    opaque.totalGpuMs = 147.0;
+    opaque.depthPassMs = 45.0;
+    opaque.resolvePassMs = 102.0;
+    const auto surfaces = diaphane::ui::FrameStatusText::describe(opaque);
+    QVERIFY2(surfaces.text.contains(QStringLiteral("surfaces 45")) && surfaces.text.contains(QStringLiteral("no fragment lists")),
+             qPrintable(surfaces.text));
+    QVERIFY(!surfaces.text.contains(QStringLiteral("fragments,")));
   }
 
   void failedLoadKeepsTheOpenCase() {
