@@ -164,36 +164,32 @@ std::uint64_t HybridRenderer::budgetNodes() const {
   return std::min(settings_.nodeBudgetBytes / NodeBuffer::kNodeBytes, nodes_->addressableNodes());
 }
 
+void HybridRenderer::recreateTexture(GLuint& texture, GLenum format, glm::ivec2 size) {
+  gl_->glDeleteTextures(1, &texture);
+  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+  gl_->glTextureStorage2D(texture, 1, format, size.x, size.y);
+}
+
+// A framebuffer with `color` as its first colour attachment (0: none) and `depth` (0: none).
+void HybridRenderer::recreateFramebuffer(GLuint& framebuffer, GLuint color, GLuint depth) {
+  gl_->glDeleteFramebuffers(1, &framebuffer);
+  gl_->glCreateFramebuffers(1, &framebuffer);
+  if (color != 0) gl_->glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, color, 0);
+  else gl_->glNamedFramebufferDrawBuffer(framebuffer, GL_NONE);
+  if (depth != 0) gl_->glNamedFramebufferTexture(framebuffer, GL_DEPTH_ATTACHMENT, depth, 0);
+}
+
 void HybridRenderer::ensureFrameTargets(glm::ivec2 size) {
   if (size == targetSize_) return;
-  const GLuint old[] = {heads_, counts_, depth_};
-  gl_->glDeleteTextures(3, old);
-  gl_->glDeleteFramebuffers(1, &depthFramebuffer_);
-  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &heads_);
-  gl_->glTextureStorage2D(heads_, 1, GL_R32UI, size.x, size.y);
-  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &counts_);
-  gl_->glTextureStorage2D(counts_, 1, GL_R32UI, size.x, size.y);
-  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &depth_);
-  gl_->glTextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
-  gl_->glCreateFramebuffers(1, &depthFramebuffer_);
-  gl_->glNamedFramebufferTexture(depthFramebuffer_, GL_DEPTH_ATTACHMENT, depth_, 0);
-  gl_->glNamedFramebufferDrawBuffer(depthFramebuffer_, GL_NONE);
-  gl_->glDeleteTextures(1, &resolved_);
-  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &resolved_);
-  gl_->glTextureStorage2D(resolved_, 1, GL_RGBA8, size.x, size.y);
-  gl_->glDeleteFramebuffers(1, &resolvedFramebuffer_);
-  gl_->glCreateFramebuffers(1, &resolvedFramebuffer_);
-  gl_->glNamedFramebufferTexture(resolvedFramebuffer_, GL_COLOR_ATTACHMENT0, resolved_, 0);
-  gl_->glDeleteFramebuffers(1, &headsFramebuffer_);
-  gl_->glCreateFramebuffers(1, &headsFramebuffer_);
-  gl_->glNamedFramebufferTexture(headsFramebuffer_, GL_COLOR_ATTACHMENT0, heads_, 0);
-  gl_->glDeleteTextures(1, &surfaces_);
-  gl_->glCreateTextures(GL_TEXTURE_2D, 1, &surfaces_);
-  gl_->glTextureStorage2D(surfaces_, 1, GL_RG32UI, size.x, size.y);
-  gl_->glDeleteFramebuffers(1, &surfacesFramebuffer_);
-  gl_->glCreateFramebuffers(1, &surfacesFramebuffer_);
-  gl_->glNamedFramebufferTexture(surfacesFramebuffer_, GL_COLOR_ATTACHMENT0, surfaces_, 0);
-  gl_->glNamedFramebufferTexture(surfacesFramebuffer_, GL_DEPTH_ATTACHMENT, depth_, 0);
+  recreateTexture(heads_, GL_R32UI, size);
+  recreateTexture(counts_, GL_R32UI, size);
+  recreateTexture(depth_, GL_DEPTH_COMPONENT32F, size);
+  recreateTexture(resolved_, GL_RGBA8, size);
+  recreateTexture(surfaces_, GL_RG32UI, size);
+  recreateFramebuffer(depthFramebuffer_, 0, depth_);
+  recreateFramebuffer(resolvedFramebuffer_, resolved_, 0);
+  recreateFramebuffer(headsFramebuffer_, heads_, 0);
+  recreateFramebuffer(surfacesFramebuffer_, surfaces_, depth_);
   targetSize_ = size;
 }
 

@@ -61,6 +61,8 @@ class HybridRenderer {
 
   void queryLimits();
   void ensureFrameTargets(glm::ivec2 size);
+  void recreateTexture(GLuint& texture, GLenum format, glm::ivec2 size);
+  void recreateFramebuffer(GLuint& framebuffer, GLuint color, GLuint depth);
   void updateClassification(const VisualState& state);
   struct ResolveVariant;
   ShaderProgram& resolveProgram(ResolveVariant variant);

@@ -57,8 +57,7 @@ IndexRay toIndexRay(Ray ray) {
   return IndexRay((uPatientToIndex * vec4(ray.origin, 1.0)).xyz, (uPatientToIndex * vec4(ray.direction, 0.0)).xyz);
 }
 
-vec2 volumeInterval(Ray ray) {
-  IndexRay indexRay = toIndexRay(ray);
+vec2 volumeInterval(Ray ray, IndexRay indexRay) {
   vec2 box = intersectBox(indexRay.origin, indexRay.direction, vec3(-0.5), uDimensions - 0.5);
   vec2 roi = intersectRoi(ray);
   vec2 interval = vec2(max(max(box.x, roi.x), 0.0), min(min(box.y, roi.y), ray.farT));
@@ -113,14 +112,14 @@ int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, flo
 vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
   vec4 accumulated = vec4(0.0);
   bool stopped = false;
-  vec2 interval = volumeInterval(ray);
+  IndexRay indexRay = toIndexRay(ray);
+  vec2 interval = volumeInterval(ray, indexRay);
   if (interval.y > interval.x) {
     while (fragment.valid && fragment.depth < interval.x && !stopped) {
       over(accumulated, cursorColor(fragment));
       advance(fragment);
       stopped = mayStop(accumulated);
     }
-    IndexRay indexRay = toIndexRay(ray);
     float occupiedUntil = -3.0e38;  // steps before this t lie in a brick known to contribute
     float start = interval.x;
     for (int k = 0; start < interval.y && !stopped; ++k) {
@@ -163,7 +162,7 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
 }
 
 vec3 maximumIntensity(Ray ray) {
-  vec2 interval = volumeInterval(ray);
+  vec2 interval = volumeInterval(ray, toIndexRay(ray));
   float maximum = -1e30;
   float start = interval.x;
   for (int k = 0; start < interval.y; ++k) {
@@ -186,7 +185,7 @@ float clipDepth(vec3 patient) {
 }
 
 vec4 paperComposite(Ray ray, float jitter, inout FragmentCursor fragment) {
-  vec2 interval = volumeInterval(ray);
+  vec2 interval = volumeInterval(ray, toIndexRay(ray));
   vec3 color = vec3(0.0);
   float alpha = 0.0;
   int steps = interval.y > interval.x ? int(ceil((interval.y - interval.x) / uStepMm)) : 0;
