@@ -202,17 +202,17 @@ void HybridRenderer::updateClassification(const VisualState& state) {
       state.renderMode == RenderMode::MaximumIntensity ? reference::LutPurpose::MaximumIntensity
                                                        : reference::LutPurpose::Compositing,
       std::min(maxTextureSize, reference::ClassificationLut::kDefaultMaxEntries));
-  lutEntries_ = table.entryCount();
+  const int entries = table.entryCount();
   gl_->glDeleteTextures(1, &lut_);
   gl_->glCreateTextures(GL_TEXTURE_1D, 1, &lut_);
-  gl_->glTextureStorage1D(lut_, 1, GL_RGBA32F, lutEntries_);
-  gl_->glTextureSubImage1D(lut_, 0, 0, lutEntries_, GL_RGBA, GL_FLOAT, table.entries().data());
-  lutBytes_ = static_cast<std::uint64_t>(lutEntries_) * 16U;
+  gl_->glTextureStorage1D(lut_, 1, GL_RGBA32F, entries);
+  gl_->glTextureSubImage1D(lut_, 0, 0, entries, GL_RGBA, GL_FLOAT, table.entries().data());
+  lutBytes_ = static_cast<std::uint64_t>(entries) * 16U;
   // Outside the table a compositing sample is transparent too: with every entry transparent the
   // volume adds nothing anywhere, and the march can be left out.
   lutTransparent_ = table.transparentEverywhere();
   scene_->classifyBricks(table);
-  lutUniforms_ = LutUniforms{static_cast<float>(table.firstHu()), static_cast<float>(table.spacingHu()), lutEntries_,
+  lutUniforms_ = LutUniforms{static_cast<float>(table.firstHu()), static_cast<float>(table.spacingHu()), entries,
                              table.purpose() == reference::LutPurpose::MaximumIntensity,
                              static_cast<float>(table.unitDistanceMm())};
   for (auto& [variant, program] : resolvePrograms_) applyLutUniforms(*program);

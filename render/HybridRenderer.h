@@ -132,7 +132,6 @@ class HybridRenderer {
   GLuint listStatistics_ = 0;
   GLuint emptyVertexArray_ = 0;
   std::array<GLuint, 5> timers_{};  // timestamps around the passes
-  int lutEntries_ = 0;
   bool lutTransparent_ = false;  // every entry of the compositing table has alpha 0
   // The inputs of the last frame rendered, for reuseUnchangedFrames; reset by setCase.
   struct LastFrame {
