@@ -115,6 +115,8 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
       {"omittedSegments", omitted}, {"glErrors", s.glErrors},
       {"volumeMarched", s.volumeMarched}, {"segmentsDrawn", s.segmentsDrawn},
       {"sampledBrickFraction", s.sampledBrickFraction},
+      {"listsReused", s.listsReused}, {"opaqueSurfacesOnly", s.opaqueSurfacesOnly},
+      {"localSortCapacity", s.localSortCapacity},
       {"glRenderer", limits.renderer}};
   return document.dump(2) + "\n";
 }

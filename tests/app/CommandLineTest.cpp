@@ -118,6 +118,10 @@ class CommandLineTest : public QObject {
       QCOMPARE(json.value(QStringLiteral("glErrors")).toInt(-1), 0);
       QCOMPARE(json.value(QStringLiteral("stepMm")).toDouble(), 2.0);
       QVERIFY(json.value(QStringLiteral("fragments")).toInt() > 0);
+      // The demo has translucent segments, so its one frame builds lists: neither saving applies.
+      QCOMPARE(json.value(QStringLiteral("opaqueSurfacesOnly")).toBool(true), false);
+      QCOMPARE(json.value(QStringLiteral("listsReused")).toBool(true), false);
+      QCOMPARE(json.value(QStringLiteral("localSortCapacity")).toInt(), 64);
     }
   }
 
