@@ -18,6 +18,7 @@ option(DIAPHANE_BUILD_BENCH "Build the benchmarks" ON)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DiaphaneWarnings)
+include(DiaphaneSanitizers)
 include(DiaphaneDependencies)
 
 # Where the shared real data lives for tests and benchmarks (beside the repository).

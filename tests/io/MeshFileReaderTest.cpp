@@ -246,7 +246,7 @@ class MeshFileReaderTest : public QObject {
     writeFile(path("empty.ply"), "");
     verifyLoadErrorNamesFile(path("empty.ply"), DiagnosticCode::Truncated);
     writeFile(path("truncated.stl"), binaryStl("cut", true));
-    verifyLoadErrorNamesFile(path("truncated.stl"), DiagnosticCode::Malformed);
+    verifyLoadErrorNamesFile(path("truncated.stl"), DiagnosticCode::Truncated);
     writeFile(path("garbage.ply"), "ply\nformat ascii 1.0\nelement vertex 99999999\nend_header\n1 2\n");
     verifyLoadErrorNamesFile(path("garbage.ply"), DiagnosticCode::Malformed);
     writeFile(path("garbage.vtp"), "<VTKFile type=\"PolyData\"><broken");

@@ -18,6 +18,13 @@ namespace {
   throw LoadError(DiagnosticCode::Malformed, path, {{"reason", reason}});
 }
 
+// A header that declares more data than the file holds: refused before any reader allocates it.
+[[noreturn]] void truncated(const std::string& path, const std::string& what, std::uint64_t needed,
+                            std::uint64_t available) {
+  throw LoadError(DiagnosticCode::Truncated, path,
+                  {{"what", what}, {"expected", std::to_string(needed)}, {"actual", std::to_string(available)}});
+}
+
 // Binary STL: 80-byte header, triangle count, 50 bytes per triangle. ASCII STL starts with
 // "solid" and has no fixed size; a binary file may also start with "solid", so the size decides.
 void checkStl(const std::string& path) {
@@ -34,8 +41,10 @@ void checkStl(const std::string& path) {
   std::memcpy(&count, head + 80, sizeof count);
   const std::uint64_t expected = 84U + 50ULL * count;
   if (size == expected) return;
-  if (!ascii) malformed(path, "binary STL declares " + std::to_string(count) + " triangles but has " +
-                                  std::to_string(size) + " bytes, expected " + std::to_string(expected));
+  if (ascii) return;
+  if (size < expected) truncated(path, std::to_string(count) + " binary STL triangles", expected, size);
+  malformed(path, "binary STL declares " + std::to_string(count) + " triangles but has " + std::to_string(size) +
+                      " bytes, expected " + std::to_string(expected));
 }
 
 struct PlyElement {
@@ -94,7 +103,43 @@ void checkPly(const std::string& path) {
   // Every vertex property takes at least one byte (binary) or two characters (ASCII).
   const std::uint64_t perVertex = format == "ascii" ? 2U * vertex->properties.size() : vertex->properties.size();
   if (vertex->count > (size - bodyStart) / std::max<std::uint64_t>(perVertex, 1)) {
-    malformed(path, "PLY declares " + std::to_string(vertex->count) + " vertices, more than the file holds");
+    truncated(path, std::to_string(vertex->count) + " PLY vertices", vertex->count * perVertex, size - bodyStart);
+  }
+}
+
+std::uint64_t bytesPerValue(const std::string& type) {
+  if (type == "double" || type == "long" || type == "unsigned_long" || type == "vtktypeint64" ||
+      type == "vtktypeuint64") {
+    return 8;
+  }
+  if (type == "short" || type == "unsigned_short") return 2;
+  if (type == "char" || type == "unsigned_char" || type == "bit") return 1;
+  return 4;
+}
+
+// Legacy VTK: the POINTS line declares n points of a type; their bytes (binary) or at least two
+// characters per coordinate (ASCII) must be in the file, or VTK would allocate n points for
+// nothing and report only that the mesh is empty.
+void checkLegacyVtk(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary);
+  std::string line;
+  bool binary = false;
+  for (int lines = 0; lines < 64 && std::getline(stream, line); ++lines) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "BINARY") binary = true;
+    if (keyword != "POINTS") continue;
+    std::uint64_t count = 0;
+    std::string type;
+    if (!(words >> count >> type)) malformed(path, "bad POINTS line");
+    const auto bodyStart = static_cast<std::uint64_t>(stream.tellg());
+    const auto available = std::filesystem::file_size(path) - std::min(bodyStart, std::filesystem::file_size(path));
+    const std::uint64_t perPoint = binary ? 3U * bytesPerValue(type) : 6U;
+    if (count > available / perPoint) {
+      truncated(path, std::to_string(count) + " legacy VTK points", count * perPoint, available);
+    }
+    return;
   }
 }
 
@@ -103,6 +148,7 @@ void checkPly(const std::string& path) {
 void MeshFilePrecheck::check(const std::string& path, MeshFormat format) {
   if (format == MeshFormat::Stl) checkStl(path);
   if (format == MeshFormat::Ply) checkPly(path);
+  if (format == MeshFormat::VtkLegacy) checkLegacyVtk(path);
 }
 
 }  // namespace diaphane

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The whole test suite built with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
+# (GCC, -O1) in build-asan/, run headless like scripts/run-tests.sh. Any report fails its test.
+# Leaks inside the system's GL driver, Qt's platform plugins and fontconfig are suppressed by
+# tests/sanitizers/lsan.supp (each entry says why); our own code has no suppression.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+cmake -S . -B build-asan -G Ninja -DDIAPHANE_SANITIZE=ON -DDIAPHANE_BUILD_BENCH=OFF
+cmake --build build-asan -j"$(nproc)"
+export QT_QPA_PLATFORM=xcb
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:check_initialization_order=1"
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizers/ubsan.supp"
+xvfb-run -a -s "-screen 0 1920x1080x24" \
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
