@@ -13,6 +13,7 @@
 #include "io/segmentation/SegmentationReader.h"
 #include "io/volume/VolumeFileReader.h"
 #include "model/LoadError.h"
+#include "util/UidLabel.h"
 
 namespace diaphane::app {
 namespace {
@@ -120,7 +121,7 @@ std::string formatVector(const json& values, int precision) {
 
 void printVolumeText(const json& volume) {
   const std::string key = volume.value("key", std::string());
-  std::cout << (key.empty() ? std::string("  image") : "  series " + key) << " ("
+  std::cout << (key.empty() ? std::string("  image") : "  series " + UidLabel::of(key)) << " ("
             << volume["format"].get<std::string>()
             << (volume["modality"].get<std::string>().empty() ? "" : ", " + volume["modality"].get<std::string>())
             << ")\n";

@@ -31,8 +31,9 @@ diaphane_add_test_group(stress diaphane_rendertestsupport)
 # The ui tests compare the view with an independent renderer (GlRenderHarness).
 diaphane_add_test_group(ui diaphane_ui diaphane_rendertestsupport)
 # Command-line tests run the real executable.
-diaphane_add_test_group(app Qt6::Core Qt6::Gui)
-foreach(_target IN ITEMS app_CommandLineTest)
+# (PrivacyLogTest reads the identity in real DICOM files with DCMTK, to look for it in the output.)
+diaphane_add_test_group(app Qt6::Core Qt6::Gui diaphane_core ${DCMTK_LIBRARIES})
+foreach(_target IN ITEMS app_CommandLineTest app_PrivacyLogTest)
   target_compile_definitions(${_target} PRIVATE DIAPHANE_EXECUTABLE="$<TARGET_FILE:diaphane>")
   add_dependencies(${_target} diaphane)
 endforeach()

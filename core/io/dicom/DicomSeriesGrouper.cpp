@@ -6,6 +6,7 @@
 
 #include "io/dicom/DicomSliceGeometry.h"
 #include "model/LoadError.h"
+#include "util/UidLabel.h"
 
 namespace diaphane {
 namespace {
@@ -85,7 +86,7 @@ std::vector<DicomSeries> DicomSeriesGrouper::group(std::vector<DicomFrameHeader>
     }
     if (splits.size() > 1) {
       diagnostics.warn(DiagnosticCode::SeriesSplit, ordered.back().frames.front().file->path,
-                       {{"series", uid.second}, {"parts", std::to_string(splits.size())},
+                       {{"series", UidLabel::of(uid.second)}, {"parts", std::to_string(splits.size())},
                         {"reason", "orientation, matrix or pixel spacing changes"}});
     }
   }

@@ -17,6 +17,7 @@
 #include "io/dicom/DicomSliceResampler.h"
 #include "model/LoadError.h"
 #include "util/MemoryBudget.h"
+#include "util/UidLabel.h"
 
 namespace diaphane {
 namespace {
@@ -40,7 +41,7 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
     const auto found = std::find_if(series.begin(), series.end(),
                                     [&](const DicomSeries& s) { return s.entry.key == key; });
     if (found == series.end()) {
-      throw LoadError(DiagnosticCode::NoImageSeries, path, {{"series", key}});
+      throw LoadError(DiagnosticCode::NoImageSeries, path, {{"series", UidLabel::of(key)}});
     }
     return *found;
   }
@@ -48,7 +49,7 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
       [](const DicomSeries& a, const DicomSeries& b) { return a.frames.size() < b.frames.size(); });
   if (series.size() > 1) {
     diagnostics.warn(DiagnosticCode::MultipleSeries, path,
-                     {{"count", std::to_string(series.size())}, {"chosen", largest->entry.key}});
+                     {{"count", std::to_string(series.size())}, {"chosen", UidLabel::of(largest->entry.key)}});
   }
   return *largest;
 }
