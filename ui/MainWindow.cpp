@@ -117,6 +117,10 @@ void MainWindow::createDocks() {
   auto* history = new QUndoView(undoStack_, this);
   history->setObjectName(QStringLiteral("history"));
   history->setEmptyLabel(tr("Opened"));
+  // Every entry is one line of text: with uniform sizes the list measures one row instead of all
+  // of them on each edit, which made a long session's edits slow down in proportion to its
+  // history (tests/ui/SoakTest: 10 000 actions took over 5 minutes, quadratically).
+  history->setUniformItemSizes(true);
   auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this);
   addDockWidget(Qt::LeftDockWidgetArea, historyDock);
   tabifyDockWidget(renderDock, historyDock);
