@@ -1,6 +1,7 @@
-// Soak: after a warm-up (see below), 10 000 random actions on the demo case through the window's real controls (sliders, spin
-// boxes, check boxes and combo boxes of the docks, segment opacities, camera drags in the 3D
-// view), with random undo and redo among them and a rendered frame every 50 actions. Then:
+// Soak: after a warm-up (see below), 10 000 random actions on the demo case through the window's
+// real controls (sliders, spin boxes, check boxes and combo boxes of the docks, segment
+// opacities, camera drags in the 3D view), with random undo and redo among them and a rendered
+// frame every 50 actions. Then:
 // - undoing everything gives back exactly the original visual state and the original image;
 // - the heap in use is bounded: clearing the history returns it to within a few MiB of the start,
 //   and each history entry costs less than a fixed amount;
