@@ -151,7 +151,10 @@ int runGui(int argc, char** argv) {
   window.show();
   const bool scripted = parser.isSet(screenshot);
   if (scripted) screenshotWhenLoaded(window, parser.value(screenshot));
-  if (!paths.isEmpty()) window.openPaths(paths, scripted);
+  // Work left by a session that died comes first; a scripted run asks nothing and leaves it for
+  // the next interactive start.
+  const bool restored = !scripted && window.offerRecovery();
+  if (!restored && !paths.isEmpty()) window.openPaths(paths, scripted);
   return QApplication::exec();
 }
 

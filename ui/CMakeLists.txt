@@ -7,6 +7,8 @@ target_include_directories(diaphane_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 diaphane_set_warnings(diaphane_ui)
 target_link_libraries(diaphane_ui PUBLIC diaphane_render diaphane_core Qt6::Widgets
   Qt6::OpenGLWidgets)
+# The autosave adds its record to the case file's JSON with the library core writes it with.
+target_link_libraries(diaphane_ui PRIVATE nlohmann_json::nlohmann_json)
 # German, French and Spanish (English is the source language), compiled into the binary under :/i18n.
 # lupdate also reads core's diagnostic templates, marked with DIAPHANE_TRANSLATE_NOOP.
 qt_add_translations(diaphane_ui

@@ -18,6 +18,7 @@
 #include <cstdio>
 
 #include "AboutBox.h"
+#include "CaseAutosave.h"
 #include "CaseLoadTask.h"
 #include "CasePanel.h"
 #include "DiagnosticText.h"
@@ -26,6 +27,8 @@
 #include "FrameStatusText.h"
 #include "Language.h"
 #include "RecentFiles.h"
+#include "RecoverableAutosave.h"
+#include "RecoveryPrompt.h"
 #include "RenderPanel.h"
 #include "RenderView.h"
 #include "SliceView.h"
@@ -62,6 +65,10 @@ bool slicesChanged(const VisualState& before, const VisualState& after) {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   undoStack_ = new QUndoStack(this);
   connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
+  autosave_ = new CaseAutosave(undoStack_, [this] { return case_.get(); }, this);
+  connect(autosave_, &CaseAutosave::failed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(message));
+  });
   recentFiles_ = new RecentFiles(this);
   connect(recentFiles_, &RecentFiles::openRequested, this, [this](const QStringList& paths) { openPaths(paths); });
   createViews();
@@ -80,7 +87,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1400, 900);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The autosave goes with the window; it must not look at a case that is already gone.
+  delete autosave_;
+  autosave_ = nullptr;
+}
 
 void MainWindow::createViews() {
   renderView_ = new RenderView(this);
@@ -342,6 +353,7 @@ void MainWindow::applyVisualState(const VisualState& state) {
 // Asks before unsaved changes would be lost; false when the user cancels.
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (undoStack_->isClean() || !case_) {
+    autosave_->remove();
     event->accept();
     return;
   }
@@ -352,6 +364,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
+  autosave_->remove();  // saved, or discarded on purpose
   event->accept();
 }
 
@@ -407,7 +420,7 @@ bool MainWindow::saveCaseTo(const QString& path) {
     lastError_ = DiagnosticText::describe(error.diagnostic());
     return false;
   }
-  casePath_ = path;
+  setCasePath(path);
   undoStack_->setClean();
   recentFiles_->add({path});
   statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()));
@@ -484,8 +497,13 @@ void MainWindow::openPaths(const QStringList& paths, bool quiet) {
 
 void MainWindow::onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings) {
   finishTask();
+  if (recovering_) {
+    finishRecovery(std::move(loadedCase));
+    emit loadFinished(true);
+    return;
+  }
   setCase(std::move(loadedCase));
-  casePath_ = pendingPaths_.size() == 1 && isCaseFile(pendingPaths_.first()) ? pendingPaths_.first() : QString();
+  setCasePath(pendingPaths_.size() == 1 && isCaseFile(pendingPaths_.first()) ? pendingPaths_.first() : QString());
   recentFiles_->add(pendingPaths_);
   for (const Diagnostic& warning : warnings) std::fprintf(stderr, "%s\n", describe(warning).c_str());
   statusBar()->showMessage(warnings.empty() ? tr("Case loaded")
@@ -500,7 +518,9 @@ void MainWindow::onFailed(const Diagnostic& error) {
   std::fprintf(stderr, "%s\n", describe(error).c_str());
   statusBar()->showMessage(error.code == DiagnosticCode::Cancelled ? tr("Loading cancelled")
                                                                    : tr("Loading failed"));
-  if (!quiet_ && error.code != DiagnosticCode::Cancelled) {
+  if (recovering_) {
+    failRecovery(error);
+  } else if (!quiet_ && error.code != DiagnosticCode::Cancelled) {
     QMessageBox::warning(this, tr("Cannot open"), lastError_);
   }
   emit loadFinished(false);
@@ -521,6 +541,7 @@ void MainWindow::finishTask() {
 void MainWindow::setCase(std::shared_ptr<Case> loadedCase) {
   case_ = std::move(loadedCase);
   undoStack_->clear();
+  autosave_->caseOpened();
   for (SliceView* view : sliceViews_) view->setCase(case_.get());
   renderView_->setCase(case_.get());
   showCaseInPanels();
@@ -555,6 +576,64 @@ void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) 
   frameLabel_->setToolTip(status.text);
   frameLabel_->setStyleSheet(status.warning ? QStringLiteral("color: #d04040; font-weight: bold;") : QString());
   if (status.warning && task_ == nullptr) statusBar()->showMessage(status.text);
+}
+
+void MainWindow::setCasePath(const QString& path) {
+  casePath_ = path;
+  autosave_->setCaseFile(path);
+}
+
+bool MainWindow::offerRecovery() {
+  if (task_ != nullptr) return false;
+  for (RecoverableAutosave& found : RecoverableAutosave::findAll(CaseAutosave::folder())) {
+    if (!found.problem().isEmpty()) {
+      const QString problem = found.problem();  // before setAside() moves the file
+      RecoveryPrompt::reportUnrecoverable(this, problem, found.setAside());
+      continue;
+    }
+    const RecoveryPrompt::Answer answer = RecoveryPrompt::ask(this, found);
+    if (answer == RecoveryPrompt::Answer::Restore) {
+      restoreAutosave(std::move(found));
+      return true;
+    }
+    if (answer == RecoveryPrompt::Answer::Discard) found.discard();
+  }
+  return false;
+}
+
+// Loads the autosave like any case file (its sources are the case's own data), then replays it
+// on top of the state as last saved, so that it is unsaved work that undo can take back.
+void MainWindow::restoreAutosave(RecoverableAutosave found) {
+  recovering_ = std::make_unique<RecoverableAutosave>(std::move(found));
+  const QString path = recovering_->path();
+  openPaths({path});
+  if (task_ == nullptr) recovering_.reset();  // the user kept the open case: the autosave stays
+}
+
+void MainWindow::finishRecovery(std::shared_ptr<Case> loadedCase) {
+  const std::unique_ptr<RecoverableAutosave> found = std::move(recovering_);
+  const VisualState recovered = loadedCase->visualState;
+  const std::optional<VisualState> opened = found->openedState(loadedCase->segments.size());
+  if (opened) loadedCase->visualState = *opened;
+  setCase(std::move(loadedCase));
+  setCasePath(found->caseFile());
+  if (opened) {
+    pushEdit(recovered, tr("Recovered changes"), -1, 0);
+  } else {
+    undoStack_->resetClean();  // no saved state to go back to, but the work is still unsaved
+  }
+  // This session keeps the work safe before the dead one's copy goes.
+  autosave_->writeNow();
+  found->discard();
+  statusBar()->showMessage(tr("Recovered the unsaved changes"));
+}
+
+// The autosave cannot be opened (its data moved, or it is damaged): it is set aside, not lost.
+// A cancelled load leaves it for the next start.
+void MainWindow::failRecovery(const Diagnostic& error) {
+  const std::unique_ptr<RecoverableAutosave> found = std::move(recovering_);
+  if (error.code == DiagnosticCode::Cancelled) return;
+  RecoveryPrompt::reportUnrecoverable(this, lastError_, found->setAside());
 }
 
 }  // namespace diaphane::ui

@@ -10,6 +10,8 @@
 //   and why, and leaves the open case untouched. Files open from the menus, recent files and
 //   drag and drop.
 // - Switching language at run time rebuilds the menus and docks in the new language.
+// - Unsaved work is autosaved (CaseAutosave); at start, offerRecovery() offers the work of a
+//   session that died, which comes back as unsaved changes on top of the case as last saved.
 #include <QMainWindow>
 #include <array>
 #include <memory>
@@ -26,9 +28,11 @@ class QUndoStack;
 
 namespace diaphane::ui {
 
+class CaseAutosave;
 class CasePanel;
 class CaseLoadTask;
 class RecentFiles;
+class RecoverableAutosave;
 class RenderPanel;
 class RenderView;
 class SliceView;
@@ -50,6 +54,9 @@ class MainWindow : public QMainWindow {
   // Renders a view with its captions and writes it as PNG; false with lastError() on failure.
   bool exportImage(const ExportOptions& options, const QString& path);
   void setLanguage(const QString& code);
+  // Asks about each autosave left by a session that died: restore (loads it in the background and
+  // returns true), or discard. False when nothing was restored.
+  bool offerRecovery();
   void setViewLayout(int layout);  // a ViewGrid::Layout
 
   [[nodiscard]] const Case* currentCase() const { return case_.get(); }
@@ -57,6 +64,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QString lastError() const { return lastError_; }
   [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
   [[nodiscard]] glm::dvec3 crosshair() const { return crosshair_; }
+  // The case file a save goes to; empty until the case was loaded from or saved as one.
+  [[nodiscard]] QString caseFilePath() const { return casePath_; }
+  [[nodiscard]] CaseAutosave* autosave() const { return autosave_; }
 
  signals:
   void loadFinished(bool succeeded);
@@ -86,6 +96,10 @@ class MainWindow : public QMainWindow {
   void onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnostic> warnings);
   void onFailed(const Diagnostic& error);
   void finishTask();
+  void setCasePath(const QString& path);
+  void restoreAutosave(RecoverableAutosave found);
+  void finishRecovery(std::shared_ptr<Case> loadedCase);
+  void failRecovery(const Diagnostic& error);
   void showFrameStatistics(const render::FrameStatistics& statistics);
   void pushEdit(const VisualState& after, const QString& description, int editId, int editSerial);
   void pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial);
@@ -115,6 +129,8 @@ class MainWindow : public QMainWindow {
   QLabel* frameLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;
   CaseLoadTask* task_ = nullptr;
+  CaseAutosave* autosave_ = nullptr;
+  std::unique_ptr<RecoverableAutosave> recovering_;  // the autosave being loaded, if any
   QProgressDialog* progress_ = nullptr;
   ExportOptions exportOptions_;
   bool quiet_ = false;
