@@ -1,7 +1,10 @@
 #pragma once
 // What one frame cost and held. Times come from GL timestamp queries around each pass.
 #include <cstdint>
+#include <optional>
 #include <vector>
+
+#include "GpuAllocationFailure.h"
 
 namespace diaphane::render {
 
@@ -40,6 +43,13 @@ struct FrameStatistics {
   // Every drawn segment was opaque: no list, the nearest fragment per pixel by the depth test
   // (fragments and list figures 0; the depth pass time is that pass).
   bool opaqueSurfacesOnly = false;  // the resolve variant used (RendererSettings::localSortCapacity)
+  // The volume drawn is a resampled copy (HybridRenderer::volumeResampling says of what size).
+  bool volumeResampled = false;
+  // The latest allocation the GPU refused since the case was set, while the renderer works
+  // around it (no volume, a smaller node budget, or no frame at this size).
+  std::optional<GpuAllocationFailure> gpuMemoryFailure;
+  // The frame targets could not be allocated at this size: the target was only cleared.
+  bool frameSkipped = false;
 };
 
 }  // namespace diaphane::render

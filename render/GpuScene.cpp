@@ -2,44 +2,74 @@
 
 #include <algorithm>
 
+#include "geometry/VolumeDownsampler.h"
+
 namespace diaphane::render {
 namespace {
 constexpr std::size_t kUploadSlabVoxels = std::size_t{1} << 22;  // 16 MiB of float per slab
+constexpr std::uint64_t kMiB = 1U << 20U;
+
+std::string mebibytes(std::uint64_t bytes) { return std::to_string((bytes + kMiB - 1) / kMiB); }
+
 }  // namespace
 
-GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {}
+GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory) : gl_(gl), memory_(memory) {}
 
 GpuScene::~GpuScene() { release(); }
 
-void GpuScene::release() {
+void GpuScene::releaseVolume() {
   if (volumeTexture_ != 0) gl_.glDeleteTextures(1, &volumeTexture_);
   if (brickTexture_ != 0) gl_.glDeleteTextures(1, &brickTexture_);
+  volumeTexture_ = brickTexture_ = 0;
   brickRanges_.reset();
   contributingBrickFraction_ = 1.0;
+  dimensions_ = glm::ivec3(0);
+  patientToIndex_ = glm::dmat4(1.0);
+  spacing_ = glm::dvec3(1.0);
+  textureBytes_ = 0;
+}
+
+void GpuScene::release() {
+  releaseVolume();
+  resampling_.reset();
   if (vertexArray_ != 0) gl_.glDeleteVertexArrays(1, &vertexArray_);
   if (vertexBuffer_ != 0) gl_.glDeleteBuffers(1, &vertexBuffer_);
   if (indexBuffer_ != 0) gl_.glDeleteBuffers(1, &indexBuffer_);
-  volumeTexture_ = brickTexture_ = vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
+  vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
   segments_.clear();
-  textureBytes_ = meshBytes_ = 0;
+  meshBytes_ = 0;
 }
 
-bool GpuScene::upload(const Case& shownCase, int max3dTextureSize) {
+bool GpuScene::upload(const Case& shownCase, VolumeTextureLimits limits) {
   release();
   error_.clear();
-  if (shownCase.volume) uploadVolume(*shownCase.volume, max3dTextureSize);
+  if (shownCase.volume) uploadVolume(*shownCase.volume, limits);
   uploadMeshes(shownCase.segments);
   return error_.empty();
 }
 
-void GpuScene::uploadVolume(const Volume& volume, int max3dTextureSize) {
+void GpuScene::uploadVolume(const Volume& volume, VolumeTextureLimits limits) {
   const glm::ivec3 size = volume.dimensions();
-  if (size.x > max3dTextureSize || size.y > max3dTextureSize || size.z > max3dTextureSize) {
-    error_ = "the volume (" + std::to_string(size.x) + "x" + std::to_string(size.y) + "x" +
-             std::to_string(size.z) + ") exceeds the GPU's 3D texture limit of " +
-             std::to_string(max3dTextureSize);
+  const glm::ivec3 fitting = VolumeDownsampler::fittingDimensions(size, limits.max3dTextureSize,
+                                                                  limits.maxBytes / sizeof(float));
+  if (fitting != size) {
+    // Shown faithfully at a coarser grid rather than not at all: each texel the mean of the
+    // voxels it covers, over the same patient box.
+    resampling_ = VolumeResampling{size, fitting};
+    const Volume resampled = VolumeDownsampler::downsample(volume, fitting);
+    if (createVolumeTexture(resampled)) return;
+  } else if (createVolumeTexture(volume)) {
     return;
   }
+  const std::uint64_t bytes = static_cast<std::uint64_t>(fitting.x) * static_cast<std::uint64_t>(fitting.y) *
+                              static_cast<std::uint64_t>(fitting.z) * sizeof(float);
+  error_ = "the GPU ran out of memory for the volume texture (" + mebibytes(bytes) + " MiB)";
+  resampling_.reset();
+}
+
+// False, with nothing left allocated, when the GPU refused the storage.
+bool GpuScene::createVolumeTexture(const Volume& volume) {
+  const glm::ivec3 size = volume.dimensions();
   dimensions_ = size;
   patientToIndex_ = volume.patientToIndex();
   spacing_ = volume.spacing();
@@ -48,6 +78,10 @@ void GpuScene::uploadVolume(const Volume& volume, int max3dTextureSize) {
   // -32768 and -32767 to -1, and UNORM with an offset loses about 0.004 HU near 0 HU to float
   // rounding. On llvmpipe R32F measured no slower than R16_SNORM (docs/benchmarks.md).
   gl_.glTextureStorage3D(volumeTexture_, 1, GL_R32F, size.x, size.y, size.z);
+  if (!memory_.succeeded(GpuResource::VolumeTexture, volume.voxelCount() * sizeof(float))) {
+    releaseVolume();
+    return false;
+  }
   uploadSlabs(volume);
   gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -56,6 +90,12 @@ void GpuScene::uploadVolume(const Volume& volume, int max3dTextureSize) {
   }
   textureBytes_ = volume.voxelCount() * sizeof(float);
   createBrickTexture(volume);
+  // The brick flags are small, but a GPU that refuses them cannot show the volume either.
+  if (!memory_.succeeded(GpuResource::VolumeTexture, brickRanges_->brickCount())) {
+    releaseVolume();
+    return false;
+  }
+  return true;
 }
 
 void GpuScene::createBrickTexture(const Volume& volume) {

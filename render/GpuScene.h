@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "GpuMemoryCheck.h"
+#include "VolumeResampling.h"
+#include "VolumeTextureLimits.h"
 #include "model/Case.h"
 #include "reference/BrickValueRange.h"
 #include "reference/ClassificationLut.h"
@@ -27,14 +30,17 @@ struct SegmentRange {
 
 class GpuScene {
  public:
-  explicit GpuScene(QOpenGLFunctions_4_5_Core& gl);
+  // Allocations are checked through `memory`, which must outlive the scene.
+  GpuScene(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory);
   ~GpuScene();
   GpuScene(const GpuScene&) = delete;
   GpuScene& operator=(const GpuScene&) = delete;
 
-  // Returns false (and sets error()) when the volume exceeds the GL 3D texture limit; the meshes
-  // are uploaded in any case.
-  bool upload(const Case& shownCase, int max3dTextureSize);
+  // Returns false (and sets error()) when the GPU refused the volume texture (GL_OUT_OF_MEMORY,
+  // see `memory`): the scene then has no volume. The meshes are uploaded in any case.
+  bool upload(const Case& shownCase, VolumeTextureLimits limits);
+  // Set when the uploaded volume is a resampled copy of the case's.
+  [[nodiscard]] const std::optional<VolumeResampling>& resampling() const { return resampling_; }
 
   [[nodiscard]] bool hasVolume() const { return volumeTexture_ != 0; }
   [[nodiscard]] GLuint volumeTexture() const { return volumeTexture_; }
@@ -55,7 +61,9 @@ class GpuScene {
   [[nodiscard]] const std::string& error() const { return error_; }
 
  private:
-  void uploadVolume(const Volume& volume, int max3dTextureSize);
+  void uploadVolume(const Volume& volume, VolumeTextureLimits limits);
+  [[nodiscard]] bool createVolumeTexture(const Volume& volume);
+  void releaseVolume();
   void uploadSlabs(const Volume& volume);
   void createBrickTexture(const Volume& volume);
   void uploadBrickFlags(const std::vector<std::uint8_t>& flags);
@@ -63,6 +71,8 @@ class GpuScene {
   void release();
 
   QOpenGLFunctions_4_5_Core& gl_;
+  GpuMemoryCheck& memory_;
+  std::optional<VolumeResampling> resampling_;
   GLuint volumeTexture_ = 0;
   GLuint brickTexture_ = 0;
   std::optional<reference::BrickValueRange> brickRanges_;

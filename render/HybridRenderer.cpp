@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 
+#include "GpuMemoryCheck.h"
 #include "GpuScene.h"
 #include "NodeBuffer.h"
 #include "ShaderProgram.h"
@@ -68,7 +69,8 @@ HybridRenderer::HybridRenderer() {
   gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context);
   if (gl_ == nullptr) throw std::runtime_error("OpenGL 4.5 core functions are not available");
   queryLimits();
-  scene_ = std::make_unique<GpuScene>(*gl_);
+  memory_ = std::make_unique<GpuMemoryCheck>(*gl_);
+  scene_ = std::make_unique<GpuScene>(*gl_, *memory_);
   depthProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "depth.frag");
   fragmentsProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag");
   surfacesProgram_ = std::make_unique<ShaderProgram>(*gl_, "mesh.vert", "fragments.frag",
@@ -104,7 +106,11 @@ void HybridRenderer::queryLimits() {
 }
 
 bool HybridRenderer::setCase(const Case& shownCase) {
-  const bool ok = scene_->upload(shownCase, limits_.max3dTextureSize);
+  case_ = &shownCase;
+  memory_->forgetFailure();
+  refusedNodeLimit_.reset();  // a new case may fit where the last one did not
+  memory_->discardPendingErrors();  // not the upload's
+  const bool ok = scene_->upload(shownCase, volumeLimits());
   previousFragments_ = 0;
   lastFrame_.reset();  // a new case: nothing kept applies
   lutState_.reset();   // its bricks need classifying
@@ -114,15 +120,34 @@ bool HybridRenderer::setCase(const Case& shownCase) {
 
 const std::string& HybridRenderer::sceneError() const { return scene_->error(); }
 
+const std::optional<VolumeResampling>& HybridRenderer::volumeResampling() const { return scene_->resampling(); }
+
+const std::optional<GpuAllocationFailure>& HybridRenderer::gpuMemoryFailure() const {
+  return memory_->latestFailure();
+}
+
+bool HybridRenderer::contextWasReset() { return gl_->glGetGraphicsResetStatus() != GL_NO_ERROR; }
+
+VolumeTextureLimits HybridRenderer::volumeLimits() const {
+  const int gpu = std::max(1, limits_.max3dTextureSize);
+  return {settings_.max3dTextureSize > 0 ? std::min(settings_.max3dTextureSize, gpu) : gpu,
+          settings_.volumeBudgetBytes};
+}
+
 void HybridRenderer::setSettings(const RendererSettings& settings) {
   const bool chunkingChanged = !nodes_ || settings.maxChunkBytes != settings_.maxChunkBytes;
+  const bool volumeLimitsChanged = settings.max3dTextureSize != settings_.max3dTextureSize ||
+                                   settings.volumeBudgetBytes != settings_.volumeBudgetBytes ||
+                                   settings.simulatedAllocationLimitBytes != settings_.simulatedAllocationLimitBytes;
   settings_ = settings;
+  memory_->setSimulatedLimit(settings.simulatedAllocationLimitBytes);
   if (chunkingChanged) {
     const auto limit = static_cast<std::uint64_t>(limits_.maxShaderStorageBlockSize);
     const std::uint64_t chunk = settings.maxChunkBytes > 0 ? std::min(settings.maxChunkBytes, limit) : limit;
     nodes_ = std::make_unique<NodeBuffer>(*gl_, chunk);
     keptLists_.reset();  // a new node buffer holds no lists
   }
+  if (volumeLimitsChanged && case_ != nullptr) (void)setCase(*case_);  // the error stays in sceneError()
 }
 
 ShaderProgram& HybridRenderer::resolveProgram(ResolveVariant variant) {
@@ -161,7 +186,18 @@ double HybridRenderer::stepMm() const {
 }
 
 std::uint64_t HybridRenderer::budgetNodes() const {
-  return std::min(settings_.nodeBudgetBytes / NodeBuffer::kNodeBytes, nodes_->addressableNodes());
+  const std::uint64_t budget = std::min(settings_.nodeBudgetBytes / NodeBuffer::kNodeBytes, nodes_->addressableNodes());
+  return refusedNodeLimit_ ? std::min(budget, *refusedNodeLimit_) : budget;
+}
+
+// Every resize of the node buffer goes through here. When the GPU refuses the storage, half of
+// it becomes the most this renderer asks for, and the budget fallback leaves segments out to fit.
+void HybridRenderer::resizeNodes(std::uint64_t nodes) {
+  nodes_->resize(std::min(nodes, budgetNodes()));
+  while (!memory_->succeeded(GpuResource::NodeBuffer, nodes_->bytes()) && nodes_->capacity() > 0) {
+    refusedNodeLimit_ = nodes_->capacity() / 2;
+    nodes_->resize(std::min(nodes, budgetNodes()));
+  }
 }
 
 void HybridRenderer::recreateTexture(GLuint& texture, GLenum format, glm::ivec2 size) {
@@ -179,18 +215,51 @@ void HybridRenderer::recreateFramebuffer(GLuint& framebuffer, GLuint color, GLui
   if (depth != 0) gl_->glNamedFramebufferTexture(framebuffer, GL_DEPTH_ATTACHMENT, depth, 0);
 }
 
-void HybridRenderer::ensureFrameTargets(glm::ivec2 size) {
-  if (size == targetSize_) return;
+// False, with no target left, when the GPU refused them; the next frame tries again.
+bool HybridRenderer::ensureFrameTargets(glm::ivec2 size) {
+  if (size == targetSize_) return true;
+  targetSize_ = glm::ivec2(0);
   recreateTexture(heads_, GL_R32UI, size);
   recreateTexture(counts_, GL_R32UI, size);
   recreateTexture(depth_, GL_DEPTH_COMPONENT32F, size);
   recreateTexture(resolved_, GL_RGBA8, size);
   recreateTexture(surfaces_, GL_RG32UI, size);
+  constexpr std::uint64_t kTargetBytesPerPixel = 4 + 4 + 4 + 4 + 8;
+  const std::uint64_t bytes = kTargetBytesPerPixel * static_cast<std::uint64_t>(size.x) * static_cast<std::uint64_t>(size.y);
+  if (!memory_->succeeded(GpuResource::FrameTargets, bytes)) {
+    releaseFrameTargets();
+    return false;
+  }
   recreateFramebuffer(depthFramebuffer_, 0, depth_);
   recreateFramebuffer(resolvedFramebuffer_, resolved_, 0);
   recreateFramebuffer(headsFramebuffer_, heads_, 0);
   recreateFramebuffer(surfacesFramebuffer_, surfaces_, depth_);
   targetSize_ = size;
+  return true;
+}
+
+void HybridRenderer::releaseFrameTargets() {
+  for (GLuint* texture : {&heads_, &counts_, &depth_, &resolved_, &surfaces_}) {
+    gl_->glDeleteTextures(1, texture);
+    *texture = 0;
+  }
+  for (GLuint* framebuffer : {&depthFramebuffer_, &resolvedFramebuffer_, &headsFramebuffer_, &surfacesFramebuffer_}) {
+    gl_->glDeleteFramebuffers(1, framebuffer);
+    *framebuffer = 0;
+  }
+  targetSize_ = glm::ivec2(0);
+  keptLists_.reset();  // their heads are gone
+}
+
+// What a frame shows when it cannot be rendered: the background alone.
+void HybridRenderer::clearTarget(const VisualState& state, GLuint framebuffer) {
+  const std::array<GLfloat, 4> background{state.background.r, state.background.g, state.background.b, 1.0F};
+  gl_->glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, background.data());
+}
+
+void HybridRenderer::noteSceneState() {
+  statistics_.volumeResampled = scene_->resampling().has_value();
+  statistics_.gpuMemoryFailure = memory_->latestFailure();
 }
 
 void HybridRenderer::updateClassification(const VisualState& state) {
@@ -261,12 +330,21 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
     statistics_.volumeMarched = false;
     statistics_.glErrors = 0;
     while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+    noteSceneState();
     return;
   }
   lastFrame_.reset();  // kept only once this frame has completed
   statistics_ = FrameStatistics{};
-  while (gl_->glGetError() != GL_NO_ERROR) {}  // errors before this frame are not ours
-  ensureFrameTargets(size);
+  memory_->discardPendingErrors();  // errors before this frame are not ours
+  (void)memory_->takeOtherErrors();
+  if (!ensureFrameTargets(size)) {
+    clearTarget(state, framebuffer);
+    statistics_.frameSkipped = true;
+    statistics_.glErrors = memory_->takeOtherErrors();
+    while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+    noteSceneState();
+    return;
+  }
   updateClassification(state);
   const glm::dmat4 viewProjection = projection * view;
   const Frame frame{state, size, glm::mat4(viewProjection), glm::mat4(glm::inverse(viewProjection)),
@@ -286,7 +364,9 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
   statistics_.textureBytes = scene_->textureBytes() + lutBytes_ +
                              std::uint64_t{12} * static_cast<std::uint64_t>(size.x) *
                                  static_cast<std::uint64_t>(size.y);
+  statistics_.glErrors += memory_->takeOtherErrors();
   while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+  noteSceneState();
   lastFrame_ = LastFrame{state, view, projection, size, settings_};
 }
 
@@ -437,12 +517,11 @@ bool HybridRenderer::provideLists(const Frame& frame, const std::vector<std::siz
 }
 
 void HybridRenderer::buildLists(const Frame& frame, std::vector<std::size_t> drawn) {
-  const std::uint64_t budget = budgetNodes();
   const std::uint64_t pixels = static_cast<std::uint64_t>(frame.size.x) * static_cast<std::uint64_t>(frame.size.y);
   // Sized from the previous frame, with headroom, so that a steady view needs one pass.
-  const auto wanted = std::min(budget, std::max<std::uint64_t>(
+  const auto wanted = std::min(budgetNodes(), std::max<std::uint64_t>(
       pixels, static_cast<std::uint64_t>(std::ceil(static_cast<double>(previousFragments_) * kGrowth))));
-  if (nodes_->capacity() < wanted || nodes_->capacity() > 4 * wanted) nodes_->resize(wanted);
+  if (nodes_->capacity() < wanted || nodes_->capacity() > 4 * wanted) resizeNodes(wanted);
   for (;;) {
     runListPass(frame, drawn, frame.depthPrePass);
     ++statistics_.attempts;
@@ -453,12 +532,14 @@ void HybridRenderer::buildLists(const Frame& frame, std::vector<std::size_t> dra
       previousFragments_ = needed;
       break;
     }
+    // The budget may have dropped: the GPU can refuse a node buffer (resizeNodes).
+    const std::uint64_t budget = budgetNodes();
     if (needed > budget) {
       drawn = leaveOutUntilFits(frame, drawn, budget);
-      nodes_->resize(budget);
-      continue;  // the kept segments fit by construction
+      resizeNodes(budget);
+      continue;  // the kept segments fit by construction, unless the GPU refused the budget
     }
-    nodes_->resize(std::min(budget, static_cast<std::uint64_t>(std::ceil(static_cast<double>(needed) * kGrowth))));
+    resizeNodes(std::min(budget, static_cast<std::uint64_t>(std::ceil(static_cast<double>(needed) * kGrowth))));
   }
   statistics_.nodeCapacity = nodes_->capacity();
   statistics_.nodeBytes = nodes_->bytes();
@@ -470,13 +551,13 @@ std::vector<std::uint64_t> HybridRenderer::countPerSegment(const Frame& frame,
   // Counting only (capacity 0), without the pre-pass: an upper bound that holds whichever
   // segments are later left out.
   const std::uint64_t capacity = nodes_->capacity();
-  nodes_->resize(0);
+  resizeNodes(0);
   std::vector<std::uint64_t> counts;
   for (const std::size_t segment : drawn) {
     runListPass(frame, {segment}, false);  // the counter restarts at 0 for each pass
     counts.push_back(nodes_->readCounter());
   }
-  nodes_->resize(capacity);
+  resizeNodes(capacity);
   return counts;
 }
 

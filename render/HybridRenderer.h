@@ -25,11 +25,15 @@
 
 #include "FrameStatistics.h"
 #include "GlLimits.h"
+#include "GpuAllocationFailure.h"
 #include "RendererSettings.h"
+#include "VolumeResampling.h"
+#include "VolumeTextureLimits.h"
 #include "model/Case.h"
 
 namespace diaphane::render {
 
+class GpuMemoryCheck;
 class GpuScene;
 class NodeBuffer;
 class ShaderProgram;
@@ -43,6 +47,8 @@ class HybridRenderer {
   HybridRenderer& operator=(const HybridRenderer&) = delete;
 
   // Uploads the volume and the meshes; false (see sceneError) when the volume cannot be shown.
+  // The renderer keeps a pointer, to upload again when the volume limits of the settings change:
+  // the case must outlive the renderer or be replaced first.
   bool setCase(const Case& shownCase);
   void setSettings(const RendererSettings& settings);
   [[nodiscard]] const RendererSettings& settings() const { return settings_; }
@@ -52,6 +58,13 @@ class HybridRenderer {
 
   [[nodiscard]] const FrameStatistics& statistics() const { return statistics_; }
   [[nodiscard]] const std::string& sceneError() const;
+  // Set while the volume is shown resampled to fit the GPU's limits (RendererSettings).
+  [[nodiscard]] const std::optional<VolumeResampling>& volumeResampling() const;
+  // The latest allocation the GPU refused since the case was set (see FrameStatistics).
+  [[nodiscard]] const std::optional<GpuAllocationFailure>& gpuMemoryFailure() const;
+  // Whether the context reports a reset (glGetGraphicsResetStatus): every GL object of this
+  // renderer is then gone, and its owner must build a new renderer in a working context.
+  [[nodiscard]] bool contextWasReset();
   [[nodiscard]] const GlLimits& limits() const { return limits_; }
   // The ray step in millimetres the next frame will use.
   [[nodiscard]] double stepMm() const;
@@ -60,8 +73,13 @@ class HybridRenderer {
   struct Frame;
 
   void queryLimits();
-  void ensureFrameTargets(glm::ivec2 size);
+  [[nodiscard]] bool ensureFrameTargets(glm::ivec2 size);
+  void releaseFrameTargets();
   void recreateTexture(GLuint& texture, GLenum format, glm::ivec2 size);
+  void resizeNodes(std::uint64_t nodes);
+  [[nodiscard]] VolumeTextureLimits volumeLimits() const;
+  void clearTarget(const VisualState& state, GLuint framebuffer);
+  void noteSceneState();
   void recreateFramebuffer(GLuint& framebuffer, GLuint color, GLuint depth);
   void updateClassification(const VisualState& state);
   struct ResolveVariant;
@@ -94,6 +112,10 @@ class HybridRenderer {
 
   QOpenGLFunctions_4_5_Core* gl_ = nullptr;
   GlLimits limits_;
+  const Case* case_ = nullptr;
+  std::unique_ptr<GpuMemoryCheck> memory_;
+  // After the GPU refused a node buffer, the most nodes asked for until the next case.
+  std::optional<std::uint64_t> refusedNodeLimit_;
   RendererSettings settings_;
   FrameStatistics statistics_;
   std::unique_ptr<GpuScene> scene_;

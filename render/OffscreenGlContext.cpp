@@ -12,9 +12,11 @@ QSurfaceFormat coreFormat() {
   format.setVersion(4, 5);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setRenderableType(QSurfaceFormat::OpenGL);
+  // Reset notification where the platform offers it (HybridRenderer::contextWasReset); Qt falls
+  // back to a plain context where it does not, as on llvmpipe's GLX.
+  format.setOption(QSurfaceFormat::ResetNotification);
   return format;
 }
-
 
 }  // namespace
 

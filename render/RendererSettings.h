@@ -45,6 +45,17 @@ struct RendererSettings {
   // The resolve's local sort size (lists longer than it are merge-sorted in place); 0: 64. The
   // image does not depend on it; the benchmark measures the sizes against each other.
   int localSortCapacity = 0;
+  // The largest volume texture on any axis; 0 takes GL_MAX_3D_TEXTURE_SIZE, and a smaller value
+  // caps it (tests on llvmpipe, whose limit is 2048). A larger volume is resampled on the CPU to
+  // fit, over the same patient box, and statistics and volumeResampling() say so.
+  int max3dTextureSize = 0;
+  // The most bytes the volume texture may take (R32F, 4 a voxel); 0: no budget beyond the GPU's
+  // own. A larger volume is resampled as above.
+  std::uint64_t volumeBudgetBytes = 0;
+  // Tests only: an allocation (volume texture, node buffer, frame targets) of more bytes than this
+  // is treated as a GL_OUT_OF_MEMORY, because llvmpipe cannot be made to report one safely
+  // (docs/rendering.md, "Out of GPU memory"); 0: off.
+  std::uint64_t simulatedAllocationLimitBytes = 0;
 
   bool operator==(const RendererSettings&) const = default;
 };
