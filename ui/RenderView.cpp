@@ -5,6 +5,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions_4_5_Core>
 #include <QOpenGLVersionFunctionsFactory>
+#include <QStringList>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <algorithm>
@@ -31,8 +32,15 @@ QSurfaceFormat coreFormat() {
   QSurfaceFormat format;
   format.setVersion(4, 5);
   format.setProfile(QSurfaceFormat::CoreProfile);
+  // A robust context with reset notification, where the platform offers one: after a GPU reset
+  // glGetGraphicsResetStatus says so, instead of the context failing silently.
+  format.setOption(QSurfaceFormat::ResetNotification);
   return format;
 }
+
+constexpr double kMiB = 1 << 20;
+
+QString mebibytes(std::uint64_t bytes) { return QString::number(static_cast<double>(bytes) / kMiB, 'f', 0); }
 
 QOpenGLFunctions_4_5_Core* functions(QOpenGLContext* context) {
   return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context);
@@ -45,6 +53,12 @@ RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
   setFormat(coreFormat());
   setMinimumSize(160, 120);
   overlay_ = new CrosshairOverlay(this);
+  warningLabel_ = new QLabel(this);
+  warningLabel_->setObjectName(QStringLiteral("gpuWarning"));
+  warningLabel_->setWordWrap(true);
+  warningLabel_->setAttribute(Qt::WA_TransparentForMouseEvents);
+  warningLabel_->setStyleSheet(QStringLiteral("background: rgba(60, 20, 20, 200); color: #ffd0a0; padding: 4px;"));
+  warningLabel_->hide();
   wheelTimer_.setSingleShot(true);
   wheelTimer_.setInterval(kWheelRunMs);
   connect(&wheelTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
@@ -63,6 +77,7 @@ void RenderView::releaseGl() {
 void RenderView::setCase(const Case* shownCase) {
   case_ = shownCase;
   uploaded_ = false;
+  wasReset_ = false;
   picker_.reset();
   crosshair_.reset();
   overlay_->setArms({});
@@ -110,8 +125,17 @@ glm::dmat4 RenderView::viewProjection(double viewportAspect) const {
 }
 
 void RenderView::initializeGL() {
+  // A destroyed context (the widget moved to another top-level window, or the window's surface
+  // went away) takes every GL object with it: release ours while it is still current, and
+  // initializeGL builds them again in the new one.
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &RenderView::releaseGl,
           Qt::DirectConnection);
+  buildGl();
+}
+
+// The renderer (shaders, buffers, textures) new in the current context; the case is uploaded
+// and classified again by the next frame.
+void RenderView::buildGl() {
   if (auto* gl = functions(context())) {
     const auto glText = [gl](GLenum name) {
       return QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(name)));
@@ -126,11 +150,22 @@ void RenderView::initializeGL() {
     error_ = tr("The 3D view needs OpenGL 4.5: %1").arg(QString::fromUtf8(failure.what()));
   }
   uploaded_ = false;
+  ++glBuilds_;
+}
+
+// After a GPU reset the context's objects are gone (GL_KHR_robustness): the old renderer is
+// dropped and a new one built; the frame is rendered again.
+void RenderView::recoverFromReset() {
+  wasReset_ = true;
+  releaseGl();
+  makeCurrent();
+  buildGl();
+  update();
 }
 
 void RenderView::uploadIfNeeded() {
   if (uploaded_ || !renderer_ || case_ == nullptr) return;
-  if (!renderer_->setCase(*case_)) {
+  if (!renderer_->setCase(*case_) && !renderer_->gpuMemoryFailure()) {
     error_ = tr("The volume cannot be shown: %1").arg(QString::fromStdString(renderer_->sceneError()));
   }
   uploaded_ = true;
@@ -148,8 +183,51 @@ void RenderView::paintGL() {
                         std::max(1, static_cast<int>(std::lround(height() * ratio))));
   renderScaled(size, isInteracting() ? kInteractiveDivisor : 1);
   statistics_ = renderer_->statistics();
+  if (renderer_->contextWasReset()) {
+    recoverFromReset();
+    return;
+  }
   placeCrosshair();
+  updateGpuWarning();
   emit frameRendered(statistics_);
+}
+
+void RenderView::updateGpuWarning() {
+  const QString warning = describeGpuLimits();
+  const bool changed = warning != gpuWarning_;
+  gpuWarning_ = warning;
+  warningLabel_->setText(warning);
+  warningLabel_->setVisible(!warning.isEmpty());
+  warningLabel_->setFixedWidth(std::max(1, width()));  // across the top of the view, as it is now
+  warningLabel_->adjustSize();
+  warningLabel_->move(0, 0);
+  if (changed) emit gpuWarningChanged(warning);
+}
+
+// What the GPU could not hold, one sentence each; empty when it holds everything.
+QString RenderView::describeGpuLimits() const {
+  QStringList lines;
+  if (wasReset_) lines << tr("The graphics driver reset the GPU; the 3D view was rebuilt.");
+  if (const auto& resampled = renderer_->volumeResampling()) {
+    lines << tr("The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.")
+                 .arg(resampled->original.x).arg(resampled->original.y).arg(resampled->original.z)
+                 .arg(resampled->shown.x).arg(resampled->shown.y).arg(resampled->shown.z);
+  }
+  if (const auto& failure = renderer_->gpuMemoryFailure()) {
+    const QString size = mebibytes(failure->bytes);
+    switch (failure->resource) {
+      case render::GpuResource::VolumeTexture:
+        lines << tr("The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.").arg(size);
+        break;
+      case render::GpuResource::NodeBuffer:
+        lines << tr("The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.").arg(size);
+        break;
+      case render::GpuResource::FrameTargets:
+        lines << tr("The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.").arg(size);
+        break;
+    }
+  }
+  return lines.join(QLatin1Char('\n'));
 }
 
 // Renders at size / divisor and scales the frame up to the widget's framebuffer.

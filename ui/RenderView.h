@@ -9,6 +9,12 @@
 //   view follows the mouse on software GL; the full frame follows when the interaction stops.
 // - It renders only when asked (update()), that is when something it shows has changed.
 // - The linked crosshair of the slice views is drawn as a small 3D cross (CrosshairOverlay).
+// - When the GPU cannot hold everything (a volume resampled to fit, an allocation refused) the
+//   view says so in a label over the frame, and gpuWarningChanged() carries the same text.
+// - The context asks for reset notification. When the context is destroyed (a new top-level
+//   window) or reset by the driver, every GL resource is released and built again in the new
+//   context, the case uploaded again, and the next frame is the same as before.
+#include <QLabel>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QTimer>
@@ -58,6 +64,10 @@ class RenderView : public QOpenGLWidget {
   [[nodiscard]] glm::ivec2 lastFrameSize() const { return lastFrameSize_; }
   // Empty when the renderer works; otherwise why the view cannot draw.
   [[nodiscard]] QString rendererError() const { return error_; }
+  // Empty when the GPU holds everything; otherwise what the view shows differently (translated).
+  [[nodiscard]] QString gpuWarning() const { return gpuWarning_; }
+  // How many times the GL resources were built (the first context counts 1).
+  [[nodiscard]] int glBuildCount() const { return glBuilds_; }
   [[nodiscard]] Camera camera() const { return camera_; }
   // The GL implementation (vendor, renderer, version), once the view has been shown.
   [[nodiscard]] QString openGlDescription() const { return glDescription_; }
@@ -78,6 +88,7 @@ class RenderView : public QOpenGLWidget {
   // -1 when the click hit no segment.
   void segmentPicked(int segment, const glm::dvec3& point);
   void hideSegmentRequested(int segment);
+  void gpuWarningChanged(const QString& warning);
 
  protected:
   void initializeGL() override;
@@ -100,6 +111,10 @@ class RenderView : public QOpenGLWidget {
   [[nodiscard]] glm::dmat4 viewProjection(double aspect) const;
   [[nodiscard]] double aspect() const;
   void releaseGl();
+  void buildGl();
+  void recoverFromReset();
+  void updateGpuWarning();
+  [[nodiscard]] QString describeGpuLimits() const;
 
   const Case* case_ = nullptr;
   bool uploaded_ = false;
@@ -121,6 +136,10 @@ class RenderView : public QOpenGLWidget {
   CrosshairOverlay* overlay_ = nullptr;
   QString error_;
   QString glDescription_;
+  QString gpuWarning_;
+  QLabel* warningLabel_ = nullptr;
+  int glBuilds_ = 0;
+  bool wasReset_ = false;  // the driver reset the context since the case was shown
 };
 
 }  // namespace diaphane::ui
