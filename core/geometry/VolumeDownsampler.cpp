@@ -72,7 +72,8 @@ glm::ivec3 VolumeDownsampler::fittingDimensions(glm::ivec3 dimensions, int maxDi
   // under the budget, and the loop takes off single voxels from the longest axis for the rest.
   const double factor = std::cbrt(static_cast<double>(maxVoxels) / static_cast<double>(voxels(fitted)));
   for (int axis = 0; axis < 3; ++axis) {
-    fitted[axis] = std::max(1, static_cast<int>(std::floor(fitted[axis] * factor)));
+    // The margin keeps an exact factor (a cube root of 1/8 is 0.49999...) from losing a voxel.
+    fitted[axis] = std::max(1, static_cast<int>(std::floor(fitted[axis] * factor + 1e-9)));
   }
   while (voxels(fitted) > maxVoxels && std::max({fitted.x, fitted.y, fitted.z}) > 1) {
     const int longest = fitted.x >= fitted.y && fitted.x >= fitted.z ? 0 : (fitted.y >= fitted.z ? 1 : 2);

@@ -106,6 +106,8 @@ class VolumeDownsamplerTest : public QObject {
 
   void theFittingSizeRespectsBothLimits() {
     QCOMPARE(VolumeDownsampler::fittingDimensions({600, 300, 100}, 256, 0), glm::ivec3(256, 256, 100));
+    // An exact factor (half of each axis for an eighth of the voxels) is not lost to rounding.
+    QCOMPARE(VolumeDownsampler::fittingDimensions({40, 40, 40}, 2048, 8000), glm::ivec3(20));
     const glm::ivec3 budgeted = VolumeDownsampler::fittingDimensions({512, 512, 400}, 2048, 10'000'000);
     const auto voxels = static_cast<std::uint64_t>(budgeted.x) * static_cast<std::uint64_t>(budgeted.y) *
                         static_cast<std::uint64_t>(budgeted.z);
