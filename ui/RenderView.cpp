@@ -1,5 +1,6 @@
 #include "RenderView.h"
 
+#include <QCoreApplication>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -153,13 +154,19 @@ void RenderView::buildGl() {
   ++glBuilds_;
 }
 
-// After a GPU reset the context's objects are gone (GL_KHR_robustness): the old renderer is
-// dropped and a new one built; the frame is rendered again.
+// After a GPU reset the context and all its objects are lost for good (GL_KHR_robustness): a new
+// context is needed. Qt 6's QOpenGLWidget makes one only when its window changes, so the view
+// sends itself the event a reparent sends; outside paintGL, since it destroys the current context.
 void RenderView::recoverFromReset() {
   wasReset_ = true;
-  releaseGl();
-  makeCurrent();
-  buildGl();
+  QMetaObject::invokeMethod(this, &RenderView::recreateContext, Qt::QueuedConnection);
+}
+
+void RenderView::recreateContext() {
+  // QOpenGLWidget::event: the old context is destroyed (aboutToBeDestroyed: releaseGl), and a
+  // visible widget initialises a new one at once (initializeGL: buildGl).
+  QEvent windowChanged(QEvent::WindowChangeInternal);
+  QCoreApplication::sendEvent(this, &windowChanged);
   update();
 }
 

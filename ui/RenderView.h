@@ -66,6 +66,9 @@ class RenderView : public QOpenGLWidget {
   [[nodiscard]] QString rendererError() const { return error_; }
   // Empty when the GPU holds everything; otherwise what the view shows differently (translated).
   [[nodiscard]] QString gpuWarning() const { return gpuWarning_; }
+  // Replaces the GL context with a new one, the way Qt does when the widget moves into another
+  // top-level window; every GL resource is released and built again. The recovery after a reset.
+  void recreateContext();
   // How many times the GL resources were built (the first context counts 1).
   [[nodiscard]] int glBuildCount() const { return glBuilds_; }
   [[nodiscard]] Camera camera() const { return camera_; }

@@ -92,6 +92,27 @@ class ContextLossTest : public QObject {
     QVERIFY2(after == before, "the frame in the new context differs from the frame before");
   }
 
+  // The recovery after a GPU reset: a new context in the same window, through the same path as a
+  // reparent; the next frame again equals the frame before.
+  void aRecreatedContextRendersTheSameFrame() {
+    auto* view = new RenderView;
+    std::unique_ptr<QWidget> window = windowFor(view);
+    view->setCase(&demo_);
+    window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    const QImage before = renderedFrame(view);
+    if (!view->rendererError().isEmpty()) QSKIP(qPrintable(view->rendererError()));
+    QPointer<QOpenGLContext> oldContext = view->context();
+    QSignalSpy destroyed(oldContext.data(), &QOpenGLContext::aboutToBeDestroyed);
+    view->recreateContext();
+    const QImage after = renderedFrame(view);
+    QCOMPARE(destroyed.count(), 1);
+    QCOMPARE(view->glBuildCount(), 2);
+    QCOMPARE(view->statistics().glErrors, 0U);
+    QVERIFY(view->statistics().textureBytes > demo_.volume->voxelCount() * sizeof(float));
+    QVERIFY2(after == before, "the frame in the recreated context differs from the frame before");
+  }
+
   // A cap below the demo volume's size: the view says, over the frame, that it shows a resampled
   // volume, and says it again after its context was rebuilt; without the cap the warning goes.
   void aResampledVolumeIsShownWithAWarning() {
