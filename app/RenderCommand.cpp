@@ -116,9 +116,24 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
       {"volumeMarched", s.volumeMarched}, {"segmentsDrawn", s.segmentsDrawn},
       {"sampledBrickFraction", s.sampledBrickFraction},
       {"listsReused", s.listsReused}, {"opaqueSurfacesOnly", s.opaqueSurfacesOnly},
-      {"localSortCapacity", s.localSortCapacity},
+      {"localSortCapacity", s.localSortCapacity}, {"volumeResampled", s.volumeResampled},
+      {"gpuMemoryFailure", s.gpuMemoryFailure ? gpuResourceName(s.gpuMemoryFailure->resource) : ""},
+      {"frameSkipped", s.frameSkipped},
       {"glRenderer", limits.renderer}};
   return document.dump(2) + "\n";
+}
+
+// What the GPU's limits changed in the image, said the way the 3D view's label says it.
+void reportGpuLimits(const render::HybridRenderer& renderer) {
+  if (const auto& resampling = renderer.volumeResampling()) {
+    std::fprintf(stderr, "diaphane render: the volume (%d x %d x %d) exceeds the GPU's limits; shown resampled to %d x %d x %d\n",
+                 resampling->original.x, resampling->original.y, resampling->original.z, resampling->shown.x,
+                 resampling->shown.y, resampling->shown.z);
+  }
+  if (const auto& failure = renderer.gpuMemoryFailure()) {
+    std::fprintf(stderr, "diaphane render: the GPU ran out of memory (%s, %.0f MiB)\n",
+                 gpuResourceName(failure->resource), static_cast<double>(failure->bytes) / 1048576.0);
+  }
 }
 
 int renderCase(const RenderRequest& request) {
@@ -163,6 +178,7 @@ int renderCase(const RenderRequest& request) {
     std::fprintf(stderr, "diaphane render: the node budget was too small; %zu segment(s) left out\n",
                  statistics.omittedSegments.size());
   }
+  reportGpuLimits(renderer);
   return statistics.glErrors == 0 ? 0 : 1;
 }
 

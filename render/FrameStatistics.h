@@ -39,10 +39,10 @@ struct FrameStatistics {
   // The previous frame's fragment lists were resolved again (the list figures above are theirs,
   // the depth and list pass times 0).
   bool listsReused = false;
-  int localSortCapacity = 0;
+  int localSortCapacity = 0;  // the resolve variant used (RendererSettings::localSortCapacity)
   // Every drawn segment was opaque: no list, the nearest fragment per pixel by the depth test
   // (fragments and list figures 0; the depth pass time is that pass).
-  bool opaqueSurfacesOnly = false;  // the resolve variant used (RendererSettings::localSortCapacity)
+  bool opaqueSurfacesOnly = false;
   // The volume drawn is a resampled copy (HybridRenderer::volumeResampling says of what size).
   bool volumeResampled = false;
   // The latest allocation the GPU refused since the case was set, while the renderer works

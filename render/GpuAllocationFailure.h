@@ -13,4 +13,14 @@ struct GpuAllocationFailure {
   bool operator==(const GpuAllocationFailure&) const = default;
 };
 
+// "volume texture", "node buffer", "frame targets": for logs and machine-readable output.
+[[nodiscard]] constexpr const char* gpuResourceName(GpuResource resource) {
+  switch (resource) {
+    case GpuResource::VolumeTexture: return "volume texture";
+    case GpuResource::NodeBuffer: return "node buffer";
+    case GpuResource::FrameTargets: return "frame targets";
+  }
+  return "unknown";
+}
+
 }  // namespace diaphane::render

@@ -181,6 +181,46 @@
     </message>
 </context>
 <context>
+    <name>RecoveryPrompt</name>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="14"/>
+        <source>Recover unsaved changes</source>
+        <translation>Nicht gespeicherte Änderungen wiederherstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="15"/>
+        <source>Diaphane did not quit normally. Changes to &quot;%1&quot; that were not saved were kept automatically (%2). Restore them?</source>
+        <translation>Diaphane wurde nicht normal beendet. Nicht gespeicherte Änderungen an „%1“ wurden automatisch aufbewahrt (%2). Wiederherstellen?</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="19"/>
+        <source>Restoring opens them as unsaved changes; your case file stays as it is until you save.</source>
+        <translation>Beim Wiederherstellen werden sie als nicht gespeicherte Änderungen geöffnet; Ihre Falldatei bleibt unverändert, bis Sie speichern.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="21"/>
+        <source>Restore</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="23"/>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="32"/>
+        <source>Cannot recover unsaved changes</source>
+        <translation>Nicht gespeicherte Änderungen können nicht wiederhergestellt werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="33"/>
+        <source>The changes kept from a session that did not quit normally cannot be restored: %1
+The file was moved to %2.</source>
+        <translation>Die aufbewahrten Änderungen einer nicht normal beendeten Sitzung können nicht wiederhergestellt werden: %1
+Die Datei wurde nach %2 verschoben.</translation>
+    </message>
+</context>
+<context>
     <name>diaphane::ui::AboutBox</name>
     <message>
         <location filename="../ui/AboutBox.cpp" line="16"/>
@@ -206,6 +246,19 @@
         <location filename="../ui/AboutBox.cpp" line="24"/>
         <source>About Diaphane</source>
         <translation>Über Diaphane</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::CaseAutosave</name>
+    <message>
+        <location filename="../ui/CaseAutosave.cpp" line="89"/>
+        <source>No folder for autosaves at %1</source>
+        <translation>Kein Ordner für automatische Sicherungen unter %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CaseAutosave.cpp" line="94"/>
+        <source>Cannot lock %1</source>
+        <translation>%1 kann nicht gesperrt werden</translation>
     </message>
 </context>
 <context>
@@ -446,316 +499,331 @@
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <location filename="../ui/MainWindow.cpp" line="119"/>
         <source>Case</source>
         <translation>Fall</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="77"/>
+        <location filename="../ui/MainWindow.cpp" line="84"/>
         <source>No case open</source>
         <translation>Kein Fall geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="120"/>
+        <location filename="../ui/MainWindow.cpp" line="135"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <location filename="../ui/MainWindow.cpp" line="130"/>
         <source>Opened</source>
         <translation>Geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="349"/>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="365"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="349"/>
+        <location filename="../ui/MainWindow.cpp" line="365"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Der Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="157"/>
-        <location filename="../ui/MainWindow.cpp" line="241"/>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="256"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="158"/>
+        <location filename="../ui/MainWindow.cpp" line="173"/>
         <source>&amp;Open files...</source>
         <translation>Dateien ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="159"/>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>&amp;DICOM-Ordner öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="165"/>
+        <location filename="../ui/MainWindow.cpp" line="180"/>
         <source>Save case &amp;as...</source>
         <translation>Fall speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <location filename="../ui/MainWindow.cpp" line="70"/>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="122"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="115"/>
+        <location filename="../ui/MainWindow.cpp" line="126"/>
         <source>Render</source>
         <translation>Darstellung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="161"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="149"/>
+        <location filename="../ui/MainWindow.cpp" line="164"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <location filename="../ui/MainWindow.cpp" line="179"/>
         <source>&amp;Save case</source>
         <translation>Fall &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="166"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Export image...</source>
         <translation>Bild &amp;exportieren...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>3D only</source>
         <translation>Nur 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>3D with three slices</source>
         <translation>3D mit drei Schichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>Standard &amp;views</source>
         <translation>Standard&amp;ansichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="202"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="203"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="205"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="191"/>
+        <location filename="../ui/MainWindow.cpp" line="206"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>&amp;Reset 3D view</source>
         <translation>3D-Ansicht &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="217"/>
+        <location filename="../ui/MainWindow.cpp" line="232"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Über Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>View %1</source>
         <translation>Ansicht %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="287"/>
+        <location filename="../ui/MainWindow.cpp" line="302"/>
         <source>Bookmark view</source>
         <translation>Ansicht merken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="293"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Go to %1</source>
         <translation>Zu %1 wechseln</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Show %1</source>
         <translation>%1 einblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>No segment under the cursor</source>
         <translation>Kein Segment unter dem Mauszeiger</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="319"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>Picked %1</source>
         <translation>%1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="374"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="380"/>
+        <location filename="../ui/MainWindow.cpp" line="397"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="394"/>
+        <location filename="../ui/MainWindow.cpp" line="411"/>
         <source>Save case</source>
         <translation>Fall speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="395"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Diaphane-Fall (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="413"/>
+        <location filename="../ui/MainWindow.cpp" line="430"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="388"/>
-        <location filename="../ui/MainWindow.cpp" line="398"/>
+        <location filename="../ui/MainWindow.cpp" line="625"/>
+        <source>Recovered changes</source>
+        <translation>Wiederhergestellte Änderungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="632"/>
+        <source>Recovered the unsaved changes</source>
+        <translation>Die nicht gespeicherten Änderungen wurden wiederhergestellt</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="405"/>
+        <location filename="../ui/MainWindow.cpp" line="415"/>
         <source>Cannot save the case</source>
         <translation>Der Fall kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="423"/>
+        <location filename="../ui/MainWindow.cpp" line="440"/>
         <source>Export image</source>
         <translation>Bild exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="423"/>
+        <location filename="../ui/MainWindow.cpp" line="440"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="442"/>
         <source>Cannot export the image</source>
         <translation>Das Bild kann nicht exportiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <location filename="../ui/MainWindow.cpp" line="465"/>
         <source>The 3D view cannot render: %1</source>
         <translation>Die 3D-Ansicht kann nicht dargestellt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="452"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="455"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Der geöffnete Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="491"/>
         <source>Loading %1...</source>
         <translation>%1 wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="475"/>
+        <location filename="../ui/MainWindow.cpp" line="492"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="481"/>
+        <location filename="../ui/MainWindow.cpp" line="498"/>
         <source>Loading...</source>
         <translation>Wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="491"/>
+        <location filename="../ui/MainWindow.cpp" line="513"/>
         <source>Case loaded</source>
         <translation>Fall geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="492"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Fall mit %n Warnung geladen</numerusform>
@@ -763,22 +831,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="501"/>
+        <location filename="../ui/MainWindow.cpp" line="523"/>
         <source>Loading cancelled</source>
         <translation>Laden abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="502"/>
+        <location filename="../ui/MainWindow.cpp" line="524"/>
         <source>Loading failed</source>
         <translation>Laden fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="504"/>
+        <location filename="../ui/MainWindow.cpp" line="528"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="264"/>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -953,37 +1021,62 @@
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="105"/>
+        <location filename="../ui/RenderView.cpp" line="121"/>
         <source>View from %1</source>
         <translation>Standardansicht: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="126"/>
+        <location filename="../ui/RenderView.cpp" line="151"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="134"/>
+        <location filename="../ui/RenderView.cpp" line="176"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Das Volumen kann nicht angezeigt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="292"/>
+        <location filename="../ui/RenderView.cpp" line="217"/>
+        <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
+        <translation>Der Grafiktreiber hat die GPU zurückgesetzt; die 3D-Ansicht wurde neu aufgebaut.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="219"/>
+        <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
+        <translation>Das Volumen (%1 × %2 × %3) ist größer, als die GPU aufnehmen kann; es wird auf %4 × %5 × %6 umgetastet angezeigt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="227"/>
+        <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
+        <translation>Der GPU-Speicher reichte nicht für die Volumentextur (%1 MiB): das Volumen wird nicht angezeigt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="230"/>
+        <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
+        <translation>Der GPU-Speicher reichte nicht für die Fragmentlisten (%1 MiB): es passen weniger transparente Schichten hinein.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="233"/>
+        <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
+        <translation>Der GPU-Speicher reichte nicht für die Bildpuffer (%1 MiB): die 3D-Ansicht kann in dieser Größe nicht gezeichnet werden.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="377"/>
         <source>Rotate view</source>
         <translation>Ansicht drehen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="292"/>
+        <location filename="../ui/RenderView.cpp" line="377"/>
         <source>Pan view</source>
         <translation>Ansicht verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="310"/>
+        <location filename="../ui/RenderView.cpp" line="395"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="326"/>
+        <location filename="../ui/RenderView.cpp" line="411"/>
         <source>Zoom view</source>
         <translation>Ansicht zoomen</translation>
     </message>

@@ -181,6 +181,46 @@
     </message>
 </context>
 <context>
+    <name>RecoveryPrompt</name>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="14"/>
+        <source>Recover unsaved changes</source>
+        <translation>Recuperar los cambios no guardados</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="15"/>
+        <source>Diaphane did not quit normally. Changes to &quot;%1&quot; that were not saved were kept automatically (%2). Restore them?</source>
+        <translation>Diaphane no se cerró con normalidad. Los cambios no guardados de «%1» se conservaron automáticamente (%2). ¿Restaurarlos?</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="19"/>
+        <source>Restoring opens them as unsaved changes; your case file stays as it is until you save.</source>
+        <translation>Al restaurarlos se abren como cambios no guardados; su archivo de caso no cambia hasta que guarde.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="21"/>
+        <source>Restore</source>
+        <translation>Restaurar</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="23"/>
+        <source>Discard</source>
+        <translation>Descartar</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="32"/>
+        <source>Cannot recover unsaved changes</source>
+        <translation>No se pueden recuperar los cambios no guardados</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="33"/>
+        <source>The changes kept from a session that did not quit normally cannot be restored: %1
+The file was moved to %2.</source>
+        <translation>Los cambios conservados de una sesión que no se cerró con normalidad no se pueden restaurar: %1
+El archivo se movió a %2.</translation>
+    </message>
+</context>
+<context>
     <name>diaphane::ui::AboutBox</name>
     <message>
         <location filename="../ui/AboutBox.cpp" line="16"/>
@@ -206,6 +246,19 @@
         <location filename="../ui/AboutBox.cpp" line="24"/>
         <source>About Diaphane</source>
         <translation>Acerca de Diaphane</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::CaseAutosave</name>
+    <message>
+        <location filename="../ui/CaseAutosave.cpp" line="89"/>
+        <source>No folder for autosaves at %1</source>
+        <translation>No hay carpeta para los guardados automáticos en %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CaseAutosave.cpp" line="94"/>
+        <source>Cannot lock %1</source>
+        <translation>No se puede bloquear %1</translation>
     </message>
 </context>
 <context>
@@ -446,316 +499,331 @@
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <location filename="../ui/MainWindow.cpp" line="119"/>
         <source>Case</source>
         <translation>Caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="77"/>
+        <location filename="../ui/MainWindow.cpp" line="84"/>
         <source>No case open</source>
         <translation>Ningún caso abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="120"/>
+        <location filename="../ui/MainWindow.cpp" line="135"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <location filename="../ui/MainWindow.cpp" line="130"/>
         <source>Opened</source>
         <translation>Abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="349"/>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="365"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="349"/>
+        <location filename="../ui/MainWindow.cpp" line="365"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="157"/>
-        <location filename="../ui/MainWindow.cpp" line="241"/>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="256"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="158"/>
+        <location filename="../ui/MainWindow.cpp" line="173"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Abrir archivos...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="159"/>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Abrir carpeta &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="165"/>
+        <location filename="../ui/MainWindow.cpp" line="180"/>
         <source>Save case &amp;as...</source>
         <translation>Guardar caso &amp;como...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <location filename="../ui/MainWindow.cpp" line="70"/>
+        <source>Autosave failed: %1</source>
+        <translation>Error del guardado automático: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="122"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="115"/>
+        <location filename="../ui/MainWindow.cpp" line="126"/>
         <source>Render</source>
         <translation>Renderizado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="161"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="149"/>
+        <location filename="../ui/MainWindow.cpp" line="164"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>Open &amp;recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <location filename="../ui/MainWindow.cpp" line="179"/>
         <source>&amp;Save case</source>
         <translation>&amp;Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="166"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Export image...</source>
         <translation>&amp;Exportar imagen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>3D only</source>
         <translation>Solo 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>3D with three slices</source>
         <translation>3D con tres cortes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vistas estándar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="202"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="203"/>
         <source>Left</source>
         <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>Right</source>
         <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="205"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="191"/>
+        <location filename="../ui/MainWindow.cpp" line="206"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Restablecer vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="217"/>
+        <location filename="../ui/MainWindow.cpp" line="232"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Acerca de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>View %1</source>
         <translation>Vista %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="287"/>
+        <location filename="../ui/MainWindow.cpp" line="302"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="293"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Go to %1</source>
         <translation>Ir a %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Show %1</source>
         <translation>Mostrar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>No segment under the cursor</source>
         <translation>Ningún segmento bajo el cursor</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="319"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>Picked %1</source>
         <translation>Seleccionado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Abrir caso, volumen, mallas o segmentación</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="374"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="380"/>
+        <location filename="../ui/MainWindow.cpp" line="397"/>
         <source>Open DICOM folder</source>
         <translation>Abrir carpeta DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="394"/>
+        <location filename="../ui/MainWindow.cpp" line="411"/>
         <source>Save case</source>
         <translation>Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="395"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Caso de Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="413"/>
+        <location filename="../ui/MainWindow.cpp" line="430"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="388"/>
-        <location filename="../ui/MainWindow.cpp" line="398"/>
+        <location filename="../ui/MainWindow.cpp" line="625"/>
+        <source>Recovered changes</source>
+        <translation>Cambios recuperados</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="632"/>
+        <source>Recovered the unsaved changes</source>
+        <translation>Se han recuperado los cambios no guardados</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="405"/>
+        <location filename="../ui/MainWindow.cpp" line="415"/>
         <source>Cannot save the case</source>
         <translation>No se puede guardar el caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="423"/>
+        <location filename="../ui/MainWindow.cpp" line="440"/>
         <source>Export image</source>
         <translation>Exportar imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="423"/>
+        <location filename="../ui/MainWindow.cpp" line="440"/>
         <source>PNG image (*.png)</source>
         <translation>Imagen PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="442"/>
         <source>Cannot export the image</source>
         <translation>No se puede exportar la imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <location filename="../ui/MainWindow.cpp" line="465"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vista 3D no puede renderizar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="452"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="455"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>El caso abierto tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="491"/>
         <source>Loading %1...</source>
         <translation>Cargando %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="475"/>
+        <location filename="../ui/MainWindow.cpp" line="492"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="481"/>
+        <location filename="../ui/MainWindow.cpp" line="498"/>
         <source>Loading...</source>
         <translation>Cargando...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="491"/>
+        <location filename="../ui/MainWindow.cpp" line="513"/>
         <source>Case loaded</source>
         <translation>Caso cargado</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="492"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Caso cargado con %n advertencia</numerusform>
@@ -763,22 +831,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="501"/>
+        <location filename="../ui/MainWindow.cpp" line="523"/>
         <source>Loading cancelled</source>
         <translation>Carga cancelada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="502"/>
+        <location filename="../ui/MainWindow.cpp" line="524"/>
         <source>Loading failed</source>
         <translation>La carga ha fallado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="504"/>
+        <location filename="../ui/MainWindow.cpp" line="528"/>
         <source>Cannot open</source>
         <translation>No se puede abrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="264"/>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -953,37 +1021,62 @@
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="105"/>
+        <location filename="../ui/RenderView.cpp" line="121"/>
         <source>View from %1</source>
         <translation>Vista estándar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="126"/>
+        <location filename="../ui/RenderView.cpp" line="151"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vista 3D necesita OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="134"/>
+        <location filename="../ui/RenderView.cpp" line="176"/>
         <source>The volume cannot be shown: %1</source>
         <translation>No se puede mostrar el volumen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="292"/>
+        <location filename="../ui/RenderView.cpp" line="217"/>
+        <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
+        <translation>El controlador gráfico reinició la GPU; la vista 3D se ha reconstruido.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="219"/>
+        <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
+        <translation>El volumen (%1 × %2 × %3) es mayor de lo que la GPU puede contener; se muestra remuestreado a %4 × %5 × %6.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="227"/>
+        <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
+        <translation>La GPU se quedó sin memoria para la textura del volumen (%1 MiB): el volumen no se muestra.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="230"/>
+        <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
+        <translation>La GPU se quedó sin memoria para las listas de fragmentos (%1 MiB): caben menos capas transparentes.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="233"/>
+        <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
+        <translation>La GPU se quedó sin memoria para los búferes de imagen (%1 MiB): la vista 3D no se puede dibujar a este tamaño.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="377"/>
         <source>Rotate view</source>
         <translation>Girar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="292"/>
+        <location filename="../ui/RenderView.cpp" line="377"/>
         <source>Pan view</source>
         <translation>Desplazar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="310"/>
+        <location filename="../ui/RenderView.cpp" line="395"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="326"/>
+        <location filename="../ui/RenderView.cpp" line="411"/>
         <source>Zoom view</source>
         <translation>Hacer zoom en la vista</translation>
     </message>

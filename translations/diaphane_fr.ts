@@ -181,6 +181,46 @@
     </message>
 </context>
 <context>
+    <name>RecoveryPrompt</name>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="14"/>
+        <source>Recover unsaved changes</source>
+        <translation>Récupérer les modifications non enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="15"/>
+        <source>Diaphane did not quit normally. Changes to &quot;%1&quot; that were not saved were kept automatically (%2). Restore them?</source>
+        <translation>Diaphane ne s&apos;est pas fermé normalement. Les modifications non enregistrées de « %1 » ont été conservées automatiquement (%2). Les restaurer ?</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="19"/>
+        <source>Restoring opens them as unsaved changes; your case file stays as it is until you save.</source>
+        <translation>La restauration les ouvre comme modifications non enregistrées ; votre fichier de cas reste inchangé jusqu&apos;à ce que vous enregistriez.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="21"/>
+        <source>Restore</source>
+        <translation>Restaurer</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="23"/>
+        <source>Discard</source>
+        <translation>Abandonner</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="32"/>
+        <source>Cannot recover unsaved changes</source>
+        <translation>Impossible de récupérer les modifications non enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../ui/RecoveryPrompt.cpp" line="33"/>
+        <source>The changes kept from a session that did not quit normally cannot be restored: %1
+The file was moved to %2.</source>
+        <translation>Les modifications conservées d&apos;une session qui ne s&apos;est pas fermée normalement ne peuvent pas être restaurées : %1
+Le fichier a été déplacé vers %2.</translation>
+    </message>
+</context>
+<context>
     <name>diaphane::ui::AboutBox</name>
     <message>
         <location filename="../ui/AboutBox.cpp" line="16"/>
@@ -206,6 +246,19 @@
         <location filename="../ui/AboutBox.cpp" line="24"/>
         <source>About Diaphane</source>
         <translation>À propos de Diaphane</translation>
+    </message>
+</context>
+<context>
+    <name>diaphane::ui::CaseAutosave</name>
+    <message>
+        <location filename="../ui/CaseAutosave.cpp" line="89"/>
+        <source>No folder for autosaves at %1</source>
+        <translation>Aucun dossier pour les enregistrements automatiques dans %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CaseAutosave.cpp" line="94"/>
+        <source>Cannot lock %1</source>
+        <translation>Impossible de verrouiller %1</translation>
     </message>
 </context>
 <context>
@@ -446,316 +499,331 @@
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="108"/>
+        <location filename="../ui/MainWindow.cpp" line="119"/>
         <source>Case</source>
         <translation>Cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="77"/>
+        <location filename="../ui/MainWindow.cpp" line="84"/>
         <source>No case open</source>
         <translation>Aucun cas ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="120"/>
+        <location filename="../ui/MainWindow.cpp" line="135"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <location filename="../ui/MainWindow.cpp" line="130"/>
         <source>Opened</source>
         <translation>Ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="349"/>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="365"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="349"/>
+        <location filename="../ui/MainWindow.cpp" line="365"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="157"/>
-        <location filename="../ui/MainWindow.cpp" line="241"/>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="256"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="158"/>
+        <location filename="../ui/MainWindow.cpp" line="173"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Ouvrir des fichiers...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="159"/>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Ouvrir un dossier &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="165"/>
+        <location filename="../ui/MainWindow.cpp" line="180"/>
         <source>Save case &amp;as...</source>
         <translation>Enregistrer le cas &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <location filename="../ui/MainWindow.cpp" line="160"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="111"/>
+        <location filename="../ui/MainWindow.cpp" line="70"/>
+        <source>Autosave failed: %1</source>
+        <translation>Échec de l&apos;enregistrement automatique : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="122"/>
         <source>Volume</source>
         <translation>Volume</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="115"/>
+        <location filename="../ui/MainWindow.cpp" line="126"/>
         <source>Render</source>
         <translation>Rendu</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="161"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="149"/>
+        <location filename="../ui/MainWindow.cpp" line="164"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <location filename="../ui/MainWindow.cpp" line="175"/>
         <source>Open &amp;recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <location filename="../ui/MainWindow.cpp" line="179"/>
         <source>&amp;Save case</source>
         <translation>&amp;Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="166"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Export image...</source>
         <translation>E&amp;xporter l&apos;image...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>3D only</source>
         <translation>3D uniquement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>3D with three slices</source>
         <translation>3D avec trois coupes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="185"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vues standard</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Anterior</source>
         <translation>Antérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="202"/>
         <source>Posterior</source>
         <translation>Postérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="203"/>
         <source>Left</source>
         <translation>Gauche</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>Right</source>
         <translation>Droite</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="205"/>
         <source>Superior</source>
         <translation>Supérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="191"/>
+        <location filename="../ui/MainWindow.cpp" line="206"/>
         <source>Inferior</source>
         <translation>Inférieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Réinitialiser la vue 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>System language</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="217"/>
+        <location filename="../ui/MainWindow.cpp" line="232"/>
         <source>&amp;About Diaphane</source>
         <translation>À &amp;propos de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <location filename="../ui/MainWindow.cpp" line="301"/>
         <source>View %1</source>
         <translation>Vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="287"/>
+        <location filename="../ui/MainWindow.cpp" line="302"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="293"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Go to %1</source>
         <translation>Aller à %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Show %1</source>
         <translation>Afficher %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>No segment under the cursor</source>
         <translation>Aucun segment sous le curseur</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="319"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>Picked %1</source>
         <translation>Sélectionné : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="373"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="374"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="380"/>
+        <location filename="../ui/MainWindow.cpp" line="397"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="394"/>
+        <location filename="../ui/MainWindow.cpp" line="411"/>
         <source>Save case</source>
         <translation>Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="395"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Cas Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="413"/>
+        <location filename="../ui/MainWindow.cpp" line="430"/>
         <source>Saved %1</source>
         <translation>Enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="388"/>
-        <location filename="../ui/MainWindow.cpp" line="398"/>
+        <location filename="../ui/MainWindow.cpp" line="625"/>
+        <source>Recovered changes</source>
+        <translation>Modifications récupérées</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="632"/>
+        <source>Recovered the unsaved changes</source>
+        <translation>Les modifications non enregistrées ont été récupérées</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="405"/>
+        <location filename="../ui/MainWindow.cpp" line="415"/>
         <source>Cannot save the case</source>
         <translation>Impossible d&apos;enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="423"/>
+        <location filename="../ui/MainWindow.cpp" line="440"/>
         <source>Export image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="423"/>
+        <location filename="../ui/MainWindow.cpp" line="440"/>
         <source>PNG image (*.png)</source>
         <translation>Image PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="442"/>
         <source>Cannot export the image</source>
         <translation>Impossible d&apos;exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="448"/>
+        <location filename="../ui/MainWindow.cpp" line="465"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vue 3D ne peut pas effectuer le rendu : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="452"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Cannot write %1</source>
         <translation>Impossible d&apos;écrire %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="455"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Exported %1</source>
         <translation>Exporté : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Le cas ouvert a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="491"/>
         <source>Loading %1...</source>
         <translation>Chargement de %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="475"/>
+        <location filename="../ui/MainWindow.cpp" line="492"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="481"/>
+        <location filename="../ui/MainWindow.cpp" line="498"/>
         <source>Loading...</source>
         <translation>Chargement...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="491"/>
+        <location filename="../ui/MainWindow.cpp" line="513"/>
         <source>Case loaded</source>
         <translation>Cas chargé</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="492"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Cas chargé avec %n avertissement</numerusform>
@@ -763,22 +831,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="501"/>
+        <location filename="../ui/MainWindow.cpp" line="523"/>
         <source>Loading cancelled</source>
         <translation>Chargement annulé</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="502"/>
+        <location filename="../ui/MainWindow.cpp" line="524"/>
         <source>Loading failed</source>
         <translation>Échec du chargement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="504"/>
+        <location filename="../ui/MainWindow.cpp" line="528"/>
         <source>Cannot open</source>
         <translation>Impossible d&apos;ouvrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="264"/>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -953,37 +1021,62 @@
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="105"/>
+        <location filename="../ui/RenderView.cpp" line="121"/>
         <source>View from %1</source>
         <translation>Vue standard : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="126"/>
+        <location filename="../ui/RenderView.cpp" line="151"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="134"/>
+        <location filename="../ui/RenderView.cpp" line="176"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Le volume ne peut pas être affiché : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="292"/>
+        <location filename="../ui/RenderView.cpp" line="217"/>
+        <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
+        <translation>Le pilote graphique a réinitialisé le GPU ; la vue 3D a été reconstruite.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="219"/>
+        <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
+        <translation>Le volume (%1 × %2 × %3) dépasse ce que le GPU peut contenir ; il est affiché rééchantillonné en %4 × %5 × %6.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="227"/>
+        <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
+        <translation>Mémoire GPU insuffisante pour la texture du volume (%1 Mio) : le volume n&apos;est pas affiché.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="230"/>
+        <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
+        <translation>Mémoire GPU insuffisante pour les listes de fragments (%1 Mio) : moins de couches transparentes tiennent.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="233"/>
+        <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
+        <translation>Mémoire GPU insuffisante pour les tampons d&apos;image (%1 Mio) : la vue 3D ne peut pas être dessinée à cette taille.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="377"/>
         <source>Rotate view</source>
         <translation>Faire pivoter la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="292"/>
+        <location filename="../ui/RenderView.cpp" line="377"/>
         <source>Pan view</source>
         <translation>Déplacer la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="310"/>
+        <location filename="../ui/RenderView.cpp" line="395"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="326"/>
+        <location filename="../ui/RenderView.cpp" line="411"/>
         <source>Zoom view</source>
         <translation>Zoomer la vue</translation>
     </message>

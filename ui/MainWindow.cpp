@@ -97,6 +97,10 @@ void MainWindow::createViews() {
   renderView_ = new RenderView(this);
   connect(renderView_, &RenderView::frameRendered, this, &MainWindow::showFrameStatistics);
   connect(renderView_, &RenderView::cameraEdited, this, &MainWindow::pushCameraEdit);
+  // The view's own label stays over the frame; the status bar repeats a new warning once.
+  connect(renderView_, &RenderView::gpuWarningChanged, this, [this](const QString& warning) {
+    if (!warning.isEmpty()) statusBar()->showMessage(warning);
+  });
   connect(renderView_, &RenderView::segmentPicked, this, &MainWindow::onSegmentPicked);
   connect(renderView_, &RenderView::hideSegmentRequested, this,
           [this](int segment) { setSegmentVisible(segment, false); });
