@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace diaphane {
 
@@ -55,8 +56,8 @@ glm::dvec3 SlicePlane::toPatient(const glm::dvec2& plane) const {
 PlaneRect SlicePlane::extent(const Bounds& box) const {
   PlaneRect rect;
   if (box.empty) return rect;
-  rect.min = glm::dvec2(INFINITY);
-  rect.max = glm::dvec2(-INFINITY);
+  rect.min = glm::dvec2(std::numeric_limits<double>::infinity());
+  rect.max = glm::dvec2(-std::numeric_limits<double>::infinity());
   for (int corner = 0; corner < 8; ++corner) {
     const glm::dvec3 point((corner & 1) != 0 ? box.max.x : box.min.x,
                            (corner & 2) != 0 ? box.max.y : box.min.y,

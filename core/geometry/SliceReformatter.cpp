@@ -129,8 +129,8 @@ double SliceReformatter::sliceStep(const glm::dvec3& normal) const {
 SliceRange SliceReformatter::sliceRange(const glm::dvec3& normal) const {
   SliceRange range;
   if (volume_.voxelCount() == 0) return range;
-  range.first = INFINITY;
-  range.last = -INFINITY;
+  range.first = std::numeric_limits<double>::infinity();
+  range.last = -std::numeric_limits<double>::infinity();
   for (int corner = 0; corner < 8; ++corner) {
     const glm::dvec3 index((corner & 1) != 0 ? upper_.x : 0.0, (corner & 2) != 0 ? upper_.y : 0.0,
                            (corner & 4) != 0 ? upper_.z : 0.0);

@@ -1,6 +1,7 @@
 #include "model/RegionOfInterest.h"
 
 #include <cmath>
+#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace diaphane {
@@ -20,8 +21,8 @@ bool RegionOfInterest::mayOverlap(const Bounds& box) const {
   if (box.empty) return false;
   constexpr double kMargin = 1.0 + 1e-3;
   const glm::dmat4 toUnit = patientToUnit();
-  glm::dvec3 low(INFINITY);
-  glm::dvec3 high(-INFINITY);
+  glm::dvec3 low(std::numeric_limits<double>::infinity());
+  glm::dvec3 high(-std::numeric_limits<double>::infinity());
   for (int corner = 0; corner < 8; ++corner) {
     const glm::dvec3 point((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
                            (corner & 4) ? box.max.z : box.min.z);

@@ -97,7 +97,7 @@ class ReferenceRenderer::PixelTracer {
       const glm::dvec3 position = ray.at(hit.t);
       if (state_.roi.clipMeshes && !RayClipper::insideRoi(position, state_.roi)) continue;
       const SegmentAppearance& look = state_.segments[hit.segment];
-      glm::dvec4 shaded = SurfaceShading::shadeSurface(glm::dvec3(look.color), look.opacity,
+      glm::dvec4 shaded = SurfaceShading::shadeSurface(glm::dvec3(look.color), static_cast<double>(look.opacity),
                                                        hit.normal, -ray.direction);
       if (settings_.quantizeFragments) shaded = Compositing::quantize8(shaded);
       fragments.push_back({hit.t, shaded});

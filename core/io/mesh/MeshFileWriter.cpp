@@ -25,9 +25,11 @@ vtkNew<vtkPolyData> toPolyData(const Mesh& mesh) {
   normals->SetNumberOfTuples(static_cast<vtkIdType>(mesh.normals.size()));
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     const auto id = static_cast<vtkIdType>(v);
-    points->SetPoint(id, mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z);
+    const glm::dvec3 position(mesh.positions[v]);  // VTK takes doubles
+    points->SetPoint(id, position.x, position.y, position.z);
     if (v < mesh.normals.size()) {
-      normals->SetTuple3(id, mesh.normals[v].x, mesh.normals[v].y, mesh.normals[v].z);
+      const glm::dvec3 normal(mesh.normals[v]);
+      normals->SetTuple3(id, normal.x, normal.y, normal.z);
     }
   }
   vtkNew<vtkCellArray> triangles;

@@ -415,7 +415,10 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
   }
   std::vector<LabelDescription> result;
   int skippedLayers = 0;
-  for (const auto& [index, fields] : segments) {
+  for (const auto& segment : segments) {
+    // Not a structured binding: clang 14 cannot capture one in a lambda.
+    const int index = segment.first;
+    const Fields& fields = segment.second;
     const auto get = [&fields](const char* name) {
       const auto it = fields.values.find(name);
       return it == fields.values.end() ? std::string() : it->second;
