@@ -14,6 +14,7 @@ endif()
 option(DIAPHANE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(DIAPHANE_BUILD_TESTS "Build the test suite" ON)
 option(DIAPHANE_BUILD_BENCH "Build the benchmarks" ON)
+option(DIAPHANE_FUZZ "Build only core and the libFuzzer targets of fuzz/ (clang-14, ASan, UBSan)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -25,6 +26,10 @@ set(DIAPHANE_SHARED_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder holding the shared real data sets")
 
 add_subdirectory(core)
+if(DIAPHANE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(shaders)
 add_subdirectory(render)
 add_subdirectory(ui)

@@ -19,6 +19,8 @@ packages=(
   xvfb xauth libgl1-mesa-dri libegl-mesa0 mesa-utils
   # benchmark peer for DICOM loading speed
   dcm2niix
+  # fuzzing (scripts/run-fuzz.sh): clang++-14 and its libFuzzer, ASan and UBSan runtimes
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -1,0 +1,13 @@
+// MeshFileReader on legacy VTK poly data: the SPACE header line, then VTK's legacy reader.
+#include "FuzzTarget.h"
+#include "io/mesh/MeshFileReader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace diaphane;
+  const std::string path = FuzzTarget::writeInput(data, size, ".vtk");
+  FuzzTarget::acceptLoadError([&] {
+    Diagnostics diagnostics;
+    (void)MeshFileReader::read(path, diagnostics);
+  });
+  return 0;
+}
