@@ -254,10 +254,10 @@ class MeshFileReaderTest : public QObject {
     writeFile(path("garbage.gltf"), "{\"asset\": 3");
     verifyLoadErrorNamesFile(path("garbage.gltf"), DiagnosticCode::Malformed);
     std::string text = legacyVtk("x");
-    // VTK's legacy reader reports a cut body only as a generic warning we cannot observe; what
-    // it returns is empty, so this is refused as MeshEmpty (still a LoadError naming the file).
+    // VTK's legacy reader reports a cut body only as a generic warning; VtkLegacyPrecheck walks
+    // the sections first and refuses the cut POINTS as Malformed.
     writeFile(path("cut.vtk"), text.substr(0, text.size() / 2));
-    verifyLoadErrorNamesFile(path("cut.vtk"), DiagnosticCode::MeshEmpty);
+    verifyLoadErrorNamesFile(path("cut.vtk"), DiagnosticCode::Malformed);
     writeFile(path("points.obj"), "v 1 2 3\nv 4 5 6\n");
     verifyLoadErrorNamesFile(path("points.obj"), DiagnosticCode::MeshEmpty);
     verifyLoadErrorNamesFile(path("box.xyz"), DiagnosticCode::UnknownFormat);

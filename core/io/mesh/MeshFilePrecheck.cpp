@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include "io/mesh/PlyFilePrecheck.h"
+#include "io/mesh/VtkLegacyPrecheck.h"
 #include "model/LoadError.h"
 
 namespace diaphane {
@@ -18,14 +20,27 @@ namespace {
   throw LoadError(DiagnosticCode::Malformed, path, {{"reason", reason}});
 }
 
+// VTK 9.1's STL reader takes a file as text when its first 256 bytes look like text to
+// vtksys::SystemTools::DetectFileType (a few percent of other bytes allowed). Requiring every one
+// of them to be printable or white space keeps each file on the side VTK reads it as: a "solid"
+// file with binary bytes goes through the binary size check (a huge triangle count read from such
+// a file made VTK allocate and fill gigabytes; found by fuzz_mesh_stl).
+bool textHead(const char* head, std::size_t size) {
+  return std::all_of(head, head + size, [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return (byte >= 0x20 && byte < 0x7F) || byte == '\n' || byte == '\r' || byte == '\t' || byte == '\f' || byte == '\v';
+  });
+}
+
 // Binary STL: 80-byte header, triangle count, 50 bytes per triangle. ASCII STL starts with
 // "solid" and has no fixed size; a binary file may also start with "solid", so the size decides.
 void checkStl(const std::string& path) {
   const auto size = std::filesystem::file_size(path);
   std::ifstream stream(path, std::ios::binary);
-  char head[84] = {};
+  char head[256] = {};
   stream.read(head, sizeof head);
-  const bool ascii = std::strncmp(head, "solid", 5) == 0;
+  const auto headSize = static_cast<std::size_t>(stream.gcount());
+  const bool ascii = std::strncmp(head, "solid", 5) == 0 && textHead(head, headSize);
   if (size < 84) {
     if (!ascii) malformed(path, "shorter than a binary STL header");
     return;
@@ -38,71 +53,12 @@ void checkStl(const std::string& path) {
                                   std::to_string(size) + " bytes, expected " + std::to_string(expected));
 }
 
-struct PlyElement {
-  std::string name;
-  std::uint64_t count = 0;
-  std::vector<std::string> properties;
-};
-
-// The header must be complete and name a vertex element with x, y, z and a face element with a
-// list property; binary bodies must be at least as large as the vertices they declare.
-void checkPly(const std::string& path) {
-  std::ifstream stream(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(stream, line) || line.rfind("ply", 0) != 0) malformed(path, "no PLY signature");
-  std::string format;
-  std::vector<PlyElement> elements;
-  bool ended = false;
-  for (int lines = 0; lines < 10000 && std::getline(stream, line); ++lines) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header") {
-      ended = true;
-      break;
-    }
-    if (keyword == "format") words >> format;
-    if (keyword == "element") {
-      PlyElement element;
-      if (!(words >> element.name >> element.count)) malformed(path, "bad element line");
-      elements.push_back(element);
-    }
-    if (keyword == "property") {
-      if (elements.empty()) malformed(path, "property before any element");
-      std::string type;
-      std::string name;
-      words >> type;
-      if (type == "list") words >> type >> type;
-      words >> name;
-      elements.back().properties.push_back(name);
-    }
-  }
-  if (!ended) malformed(path, "PLY header has no end_header");
-  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") malformed(path, "unknown PLY format");
-  const PlyElement* vertex = nullptr;
-  for (const auto& e : elements) {
-    if (e.name == "vertex") vertex = &e;
-  }
-  if (vertex == nullptr) malformed(path, "PLY has no vertex element");
-  for (const char* axis : {"x", "y", "z"}) {
-    if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end()) {
-      malformed(path, std::string("PLY vertex has no ") + axis);
-    }
-  }
-  const auto bodyStart = static_cast<std::uint64_t>(stream.tellg());
-  const auto size = std::filesystem::file_size(path);
-  // Every vertex property takes at least one byte (binary) or two characters (ASCII).
-  const std::uint64_t perVertex = format == "ascii" ? 2U * vertex->properties.size() : vertex->properties.size();
-  if (vertex->count > (size - bodyStart) / std::max<std::uint64_t>(perVertex, 1)) {
-    malformed(path, "PLY declares " + std::to_string(vertex->count) + " vertices, more than the file holds");
-  }
-}
-
 }  // namespace
 
 void MeshFilePrecheck::check(const std::string& path, MeshFormat format) {
   if (format == MeshFormat::Stl) checkStl(path);
-  if (format == MeshFormat::Ply) checkPly(path);
+  if (format == MeshFormat::Ply) PlyFilePrecheck::check(path);
+  if (format == MeshFormat::VtkLegacy) VtkLegacyPrecheck::check(path);
 }
 
 }  // namespace diaphane
