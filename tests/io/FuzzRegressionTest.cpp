@@ -1,7 +1,10 @@
 // Every input committed under tests/io/data/fuzz-regressions/<target>/ goes through the same reader
 // calls as that libFuzzer target of fuzz/targets (same extension, same entry points, the fuzz
 // targets' 64 MiB memory budget), in the normal build: each must load or end in a LoadError that
-// names the file. A crash, an abort or any other exception fails. See docs/fuzzing.md.
+// names the file. A crash, an abort or any other exception fails. Where the harm was invisible
+// without a sanitizer (a leak, an invalid free, a huge allocation never touched), INPUT.reason
+// beside the input holds a part of the error text the fix gives, so that the test still fails
+// when the check that refuses the input is taken away. See docs/fuzzing.md.
 #include <QDir>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -100,6 +103,13 @@ const std::map<std::string, FuzzTargetReader>& readers() {
   return table;
 }
 
+// The part of the error text that says which check refused the input; empty when any will do.
+QString expectedReasonFor(const QString& input) {
+  QFile file(input + QStringLiteral(".reason"));
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(file.readAll()).trimmed();
+}
+
 QString regressionsFolder() {
   return QStringLiteral(DIAPHANE_SOURCE_DIR "/tests/io/data/fuzz-regressions");
 }
@@ -117,7 +127,7 @@ class FuzzRegressionTest : public QObject {
     QVERIFY2(!targets.isEmpty(), "no regression inputs committed");
     for (const QString& target : targets) {
       QVERIFY2(readers().count(target.toStdString()) == 1, qPrintable("no fuzz target named " + target));
-      QVERIFY2(!QDir(regressionsFolder() + "/" + target).entryList(QDir::Files).isEmpty(),
+      QVERIFY2(!QDir(regressionsFolder() + "/" + target).entryList({"*.bin"}, QDir::Files).isEmpty(),
                qPrintable(target + " holds no input"));
     }
   }
@@ -128,6 +138,7 @@ class FuzzRegressionTest : public QObject {
     const QDir root(regressionsFolder());
     for (const QString& target : root.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
       for (const QString& input : QDir(root.filePath(target)).entryList(QDir::Files, QDir::Name)) {
+        if (input.endsWith(QStringLiteral(".reason"))) continue;
         QTest::newRow(qPrintable(target + "/" + input)) << target << root.filePath(target + "/" + input);
       }
     }
@@ -145,10 +156,13 @@ class FuzzRegressionTest : public QObject {
     QVERIFY(QFile::copy(input, path));
     QElapsedTimer timer;
     timer.start();
+    const QString expectedReason = expectedReasonFor(input);
     try {
       reader->second.read(path.toStdString());
+      QVERIFY2(expectedReason.isEmpty(), qPrintable("loaded, but expected a LoadError: " + expectedReason));
     } catch (const LoadError& error) {
       QVERIFY2(!error.diagnostic().file.empty(), error.what());  // the error names the file
+      QVERIFY2(QString::fromUtf8(error.what()).contains(expectedReason), error.what());
     } catch (const std::exception& error) {
       QFAIL(qPrintable(QString("not a LoadError: ") + error.what()));
     }

@@ -93,6 +93,11 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
   bool ended = false;
   for (int lines = 0; lines < 10000 && std::getline(stream, line); ++lines) {
     if (line.size() >= kVtkLineLimit) malformed(path, "PLY header line longer than VTK reads");
+    // VTK's C strings end at a NUL, which would make it see other names than this walk.
+    const bool text = std::all_of(line.begin(), line.end(), [](char c) {
+      return static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\r';
+    });
+    if (!text) malformed(path, "PLY header holds control characters");
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -100,10 +105,22 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
       ended = !stream.eof();  // the body starts after this line's newline
       break;
     }
+    // VTK's header parser gives up, leaking what it built, on any other line (found by
+    // fuzz_mesh_ply under LeakSanitizer).
+    if (keyword != "format" && keyword != "element" && keyword != "property" && keyword != "comment" &&
+        keyword != "obj_info") {
+      malformed(path, "unknown PLY header line '" + keyword + "'");
+    }
     if (keyword == "format") words >> format;
     if (keyword == "element") {
       PlyElement element;
-      if (!(words >> element.name >> element.count)) malformed(path, "bad element line");
+      std::string count;
+      std::string extra;
+      if (!(words >> element.name >> count) || (words >> extra) ||
+          count.find_first_not_of("0123456789") != std::string::npos || count.size() > 12) {
+        malformed(path, "bad element line");
+      }
+      element.count = std::stoull(count);
       header.elements.push_back(element);
     }
     if (keyword == "property") {
@@ -125,6 +142,10 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
   return header;
 }
 
+bool isVertexIndexList(const PlyElement& element, const PlyProperty& property) {
+  return element.name == "face" && property.list && property.name == "vertex_indices";
+}
+
 const PlyElement& vertexElement(const PlyHeader& header, const std::string& path) {
   const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
                                    [](const PlyElement& e) { return e.name == "vertex"; });
@@ -137,10 +158,22 @@ const PlyElement& vertexElement(const PlyHeader& header, const std::string& path
   return *vertex;
 }
 
-bool isVertexIndexList(const PlyElement& element, const PlyProperty& property) {
-  return element.name == "face" && property.list &&
-         (property.name == "vertex_indices" || property.name == "vertex_index");
+// VTK 9.1 reads faces through a "vertex_indices" list and frees memory it never allocated when a
+// face element lacks one, when there is no face element, or when an element has no properties
+// (double and invalid frees found by fuzz_mesh_ply).
+void requireFaceIndexList(const PlyHeader& header, const std::string& path) {
+  const bool faces = std::any_of(header.elements.begin(), header.elements.end(),
+                                 [](const PlyElement& e) { return e.name == "face"; });
+  if (!faces) malformed(path, "PLY has no face element");
+  for (const PlyElement& element : header.elements) {
+    if (element.properties.empty()) malformed(path, "PLY element " + element.name + " has no properties");
+    if (element.name != "face") continue;
+    const bool found = std::any_of(element.properties.begin(), element.properties.end(),
+                                   [&element](const PlyProperty& p) { return isVertexIndexList(element, p); });
+    if (!found) malformed(path, "PLY face element has no vertex_indices list");
+  }
 }
+
 
 // Reads the body element by element, checking that it is all there and that faces name vertices.
 class PlyBodyWalker {
@@ -179,6 +212,9 @@ class PlyBodyWalker {
     if (position_ >= bytes_.size()) malformed(path_, "PLY body ends before its " + element.name + " elements");
     const std::size_t end = std::min(bytes_.find('\n', position_), bytes_.size());
     if (end - position_ >= kVtkLineLimit) malformed(path_, "PLY line longer than VTK reads");
+    // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word;
+    // found by fuzz_mesh_ply).
+    if (bytes_.find('\0', position_) < end) malformed(path_, "PLY ASCII line holds a NUL byte");
     std::istringstream words(bytes_.substr(position_, end - position_));
     position_ = end + 1;
     for (const PlyProperty& property : element.properties) {
@@ -255,6 +291,7 @@ void PlyFilePrecheck::check(const std::string& path) {
   const std::string bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
   const PlyHeader header = parseHeader(bytes, path);
   const PlyElement& vertex = vertexElement(header, path);
+  requireFaceIndexList(header, path);
   PlyBodyWalker(bytes, header, vertex.count, path).walk();
 }
 

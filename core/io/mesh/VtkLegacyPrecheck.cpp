@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -29,6 +30,32 @@ bool sectionKeyword(const std::string& word) {
     if (startsWith(word, keyword)) return true;
   }
   return false;
+}
+
+// What `stream >> value` reads whole: [+-]digits for integers; [+-]digits[.digits][e[+-]digits]
+// (or .digits) for floating point, no nan or inf. VTK 9.1's legacy reader dereferences a null
+// array after a failed POINTS read (found by fuzz_mesh_vtk), so every ASCII value must read.
+bool plainNumber(const std::string& word, bool integer) {
+  std::size_t i = 0;
+  const auto digits = [&word, &i] {
+    const std::size_t start = i;
+    while (i < word.size() && std::isdigit(static_cast<unsigned char>(word[i])) != 0) ++i;
+    return i - start;
+  };
+  if (i < word.size() && (word[i] == '+' || word[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (integer) return mantissa > 0 && i == word.size();
+  if (i < word.size() && word[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < word.size() && (word[i] == 'e' || word[i] == 'E')) {
+    ++i;
+    if (i < word.size() && (word[i] == '+' || word[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == word.size();
 }
 
 std::string lower(std::string text) {
@@ -59,6 +86,8 @@ bool lookupType(const std::string& name, ValueType& type) {
   type = found->second;
   return true;
 }
+
+constexpr std::size_t kVtkWordLimit = 256;  // VTK's line and word buffers
 
 class Walker {
  public:
@@ -96,25 +125,29 @@ class Walker {
     while (position_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[position_])) != 0) ++position_;
   }
 
+  // VTK reads words and lines into 256-byte buffers: a longer one would be split where this walk
+  // is not, or fail the read.
   std::string token() {
     skipSpace();
     const std::size_t start = position_;
     while (position_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[position_])) == 0) ++position_;
+    if (position_ - start >= kVtkWordLimit) malformed(path_, "a word longer than VTK reads");
     return bytes_.substr(start, position_ - start);
   }
 
   std::string line() {
     const std::size_t end = std::min(bytes_.find('\n', position_), bytes_.size());
+    if (end - position_ >= kVtkWordLimit) malformed(path_, "a line longer than VTK reads");
     std::string text = bytes_.substr(position_, end - position_);
     position_ = std::min(end + 1, bytes_.size());
     return text;
   }
 
+  // Counts are read into an int; when that read fails VTK goes on with a null array.
   std::uint64_t count(const std::string& what) {
     const std::string word = token();
-    char* end = nullptr;
-    const long long value = std::strtoll(word.c_str(), &end, 10);
-    if (word.empty() || *end != '\0' || value < 0) malformed(path_, "bad " + what + " count '" + word + "'");
+    const long long value = plainNumber(word, true) && word.size() < 12 ? std::strtoll(word.c_str(), nullptr, 10) : -1;
+    if (value < 0 || value > std::numeric_limits<int>::max()) malformed(path_, "bad " + what + " count");
     return static_cast<std::uint64_t>(value);
   }
 
@@ -140,6 +173,7 @@ class Walker {
     if (!binary_) {
       const std::string word = token();
       if (word.empty()) malformed(path_, what + " is truncated");
+      if (!plainNumber(word, valueType.integer)) malformed(path_, what + " holds '" + word + "', not a number");
       return valueType.integer ? std::strtoll(word.c_str(), nullptr, 10) : 0;
     }
     requireBytes(1, valueType, what);
@@ -161,9 +195,7 @@ class Walker {
       position_ += static_cast<std::size_t>(values * valueType.bytes);
       return;
     }
-    for (std::uint64_t i = 0; i < values; ++i) {
-      if (token().empty()) malformed(path_, what + " is truncated");
-    }
+    for (std::uint64_t i = 0; i < values; ++i) (void)value(valueType, what);
   }
 
   // An array may be followed by a METADATA block (INFORMATION, NAME, DATA lines), which ends at
