@@ -10,27 +10,16 @@
 
 #include "io/mesh/PlyFilePrecheck.h"
 #include "io/mesh/VtkLegacyPrecheck.h"
-#include "model/LoadError.h"
+#include "io/mesh/MeshPrecheckFailure.h"
 
 namespace diaphane {
 
 namespace {
 
-[[noreturn]] void malformed(const std::string& path, const std::string& reason) {
-  throw LoadError(DiagnosticCode::Malformed, path, {{"reason", reason}});
-}
-
-// A header that declares more data than the file holds: refused before VTK allocates it.
-[[noreturn]] void truncated(const std::string& path, const std::string& what, std::uint64_t expected,
-                            std::uint64_t actual) {
-  throw LoadError(DiagnosticCode::Truncated, path,
-                  {{"what", what}, {"expected", std::to_string(expected)}, {"actual", std::to_string(actual)}});
-}
-
 // VTK 9.1's STL reader takes a file as text when its first 256 bytes look like text to
 // vtksys::SystemTools::DetectFileType (a few percent of other bytes allowed; form feeds are not
-// text to it). Requiring every one of them to be printable, a tab or a line end keeps each file on the side VTK reads it as: a "solid"
-// file with binary bytes goes through the binary size check (a huge triangle count read from such
+// text to it). Requiring every one of them to be printable, a tab or a line end keeps each file
+// on the side VTK reads it as: a "solid" file with binary bytes goes through the binary size check (a huge triangle count read from such
 // a file made VTK allocate and fill gigabytes; found by fuzz_mesh_stl).
 bool textHead(const char* head, std::size_t size) {
   return std::all_of(head, head + size, [](char c) {
@@ -49,7 +38,7 @@ void checkStl(const std::string& path) {
   const auto headSize = static_cast<std::size_t>(stream.gcount());
   const bool ascii = std::strncmp(head, "solid", 5) == 0 && textHead(head, headSize);
   if (size < 84) {
-    if (!ascii) malformed(path, "shorter than a binary STL header");
+    if (!ascii) MeshPrecheckFailure::malformed(path, "shorter than a binary STL header");
     return;
   }
   std::uint32_t count = 0;
@@ -57,8 +46,8 @@ void checkStl(const std::string& path) {
   const std::uint64_t expected = 84U + 50ULL * count;
   if (size == expected) return;
   if (ascii) return;
-  if (size < expected) truncated(path, std::to_string(count) + " binary STL triangles", expected, size);
-  malformed(path, "binary STL declares " + std::to_string(count) + " triangles but has " + std::to_string(size) +
+  if (size < expected) MeshPrecheckFailure::truncated(path, std::to_string(count) + " binary STL triangles", expected, size);
+  MeshPrecheckFailure::malformed(path, "binary STL declares " + std::to_string(count) + " triangles but has " + std::to_string(size) +
                       " bytes, expected " + std::to_string(expected));
 }
 

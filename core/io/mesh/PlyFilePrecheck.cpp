@@ -10,21 +10,11 @@
 #include <sstream>
 #include <vector>
 
-#include "model/LoadError.h"
+#include "io/mesh/MeshPrecheckFailure.h"
+#include "io/mesh/PrecheckValueType.h"
 
 namespace diaphane {
 namespace {
-
-[[noreturn]] void malformed(const std::string& path, const std::string& reason) {
-  throw LoadError(DiagnosticCode::Malformed, path, {{"reason", reason}});
-}
-
-// A header that declares more data than the file holds: refused before VTK allocates it.
-[[noreturn]] void truncated(const std::string& path, const std::string& what, std::uint64_t expected,
-                            std::uint64_t actual) {
-  throw LoadError(DiagnosticCode::Truncated, path,
-                  {{"what", what}, {"expected", std::to_string(expected)}, {"actual", std::to_string(actual)}});
-}
 
 // VTK's PLY code reads a line into a 4096-byte buffer and takes the rest as the next line, so a
 // longer line would be split differently from what this walk sees.
@@ -32,11 +22,7 @@ constexpr std::size_t kVtkLineLimit = 4095;
 
 enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
-struct PlyType {
-  std::size_t bytes = 0;
-  bool integer = false;
-  bool isSigned = false;
-};
+using PlyType = PrecheckValueType;
 
 // The type names of the PLY specification and of VTK's reader (int8 ... float64).
 bool lookupType(const std::string& name, PlyType& type) {
@@ -81,30 +67,30 @@ PlyProperty parseProperty(std::istringstream& words, const std::string& path) {
     std::string countType;
     words >> countType >> type;
     if (!lookupType(countType, property.countType) || !property.countType.integer) {
-      malformed(path, "PLY list count type '" + countType + "' is not an integer type");
+      MeshPrecheckFailure::malformed(path, "PLY list count type '" + countType + "' is not an integer type");
     }
-    if (!lookupType(type, property.itemType)) malformed(path, "unknown PLY property type '" + type + "'");
+    if (!lookupType(type, property.itemType)) MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + type + "'");
   } else if (!lookupType(type, property.itemType)) {
-    malformed(path, "unknown PLY property type '" + type + "'");
+    MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + type + "'");
   }
-  if (!(words >> property.name)) malformed(path, "PLY property without a name");
+  if (!(words >> property.name)) MeshPrecheckFailure::malformed(path, "PLY property without a name");
   return property;
 }
 
 PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
   std::istringstream stream(bytes);
   std::string line;
-  if (!std::getline(stream, line) || line.rfind("ply", 0) != 0) malformed(path, "no PLY signature");
+  if (!std::getline(stream, line) || line.rfind("ply", 0) != 0) MeshPrecheckFailure::malformed(path, "no PLY signature");
   PlyHeader header;
   std::string format;
   bool ended = false;
   for (int lines = 0; lines < 10000 && std::getline(stream, line); ++lines) {
-    if (line.size() >= kVtkLineLimit) malformed(path, "PLY header line longer than VTK reads");
+    if (line.size() >= kVtkLineLimit) MeshPrecheckFailure::malformed(path, "PLY header line longer than VTK reads");
     // VTK's C strings end at a NUL, which would make it see other names than this walk.
     const bool text = std::all_of(line.begin(), line.end(), [](char c) {
       return static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\r';
     });
-    if (!text) malformed(path, "PLY header holds control characters");
+    if (!text) MeshPrecheckFailure::malformed(path, "PLY header holds control characters");
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -116,7 +102,7 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
     // fuzz_mesh_ply under LeakSanitizer).
     if (keyword != "format" && keyword != "element" && keyword != "property" && keyword != "comment" &&
         keyword != "obj_info") {
-      malformed(path, "unknown PLY header line '" + keyword + "'");
+      MeshPrecheckFailure::malformed(path, "unknown PLY header line '" + keyword + "'");
     }
     if (keyword == "format") words >> format;
     if (keyword == "element") {
@@ -125,17 +111,17 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
       std::string extra;
       if (!(words >> element.name >> count) || (words >> extra) ||
           count.find_first_not_of("0123456789") != std::string::npos || count.size() > 12) {
-        malformed(path, "bad element line");
+        MeshPrecheckFailure::malformed(path, "bad element line");
       }
       element.count = std::stoull(count);
       header.elements.push_back(element);
     }
     if (keyword == "property") {
-      if (header.elements.empty()) malformed(path, "property before any element");
+      if (header.elements.empty()) MeshPrecheckFailure::malformed(path, "property before any element");
       header.elements.back().properties.push_back(parseProperty(words, path));
     }
   }
-  if (!ended) malformed(path, "PLY header does not end with an end_header line");
+  if (!ended) MeshPrecheckFailure::malformed(path, "PLY header does not end with an end_header line");
   if (format == "ascii") {
     header.format = PlyFormat::Ascii;
   } else if (format == "binary_little_endian") {
@@ -143,7 +129,7 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
   } else if (format == "binary_big_endian") {
     header.format = PlyFormat::BinaryBigEndian;
   } else {
-    malformed(path, "unknown PLY format");
+    MeshPrecheckFailure::malformed(path, "unknown PLY format");
   }
   header.bodyStart = static_cast<std::size_t>(stream.tellg());
   return header;
@@ -156,11 +142,11 @@ bool isVertexIndexList(const PlyElement& element, const PlyProperty& property) {
 const PlyElement& vertexElement(const PlyHeader& header, const std::string& path) {
   const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
                                    [](const PlyElement& e) { return e.name == "vertex"; });
-  if (vertex == header.elements.end()) malformed(path, "PLY has no vertex element");
+  if (vertex == header.elements.end()) MeshPrecheckFailure::malformed(path, "PLY has no vertex element");
   for (const char* axis : {"x", "y", "z"}) {
     const bool found = std::any_of(vertex->properties.begin(), vertex->properties.end(),
                                    [axis](const PlyProperty& p) { return !p.list && p.name == axis; });
-    if (!found) malformed(path, std::string("PLY vertex has no ") + axis);
+    if (!found) MeshPrecheckFailure::malformed(path, std::string("PLY vertex has no ") + axis);
   }
   return *vertex;
 }
@@ -171,16 +157,15 @@ const PlyElement& vertexElement(const PlyHeader& header, const std::string& path
 void requireFaceIndexList(const PlyHeader& header, const std::string& path) {
   const bool faces = std::any_of(header.elements.begin(), header.elements.end(),
                                  [](const PlyElement& e) { return e.name == "face"; });
-  if (!faces) malformed(path, "PLY has no face element");
+  if (!faces) MeshPrecheckFailure::malformed(path, "PLY has no face element");
   for (const PlyElement& element : header.elements) {
-    if (element.properties.empty()) malformed(path, "PLY element " + element.name + " has no properties");
+    if (element.properties.empty()) MeshPrecheckFailure::malformed(path, "PLY element " + element.name + " has no properties");
     if (element.name != "face") continue;
     const bool found = std::any_of(element.properties.begin(), element.properties.end(),
                                    [&element](const PlyProperty& p) { return isVertexIndexList(element, p); });
-    if (!found) malformed(path, "PLY face element has no vertex_indices list");
+    if (!found) MeshPrecheckFailure::malformed(path, "PLY face element has no vertex_indices list");
   }
 }
-
 
 // Reads the body element by element, checking that it is all there and that faces name vertices.
 class PlyBodyWalker {
@@ -193,7 +178,7 @@ class PlyBodyWalker {
     for (const PlyElement& element : header_.elements) {
       // Each instance takes at least one byte: a count beyond the bytes left cannot be there.
       if (element.count > bytes_.size() - std::min(position_, bytes_.size())) {
-        truncated(path_, std::to_string(element.count) + " PLY " + element.name + " elements", element.count,
+        MeshPrecheckFailure::truncated(path_, std::to_string(element.count) + " PLY " + element.name + " elements", element.count,
                   bytes_.size() - std::min(position_, bytes_.size()));
       }
       for (std::uint64_t i = 0; i < element.count; ++i) {
@@ -209,35 +194,35 @@ class PlyBodyWalker {
  private:
   void checkIndex(double index) const {
     if (!(index >= 0.0 && index < static_cast<double>(vertexCount_))) {
-      malformed(path_, "PLY face names vertex " + std::to_string(static_cast<long long>(index)) + " of " +
+      MeshPrecheckFailure::malformed(path_, "PLY face names vertex " + std::to_string(static_cast<long long>(index)) + " of " +
                            std::to_string(vertexCount_));
     }
   }
 
   // VTK's reader takes one line per element and reads as many words as the properties need.
   void asciiInstance(const PlyElement& element) {
-    if (position_ >= bytes_.size()) malformed(path_, "PLY body ends before its " + element.name + " elements");
+    if (position_ >= bytes_.size()) MeshPrecheckFailure::malformed(path_, "PLY body ends before its " + element.name + " elements");
     const std::size_t end = std::min(bytes_.find('\n', position_), bytes_.size());
-    if (end - position_ >= kVtkLineLimit) malformed(path_, "PLY line longer than VTK reads");
+    if (end - position_ >= kVtkLineLimit) MeshPrecheckFailure::malformed(path_, "PLY line longer than VTK reads");
     // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word;
     // found by fuzz_mesh_ply).
-    if (bytes_.find('\0', position_) < end) malformed(path_, "PLY ASCII line holds a NUL byte");
+    if (bytes_.find('\0', position_) < end) MeshPrecheckFailure::malformed(path_, "PLY ASCII line holds a NUL byte");
     std::istringstream words(bytes_.substr(position_, end - position_));
     position_ = end + 1;
     for (const PlyProperty& property : element.properties) {
       std::uint64_t items = 1;
       if (property.list) {
         double count = -1.0;
-        if (!(words >> count) || !(count >= 0.0 && count <= 1e9)) malformed(path_, "bad PLY list count");
+        if (!(words >> count) || !(count >= 0.0 && count <= 1e9)) MeshPrecheckFailure::malformed(path_, "bad PLY list count");
         items = static_cast<std::uint64_t>(count);
       }
       for (std::uint64_t k = 0; k < items; ++k) {
         std::string word;
-        if (!(words >> word)) malformed(path_, "PLY " + element.name + " line has too few values");
+        if (!(words >> word)) MeshPrecheckFailure::malformed(path_, "PLY " + element.name + " line has too few values");
         if (isVertexIndexList(element, property)) {
           char* parsedEnd = nullptr;
           const double index = std::strtod(word.c_str(), &parsedEnd);
-          if (parsedEnd == word.c_str()) malformed(path_, "PLY face index '" + word + "' is not a number");
+          if (parsedEnd == word.c_str()) MeshPrecheckFailure::malformed(path_, "PLY face index '" + word + "' is not a number");
           checkIndex(index);
         }
       }
@@ -245,7 +230,7 @@ class PlyBodyWalker {
   }
 
   double binaryValue(const PlyType& type) {
-    if (bytes_.size() - position_ < type.bytes) malformed(path_, "PLY body is truncated");
+    if (bytes_.size() - position_ < type.bytes) MeshPrecheckFailure::malformed(path_, "PLY body is truncated");
     unsigned char raw[8] = {};
     std::memcpy(raw, bytes_.data() + position_, type.bytes);
     position_ += type.bytes;
@@ -273,9 +258,9 @@ class PlyBodyWalker {
       std::uint64_t items = 1;
       if (property.list) {
         const double count = binaryValue(property.countType);
-        if (!(count >= 0.0)) malformed(path_, "negative PLY list count");
+        if (!(count >= 0.0)) MeshPrecheckFailure::malformed(path_, "negative PLY list count");
         items = static_cast<std::uint64_t>(count);
-        if (items > (bytes_.size() - position_) / property.itemType.bytes) malformed(path_, "PLY body is truncated");
+        if (items > (bytes_.size() - position_) / property.itemType.bytes) MeshPrecheckFailure::malformed(path_, "PLY body is truncated");
       }
       for (std::uint64_t k = 0; k < items; ++k) {
         const double value = binaryValue(property.itemType);
