@@ -65,7 +65,12 @@ RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
   connect(&wheelTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
 }
 
-RenderView::~RenderView() { releaseGl(); }
+RenderView::~RenderView() {
+  // ~QOpenGLWidget destroys the context after this destructor has run: its aboutToBeDestroyed
+  // must not reach releaseGl on a RenderView that is already gone (UBSan found the call).
+  if (context() != nullptr) disconnect(context(), nullptr, this, nullptr);
+  releaseGl();
+}
 
 void RenderView::releaseGl() {
   if (!renderer_ && !interactiveTarget_) return;

@@ -26,7 +26,8 @@
 #include "TestData.h"
 
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// libasan exports it; GCC installs no header for it (clang's is sanitizer/allocator_interface.h).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 using diaphane::ui::MainWindow;
