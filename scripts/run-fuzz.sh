@@ -21,6 +21,9 @@ build="${DIAPHANE_FUZZ_BUILD:-$repo/build-fuzz}"
 shared="${DIAPHANE_SHARED_DATA:-$repo/../shared/data}"
 jobs="${DIAPHANE_FUZZ_JOBS:-$(nproc)}"
 
+# A fixed seed makes a run repeatable on the same code and seeds (CI), so that a finding can be
+# replayed; DIAPHANE_FUZZ_SEED=0 lets libFuzzer pick one, for longer exploratory runs.
+fuzz_seed="${DIAPHANE_FUZZ_SEED:-1}"
 # Per-input limits: a reader that takes 10 s or 2 GiB on one small input is a finding.
 per_input_timeout_s=10
 rss_limit_mb=2048
@@ -97,7 +100,7 @@ for target in "${targets[@]}"; do
   status=0
   # Kill a target that ignores -max_total_time (a hang inside one input past -timeout).
   timeout --kill-after=30 $((seconds + per_input_timeout_s + 60)) \
-    "$build/fuzz/$target" "${dict[@]}" -max_total_time="$seconds" -timeout="$per_input_timeout_s" \
+    "$build/fuzz/$target" "${dict[@]}" -seed="$fuzz_seed" -max_total_time="$seconds" -timeout="$per_input_timeout_s" \
     -rss_limit_mb="$rss_limit_mb" -print_final_stats=1 -artifact_prefix="$findings/$target/" \
     "$corpora/$target" "$seeds/$target" "${regressions[@]}" >"$log" 2>&1 || status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

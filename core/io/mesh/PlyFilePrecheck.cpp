@@ -104,7 +104,15 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
         keyword != "obj_info") {
       MeshPrecheckFailure::malformed(path, "unknown PLY header line '" + keyword + "'");
     }
-    if (keyword == "format") words >> format;
+    // VTK leaks what it parsed when a format line has other than three words or comes twice
+    // (found by fuzz_mesh_ply under LeakSanitizer).
+    if (keyword == "format") {
+      std::string version;
+      std::string extra;
+      if (!format.empty() || !(words >> format >> version) || (words >> extra)) {
+        MeshPrecheckFailure::malformed(path, "PLY header needs exactly one 'format TYPE VERSION' line");
+      }
+    }
     if (keyword == "element") {
       PlyElement element;
       std::string count;
