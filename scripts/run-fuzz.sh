@@ -89,6 +89,8 @@ count_bytes() { find "$1" -type f -printf '%s\n' | awk '{ s += $1 } END { print 
 rows=()
 failed=()
 for target in "${targets[@]}"; do
+  # Findings of an earlier run must not count against this one.
+  rm -rf "${findings:?}/$target"
   mkdir -p "$corpora/$target" "$findings/$target" "$seeds/$target"
   dict=()
   [ -f "$repo/fuzz/dict/$target.dict" ] && dict=(-dict="$repo/fuzz/dict/$target.dict")

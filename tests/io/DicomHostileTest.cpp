@@ -12,9 +12,12 @@
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "TestData.h"
+#include "ZlibBytes.h"
 #include "io/dicom/DicomSeriesReader.h"
 #include "model/LoadError.h"
 #include "util/MemoryBudget.h"
@@ -107,6 +110,7 @@ std::vector<Uint8> codestreamHeader(unsigned width, unsigned height, bool comple
 struct Failure {
   DiagnosticCode code = DiagnosticCode::Cancelled;
   std::string file;
+  std::string message;
   qint64 milliseconds = 0;
 };
 
@@ -121,10 +125,69 @@ Failure failureOf(const std::string& path) {
   } catch (const LoadError& error) {
     failure.code = error.diagnostic().code;
     failure.file = error.diagnostic().file;
+    failure.message = error.what();
   }
   failure.milliseconds = timer.elapsed();
   return failure;
 }
+
+// A deflated Part 10 file split into its meta information and its inflated dataset, so that a
+// test can damage the dataset DCMTK wrote and deflate it again.
+struct DeflatedFile {
+  std::vector<unsigned char> meta;
+  std::vector<unsigned char> dataset;
+};
+
+std::uint32_t little32(const std::vector<unsigned char>& bytes, std::size_t at) {
+  return static_cast<std::uint32_t>(bytes[at]) | (static_cast<std::uint32_t>(bytes[at + 1]) << 8U) |
+         (static_cast<std::uint32_t>(bytes[at + 2]) << 16U) | (static_cast<std::uint32_t>(bytes[at + 3]) << 24U);
+}
+
+void appendLittle(std::vector<unsigned char>& out, std::uint32_t value, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<unsigned char>(value >> (8 * i)));
+}
+
+// Tag, explicit VR and 4-byte length of an element with a long VR.
+void appendLongElementHeader(std::vector<unsigned char>& out, std::uint16_t group, std::uint16_t element,
+                             const char* vr, std::uint32_t length) {
+  appendLittle(out, group, 2);
+  appendLittle(out, element, 2);
+  out.push_back(static_cast<unsigned char>(vr[0]));
+  out.push_back(static_cast<unsigned char>(vr[1]));
+  appendLittle(out, 0, 2);
+  appendLittle(out, length, 4);
+}
+
+// A 16 x 16 CT image in Deflated Explicit VR Little Endian, as DCMTK writes it.
+DeflatedFile deflatedImage(const QString& path) {
+  DcmFileFormat file;
+  putImageHeader(*file.getDataset(), 16, 16, "1");
+  std::vector<Uint16> pixels(256, 7);
+  file.getDataset()->putAndInsertUint16Array(DCM_PixelData, pixels.data(), pixels.size());
+  if (file.saveFile(path.toStdString().c_str(), EXS_DeflatedLittleEndianExplicit).bad()) return {};
+  QFile in(path);
+  if (!in.open(QIODevice::ReadOnly)) return {};
+  const QByteArray bytes = in.readAll();
+  const std::vector<unsigned char> all(bytes.begin(), bytes.end());
+  // (0002,0000) UL group length: its value at 140 counts the meta bytes after it.
+  const std::size_t metaEnd = 144 + little32(all, 140);
+  DeflatedFile deflated;
+  deflated.meta.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(metaEnd));
+  deflated.dataset = test::inflateRawBytes({all.begin() + static_cast<std::ptrdiff_t>(metaEnd), all.end()});
+  return deflated;
+}
+
+void writeDeflated(const QString& path, const DeflatedFile& deflated) {
+  QFile out(path);
+  QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  std::vector<unsigned char> bytes = deflated.meta;
+  const auto compressed = test::deflateBytes(deflated.dataset, test::ZlibFraming::Raw);
+  bytes.insert(bytes.end(), compressed.begin(), compressed.end());
+  QCOMPARE(out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size())),
+           static_cast<qint64>(bytes.size()));
+}
+
+constexpr std::uint32_t kHugeLength = 0xF0000000U;
 
 bool cleanDamageCode(DiagnosticCode code) {
   return code == DiagnosticCode::Truncated || code == DiagnosticCode::DecodeFailed ||
@@ -195,6 +258,70 @@ class DicomHostileTest : public QObject {
     const Failure failure = failureOf(path.toStdString());
     QCOMPARE(failure.code, DiagnosticCode::DecodeFailed);
     QVERIFY(failure.milliseconds < 1000);
+  }
+
+  // DCMTK cannot check lengths in a deflated dataset against the bytes left, and allocated what
+  // a header declared (found by fuzz_dicom); our walk of the inflated dataset refuses it.
+  void deflatedFileLoads() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("deflated.dcm");
+    writeDeflated(path, deflatedImage(path));
+    QCOMPARE(failureOf(path.toStdString()).file, std::string("<loaded>"));
+  }
+
+  void deflatedElementLongerThanDatasetIsRefused() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("deflated-huge.dcm");
+    DeflatedFile deflated = deflatedImage(path);
+    const std::vector<unsigned char> pixelHeader{0xE0, 0x7F, 0x10, 0x00, 'O', 'W', 0, 0};
+    const auto found = std::search(deflated.dataset.begin(), deflated.dataset.end(), pixelHeader.begin(),
+                                   pixelHeader.end());
+    QVERIFY(found != deflated.dataset.end());
+    const auto lengthAt = static_cast<std::size_t>(found - deflated.dataset.begin()) + pixelHeader.size();
+    for (std::size_t i = 0; i < 4; ++i) deflated.dataset[lengthAt + i] = static_cast<unsigned char>(kHugeLength >> (8 * i));
+    writeDeflated(path, deflated);
+    const Failure failure = failureOf(path.toStdString());
+    QCOMPARE(failure.code, DiagnosticCode::Truncated);
+    QCOMPARE(failure.file, path.toStdString());
+    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos, failure.message.c_str());
+    QVERIFY2(failure.milliseconds < 1000, qPrintable(QString::number(failure.milliseconds)));
+  }
+
+  // An explicit UN of undefined length is read as a sequence in implicit VR: the huge length
+  // inside it is found too.
+  void hugeElementInsideImplicitSequenceIsRefused() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("deflated-un.dcm");
+    DeflatedFile deflated = deflatedImage(path);
+    appendLongElementHeader(deflated.dataset, 0x7FE1, 0x1010, "UN", 0xFFFFFFFFU);
+    appendLittle(deflated.dataset, 0xE000FFFEU, 4);  // item of undefined length
+    appendLittle(deflated.dataset, 0xFFFFFFFFU, 4);
+    appendLittle(deflated.dataset, 0x10117FE1U, 4);  // implicit VR: tag, 4-byte length
+    appendLittle(deflated.dataset, kHugeLength, 4);
+    writeDeflated(path, deflated);
+    const Failure failure = failureOf(path.toStdString());
+    QCOMPARE(failure.code, DiagnosticCode::Truncated);
+    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos, failure.message.c_str());
+  }
+
+  // 64 MiB of zeros deflate to 64 KB; DCMTK would hold them all in memory.
+  void deflateBombOverBudgetIsRefused() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("deflate-bomb.dcm");
+    DeflatedFile deflated = deflatedImage(path);
+    constexpr std::uint32_t bombBytes = 64U << 20U;
+    appendLongElementHeader(deflated.dataset, 0xFFFC, 0xFFFC, "OB", bombBytes);
+    deflated.dataset.resize(deflated.dataset.size() + bombBytes, 0);
+    writeDeflated(path, deflated);
+    QVERIFY(QFileInfo(path).size() < 1 << 20);
+    const auto saved = MemoryBudget::limitBytes();
+    MemoryBudget::setLimitBytes(16U << 20U);
+    const Failure failure = failureOf(path.toStdString());
+    MemoryBudget::setLimitBytes(saved);
+    QCOMPARE(failure.code, DiagnosticCode::SizeOverBudget);
+    QCOMPARE(failure.file, path.toStdString());
+    QVERIFY2(failure.message.find("inflated DICOM dataset") != std::string::npos, failure.message.c_str());
+    QVERIFY2(failure.milliseconds < 1000, qPrintable(QString::number(failure.milliseconds)));
   }
 
   // Cut real files (uncompressed, JPEG 2000, JPEG-LS, RLE) at many lengths.

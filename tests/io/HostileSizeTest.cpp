@@ -11,7 +11,7 @@
 #include <random>
 #include <string>
 #include <vector>
-#include <zlib.h>
+#include "ZlibBytes.h"
 
 #include "io/CaseLoader.h"
 #include "model/LoadError.h"
@@ -34,17 +34,7 @@ Bytes randomBody() {
 }
 
 Bytes deflateBytes(const Bytes& raw, bool gzipWrapper) {
-  z_stream stream{};
-  deflateInit2(&stream, 6, Z_DEFLATED, gzipWrapper ? 15 + 16 : 15, 8, Z_DEFAULT_STRATEGY);
-  Bytes out(deflateBound(&stream, static_cast<uLong>(raw.size())) + 64);
-  stream.next_in = const_cast<unsigned char*>(raw.data());
-  stream.avail_in = static_cast<uInt>(raw.size());
-  stream.next_out = out.data();
-  stream.avail_out = static_cast<uInt>(out.size());
-  deflate(&stream, Z_FINISH);
-  out.resize(stream.total_out);
-  deflateEnd(&stream);
-  return out;
+  return test::deflateBytes(raw, gzipWrapper ? test::ZlibFraming::Gzip : test::ZlibFraming::Zlib);
 }
 
 Bytes text(const std::string& header) { return Bytes(header.begin(), header.end()); }

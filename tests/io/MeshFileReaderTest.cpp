@@ -241,6 +241,32 @@ class MeshFileReaderTest : public QObject {
     QVERIFY(diagnostics.has(DiagnosticCode::MeshCoordinateSystem));
   }
 
+  // The PLY precheck must read lines as VTK does: "vertex_index" is VTK's other spelling, tabs and
+  // carriage returns separate words, and a count word like "4+0" is the number 4 to VTK.
+  void plyWordsAreReadAsVtkReadsThem() {
+    std::string text = plyText(false, "");
+    text.replace(text.find("vertex_indices"), 14, "vertex_index");
+    writeFile(path("index.ply"), text);
+    Diagnostics diagnostics;
+    verifyBox(MeshFileReader::read(path("index.ply"), diagnostics), kMin, kMax);
+    std::string tabs;
+    for (const char c : plyText(false, "")) {
+      if (c == ' ') tabs += '\t';
+      else if (c == '\n') tabs += "\r\n";
+      else tabs += c;
+    }
+    writeFile(path("tabs.ply"), tabs);
+    verifyBox(MeshFileReader::read(path("tabs.ply"), diagnostics), kMin, kMax);
+    text = plyText(false, "");
+    const std::size_t firstFace = text.find("\n4 ") + 1;
+    writeFile(path("count-word.ply"), std::string(text).replace(firstFace, 2, "4+0 "));
+    verifyBox(MeshFileReader::read(path("count-word.ply"), diagnostics), kMin, kMax);
+    // VTK would read a missing fourth index through a null word (found by fuzz_mesh_ply).
+    const std::size_t lineEnd = text.find('\n', firstFace);
+    writeFile(path("short-face.ply"), std::string(text).replace(firstFace, lineEnd - firstFace, "4+0 0 1"));
+    verifyLoadErrorNamesFile(path("short-face.ply"), DiagnosticCode::Malformed);
+  }
+
   void brokenFilesAreLoadErrorsNamingTheFile() {
     verifyLoadErrorNamesFile(path("missing.stl"), DiagnosticCode::FileNotFound);
     writeFile(path("empty.ply"), "");

@@ -1,7 +1,7 @@
 // MetaImageReader: golden geometry with a rotated, anisotropic TransformMatrix (ITK convention:
 // numbers 3c..3c+2 are the direction of index axis c), .mha LOCAL raw and zlib-compressed,
 // .mhd + detached raw with big-endian data, channels, the real LIDC chest CT, and hostile headers.
-#include <zlib.h>
+#include "ZlibBytes.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -26,11 +26,7 @@ using diaphane::test::writeFile;
 namespace {
 
 std::vector<unsigned char> zlibCompress(const std::vector<unsigned char>& raw) {
-  uLongf size = compressBound(static_cast<uLong>(raw.size()));
-  std::vector<unsigned char> out(size);
-  compress(out.data(), &size, raw.data(), static_cast<uLong>(raw.size()));
-  out.resize(size);
-  return out;
+  return test::deflateBytes(raw, test::ZlibFraming::Zlib);
 }
 
 const glm::dvec3 kSpacing(0.7, 1.3, 2.9);

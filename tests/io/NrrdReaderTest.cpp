@@ -1,7 +1,7 @@
 // NrrdReader: golden geometry with rotated, anisotropic space directions in RAS and LPS, raw and
 // gzip, attached and detached (.nhdr), voxel order, non-spatial component axis, ascii,
 // .seg.nrrd segment descriptions, and hostile headers.
-#include <zlib.h>
+#include "ZlibBytes.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -28,17 +28,7 @@ using diaphane::test::writeFile;
 namespace {
 
 std::vector<unsigned char> gzip(const std::vector<unsigned char>& raw) {
-  z_stream s{};
-  deflateInit2(&s, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-  std::vector<unsigned char> out(deflateBound(&s, static_cast<uLong>(raw.size())) + 64);
-  s.next_in = const_cast<unsigned char*>(raw.data());
-  s.avail_in = static_cast<uInt>(raw.size());
-  s.next_out = out.data();
-  s.avail_out = static_cast<uInt>(out.size());
-  deflate(&s, Z_FINISH);
-  out.resize(s.total_out);
-  deflateEnd(&s);
-  return out;
+  return test::deflateBytes(raw, test::ZlibFraming::Gzip);
 }
 
 // Rotated, anisotropic index->space matrix in the file's own space.

@@ -11,6 +11,7 @@
 
 #include "io/dicom/DicomCharacterSet.h"
 #include "io/dicom/DicomCodecRegistry.h"
+#include "io/dicom/DicomDeflatePrecheck.h"
 #include "io/dicom/DicomFileProbe.h"
 #include "io/dicom/DicomTransferSyntax.h"
 #include "model/LoadError.h"
@@ -136,6 +137,7 @@ void DicomHeaderReader::load(DcmFileFormat& fileFormat, const std::string& path)
     throw LoadError(DiagnosticCode::FileNotFound, path);
   }
   if (!DicomFileProbe::mayBeDicom(path)) throw LoadError(DiagnosticCode::UnknownFormat, path);
+  DicomDeflatePrecheck::check(path);
   const OFCondition condition = fileFormat.loadFile(path.c_str(), EXS_Unknown, EGL_noChange,
                                                     DCM_MaxReadLength, ERM_autoDetect);
   if (condition.bad()) throw LoadError(loadFailure(path, condition));

@@ -58,22 +58,47 @@ struct PlyHeader {
   std::size_t bodyStart = 0;
 };
 
-PlyProperty parseProperty(std::istringstream& words, const std::string& path) {
-  PlyProperty property;
-  std::string type;
-  words >> type;
-  if (type == "list") {
-    property.list = true;
-    std::string countType;
-    words >> countType >> type;
-    if (!lookupType(countType, property.countType) || !property.countType.integer) {
-      MeshPrecheckFailure::malformed(path, "PLY list count type '" + countType + "' is not an integer type");
+// The words VTK's get_words makes of a line: everything from "vertex_index" on becomes
+// "vertex_indices" (the reader's one accepted spelling), and only spaces, tabs and carriage
+// returns separate words. Any other split would let this walk count other words than VTK reads
+// (a word like "3+0" is one word to VTK and two numbers to a stream; found by fuzz_mesh_ply).
+std::vector<std::string> vtkWords(std::string line) {
+  const std::size_t renamed = line.find("vertex_index");
+  if (renamed != std::string::npos) line = line.substr(0, renamed) + "vertex_indices";
+  std::vector<std::string> words;
+  std::string word;
+  for (const char c : line) {
+    if (c == ' ' || c == '\t' || c == '\r') {
+      if (!word.empty()) words.push_back(std::move(word));
+      word.clear();
+    } else {
+      word += c;
     }
-    if (!lookupType(type, property.itemType)) MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + type + "'");
-  } else if (!lookupType(type, property.itemType)) {
-    MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + type + "'");
   }
-  if (!(words >> property.name)) MeshPrecheckFailure::malformed(path, "PLY property without a name");
+  if (!word.empty()) words.push_back(std::move(word));
+  return words;
+}
+
+PlyType propertyType(const std::string& name, const std::string& path) {
+  PlyType type;
+  if (!lookupType(name, type)) MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + name + "'");
+  return type;
+}
+
+// "property TYPE NAME" or "property list COUNTTYPE TYPE NAME"; words past the name are ignored,
+// as VTK does.
+PlyProperty parseProperty(const std::vector<std::string>& words, const std::string& path) {
+  PlyProperty property;
+  property.list = words.size() > 1 && words[1] == "list";
+  const std::size_t nameAt = property.list ? 4 : 2;
+  if (words.size() <= nameAt) MeshPrecheckFailure::malformed(path, "PLY property line has too few words");
+  if (property.list) {
+    if (!lookupType(words[2], property.countType) || !property.countType.integer) {
+      MeshPrecheckFailure::malformed(path, "PLY list count type '" + words[2] + "' is not an integer type");
+    }
+  }
+  property.itemType = propertyType(words[nameAt - 1], path);
+  property.name = words[nameAt];
   return property;
 }
 
@@ -91,9 +116,8 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
       return static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\r';
     });
     if (!text) MeshPrecheckFailure::malformed(path, "PLY header holds control characters");
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
+    const std::vector<std::string> words = vtkWords(line);
+    const std::string keyword = words.empty() ? std::string() : words[0];
     if (keyword == "end_header") {
       ended = !stream.eof();  // the body starts after this line's newline
       break;
@@ -107,21 +131,19 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
     // VTK leaks what it parsed when a format line has other than three words or comes twice
     // (found by fuzz_mesh_ply under LeakSanitizer).
     if (keyword == "format") {
-      std::string version;
-      std::string extra;
-      if (!format.empty() || !(words >> format >> version) || (words >> extra)) {
+      if (!format.empty() || words.size() != 3) {
         MeshPrecheckFailure::malformed(path, "PLY header needs exactly one 'format TYPE VERSION' line");
       }
+      format = words[1];
     }
     if (keyword == "element") {
-      PlyElement element;
-      std::string count;
-      std::string extra;
-      if (!(words >> element.name >> count) || (words >> extra) ||
-          count.find_first_not_of("0123456789") != std::string::npos || count.size() > 12) {
+      if (words.size() != 3 || words[2].find_first_not_of("0123456789") != std::string::npos ||
+          words[2].size() > 12) {
         MeshPrecheckFailure::malformed(path, "bad element line");
       }
-      element.count = std::stoull(count);
+      PlyElement element;
+      element.name = words[1];
+      element.count = std::stoull(words[2]);
       header.elements.push_back(element);
     }
     if (keyword == "property") {
@@ -207,7 +229,8 @@ class PlyBodyWalker {
     }
   }
 
-  // VTK's reader takes one line per element and reads as many words as the properties need.
+  // VTK's reader takes one line per element and reads as many words as the properties need,
+  // without looking at how many the line has.
   void asciiInstance(const PlyElement& element) {
     if (position_ >= bytes_.size()) MeshPrecheckFailure::malformed(path_, "PLY body ends before its " + element.name + " elements");
     const std::size_t end = std::min(bytes_.find('\n', position_), bytes_.size());
@@ -215,26 +238,42 @@ class PlyBodyWalker {
     // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word;
     // found by fuzz_mesh_ply).
     if (bytes_.find('\0', position_) < end) MeshPrecheckFailure::malformed(path_, "PLY ASCII line holds a NUL byte");
-    std::istringstream words(bytes_.substr(position_, end - position_));
+    const std::vector<std::string> words = vtkWords(bytes_.substr(position_, end - position_));
     position_ = end + 1;
+    std::size_t next = 0;
+    const auto word = [&]() -> const std::string& {
+      if (next >= words.size()) MeshPrecheckFailure::malformed(path_, "PLY " + element.name + " line has too few values");
+      return words[next++];
+    };
     for (const PlyProperty& property : element.properties) {
       std::uint64_t items = 1;
       if (property.list) {
-        double count = -1.0;
-        if (!(words >> count) || !(count >= 0.0 && count <= 1e9)) MeshPrecheckFailure::malformed(path_, "bad PLY list count");
+        const long long count = vtkAsciiInteger(word(), property.countType);
+        if (count < 0 || count > 1000000000) MeshPrecheckFailure::malformed(path_, "bad PLY list count");
         items = static_cast<std::uint64_t>(count);
       }
       for (std::uint64_t k = 0; k < items; ++k) {
-        std::string word;
-        if (!(words >> word)) MeshPrecheckFailure::malformed(path_, "PLY " + element.name + " line has too few values");
-        if (isVertexIndexList(element, property)) {
-          char* parsedEnd = nullptr;
-          const double index = std::strtod(word.c_str(), &parsedEnd);
-          if (parsedEnd == word.c_str()) MeshPrecheckFailure::malformed(path_, "PLY face index '" + word + "' is not a number");
-          checkIndex(index);
-        }
+        const std::string& value = word();
+        if (isVertexIndexList(element, property)) checkIndex(static_cast<double>(vtkAsciiInteger(value, property.itemType)));
       }
     }
+  }
+
+  // The int VTK's get_ascii_item makes of a word: atoi for the signed and small types, strtoul
+  // truncated to unsigned int for uint, and a float converted to int (undefined out of range,
+  // so refused here).
+  long long vtkAsciiInteger(const std::string& word, const PlyType& type) const {
+    if (!type.integer) {
+      const double value = std::atof(word.c_str());
+      if (!(value > -2147483649.0 && value < 2147483648.0)) MeshPrecheckFailure::malformed(path_, "PLY value '" + word + "' is out of range");
+      return static_cast<int>(value);
+    }
+    if (type.bytes == 4 && !type.isSigned) {
+      return static_cast<int>(static_cast<unsigned int>(std::strtoul(word.c_str(), nullptr, 10)));
+    }
+    const long long value = std::strtoll(word.c_str(), nullptr, 10);
+    if (value < INT32_MIN || value > INT32_MAX) MeshPrecheckFailure::malformed(path_, "PLY value '" + word + "' is out of range");
+    return value;
   }
 
   double binaryValue(const PlyType& type) {

@@ -20,17 +20,19 @@ struct GzipInflater::State {
   std::chrono::steady_clock::time_point deadline;
   bool ended = false;
   bool initialised = false;
+  bool raw = false;
 };
 
 GzipInflater::GzipInflater(const unsigned char* data, std::size_t size, std::string file,
-                           std::chrono::milliseconds timeLimit)
+                           std::chrono::milliseconds timeLimit, Framing framing)
     : state_(std::make_unique<State>()) {
   state_->data = data;
   state_->size = size;
   state_->file = std::move(file);
   state_->deadline = std::chrono::steady_clock::now() + timeLimit;
-  // 15 + 32: maximum window, detect gzip or zlib header automatically.
-  if (inflateInit2(&state_->stream, 15 + 32) != Z_OK) {
+  state_->raw = framing == Framing::RawDeflate;
+  // 15 + 32: maximum window, detect gzip or zlib header automatically; -15: no header.
+  if (inflateInit2(&state_->stream, state_->raw ? -15 : 15 + 32) != Z_OK) {
     throw LoadError(DiagnosticCode::DecodeFailed, state_->file, {{"reason", "zlib init failed"}});
   }
   state_->initialised = true;
@@ -67,7 +69,7 @@ std::size_t GzipInflater::read(unsigned char* out, std::size_t count) {
     if (rc == Z_STREAM_END) {
       // Another gzip member may follow (concatenated .gz files).
       const std::size_t next = s.position - s.stream.avail_in;
-      if (next + 2 <= s.size && isGzip(s.data + next, s.size - next)) {
+      if (!s.raw && next + 2 <= s.size && isGzip(s.data + next, s.size - next)) {
         inflateReset(&s.stream);
       } else {
         s.ended = true;

@@ -1,8 +1,9 @@
 #pragma once
 // Bounded zlib inflation of gzip (.nii.gz, NRRD "encoding: gzip") and zlib (MetaImage
-// CompressedData) streams, detected from the stream header. It never produces more output than
-// asked for, and it gives up with LoadError(DecompressionLimit) after a time limit, so a hostile
-// stream cannot exhaust memory or time. Concatenated gzip members are read as one stream.
+// CompressedData) streams, detected from the stream header, and of raw deflate streams (deflated
+// DICOM datasets). It never produces more output than asked for, and it gives up with
+// LoadError(DecompressionLimit) after a time limit, so a hostile stream cannot exhaust memory or
+// time. Concatenated gzip members are read as one stream.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -13,8 +14,13 @@ namespace diaphane {
 
 class GzipInflater {
  public:
+  // GzipOrZlib detects the stream header; RawDeflate reads a bare RFC 1951 stream, as in the
+  // DICOM Deflated Explicit VR Little Endian transfer syntax.
+  enum class Framing { GzipOrZlib, RawDeflate };
+
   GzipInflater(const unsigned char* data, std::size_t size, std::string file,
-               std::chrono::milliseconds timeLimit = std::chrono::seconds(60));
+               std::chrono::milliseconds timeLimit = std::chrono::seconds(60),
+               Framing framing = Framing::GzipOrZlib);
   ~GzipInflater();
   GzipInflater(const GzipInflater&) = delete;
   GzipInflater& operator=(const GzipInflater&) = delete;
