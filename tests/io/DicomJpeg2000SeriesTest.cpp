@@ -2,6 +2,7 @@
 // uncompressed twin, and its grid must coincide with the TotalSegmentator label map's NIfTI grid.
 #include <QtTest>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -50,6 +51,30 @@ class DicomJpeg2000SeriesTest : public QObject {
     QVERIFY(high >= 500);
     // 2 mm slices from the positions (its SliceThickness is not what is used).
     QVERIFY(std::abs(j2k.spacing().z - 2.0) < 1e-3);
+  }
+
+  // The series decodes file by file and stops at the decode time limit: with 1 ms, after the first
+  // of its 20 files, naming the file it did not start.
+  void decodingStopsAtTheTimeLimit() {
+    DIAPHANE_REQUIRE_SHARED_DATA();
+    LoadOptions options;
+    options.threads = 1;
+    options.decodeTimeLimit = std::chrono::milliseconds(1);
+    int filesDecoded = 0;
+    options.progress = [&filesDecoded](double fraction) {
+      if (fraction > 0.2) ++filesDecoded;  // the first 20 % are the header scan
+      return true;
+    };
+    const std::string folder = test::sharedPath("totalseg-abdomen-ct/ct-dicom-j2k");
+    Diagnostics diagnostics;
+    try {
+      (void)DicomSeriesReader(options).read(folder, "", diagnostics);
+      QFAIL("the series loaded past its decode time limit");
+    } catch (const LoadError& error) {
+      QCOMPARE(error.diagnostic().code, DiagnosticCode::DecompressionLimit);
+      QVERIFY(error.diagnostic().file.rfind(folder, 0) == 0);
+    }
+    QCOMPARE(filesDecoded, 1);
   }
 
   // The NIfTI label map was made from this series; after RAS->LPS its voxel centres must be ours.

@@ -178,7 +178,9 @@ class NrrdReaderTest : public QObject {
         "list~SCT^123037004^Anatomical Structure~SCT^10200004^Liver~^^~Anatomic codes - DICOM "
         "master list~^^~^^\n"
         "Segment1_Color:=1 0 0\nSegment1_LabelValue:=7\nSegment1_Layer:=0\nSegment1_Name:=Aorta\n"
-        "Segment2_LabelValue:=1\nSegment2_Layer:=1\nSegment2_Name:=Overlapping\n\n";
+        "Segment2_LabelValue:=1\nSegment2_Layer:=1\nSegment2_Name:=Overlapping\n"
+        // Out of int range (atoi's overflow is undefined): warned and left out.
+        "Segment3_LabelValue:=99999999999\nSegment3_Layer:=0\nSegment3_Name:=Huge\n\n";
     std::vector<unsigned char> labels(24, 0);
     labels[5] = 5;
     labels[23] = 7;
@@ -195,6 +197,7 @@ class NrrdReaderTest : public QObject {
     QCOMPARE(descriptions[1].value, 7);
     QVERIFY(descriptions[1].terminologyCode.empty());
     QVERIFY(d.has(DiagnosticCode::UnsupportedPixelData));  // the layer-1 segment
+    QVERIFY(d.has(DiagnosticCode::Malformed));             // the out-of-range label value
     const Volume v = VolumeFileReader::read(file, d);
     QCOMPARE(v.at(1, 1, 0), std::int16_t{5});
     QCOMPARE(v.at(3, 2, 1), std::int16_t{7});

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <map>
 
 #include "io/dicom/DicomFileProbe.h"
@@ -52,6 +53,14 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
                      {{"count", std::to_string(series.size())}, {"chosen", UidLabel::of(largest->entry.key)}});
   }
   return *largest;
+}
+
+void requireBefore(std::chrono::steady_clock::time_point deadline, std::chrono::milliseconds limit,
+                   const std::string& file) {
+  if (std::chrono::steady_clock::now() < deadline) return;
+  throw LoadError(DiagnosticCode::DecompressionLimit, file,
+                  {{"reason", "decoding the series took longer than " +
+                                  std::to_string(limit.count()) + " ms"}});
 }
 
 VolumeInfo volumeInfo(const DicomSeries& series, const DicomFrameHeader& first) {
@@ -104,9 +113,11 @@ Volume DicomSeriesReader::read(const std::string& path, const std::string& serie
   std::vector<std::pair<const DicomFileHeader*, std::vector<DicomFrameTarget>>> work(
       byFile.begin(), byFile.end());
   std::atomic<std::uint64_t> clamped{0};
+  const auto deadline = std::chrono::steady_clock::now() + options_.decodeTimeLimit;
   DicomParallelFor::run(
       work.size(), options_.threadCount(),
       [&](std::size_t index) {
+        requireBefore(deadline, options_.decodeTimeLimit, work[index].first->path);
         clamped += DicomPixelDecoder::decode(*work[index].first, work[index].second);
       },
       [&](std::size_t done) {

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cctype>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -72,6 +73,18 @@ std::int64_t parseInteger(const std::string& word, const std::string& file, cons
     malformed(file, std::string("bad ") + what + " '" + word + "'");
   }
   return value;
+}
+
+// A whole decimal int, or `fallback` for an empty, partial or out-of-range word (atoi's overflow
+// is undefined).
+int intOr(const std::string& word, int fallback) {
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(word.c_str(), &end, 10);
+  if (end == word.c_str() || *end != '\0' || errno == ERANGE || value < INT_MIN || value > INT_MAX) {
+    return fallback;
+  }
+  return static_cast<int>(value);
 }
 
 double parseNumber(const std::string& word) {
@@ -427,8 +440,15 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
     label.name = get("Name");
     const std::string value = get("LabelValue");
     const std::string layer = get("Layer");
-    label.value = value.empty() ? index + 1 : std::atoi(value.c_str());
-    const int layerIndex = layer.empty() ? (value.empty() ? index : 0) : std::atoi(layer.c_str());
+    // A label value or layer that is not an int leaves the segment out, like another layer.
+    label.value = value.empty() ? index + 1 : intOr(value, -1);
+    const int layerIndex = layer.empty() ? (value.empty() ? index : 0) : intOr(layer, -1);
+    if (label.value < 0) {
+      diagnostics.warn(DiagnosticCode::Malformed, path,
+                       {{"reason", "Segment" + std::to_string(index) + "_LabelValue '" + value +
+                                       "' is not a label value"}});
+      continue;
+    }
     const auto rgb = NrrdHeader::words(get("Color"));
     if (rgb.size() == 3) {
       const glm::dvec3 c(parseNumber(rgb[0]), parseNumber(rgb[1]), parseNumber(rgb[2]));
