@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # The whole test suite built with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
 # (GCC, -O1) in build-asan/, run headless like scripts/run-tests.sh. Any report fails its test.
-# Leaks inside the system's GL driver, Qt's platform plugins and fontconfig are suppressed by
-# tests/sanitizers/lsan.supp (each entry says why); our own code has no suppression.
+# Leaks inside system libraries are suppressed by tests/sanitizers/lsan.supp (each entry says
+# why); our own code has no suppression. Every test process preloads KeepLibrariesMapped, so
+# that a library dlclose'd before the leak check can still be named (tests/sanitizers/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake -S . -B build-asan -G Ninja -DDIAPHANE_SANITIZE=ON -DDIAPHANE_BUILD_BENCH=OFF
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S . -B build-asan -G Ninja -DDIAPHANE_SANITIZE=ON -DDIAPHANE_BUILD_BENCH=OFF "${launcher[@]}"
 cmake --build build-asan -j"$(nproc)"
 export QT_QPA_PLATFORM=xcb
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:check_initialization_order=1"

@@ -3,7 +3,21 @@
 # context or a window are in the render and ui groups and run under xvfb-run.
 add_subdirectory(support)
 
-
+set(_test_environment "QT_QPA_PLATFORM=xcb;DIAPHANE_SHARED_DATA=${DIAPHANE_SHARED_DATA}")
+# The sanitized build preloads the ASan runtime and KeepLibrariesMapped into every test and the
+# programs it starts, so that a leak inside a library Mesa or Qt has dlclose'd can still be named
+# (and suppressed when it is not ours; sanitizers/README.md).
+if(DIAPHANE_SANITIZE)
+  add_library(diaphane_keep_mapped SHARED sanitizers/KeepLibrariesMapped.c)
+  target_compile_options(diaphane_keep_mapped PRIVATE -fno-sanitize=all)
+  target_link_options(diaphane_keep_mapped PRIVATE -fno-sanitize=all)
+  set_target_properties(diaphane_keep_mapped PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/sanitizers")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND _test_environment
+    "LD_PRELOAD=${_asan_runtime}:${CMAKE_CURRENT_BINARY_DIR}/sanitizers/libdiaphane_keep_mapped.so")
+endif()
 
 function(diaphane_add_test_group group)
   file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${group}/*Test.cpp")
@@ -16,7 +30,10 @@ function(diaphane_add_test_group group)
     target_link_libraries(${_target} PRIVATE diaphane_testsupport ${ARGN})
     add_test(NAME ${group}.${_name} COMMAND ${_target})
     set_tests_properties(${group}.${_name} PROPERTIES LABELS ${group} TIMEOUT 600
-      ENVIRONMENT "QT_QPA_PLATFORM=xcb;DIAPHANE_SHARED_DATA=${DIAPHANE_SHARED_DATA}")
+      ENVIRONMENT "${_test_environment}")
+    if(TARGET diaphane_keep_mapped)
+      add_dependencies(${_target} diaphane_keep_mapped)
+    endif()
   endforeach()
 endfunction()
 
