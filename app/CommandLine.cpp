@@ -153,7 +153,7 @@ int runGui(int argc, char** argv) {
   if (scripted) screenshotWhenLoaded(window, parser.value(screenshot));
   // Work left by a session that died comes first; a scripted run asks nothing and leaves it for
   // the next interactive start.
-  const bool restored = !scripted && window.offerRecovery();
+  const bool restored = !scripted && window.offerRecovery(paths);
   if (!restored && !paths.isEmpty()) window.openPaths(paths, scripted);
   return QApplication::exec();
 }

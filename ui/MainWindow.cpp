@@ -16,6 +16,7 @@
 #include <QUndoView>
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "AboutBox.h"
 #include "CaseAutosave.h"
@@ -591,7 +592,7 @@ void MainWindow::setCasePath(const QString& path) {
   autosave_->setCaseFile(path);
 }
 
-bool MainWindow::offerRecovery() {
+bool MainWindow::offerRecovery(const QStringList& otherwise) {
   if (task_ != nullptr) return false;
   for (RecoverableAutosave& found : RecoverableAutosave::findAll(CaseAutosave::folder())) {
     if (!found.problem().isEmpty()) {
@@ -601,6 +602,7 @@ bool MainWindow::offerRecovery() {
     }
     const RecoveryPrompt::Answer answer = RecoveryPrompt::ask(this, found);
     if (answer == RecoveryPrompt::Answer::Restore) {
+      afterFailedRecovery_ = otherwise;
       restoreAutosave(std::move(found));
       return true;
     }
@@ -615,11 +617,15 @@ void MainWindow::restoreAutosave(RecoverableAutosave found) {
   recovering_ = std::make_unique<RecoverableAutosave>(std::move(found));
   const QString path = recovering_->path();
   openPaths({path});
-  if (task_ == nullptr) recovering_.reset();  // the user kept the open case: the autosave stays
+  if (task_ == nullptr) {  // the user kept the open case: the autosave stays
+    recovering_.reset();
+    afterFailedRecovery_.clear();
+  }
 }
 
 void MainWindow::finishRecovery(std::shared_ptr<Case> loadedCase) {
   const std::unique_ptr<RecoverableAutosave> found = std::move(recovering_);
+  afterFailedRecovery_.clear();
   const VisualState recovered = loadedCase->visualState;
   const std::optional<VisualState> opened = found->openedState(loadedCase->segments.size());
   if (opened) loadedCase->visualState = *opened;
@@ -638,10 +644,14 @@ void MainWindow::finishRecovery(std::shared_ptr<Case> loadedCase) {
 
 // The autosave cannot be opened (its data moved, or it is damaged): it is set aside, not lost.
 // A cancelled load leaves it for the next start.
+// Then the start opens what it would have opened without the autosave.
 void MainWindow::failRecovery(const Diagnostic& error) {
   const std::unique_ptr<RecoverableAutosave> found = std::move(recovering_);
-  if (error.code == DiagnosticCode::Cancelled) return;
-  RecoveryPrompt::reportUnrecoverable(this, lastError_, found->setAside());
+  const QStringList otherwise = std::exchange(afterFailedRecovery_, {});
+  if (error.code != DiagnosticCode::Cancelled) {
+    RecoveryPrompt::reportUnrecoverable(this, lastError_, found->setAside());
+  }
+  if (!otherwise.isEmpty()) openPaths(otherwise);
 }
 
 }  // namespace diaphane::ui

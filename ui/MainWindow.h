@@ -55,8 +55,10 @@ class MainWindow : public QMainWindow {
   bool exportImage(const ExportOptions& options, const QString& path);
   void setLanguage(const QString& code);
   // Asks about each autosave left by a session that died: restore (loads it in the background and
-  // returns true), or discard. False when nothing was restored.
-  bool offerRecovery();
+  // returns true), or discard. False when nothing was restored. `otherwise` is what the start
+  // would have opened: it is opened when the chosen restore fails or is cancelled, so that a
+  // failed recovery does not leave an empty window.
+  bool offerRecovery(const QStringList& otherwise = {});
   void setViewLayout(int layout);  // a ViewGrid::Layout
 
   [[nodiscard]] const Case* currentCase() const { return case_.get(); }
@@ -131,6 +133,7 @@ class MainWindow : public QMainWindow {
   CaseLoadTask* task_ = nullptr;
   CaseAutosave* autosave_ = nullptr;
   std::unique_ptr<RecoverableAutosave> recovering_;  // the autosave being loaded, if any
+  QStringList afterFailedRecovery_;                  // offerRecovery's `otherwise`
   QProgressDialog* progress_ = nullptr;
   ExportOptions exportOptions_;
   bool quiet_ = false;

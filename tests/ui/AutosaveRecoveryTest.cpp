@@ -297,6 +297,28 @@ class AutosaveRecoveryTest : public QObject {
     QVERIFY(QFile::exists(CaseAutosave::folder() + QStringLiteral("/damaged/2-0badf00d.diaphane.json")));
   }
 
+  // At a start that would have opened the demo case, a restore that fails must still end with
+  // the demo case open, not an empty window.
+  void aFailedRecoveryOpensWhatTheStartWouldHave() {
+    QTemporaryDir gone;
+    Case lost;
+    lost.name = "Moved case";
+    lost.volumeSource.path = gone.filePath(QStringLiteral("ct.nii.gz")).toStdString();
+    QVERIFY(QDir().mkpath(CaseAutosave::folder()));
+    CaseFile::write(lost, (CaseAutosave::folder() + QStringLiteral("/3-0badf00d.diaphane.json")).toStdString());
+    MainWindow window;
+    window.show();
+    const DialogAnswerer answerer(QStringLiteral("restoreAutosave"));
+    QSignalSpy loaded(&window, &MainWindow::loadFinished);
+    QVERIFY(window.offerRecovery({demoCase()}));
+    QTRY_COMPARE_WITH_TIMEOUT(loaded.size(), 2, kLoadTimeoutMs);
+    QVERIFY(!loaded.at(0).first().toBool());
+    QVERIFY(loaded.at(1).first().toBool());
+    QVERIFY(window.currentCase() != nullptr);
+    QCOMPARE(window.caseFilePath(), demoCase());
+    QCOMPARE(autosaveEntries(), QStringList{QStringLiteral("damaged")});
+  }
+
   void sourceDataIsNeverModified() {
     QTemporaryDir work;
     const fs::path caseFolder = fs::path(work.path().toStdString()) / "demo";
