@@ -17,6 +17,7 @@ class OffscreenFramebuffer {
 
   [[nodiscard]] GLuint id() const { return framebuffer_; }
   [[nodiscard]] glm::ivec2 size() const { return size_; }
+  [[nodiscard]] GLuint colorTexture() const { return color_; }
   [[nodiscard]] std::vector<std::uint8_t> readRgba8TopDown();
 
  private:

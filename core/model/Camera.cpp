@@ -37,7 +37,7 @@ glm::dvec3 centreOf(const Bounds& scene) {
 
 glm::dmat4 Camera::view() const { return glm::lookAt(position, focalPoint, viewUp); }
 
-glm::dmat4 Camera::projection(double aspect, const Bounds& scene) const {
+glm::dvec2 Camera::clipPlanes(const Bounds& scene) const {
   const double radius = boundingRadius(scene);
   const glm::dvec3 forward = glm::normalize(focalPoint - position);
   const double centreDepth = glm::dot(centreOf(scene) - position, forward);
@@ -45,7 +45,12 @@ glm::dmat4 Camera::projection(double aspect, const Bounds& scene) const {
   // A near plane closer than needed only costs depth precision for the rasterised meshes; the
   // resolve works in linear depth, so 1/1000 of the far plane is plenty.
   const double nearPlane = std::max(centreDepth - radius * 1.05, farPlane * 1e-3);
-  return glm::perspective(glm::radians(viewAngleDegrees), aspect, nearPlane, farPlane);
+  return {nearPlane, farPlane};
+}
+
+glm::dmat4 Camera::projection(double aspect, const Bounds& scene) const {
+  const glm::dvec2 planes = clipPlanes(scene);
+  return glm::perspective(glm::radians(viewAngleDegrees), aspect, planes.x, planes.y);
 }
 
 namespace {

@@ -20,6 +20,8 @@ struct Camera {
   [[nodiscard]] glm::dmat4 view() const;
   // Near and far planes are fitted around `scene` so that depth precision is not wasted.
   [[nodiscard]] glm::dmat4 projection(double aspect, const Bounds& scene) const;
+  // The near and far distances projection() uses.
+  [[nodiscard]] glm::dvec2 clipPlanes(const Bounds& scene) const;
 
   // A camera looking at the centre of `scene` from a patient direction ("anterior",
   // "posterior", "left", "right", "superior", "inferior"), just far enough to frame the scene's

@@ -5,9 +5,9 @@
 #include <QImage>
 #include <QtTest>
 
+#include "DemoCase.h"
 #include "GlRenderHarness.h"
 #include "TestData.h"
-#include "io/CaseLoader.h"
 
 using namespace diaphane;
 
@@ -35,9 +35,7 @@ class DemoCaseRenderGLTest : public QObject {
   void initTestCase() {
     harness_ = std::make_unique<test::GlRenderHarness>();
     if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
-    Diagnostics diagnostics;
-    demo_ = CaseLoader::open({test::repoPath("data/demo/demo.diaphane.json")}, diagnostics);
-    demo_.syncAppearances();
+    demo_ = test::openDemoCase();
     camera_ = *Camera::named("anterior", demo_.sceneBounds(), static_cast<double>(kSize.x) / kSize.y);
     harness_->setCase(demo_);
   }

@@ -1,7 +1,7 @@
 # Helpers shared by all tests: where the shared data is, temporary folders, small phantoms.
 add_library(diaphane_testsupport STATIC TestData.cpp TestData.h Mismatches.h VolumeTestHelpers.cpp
   VolumeTestHelpers.h SyntheticScenes.cpp SyntheticScenes.h BruteForceCrossings.cpp
-  BruteForceCrossings.h ZlibBytes.cpp ZlibBytes.h)
+  BruteForceCrossings.h ZlibBytes.cpp ZlibBytes.h DemoCase.cpp DemoCase.h)
 target_include_directories(diaphane_testsupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(diaphane_testsupport SYSTEM PUBLIC ${DCMTK_INCLUDE_DIRS})
 target_compile_definitions(diaphane_testsupport PUBLIC

@@ -9,6 +9,7 @@
 
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
+#include "StereoCompositor.h"
 #include "OffscreenGlContext.h"
 #include "reference/ReferenceRenderer.h"
 
@@ -48,12 +49,7 @@ GlFrame GlRenderHarness::render(const VisualState& state, const Camera& camera, 
 GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view,
                                 const glm::dmat4& projection, glm::ivec2 size,
                                 const render::RendererSettings& settings) {
-  // Tests render the same inputs again to check determinism: that must run every pass, unless
-  // a test asks for the reuse itself.
-  render::RendererSettings used = settings;
-  used.reuseUnchangedFrames = settings.reuseUnchangedFrames && frameReuse_;
-  used.reuseUnchangedLists = settings.reuseUnchangedLists && listReuse_;
-  renderer_->setSettings(used);
+  applySettings(settings);
   auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
   render::OffscreenFramebuffer target(*gl, size);
   renderer_->render(state, view, projection, target.id(), size);
@@ -62,6 +58,30 @@ GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view
   frame.rgba = target.readRgba8TopDown();
   frame.statistics = renderer_->statistics();
   return frame;
+}
+
+GlFrame GlRenderHarness::renderStereo(const VisualState& state, const EyeView& left, const EyeView& right,
+                                      render::StereoMode mode, glm::ivec2 size,
+                                      const render::RendererSettings& settings) {
+  applySettings(settings);
+  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+  render::OffscreenFramebuffer target(*gl, size);
+  render::StereoCompositor compositor(*gl);
+  compositor.render(*renderer_, state, left, right, mode, target.id(), size);
+  GlFrame frame;
+  frame.size = size;
+  frame.rgba = target.readRgba8TopDown();
+  frame.statistics = compositor.statistics();
+  return frame;
+}
+
+// Tests render the same inputs again to check determinism: that must run every pass, unless a
+// test asks for the reuse itself.
+void GlRenderHarness::applySettings(const render::RendererSettings& settings) {
+  render::RendererSettings used = settings;
+  used.reuseUnchangedFrames = settings.reuseUnchangedFrames && frameReuse_;
+  used.reuseUnchangedLists = settings.reuseUnchangedLists && listReuse_;
+  renderer_->setSettings(used);
 }
 
 double GlRenderHarness::stepMm() const { return renderer_->stepMm(); }

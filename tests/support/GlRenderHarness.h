@@ -10,7 +10,9 @@
 
 #include "FrameStatistics.h"
 #include "RendererSettings.h"
+#include "StereoMode.h"
 #include "model/Camera.h"
+#include "model/StereoRig.h"
 #include "model/Case.h"
 #include "reference/ImageDifference.h"
 #include "reference/ReferenceImage.h"
@@ -48,6 +50,10 @@ class GlRenderHarness {
   [[nodiscard]] GlFrame render(const VisualState& state, const glm::dmat4& view,
                                const glm::dmat4& projection, glm::ivec2 size,
                                const render::RendererSettings& settings = {});
+  // Both eyes through render::StereoCompositor into one target of `size`.
+  [[nodiscard]] GlFrame renderStereo(const VisualState& state, const EyeView& left, const EyeView& right,
+                                     render::StereoMode mode, glm::ivec2 size,
+                                     const render::RendererSettings& settings = {});
   // The reference at the GL renderer's sampling for `settings` (step, jitter, RGBA8 nodes).
   [[nodiscard]] reference::ReferenceImage referenceAtGpuSampling(
       const VisualState& state, const Camera& camera, glm::ivec2 size,
@@ -77,6 +83,8 @@ class GlRenderHarness {
   static glm::dmat4 projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene);
 
  private:
+  void applySettings(const render::RendererSettings& settings);
+
   bool frameReuse_ = false;
   bool listReuse_ = false;
   std::unique_ptr<render::OffscreenGlContext> context_;

@@ -1,0 +1,87 @@
+#include "StereoCompositor.h"
+
+#include <algorithm>
+#include <array>
+
+#include "HybridRenderer.h"
+#include "OffscreenFramebuffer.h"
+#include "ShaderProgram.h"
+
+namespace diaphane::render {
+namespace {
+
+// Both eyes' costs, and the larger of what each held.
+FrameStatistics combined(const FrameStatistics& left, const FrameStatistics& right) {
+  FrameStatistics both = right;
+  both.depthPassMs += left.depthPassMs;
+  both.listPassMs += left.listPassMs;
+  both.resolvePassMs += left.resolvePassMs;
+  both.totalGpuMs += left.totalGpuMs;
+  both.attempts += left.attempts;
+  both.glErrors += left.glErrors;
+  both.fragments = std::max(left.fragments, right.fragments);
+  both.fragmentsNeeded = std::max(left.fragmentsNeeded, right.fragmentsNeeded);
+  both.maxListLength = std::max(left.maxListLength, right.maxListLength);
+  both.pixelsPastLayerLimit = std::max(left.pixelsPastLayerLimit, right.pixelsPastLayerLimit);
+  both.fallbackActive = left.fallbackActive || right.fallbackActive;
+  both.frameSkipped = left.frameSkipped || right.frameSkipped;
+  if (left.omittedSegments.size() > right.omittedSegments.size()) both.omittedSegments = left.omittedSegments;
+  if (!both.gpuMemoryFailure) both.gpuMemoryFailure = left.gpuMemoryFailure;
+  return both;
+}
+
+}  // namespace
+
+StereoCompositor::StereoCompositor(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
+  gl_.glCreateVertexArrays(1, &emptyVertexArray_);
+}
+
+StereoCompositor::~StereoCompositor() { gl_.glDeleteVertexArrays(1, &emptyVertexArray_); }
+
+glm::ivec2 StereoCompositor::eyeSize(StereoMode mode, glm::ivec2 size) {
+  if (mode == StereoMode::SideBySide) return {std::max(1, size.x / 2), std::max(1, size.y)};
+  return glm::max(size, glm::ivec2(1));
+}
+
+void StereoCompositor::render(HybridRenderer& renderer, const VisualState& state, const EyeView& left,
+                              const EyeView& right, StereoMode mode, GLuint framebuffer, glm::ivec2 size) {
+  const glm::ivec2 eye = eyeSize(mode, size);
+  renderEye(renderer, state, left, left_, eye);
+  const FrameStatistics leftStatistics = renderer.statistics();
+  renderEye(renderer, state, right, right_, eye);
+  statistics_ = combined(leftStatistics, renderer.statistics());
+  if (mode == StereoMode::Anaglyph) {
+    combineAnaglyph(framebuffer, size);
+    return;
+  }
+  const std::array<float, 4> background{0.0F, 0.0F, 0.0F, 1.0F};
+  gl_.glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, background.data());
+  gl_.glBlitNamedFramebuffer(left_->id(), framebuffer, 0, 0, eye.x, eye.y, 0, 0, eye.x, eye.y,
+                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.glBlitNamedFramebuffer(right_->id(), framebuffer, 0, 0, eye.x, eye.y, eye.x, 0, 2 * eye.x, eye.y,
+                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void StereoCompositor::renderEye(HybridRenderer& renderer, const VisualState& state, const EyeView& eye,
+                                 std::unique_ptr<OffscreenFramebuffer>& target, glm::ivec2 size) {
+  if (!target || target->size() != size) target = std::make_unique<OffscreenFramebuffer>(gl_, size);
+  renderer.render(state, eye.view, eye.projection, target->id(), size);
+}
+
+void StereoCompositor::combineAnaglyph(GLuint framebuffer, glm::ivec2 size) {
+  if (!anaglyph_) anaglyph_ = std::make_unique<ShaderProgram>(gl_, "fullscreen.vert", "anaglyph.frag");
+  gl_.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  gl_.glViewport(0, 0, size.x, size.y);
+  gl_.glDisable(GL_DEPTH_TEST);
+  gl_.glDisable(GL_BLEND);
+  gl_.glBindTextureUnit(0, left_->colorTexture());
+  gl_.glBindTextureUnit(1, right_->colorTexture());
+  anaglyph_->use();
+  gl_.glBindVertexArray(emptyVertexArray_);
+  gl_.glDrawArrays(GL_TRIANGLES, 0, 3);
+  gl_.glBindVertexArray(0);
+  gl_.glBindTextureUnit(0, 0);
+  gl_.glBindTextureUnit(1, 0);
+}
+
+}  // namespace diaphane::render

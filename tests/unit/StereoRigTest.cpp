@@ -1,0 +1,106 @@
+// StereoRig: the eyes sit one interpupillary distance apart along the camera's right axis, look
+// parallel, meet with zero parallax on the focal plane, show points beyond it with uncrossed and
+// nearer ones with crossed parallax, never with vertical parallax, and are the mono camera at an
+// interpupillary distance of 0.
+#include <QtTest>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "VolumeTestHelpers.h"
+#include "model/StereoRig.h"
+
+using namespace diaphane;
+
+namespace {
+
+Camera obliqueCamera() {
+  Camera camera;
+  camera.position = {120.0, -380.0, 90.0};
+  camera.focalPoint = {10.0, 20.0, -5.0};
+  camera.viewUp = glm::normalize(glm::dvec3(0.1, 0.2, 1.0));
+  camera.viewAngleDegrees = 35.0;
+  return camera;
+}
+
+Bounds scene() { return {{-80.0, -60.0, -70.0}, {90.0, 110.0, 60.0}, false}; }
+
+constexpr double kAspect = 0.8;  // one half of a 1.6:1 side-by-side view
+
+glm::dvec2 ndc(const EyeView& eye, const glm::dvec3& point) {
+  const glm::dvec4 clip = eye.projection * eye.view * glm::dvec4(point, 1.0);
+  return glm::dvec2(clip) / clip.w;
+}
+
+glm::dvec3 forwardOf(const Camera& camera) { return glm::normalize(camera.focalPoint - camera.position); }
+
+}  // namespace
+
+class StereoRigTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void eyesAreOneDistanceApartAlongTheRightAxis() {
+    const Camera camera = obliqueCamera();
+    const EyeView left = StereoRig::eye(camera, Eye::Left, 64.0, kAspect, scene());
+    const EyeView right = StereoRig::eye(camera, Eye::Right, 64.0, kAspect, scene());
+    QVERIFY(std::abs(glm::distance(left.position, right.position) - 64.0) < 1e-9);
+    QVERIFY(glm::length(0.5 * (left.position + right.position) - camera.position) < 1e-9);
+    const glm::dvec3 rightAxis = glm::normalize(glm::cross(forwardOf(camera), camera.viewUp));
+    QVERIFY(glm::length(glm::normalize(right.position - left.position) - rightAxis) < 1e-12);
+    // Parallel: both look along the mono camera's forward axis (-z of the view in world space).
+    for (const EyeView* eye : {&left, &right}) {
+      const glm::dvec3 lookDirection = -glm::dvec3(glm::inverse(eye->view)[2]);
+      QVERIFY(glm::length(lookDirection - forwardOf(camera)) < 1e-12);
+    }
+  }
+
+  void theFocalPlaneHasZeroParallaxAndNoPointHasVertical() {
+    const Camera camera = obliqueCamera();
+    const EyeView left = StereoRig::eye(camera, Eye::Left, 63.0, kAspect, scene());
+    const EyeView right = StereoRig::eye(camera, Eye::Right, 63.0, kAspect, scene());
+    const glm::dvec3 forward = forwardOf(camera);
+    const glm::dvec3 rightAxis = glm::normalize(glm::cross(forward, camera.viewUp));
+    const glm::dvec3 upAxis = glm::cross(rightAxis, forward);
+    const double focal = glm::distance(camera.focalPoint, camera.position);
+    for (const double across : {-40.0, 0.0, 25.0}) {
+      for (const double up : {-30.0, 0.0, 45.0}) {
+        const glm::dvec3 onPlane = camera.focalPoint + across * rightAxis + up * upAxis;
+        QVERIFY(glm::length(ndc(left, onPlane) - ndc(right, onPlane)) < 1e-9);
+        const glm::dvec3 beyond = onPlane + forward * 0.4 * focal;
+        const glm::dvec3 nearer = onPlane - forward * 0.3 * focal;
+        QVERIFY(ndc(right, beyond).x > ndc(left, beyond).x + 1e-3);  // uncrossed
+        QVERIFY(ndc(right, nearer).x < ndc(left, nearer).x - 1e-3);  // crossed
+        for (const glm::dvec3& point : {beyond, nearer}) {
+          QVERIFY(std::abs(ndc(right, point).y - ndc(left, point).y) < 1e-9);
+        }
+      }
+    }
+  }
+
+  // The projected horizontal disparity of a point at depth z is ipd * (1/d - 1/z) in units of
+  // the focal-plane half width, the closed form of parallel cameras with shifted frusta.
+  void disparityFollowsTheClosedForm() {
+    const Camera camera = obliqueCamera();
+    const double ipd = 70.0;
+    const EyeView left = StereoRig::eye(camera, Eye::Left, ipd, kAspect, scene());
+    const EyeView right = StereoRig::eye(camera, Eye::Right, ipd, kAspect, scene());
+    const double focal = glm::distance(camera.focalPoint, camera.position);
+    const double tangent = std::tan(glm::radians(camera.viewAngleDegrees) * 0.5);
+    for (const double depth : {0.6 * focal, focal, 1.3 * focal}) {
+      const glm::dvec3 point = camera.position + forwardOf(camera) * depth;
+      const double disparity = ndc(right, point).x - ndc(left, point).x;
+      const double expected = ipd * (1.0 / focal - 1.0 / depth) / (tangent * kAspect) ;
+      QVERIFY2(std::abs(disparity - expected) < 1e-9, qPrintable(QString::number(disparity - expected)));
+    }
+  }
+
+  void zeroDistanceIsTheMonoCamera() {
+    const Camera camera = obliqueCamera();
+    for (const Eye which : {Eye::Left, Eye::Right}) {
+      const EyeView eye = StereoRig::eye(camera, which, 0.0, kAspect, scene());
+      test::compareMatrix(eye.view, camera.view(), 1e-12);
+      test::compareMatrix(eye.projection, camera.projection(kAspect, scene()), 1e-12);
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(StereoRigTest)
+#include "StereoRigTest.moc"
