@@ -178,6 +178,11 @@ const PlyElement& vertexElement(const PlyHeader& header, const std::string& path
                                    [axis](const PlyProperty& p) { return !p.list && p.name == axis; });
     if (!found) MeshPrecheckFailure::malformed(path, std::string("PLY vertex has no ") + axis);
   }
+  // VTK 9.1 writes through a pointer it never set for a list property of the vertex element
+  // (SEGV in ascii_get_element; found by fuzz_mesh_ply in CI).
+  const bool list = std::any_of(vertex->properties.begin(), vertex->properties.end(),
+                                [](const PlyProperty& p) { return p.list; });
+  if (list) MeshPrecheckFailure::malformed(path, "PLY vertex element has a list property");
   return *vertex;
 }
 
@@ -195,6 +200,25 @@ void requireFaceIndexList(const PlyHeader& header, const std::string& path) {
                                    [&element](const PlyProperty& p) { return isVertexIndexList(element, p); });
     if (!found) MeshPrecheckFailure::malformed(path, "PLY face element has no vertex_indices list");
   }
+}
+
+// VTK 9.1 reads the vertex and face elements only, each from wherever the file is when it gets
+// to it: another element before them would be read as their data (a face naming vertex
+// 50331648 of 1; found by fuzz_mesh_ply), and a second vertex or face element would replace
+// the first. So: one of each, and any other element after both.
+void requireVtkElementLayout(const PlyHeader& header, const std::string& path) {
+  int vertices = 0;
+  int faces = 0;
+  for (const PlyElement& element : header.elements) {
+    if (element.name == "vertex") {
+      ++vertices;
+    } else if (element.name == "face") {
+      ++faces;
+    } else if (vertices == 0 || faces == 0) {
+      MeshPrecheckFailure::malformed(path, "PLY element " + element.name + " comes before the vertex and face elements");
+    }
+  }
+  if (vertices != 1 || faces != 1) MeshPrecheckFailure::malformed(path, "PLY needs exactly one vertex and one face element");
 }
 
 // Reads the body element by element, checking that it is all there and that faces name vertices.
@@ -233,7 +257,11 @@ class PlyBodyWalker {
   // without looking at how many the line has.
   void asciiInstance(const PlyElement& element) {
     if (position_ >= bytes_.size()) MeshPrecheckFailure::malformed(path_, "PLY body ends before its " + element.name + " elements");
-    const std::size_t end = std::min(bytes_.find('\n', position_), bytes_.size());
+    const std::size_t end = bytes_.find('\n', position_);
+    // VTK ends its scan of a word only at a space, which the newline becomes: in a last line
+    // without one it reads on past the string into an earlier line's bytes (double free; found
+    // by fuzz_mesh_ply).
+    if (end == std::string::npos) MeshPrecheckFailure::malformed(path_, "PLY ASCII line does not end with a newline");
     if (end - position_ >= kVtkLineLimit) MeshPrecheckFailure::malformed(path_, "PLY line longer than VTK reads");
     // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word;
     // found by fuzz_mesh_ply).
@@ -331,6 +359,7 @@ void PlyFilePrecheck::check(const std::string& path) {
   const PlyHeader header = parseHeader(bytes, path);
   const PlyElement& vertex = vertexElement(header, path);
   requireFaceIndexList(header, path);
+  requireVtkElementLayout(header, path);
   PlyBodyWalker(bytes, header, vertex.count, path).walk();
 }
 
