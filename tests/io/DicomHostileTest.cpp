@@ -287,6 +287,29 @@ class DicomHostileTest : public QObject {
     QVERIFY2(failure.milliseconds < 1000, qPrintable(QString::number(failure.milliseconds)));
   }
 
+  // File meta information whose transfer syntax lies past the precheck's first read (16 KiB) is
+  // still found: (0002,0001), before it, is made 20 000 bytes long.
+  void longMetaInformationIsStillChecked() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("deflated-long-meta.dcm");
+    DeflatedFile deflated = deflatedImage(path);
+    constexpr std::size_t versionAt = 144;  // (0002,0001) OB, right after the group length
+    QCOMPARE(little32(deflated.meta, versionAt), 0x00010002U);
+    constexpr std::uint32_t extraBytes = 20000;
+    const std::uint32_t versionLength = little32(deflated.meta, versionAt + 8) + extraBytes;
+    const std::uint32_t groupLength = little32(deflated.meta, 140) + extraBytes;
+    for (std::size_t i = 0; i < 4; ++i) {
+      deflated.meta[140 + i] = static_cast<unsigned char>(groupLength >> (8 * i));
+      deflated.meta[versionAt + 8 + i] = static_cast<unsigned char>(versionLength >> (8 * i));
+    }
+    deflated.meta.insert(deflated.meta.begin() + static_cast<std::ptrdiff_t>(versionAt + 12), extraBytes, 0);
+    appendLongElementHeader(deflated.dataset, 0xFFFC, 0xFFFC, "OB", kHugeLength);
+    writeDeflated(path, deflated);
+    const Failure failure = failureOf(path.toStdString());
+    QCOMPARE(failure.code, DiagnosticCode::Truncated);
+    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos, failure.message.c_str());
+  }
+
   // An explicit UN of undefined length is read as a sequence in implicit VR: the huge length
   // inside it is found too.
   void hugeElementInsideImplicitSequenceIsRefused() {

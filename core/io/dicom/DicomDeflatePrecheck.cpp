@@ -17,7 +17,9 @@ namespace {
 
 constexpr std::uint64_t kUndefined = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint32_t kUndefinedLength = 0xFFFFFFFFU;
-// The file meta information is a few hundred bytes; a longer one is not a DICOM file we read.
+// The file meta information is a few hundred bytes: it is looked for in the first 16 KiB, and
+// in the first MiB only when it goes on past them; a longer one is not a DICOM file we read.
+constexpr std::uint64_t kMetaFirstRead = std::uint64_t{16} << 10;
 constexpr std::uint64_t kMetaLimit = std::uint64_t{1} << 20;
 
 std::uint16_t little16(const unsigned char* bytes) {
@@ -46,6 +48,7 @@ bool isVrText(const unsigned char* vr) {
 struct MetaInformation {
   std::string transferSyntaxUid;
   std::uint64_t datasetOffset = 0;
+  bool cutShort = false;  // the bytes ended inside the meta information
 };
 
 // Reads the group 0002 elements (explicit VR little endian) after the preamble. The group
@@ -56,7 +59,11 @@ MetaInformation readMetaInformation(const std::vector<unsigned char>& bytes) {
   std::size_t position = 0;
   if (bytes.size() >= 132 && std::memcmp(bytes.data() + 128, "DICM", 4) == 0) position = 132;
   std::uint64_t groupEnd = kUndefined;
-  while (position + 8 <= bytes.size() && position < groupEnd) {
+  while (position < groupEnd) {
+    if (position + 8 > bytes.size()) {
+      meta.cutShort = true;
+      break;
+    }
     const unsigned char* element = bytes.data() + position;
     if (little16(element) != 0x0002) break;
     const bool explicitVr = isVrText(element + 4);
@@ -64,12 +71,18 @@ MetaInformation readMetaInformation(const std::vector<unsigned char>& bytes) {
     std::size_t header = 8;
     std::uint64_t length = little16(element + 6);
     if (longLength) {
-      if (position + 12 > bytes.size()) break;
+      if (position + 12 > bytes.size()) {
+        meta.cutShort = true;
+        break;
+      }
       header = explicitVr ? 12 : 8;
       length = little32(element + header - 4);
     }
     const std::size_t valueAt = position + header;
-    if (length > bytes.size() - valueAt) break;
+    if (length > bytes.size() - valueAt) {
+      meta.cutShort = true;
+      break;
+    }
     const std::uint16_t tag = little16(element + 2);
     if (tag == 0x0000 && length == 4) groupEnd = valueAt + 4 + little32(bytes.data() + valueAt);
     if (tag == 0x0010) {
@@ -271,7 +284,10 @@ bool DicomDeflatePrecheck::isDeflated(const std::string& transferSyntaxUid) {
 
 void DicomDeflatePrecheck::check(const std::string& path) {
   const std::uint64_t fileSize = FileBytes::size(path);
-  const MetaInformation meta = readMetaInformation(FileBytes::readPrefix(path, kMetaLimit));
+  MetaInformation meta = readMetaInformation(FileBytes::readPrefix(path, kMetaFirstRead));
+  if (meta.cutShort && fileSize > kMetaFirstRead) {
+    meta = readMetaInformation(FileBytes::readPrefix(path, kMetaLimit));
+  }
   if (!isDeflated(meta.transferSyntaxUid)) return;
   if (meta.datasetOffset > fileSize) {
     throw LoadError(DiagnosticCode::Truncated, path, {{"what", "file meta information"}});
