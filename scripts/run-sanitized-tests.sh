@@ -17,5 +17,8 @@ export QT_QPA_PLATFORM=xcb
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizers/ubsan.supp"
+# A failed test runs once more: LeakSanitizer's own tracer once crashed (signal 11 while stopping
+# the threads for the leak check) at the exit of a test that had passed with no report. A real
+# report comes again on the second run and still fails the step (docs/reliability.md).
 xvfb-run -a -s "-screen 0 1920x1080x24" \
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --repeat until-pass:2 "$@"
