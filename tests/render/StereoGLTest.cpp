@@ -46,6 +46,24 @@ class StereoGLTest : public QObject {
   Case demo_;
   Camera camera_;
 
+  // A stereo frame of the demo case in `mode`, and the mono frame of each of its eyes.
+  struct StereoAndEyes {
+    glm::ivec2 eyeSize;
+    test::GlFrame stereo;
+    test::GlFrame left;
+    test::GlFrame right;
+  };
+  StereoAndEyes renderWithEyes(render::StereoMode mode) {
+    StereoAndEyes frames;
+    frames.eyeSize = render::StereoCompositor::eyeSize(mode, kSize);
+    const EyeView left = eye(Eye::Left, frames.eyeSize);
+    const EyeView right = eye(Eye::Right, frames.eyeSize);
+    frames.stereo = harness_->renderStereo(demo_.visualState, left, right, mode, kSize);
+    frames.left = harness_->render(demo_.visualState, left.view, left.projection, frames.eyeSize);
+    frames.right = harness_->render(demo_.visualState, right.view, right.projection, frames.eyeSize);
+    return frames;
+  }
+
   [[nodiscard]] EyeView eye(Eye which, glm::ivec2 eyeSize, double interpupillaryMm = kInterpupillaryMm) const {
     return StereoRig::eye(camera_, which, interpupillaryMm, static_cast<double>(eyeSize.x) / eyeSize.y,
                           demo_.sceneBounds());
@@ -61,15 +79,9 @@ class StereoGLTest : public QObject {
   }
 
   void sideBySideHalvesAreEachEyesMonoFrame() {
-    const glm::ivec2 eyeSize = render::StereoCompositor::eyeSize(render::StereoMode::SideBySide, kSize);
+    const auto [eyeSize, stereo, monoLeft, monoRight] = renderWithEyes(render::StereoMode::SideBySide);
     QCOMPARE(eyeSize, glm::ivec2(80, 90));
-    const EyeView left = eye(Eye::Left, eyeSize);
-    const EyeView right = eye(Eye::Right, eyeSize);
-    const test::GlFrame stereo =
-        harness_->renderStereo(demo_.visualState, left, right, render::StereoMode::SideBySide, kSize);
     QCOMPARE(stereo.statistics.glErrors, 0U);
-    const test::GlFrame monoLeft = harness_->render(demo_.visualState, left.view, left.projection, eyeSize);
-    const test::GlFrame monoRight = harness_->render(demo_.visualState, right.view, right.projection, eyeSize);
     QVERIFY(columns(stereo, 0, eyeSize.x) == monoLeft.rgba);
     QVERIFY(columns(stereo, eyeSize.x, eyeSize.x) == monoRight.rgba);
     const std::vector<std::uint8_t> lastColumn = columns(stereo, 2 * eyeSize.x, 1);
@@ -82,15 +94,9 @@ class StereoGLTest : public QObject {
   }
 
   void anaglyphChannelsAreEachEyesMonoFrame() {
-    const glm::ivec2 eyeSize = render::StereoCompositor::eyeSize(render::StereoMode::Anaglyph, kSize);
+    const auto [eyeSize, stereo, monoLeft, monoRight] = renderWithEyes(render::StereoMode::Anaglyph);
     QCOMPARE(eyeSize, kSize);
-    const EyeView left = eye(Eye::Left, eyeSize);
-    const EyeView right = eye(Eye::Right, eyeSize);
-    const test::GlFrame stereo =
-        harness_->renderStereo(demo_.visualState, left, right, render::StereoMode::Anaglyph, kSize);
     QCOMPARE(stereo.statistics.glErrors, 0U);
-    const test::GlFrame monoLeft = harness_->render(demo_.visualState, left.view, left.projection, eyeSize);
-    const test::GlFrame monoRight = harness_->render(demo_.visualState, right.view, right.projection, eyeSize);
     std::size_t mismatches = 0;
     for (std::size_t i = 0; i < stereo.rgba.size(); i += 4) {
       if (stereo.rgba[i] != monoLeft.rgba[i] || stereo.rgba[i + 1] != monoRight.rgba[i + 1] ||
