@@ -1,5 +1,8 @@
 #include "io/dicom/DicomDeflatePrecheck.h"
 
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dcxfer.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -278,8 +281,10 @@ class DeflatedDatasetWalker {
 
 }  // namespace
 
+// DCMTK's own table says which transfer syntaxes it reads through zlib.
 bool DicomDeflatePrecheck::isDeflated(const std::string& transferSyntaxUid) {
-  return transferSyntaxUid == "1.2.840.10008.1.2.1.99" || transferSyntaxUid == "1.2.840.10008.1.2.4.95";
+  return !transferSyntaxUid.empty() &&
+         DcmXfer(transferSyntaxUid.c_str()).getStreamCompression() == ESC_zlib;
 }
 
 void DicomDeflatePrecheck::check(const std::string& path) {

@@ -14,7 +14,8 @@ namespace diaphane {
 class DicomDeflatePrecheck {
  public:
   static void check(const std::string& path);
-  // True for Deflated Explicit VR Little Endian and JPIP Referenced Deflate.
+  // True for the transfer syntaxes DCMTK inflates (Deflated Explicit VR Little Endian, JPIP
+  // Referenced Deflate).
   static bool isDeflated(const std::string& transferSyntaxUid);
 };
 
