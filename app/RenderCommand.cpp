@@ -179,7 +179,12 @@ int renderCase(const RenderRequest& request) {
                  statistics.omittedSegments.size());
   }
   reportGpuLimits(renderer);
-  return statistics.glErrors == 0 ? 0 : 1;
+  if (statistics.glErrors != 0) {
+    // The image is written all the same, so that a failing frame can be looked at.
+    std::fprintf(stderr, "diaphane render: the frame raised %u GL error(s)\n", statistics.glErrors);
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace

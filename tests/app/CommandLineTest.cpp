@@ -43,14 +43,14 @@ class CommandLineTest : public QObject {
  private slots:
   void printsTheVersion() {
     const Run run = runDiaphane({QStringLiteral("--version")});
-    QCOMPARE(run.exitCode, 0);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     QVERIFY(run.out.startsWith(QStringLiteral("diaphane ")));
   }
 
   void describesTheDemoCaseAsJson() {
     const Run run = runDiaphane({QStringLiteral("info"), QStringLiteral("--json"), demoCase()});
     QCOMPARE(run.status, QProcess::NormalExit);
-    QCOMPARE(run.exitCode, 0);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     const QJsonArray all = QJsonDocument::fromJson(run.out.toUtf8()).array();
     QCOMPARE(all.size(), 1);
     const QJsonObject result = all.first().toObject();
@@ -67,7 +67,7 @@ class CommandLineTest : public QObject {
 
   void describesTheDemoCaseAsText() {
     const Run run = runDiaphane({QStringLiteral("info"), demoCase()});
-    QCOMPARE(run.exitCode, 0);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     QVERIFY(run.out.contains(QStringLiteral("index->patient")));
     QVERIFY(run.out.contains(QStringLiteral("Liver"), Qt::CaseInsensitive));
   }
@@ -108,8 +108,11 @@ class CommandLineTest : public QObject {
                                    QStringLiteral("--size"), QStringLiteral("64x36"), QStringLiteral("--mode"),
                                    QStringLiteral("hybrid"), QStringLiteral("--camera"), cameraArgument,
                                    QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--stats"), stats});
-      if (run.err.contains(QStringLiteral("OpenGL"))) QSKIP(qPrintable(run.err));
-      QCOMPARE(run.exitCode, 0);
+      // Only a missing GL 4.5 context skips (render/OffscreenGlContext words it so); any other
+      // failure, GL errors in the frame among them, fails with the command's message.
+      if (run.err.contains(QStringLiteral("OpenGL context")) || run.err.contains(QStringLiteral("OpenGL 4.5")))
+        QSKIP(qPrintable(run.err));
+      QVERIFY2(run.exitCode == 0, qPrintable(run.err));
       const QImage rendered(image);
       QCOMPARE(rendered.size(), QSize(64, 36));
       QFile statsFile(stats);

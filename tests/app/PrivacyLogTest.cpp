@@ -79,7 +79,7 @@ class PrivacyLogTest : public QObject {
 
   static void verifyNoneIn(const std::vector<Run>& runs, const std::vector<std::string>& values) {
     for (const Run& run : runs) {
-      QCOMPARE(run.exitCode, 0);
+      QVERIFY2(run.exitCode == 0, qPrintable(run.output));
       for (const std::string& value : values) {
         QVERIFY2(!run.output.contains(QString::fromStdString(value)),
                  "the output holds an identifying value of the input (not printed here)");
@@ -126,7 +126,7 @@ class PrivacyLogTest : public QObject {
     // What must not appear is anything the loader would have taken from a DICOM header.
     const std::vector<Run> runs = runEverything(demoCase());
     for (const Run& run : runs) {
-      QCOMPARE(run.exitCode, 0);
+      QVERIFY2(run.exitCode == 0, qPrintable(run.output));
       for (const QString& field : {QStringLiteral("PatientName"), QStringLiteral("PatientID"), QStringLiteral("BirthDate"),
                                    QStringLiteral("Patient ID"), QStringLiteral("1.2.840.")}) {
         QVERIFY2(!run.output.contains(field, Qt::CaseInsensitive), qPrintable(field));
