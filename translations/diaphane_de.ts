@@ -499,331 +499,351 @@ Die Datei wurde nach %2 verschoben.</translation>
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <location filename="../ui/MainWindow.cpp" line="124"/>
         <source>Case</source>
         <translation>Fall</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="84"/>
+        <location filename="../ui/MainWindow.cpp" line="85"/>
         <source>No case open</source>
         <translation>Kein Fall geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
+        <location filename="../ui/MainWindow.cpp" line="140"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
+        <location filename="../ui/MainWindow.cpp" line="135"/>
         <source>Opened</source>
         <translation>Geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="365"/>
-        <location filename="../ui/MainWindow.cpp" line="480"/>
+        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="365"/>
+        <location filename="../ui/MainWindow.cpp" line="399"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Der Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="180"/>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="173"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Open files...</source>
         <translation>Dateien ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>&amp;DICOM-Ordner öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="180"/>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
         <source>Save case &amp;as...</source>
         <translation>Fall speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <location filename="../ui/MainWindow.cpp" line="168"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="70"/>
+        <location filename="../ui/MainWindow.cpp" line="71"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="122"/>
+        <location filename="../ui/MainWindow.cpp" line="127"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="126"/>
+        <location filename="../ui/MainWindow.cpp" line="131"/>
         <source>Render</source>
         <translation>Darstellung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="161"/>
+        <location filename="../ui/MainWindow.cpp" line="169"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="179"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>&amp;Save case</source>
         <translation>Fall &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>&amp;Export image...</source>
         <translation>Bild &amp;exportieren...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>3D only</source>
         <translation>Nur 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>3D with three slices</source>
         <translation>3D mit drei Schichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="200"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>Standard &amp;views</source>
         <translation>Standard&amp;ansichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
-        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="209"/>
+        <location filename="../ui/MainWindow.cpp" line="219"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="202"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="205"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="206"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="210"/>
+        <location filename="../ui/MainWindow.cpp" line="218"/>
         <source>&amp;Reset 3D view</source>
         <translation>3D-Ansicht &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="213"/>
+        <location filename="../ui/MainWindow.cpp" line="223"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/MainWindow.cpp" line="242"/>
+        <source>&amp;Stereo</source>
+        <translation>S&amp;tereo</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <source>&amp;Off</source>
+        <translation>&amp;Aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <source>&amp;Side by side</source>
+        <translation>&amp;Nebeneinander</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <source>&amp;Anaglyph (red-cyan)</source>
+        <translation>&amp;Anaglyphe (Rot-Cyan)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="232"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Über Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="335"/>
         <source>View %1</source>
         <translation>Ansicht %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="302"/>
+        <location filename="../ui/MainWindow.cpp" line="336"/>
         <source>Bookmark view</source>
         <translation>Ansicht merken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
         <source>Go to %1</source>
         <translation>Zu %1 wechseln</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="350"/>
         <source>Show %1</source>
         <translation>%1 einblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="350"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="328"/>
+        <location filename="../ui/MainWindow.cpp" line="362"/>
         <source>No segment under the cursor</source>
         <translation>Kein Segment unter dem Mauszeiger</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="334"/>
+        <location filename="../ui/MainWindow.cpp" line="368"/>
         <source>Picked %1</source>
         <translation>%1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="424"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="425"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="397"/>
+        <location filename="../ui/MainWindow.cpp" line="431"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="411"/>
+        <location filename="../ui/MainWindow.cpp" line="445"/>
         <source>Save case</source>
         <translation>Fall speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="412"/>
+        <location filename="../ui/MainWindow.cpp" line="446"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Diaphane-Fall (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="430"/>
+        <location filename="../ui/MainWindow.cpp" line="464"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="625"/>
+        <location filename="../ui/MainWindow.cpp" line="664"/>
         <source>Recovered changes</source>
         <translation>Wiederhergestellte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="632"/>
+        <location filename="../ui/MainWindow.cpp" line="671"/>
         <source>Recovered the unsaved changes</source>
         <translation>Die nicht gespeicherten Änderungen wurden wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="405"/>
-        <location filename="../ui/MainWindow.cpp" line="415"/>
+        <location filename="../ui/MainWindow.cpp" line="439"/>
+        <location filename="../ui/MainWindow.cpp" line="449"/>
         <source>Cannot save the case</source>
         <translation>Der Fall kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="440"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>Export image</source>
         <translation>Bild exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="440"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="442"/>
+        <location filename="../ui/MainWindow.cpp" line="476"/>
         <source>Cannot export the image</source>
         <translation>Das Bild kann nicht exportiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="465"/>
+        <location filename="../ui/MainWindow.cpp" line="499"/>
         <source>The 3D view cannot render: %1</source>
         <translation>Die 3D-Ansicht kann nicht dargestellt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="469"/>
+        <location filename="../ui/MainWindow.cpp" line="503"/>
         <source>Cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="472"/>
+        <location filename="../ui/MainWindow.cpp" line="506"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="480"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Der geöffnete Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="491"/>
+        <location filename="../ui/MainWindow.cpp" line="525"/>
         <source>Loading %1...</source>
         <translation>%1 wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="492"/>
+        <location filename="../ui/MainWindow.cpp" line="526"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="498"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>Loading...</source>
         <translation>Wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="513"/>
+        <location filename="../ui/MainWindow.cpp" line="547"/>
         <source>Case loaded</source>
         <translation>Fall geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="548"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Fall mit %n Warnung geladen</numerusform>
@@ -831,22 +851,22 @@ Die Datei wurde nach %2 verschoben.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="523"/>
+        <location filename="../ui/MainWindow.cpp" line="557"/>
         <source>Loading cancelled</source>
         <translation>Laden abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="524"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>Loading failed</source>
         <translation>Laden fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="528"/>
+        <location filename="../ui/MainWindow.cpp" line="562"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -867,153 +887,189 @@ Die Datei wurde nach %2 verschoben.</translation>
 <context>
     <name>diaphane::ui::RenderPanel</name>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
         <source>Black</source>
         <translation>Schwarz</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
         <source>Dark grey</source>
         <translation>Dunkelgrau</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <location filename="../ui/RenderPanel.cpp" line="36"/>
         <source>Light grey</source>
         <translation>Hellgrau</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="36"/>
+        <location filename="../ui/RenderPanel.cpp" line="37"/>
         <source>White</source>
         <translation>Weiß</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="44"/>
+        <location filename="../ui/RenderPanel.cpp" line="46"/>
+        <source>Off</source>
+        <translation>Aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="47"/>
+        <source>Side by side</source>
+        <translation>Nebeneinander</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Anaglyph (red-cyan)</source>
+        <translation>Anaglyphe (Rot-Cyan)</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="60"/>
         <source>Gradient shading of the volume</source>
         <translation>Gradientenschattierung des Volumens</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="49"/>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
         <source>Shading on</source>
         <translation>Schattierung ein</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="49"/>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
         <source>Shading off</source>
         <translation>Schattierung aus</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <location filename="../ui/RenderPanel.cpp" line="70"/>
         <source>Mode</source>
         <translation>Modus</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <location filename="../ui/RenderPanel.cpp" line="71"/>
         <source>Quality</source>
         <translation>Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="55"/>
+        <location filename="../ui/RenderPanel.cpp" line="72"/>
         <source>Ray step</source>
         <translation>Abtastschritt</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="57"/>
-        <location filename="../ui/RenderPanel.cpp" line="146"/>
+        <location filename="../ui/RenderPanel.cpp" line="74"/>
+        <location filename="../ui/RenderPanel.cpp" line="165"/>
         <source>Background</source>
         <translation>Hintergrund</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="75"/>
+        <source>Stereo</source>
+        <translation>Stereo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="76"/>
+        <source>Eye distance</source>
+        <translation>Augenabstand</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Meshes</source>
         <translation>Netze</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Hybrid</source>
         <translation>Hybrid</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Maximum intensity</source>
         <translation>Maximale Intensität</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Depth complexity</source>
         <translation>Tiefenkomplexität</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="70"/>
+        <location filename="../ui/RenderPanel.cpp" line="89"/>
         <source>Render mode</source>
         <translation>Darstellungsmodus</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Fast</source>
         <translation>Schnell</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Standard</source>
         <translation>Standard</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Fine</source>
         <translation>Fein</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Custom</source>
         <translation>Benutzerdefiniert</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="84"/>
+        <location filename="../ui/RenderPanel.cpp" line="103"/>
+        <location filename="../ui/RenderPanel.cpp" line="183"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="127"/>
+        <location filename="../ui/RenderPanel.cpp" line="146"/>
         <source>Other colour...</source>
         <translation>Andere Farbe...</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="138"/>
+        <location filename="../ui/RenderPanel.cpp" line="157"/>
         <source>Background colour</source>
         <translation>Hintergrundfarbe</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="155"/>
+        <location filename="../ui/RenderPanel.cpp" line="173"/>
+        <source>Shows the 3D view as a stereo pair: side by side for a 3D screen or a viewer, as an anaglyph for red-cyan glasses</source>
+        <translation>Zeigt die 3D-Ansicht als Stereopaar: nebeneinander für einen 3D-Bildschirm oder Betrachter, als Anaglyphe für Rot-Cyan-Brillen</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="178"/>
+        <source>The distance between the two eyes&apos; cameras (interpupillary distance); objects at the focal point appear on the screen</source>
+        <translation>Der Abstand der Kameras beider Augen (Pupillenabstand); Objekte im Brennpunkt erscheinen in der Bildschirmebene</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="223"/>
         <source>Saved views: double-click to go there, edit a name to rename it</source>
         <translation>Gespeicherte Ansichten: Doppelklick wechselt zur Ansicht, Namen bearbeiten benennt sie um</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="159"/>
+        <location filename="../ui/RenderPanel.cpp" line="227"/>
         <source>Bookmark view</source>
         <translation>Ansicht merken</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="162"/>
+        <location filename="../ui/RenderPanel.cpp" line="230"/>
         <source>Go</source>
         <translation>Aufrufen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="167"/>
+        <location filename="../ui/RenderPanel.cpp" line="235"/>
         <source>Delete</source>
         <translation>Löschen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="189"/>
+        <location filename="../ui/RenderPanel.cpp" line="257"/>
         <source>Rename bookmark</source>
         <translation>Lesezeichen umbenennen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="196"/>
+        <location filename="../ui/RenderPanel.cpp" line="264"/>
         <source>Delete bookmark</source>
         <translation>Lesezeichen löschen</translation>
     </message>
@@ -1021,62 +1077,62 @@ Die Datei wurde nach %2 verschoben.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="121"/>
+        <location filename="../ui/RenderView.cpp" line="136"/>
         <source>View from %1</source>
         <translation>Standardansicht: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="151"/>
+        <location filename="../ui/RenderView.cpp" line="166"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="176"/>
+        <location filename="../ui/RenderView.cpp" line="191"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Das Volumen kann nicht angezeigt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="217"/>
+        <location filename="../ui/RenderView.cpp" line="231"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>Der Grafiktreiber hat die GPU zurückgesetzt; die 3D-Ansicht wurde neu aufgebaut.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="219"/>
+        <location filename="../ui/RenderView.cpp" line="233"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>Das Volumen (%1 × %2 × %3) ist größer, als die GPU aufnehmen kann; es wird auf %4 × %5 × %6 umgetastet angezeigt.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="227"/>
+        <location filename="../ui/RenderView.cpp" line="241"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>Der GPU-Speicher reichte nicht für die Volumentextur (%1 MiB): das Volumen wird nicht angezeigt.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="230"/>
+        <location filename="../ui/RenderView.cpp" line="244"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>Der GPU-Speicher reichte nicht für die Fragmentlisten (%1 MiB): es passen weniger transparente Schichten hinein.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="233"/>
+        <location filename="../ui/RenderView.cpp" line="247"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>Der GPU-Speicher reichte nicht für die Bildpuffer (%1 MiB): die 3D-Ansicht kann in dieser Größe nicht gezeichnet werden.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="377"/>
+        <location filename="../ui/RenderView.cpp" line="436"/>
         <source>Rotate view</source>
         <translation>Ansicht drehen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="377"/>
+        <location filename="../ui/RenderView.cpp" line="436"/>
         <source>Pan view</source>
         <translation>Ansicht verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="395"/>
+        <location filename="../ui/RenderView.cpp" line="454"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="411"/>
+        <location filename="../ui/RenderView.cpp" line="470"/>
         <source>Zoom view</source>
         <translation>Ansicht zoomen</translation>
     </message>

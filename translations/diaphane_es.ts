@@ -499,331 +499,351 @@ El archivo se movió a %2.</translation>
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <location filename="../ui/MainWindow.cpp" line="124"/>
         <source>Case</source>
         <translation>Caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="84"/>
+        <location filename="../ui/MainWindow.cpp" line="85"/>
         <source>No case open</source>
         <translation>Ningún caso abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
+        <location filename="../ui/MainWindow.cpp" line="140"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
+        <location filename="../ui/MainWindow.cpp" line="135"/>
         <source>Opened</source>
         <translation>Abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="365"/>
-        <location filename="../ui/MainWindow.cpp" line="480"/>
+        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="365"/>
+        <location filename="../ui/MainWindow.cpp" line="399"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="180"/>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="173"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Abrir archivos...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Abrir carpeta &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="180"/>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
         <source>Save case &amp;as...</source>
         <translation>Guardar caso &amp;como...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <location filename="../ui/MainWindow.cpp" line="168"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="70"/>
+        <location filename="../ui/MainWindow.cpp" line="71"/>
         <source>Autosave failed: %1</source>
         <translation>Error del guardado automático: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="122"/>
+        <location filename="../ui/MainWindow.cpp" line="127"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="126"/>
+        <location filename="../ui/MainWindow.cpp" line="131"/>
         <source>Render</source>
         <translation>Renderizado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="161"/>
+        <location filename="../ui/MainWindow.cpp" line="169"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>Open &amp;recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="179"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>&amp;Save case</source>
         <translation>&amp;Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>&amp;Export image...</source>
         <translation>&amp;Exportar imagen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>3D only</source>
         <translation>Solo 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>3D with three slices</source>
         <translation>3D con tres cortes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="200"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vistas estándar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
-        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="209"/>
+        <location filename="../ui/MainWindow.cpp" line="219"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="202"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Left</source>
         <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Right</source>
         <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="205"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="206"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="210"/>
+        <location filename="../ui/MainWindow.cpp" line="218"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Restablecer vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="213"/>
+        <location filename="../ui/MainWindow.cpp" line="223"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/MainWindow.cpp" line="242"/>
+        <source>&amp;Stereo</source>
+        <translation>&amp;Estéreo</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <source>&amp;Off</source>
+        <translation>&amp;Desactivado</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <source>&amp;Side by side</source>
+        <translation>&amp;Lado a lado</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <source>&amp;Anaglyph (red-cyan)</source>
+        <translation>&amp;Anaglifo (rojo-cian)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="232"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Acerca de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="335"/>
         <source>View %1</source>
         <translation>Vista %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="302"/>
+        <location filename="../ui/MainWindow.cpp" line="336"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
         <source>Go to %1</source>
         <translation>Ir a %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="350"/>
         <source>Show %1</source>
         <translation>Mostrar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="350"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="328"/>
+        <location filename="../ui/MainWindow.cpp" line="362"/>
         <source>No segment under the cursor</source>
         <translation>Ningún segmento bajo el cursor</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="334"/>
+        <location filename="../ui/MainWindow.cpp" line="368"/>
         <source>Picked %1</source>
         <translation>Seleccionado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="424"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Abrir caso, volumen, mallas o segmentación</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="425"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="397"/>
+        <location filename="../ui/MainWindow.cpp" line="431"/>
         <source>Open DICOM folder</source>
         <translation>Abrir carpeta DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="411"/>
+        <location filename="../ui/MainWindow.cpp" line="445"/>
         <source>Save case</source>
         <translation>Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="412"/>
+        <location filename="../ui/MainWindow.cpp" line="446"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Caso de Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="430"/>
+        <location filename="../ui/MainWindow.cpp" line="464"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="625"/>
+        <location filename="../ui/MainWindow.cpp" line="664"/>
         <source>Recovered changes</source>
         <translation>Cambios recuperados</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="632"/>
+        <location filename="../ui/MainWindow.cpp" line="671"/>
         <source>Recovered the unsaved changes</source>
         <translation>Se han recuperado los cambios no guardados</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="405"/>
-        <location filename="../ui/MainWindow.cpp" line="415"/>
+        <location filename="../ui/MainWindow.cpp" line="439"/>
+        <location filename="../ui/MainWindow.cpp" line="449"/>
         <source>Cannot save the case</source>
         <translation>No se puede guardar el caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="440"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>Export image</source>
         <translation>Exportar imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="440"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>PNG image (*.png)</source>
         <translation>Imagen PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="442"/>
+        <location filename="../ui/MainWindow.cpp" line="476"/>
         <source>Cannot export the image</source>
         <translation>No se puede exportar la imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="465"/>
+        <location filename="../ui/MainWindow.cpp" line="499"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vista 3D no puede renderizar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="469"/>
+        <location filename="../ui/MainWindow.cpp" line="503"/>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="472"/>
+        <location filename="../ui/MainWindow.cpp" line="506"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="480"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>El caso abierto tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="491"/>
+        <location filename="../ui/MainWindow.cpp" line="525"/>
         <source>Loading %1...</source>
         <translation>Cargando %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="492"/>
+        <location filename="../ui/MainWindow.cpp" line="526"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="498"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>Loading...</source>
         <translation>Cargando...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="513"/>
+        <location filename="../ui/MainWindow.cpp" line="547"/>
         <source>Case loaded</source>
         <translation>Caso cargado</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="548"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Caso cargado con %n advertencia</numerusform>
@@ -831,22 +851,22 @@ El archivo se movió a %2.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="523"/>
+        <location filename="../ui/MainWindow.cpp" line="557"/>
         <source>Loading cancelled</source>
         <translation>Carga cancelada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="524"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>Loading failed</source>
         <translation>La carga ha fallado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="528"/>
+        <location filename="../ui/MainWindow.cpp" line="562"/>
         <source>Cannot open</source>
         <translation>No se puede abrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -867,153 +887,189 @@ El archivo se movió a %2.</translation>
 <context>
     <name>diaphane::ui::RenderPanel</name>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
         <source>Black</source>
         <translation>Negro</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
         <source>Dark grey</source>
         <translation>Gris oscuro</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <location filename="../ui/RenderPanel.cpp" line="36"/>
         <source>Light grey</source>
         <translation>Gris claro</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="36"/>
+        <location filename="../ui/RenderPanel.cpp" line="37"/>
         <source>White</source>
         <translation>Blanco</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="44"/>
+        <location filename="../ui/RenderPanel.cpp" line="46"/>
+        <source>Off</source>
+        <translation>Desactivado</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="47"/>
+        <source>Side by side</source>
+        <translation>Lado a lado</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Anaglyph (red-cyan)</source>
+        <translation>Anaglifo (rojo-cian)</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="60"/>
         <source>Gradient shading of the volume</source>
         <translation>Sombreado por gradiente del volumen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="49"/>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
         <source>Shading on</source>
         <translation>Sombreado activado</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="49"/>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
         <source>Shading off</source>
         <translation>Sombreado desactivado</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <location filename="../ui/RenderPanel.cpp" line="70"/>
         <source>Mode</source>
         <translation>Modo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <location filename="../ui/RenderPanel.cpp" line="71"/>
         <source>Quality</source>
         <translation>Calidad</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="55"/>
+        <location filename="../ui/RenderPanel.cpp" line="72"/>
         <source>Ray step</source>
         <translation>Paso del rayo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="57"/>
-        <location filename="../ui/RenderPanel.cpp" line="146"/>
+        <location filename="../ui/RenderPanel.cpp" line="74"/>
+        <location filename="../ui/RenderPanel.cpp" line="165"/>
         <source>Background</source>
         <translation>Fondo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="75"/>
+        <source>Stereo</source>
+        <translation>Estéreo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="76"/>
+        <source>Eye distance</source>
+        <translation>Distancia entre ojos</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Meshes</source>
         <translation>Mallas</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Hybrid</source>
         <translation>Híbrido</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Maximum intensity</source>
         <translation>Intensidad máxima</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Depth complexity</source>
         <translation>Complejidad de profundidad</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="70"/>
+        <location filename="../ui/RenderPanel.cpp" line="89"/>
         <source>Render mode</source>
         <translation>Modo de renderizado</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Fast</source>
         <translation>Rápida</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Standard</source>
         <translation>Estándar</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Fine</source>
         <translation>Fina</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Custom</source>
         <translation>Personalizada</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="84"/>
+        <location filename="../ui/RenderPanel.cpp" line="103"/>
+        <location filename="../ui/RenderPanel.cpp" line="183"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="127"/>
+        <location filename="../ui/RenderPanel.cpp" line="146"/>
         <source>Other colour...</source>
         <translation>Otro color...</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="138"/>
+        <location filename="../ui/RenderPanel.cpp" line="157"/>
         <source>Background colour</source>
         <translation>Color de fondo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="155"/>
+        <location filename="../ui/RenderPanel.cpp" line="173"/>
+        <source>Shows the 3D view as a stereo pair: side by side for a 3D screen or a viewer, as an anaglyph for red-cyan glasses</source>
+        <translation>Muestra la vista 3D como par estéreo: lado a lado para una pantalla 3D o un visor, como anaglifo para gafas rojo-cian</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="178"/>
+        <source>The distance between the two eyes&apos; cameras (interpupillary distance); objects at the focal point appear on the screen</source>
+        <translation>La distancia entre las cámaras de los dos ojos (distancia interpupilar); los objetos en el punto focal aparecen en el plano de la pantalla</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="223"/>
         <source>Saved views: double-click to go there, edit a name to rename it</source>
         <translation>Vistas guardadas: doble clic para ir a una, edite un nombre para cambiarlo</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="159"/>
+        <location filename="../ui/RenderPanel.cpp" line="227"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="162"/>
+        <location filename="../ui/RenderPanel.cpp" line="230"/>
         <source>Go</source>
         <translation>Ir</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="167"/>
+        <location filename="../ui/RenderPanel.cpp" line="235"/>
         <source>Delete</source>
         <translation>Eliminar</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="189"/>
+        <location filename="../ui/RenderPanel.cpp" line="257"/>
         <source>Rename bookmark</source>
         <translation>Cambiar nombre del marcador</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="196"/>
+        <location filename="../ui/RenderPanel.cpp" line="264"/>
         <source>Delete bookmark</source>
         <translation>Eliminar marcador</translation>
     </message>
@@ -1021,62 +1077,62 @@ El archivo se movió a %2.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="121"/>
+        <location filename="../ui/RenderView.cpp" line="136"/>
         <source>View from %1</source>
         <translation>Vista estándar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="151"/>
+        <location filename="../ui/RenderView.cpp" line="166"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vista 3D necesita OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="176"/>
+        <location filename="../ui/RenderView.cpp" line="191"/>
         <source>The volume cannot be shown: %1</source>
         <translation>No se puede mostrar el volumen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="217"/>
+        <location filename="../ui/RenderView.cpp" line="231"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>El controlador gráfico reinició la GPU; la vista 3D se ha reconstruido.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="219"/>
+        <location filename="../ui/RenderView.cpp" line="233"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>El volumen (%1 × %2 × %3) es mayor de lo que la GPU puede contener; se muestra remuestreado a %4 × %5 × %6.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="227"/>
+        <location filename="../ui/RenderView.cpp" line="241"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>La GPU se quedó sin memoria para la textura del volumen (%1 MiB): el volumen no se muestra.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="230"/>
+        <location filename="../ui/RenderView.cpp" line="244"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>La GPU se quedó sin memoria para las listas de fragmentos (%1 MiB): caben menos capas transparentes.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="233"/>
+        <location filename="../ui/RenderView.cpp" line="247"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>La GPU se quedó sin memoria para los búferes de imagen (%1 MiB): la vista 3D no se puede dibujar a este tamaño.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="377"/>
+        <location filename="../ui/RenderView.cpp" line="436"/>
         <source>Rotate view</source>
         <translation>Girar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="377"/>
+        <location filename="../ui/RenderView.cpp" line="436"/>
         <source>Pan view</source>
         <translation>Desplazar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="395"/>
+        <location filename="../ui/RenderView.cpp" line="454"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="411"/>
+        <location filename="../ui/RenderView.cpp" line="470"/>
         <source>Zoom view</source>
         <translation>Hacer zoom en la vista</translation>
     </message>

@@ -499,331 +499,351 @@ Le fichier a été déplacé vers %2.</translation>
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="119"/>
+        <location filename="../ui/MainWindow.cpp" line="124"/>
         <source>Case</source>
         <translation>Cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="84"/>
+        <location filename="../ui/MainWindow.cpp" line="85"/>
         <source>No case open</source>
         <translation>Aucun cas ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
+        <location filename="../ui/MainWindow.cpp" line="140"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
+        <location filename="../ui/MainWindow.cpp" line="135"/>
         <source>Opened</source>
         <translation>Ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="365"/>
-        <location filename="../ui/MainWindow.cpp" line="480"/>
+        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="365"/>
+        <location filename="../ui/MainWindow.cpp" line="399"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="180"/>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="173"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Ouvrir des fichiers...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Ouvrir un dossier &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="180"/>
+        <location filename="../ui/MainWindow.cpp" line="188"/>
         <source>Save case &amp;as...</source>
         <translation>Enregistrer le cas &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="160"/>
+        <location filename="../ui/MainWindow.cpp" line="168"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="70"/>
+        <location filename="../ui/MainWindow.cpp" line="71"/>
         <source>Autosave failed: %1</source>
         <translation>Échec de l&apos;enregistrement automatique : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="122"/>
+        <location filename="../ui/MainWindow.cpp" line="127"/>
         <source>Volume</source>
         <translation>Volume</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="126"/>
+        <location filename="../ui/MainWindow.cpp" line="131"/>
         <source>Render</source>
         <translation>Rendu</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="161"/>
+        <location filename="../ui/MainWindow.cpp" line="169"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="164"/>
+        <location filename="../ui/MainWindow.cpp" line="172"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>Open &amp;recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="179"/>
+        <location filename="../ui/MainWindow.cpp" line="187"/>
         <source>&amp;Save case</source>
         <translation>&amp;Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>&amp;Export image...</source>
         <translation>E&amp;xporter l&apos;image...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>3D only</source>
         <translation>3D uniquement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="190"/>
+        <location filename="../ui/MainWindow.cpp" line="198"/>
         <source>3D with three slices</source>
         <translation>3D avec trois coupes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="200"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vues standard</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
-        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="209"/>
+        <location filename="../ui/MainWindow.cpp" line="219"/>
         <source>Anterior</source>
         <translation>Antérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="202"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>Posterior</source>
         <translation>Postérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Left</source>
         <translation>Gauche</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Right</source>
         <translation>Droite</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="205"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>Superior</source>
         <translation>Supérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="206"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Inferior</source>
         <translation>Inférieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="210"/>
+        <location filename="../ui/MainWindow.cpp" line="218"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Réinitialiser la vue 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="213"/>
+        <location filename="../ui/MainWindow.cpp" line="223"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>System language</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/MainWindow.cpp" line="242"/>
+        <source>&amp;Stereo</source>
+        <translation>&amp;Stéréo</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <source>&amp;Off</source>
+        <translation>&amp;Désactivée</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <source>&amp;Side by side</source>
+        <translation>&amp;Côte à côte</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <source>&amp;Anaglyph (red-cyan)</source>
+        <translation>&amp;Anaglyphe (rouge-cyan)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="232"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
         <source>&amp;About Diaphane</source>
         <translation>À &amp;propos de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="335"/>
         <source>View %1</source>
         <translation>Vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="302"/>
+        <location filename="../ui/MainWindow.cpp" line="336"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="342"/>
         <source>Go to %1</source>
         <translation>Aller à %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="350"/>
         <source>Show %1</source>
         <translation>Afficher %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="350"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="328"/>
+        <location filename="../ui/MainWindow.cpp" line="362"/>
         <source>No segment under the cursor</source>
         <translation>Aucun segment sous le curseur</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="334"/>
+        <location filename="../ui/MainWindow.cpp" line="368"/>
         <source>Picked %1</source>
         <translation>Sélectionné : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="424"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="425"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="397"/>
+        <location filename="../ui/MainWindow.cpp" line="431"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="411"/>
+        <location filename="../ui/MainWindow.cpp" line="445"/>
         <source>Save case</source>
         <translation>Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="412"/>
+        <location filename="../ui/MainWindow.cpp" line="446"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Cas Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="430"/>
+        <location filename="../ui/MainWindow.cpp" line="464"/>
         <source>Saved %1</source>
         <translation>Enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="625"/>
+        <location filename="../ui/MainWindow.cpp" line="664"/>
         <source>Recovered changes</source>
         <translation>Modifications récupérées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="632"/>
+        <location filename="../ui/MainWindow.cpp" line="671"/>
         <source>Recovered the unsaved changes</source>
         <translation>Les modifications non enregistrées ont été récupérées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="405"/>
-        <location filename="../ui/MainWindow.cpp" line="415"/>
+        <location filename="../ui/MainWindow.cpp" line="439"/>
+        <location filename="../ui/MainWindow.cpp" line="449"/>
         <source>Cannot save the case</source>
         <translation>Impossible d&apos;enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="440"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>Export image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="440"/>
+        <location filename="../ui/MainWindow.cpp" line="474"/>
         <source>PNG image (*.png)</source>
         <translation>Image PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="442"/>
+        <location filename="../ui/MainWindow.cpp" line="476"/>
         <source>Cannot export the image</source>
         <translation>Impossible d&apos;exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="465"/>
+        <location filename="../ui/MainWindow.cpp" line="499"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vue 3D ne peut pas effectuer le rendu : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="469"/>
+        <location filename="../ui/MainWindow.cpp" line="503"/>
         <source>Cannot write %1</source>
         <translation>Impossible d&apos;écrire %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="472"/>
+        <location filename="../ui/MainWindow.cpp" line="506"/>
         <source>Exported %1</source>
         <translation>Exporté : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="480"/>
+        <location filename="../ui/MainWindow.cpp" line="514"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Le cas ouvert a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="491"/>
+        <location filename="../ui/MainWindow.cpp" line="525"/>
         <source>Loading %1...</source>
         <translation>Chargement de %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="492"/>
+        <location filename="../ui/MainWindow.cpp" line="526"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="498"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>Loading...</source>
         <translation>Chargement...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="513"/>
+        <location filename="../ui/MainWindow.cpp" line="547"/>
         <source>Case loaded</source>
         <translation>Cas chargé</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="548"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Cas chargé avec %n avertissement</numerusform>
@@ -831,22 +851,22 @@ Le fichier a été déplacé vers %2.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="523"/>
+        <location filename="../ui/MainWindow.cpp" line="557"/>
         <source>Loading cancelled</source>
         <translation>Chargement annulé</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="524"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>Loading failed</source>
         <translation>Échec du chargement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="528"/>
+        <location filename="../ui/MainWindow.cpp" line="562"/>
         <source>Cannot open</source>
         <translation>Impossible d&apos;ouvrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -867,153 +887,189 @@ Le fichier a été déplacé vers %2.</translation>
 <context>
     <name>diaphane::ui::RenderPanel</name>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="33"/>
+        <location filename="../ui/RenderPanel.cpp" line="34"/>
         <source>Black</source>
         <translation>Noir</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="34"/>
+        <location filename="../ui/RenderPanel.cpp" line="35"/>
         <source>Dark grey</source>
         <translation>Gris foncé</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="35"/>
+        <location filename="../ui/RenderPanel.cpp" line="36"/>
         <source>Light grey</source>
         <translation>Gris clair</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="36"/>
+        <location filename="../ui/RenderPanel.cpp" line="37"/>
         <source>White</source>
         <translation>Blanc</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="44"/>
+        <location filename="../ui/RenderPanel.cpp" line="46"/>
+        <source>Off</source>
+        <translation>Désactivée</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="47"/>
+        <source>Side by side</source>
+        <translation>Côte à côte</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="48"/>
+        <source>Anaglyph (red-cyan)</source>
+        <translation>Anaglyphe (rouge-cyan)</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="60"/>
         <source>Gradient shading of the volume</source>
         <translation>Ombrage par gradient du volume</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="49"/>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
         <source>Shading on</source>
         <translation>Ombrage activé</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="49"/>
+        <location filename="../ui/RenderPanel.cpp" line="65"/>
         <source>Shading off</source>
         <translation>Ombrage désactivé</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="53"/>
+        <location filename="../ui/RenderPanel.cpp" line="70"/>
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="54"/>
+        <location filename="../ui/RenderPanel.cpp" line="71"/>
         <source>Quality</source>
         <translation>Qualité</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="55"/>
+        <location filename="../ui/RenderPanel.cpp" line="72"/>
         <source>Ray step</source>
         <translation>Pas d&apos;échantillonnage</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="57"/>
-        <location filename="../ui/RenderPanel.cpp" line="146"/>
+        <location filename="../ui/RenderPanel.cpp" line="74"/>
+        <location filename="../ui/RenderPanel.cpp" line="165"/>
         <source>Background</source>
         <translation>Arrière-plan</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="75"/>
+        <source>Stereo</source>
+        <translation>Stéréo</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="76"/>
+        <source>Eye distance</source>
+        <translation>Écart des yeux</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Meshes</source>
         <translation>Maillages</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Hybrid</source>
         <translation>Hybride</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Volume</source>
         <translation>Volume</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Maximum intensity</source>
         <translation>Intensité maximale</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="66"/>
+        <location filename="../ui/RenderPanel.cpp" line="85"/>
         <source>Depth complexity</source>
         <translation>Complexité de profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="70"/>
+        <location filename="../ui/RenderPanel.cpp" line="89"/>
         <source>Render mode</source>
         <translation>Mode de rendu</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Fast</source>
         <translation>Rapide</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Standard</source>
         <translation>Standard</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Fine</source>
         <translation>Fine</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="78"/>
+        <location filename="../ui/RenderPanel.cpp" line="97"/>
         <source>Custom</source>
         <translation>Personnalisée</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="84"/>
+        <location filename="../ui/RenderPanel.cpp" line="103"/>
+        <location filename="../ui/RenderPanel.cpp" line="183"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="127"/>
+        <location filename="../ui/RenderPanel.cpp" line="146"/>
         <source>Other colour...</source>
         <translation>Autre couleur...</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="138"/>
+        <location filename="../ui/RenderPanel.cpp" line="157"/>
         <source>Background colour</source>
         <translation>Couleur d&apos;arrière-plan</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="155"/>
+        <location filename="../ui/RenderPanel.cpp" line="173"/>
+        <source>Shows the 3D view as a stereo pair: side by side for a 3D screen or a viewer, as an anaglyph for red-cyan glasses</source>
+        <translation>Affiche la vue 3D en paire stéréo : côte à côte pour un écran 3D ou une visionneuse, en anaglyphe pour des lunettes rouge-cyan</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="178"/>
+        <source>The distance between the two eyes&apos; cameras (interpupillary distance); objects at the focal point appear on the screen</source>
+        <translation>La distance entre les caméras des deux yeux (distance interpupillaire) ; les objets au point focal apparaissent dans le plan de l&apos;écran</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderPanel.cpp" line="223"/>
         <source>Saved views: double-click to go there, edit a name to rename it</source>
         <translation>Vues enregistrées : double-cliquez pour y aller, modifiez un nom pour la renommer</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="159"/>
+        <location filename="../ui/RenderPanel.cpp" line="227"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="162"/>
+        <location filename="../ui/RenderPanel.cpp" line="230"/>
         <source>Go</source>
         <translation>Aller</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="167"/>
+        <location filename="../ui/RenderPanel.cpp" line="235"/>
         <source>Delete</source>
         <translation>Supprimer</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="189"/>
+        <location filename="../ui/RenderPanel.cpp" line="257"/>
         <source>Rename bookmark</source>
         <translation>Renommer le signet</translation>
     </message>
     <message>
-        <location filename="../ui/RenderPanel.cpp" line="196"/>
+        <location filename="../ui/RenderPanel.cpp" line="264"/>
         <source>Delete bookmark</source>
         <translation>Supprimer le signet</translation>
     </message>
@@ -1021,62 +1077,62 @@ Le fichier a été déplacé vers %2.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="121"/>
+        <location filename="../ui/RenderView.cpp" line="136"/>
         <source>View from %1</source>
         <translation>Vue standard : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="151"/>
+        <location filename="../ui/RenderView.cpp" line="166"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="176"/>
+        <location filename="../ui/RenderView.cpp" line="191"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Le volume ne peut pas être affiché : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="217"/>
+        <location filename="../ui/RenderView.cpp" line="231"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>Le pilote graphique a réinitialisé le GPU ; la vue 3D a été reconstruite.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="219"/>
+        <location filename="../ui/RenderView.cpp" line="233"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>Le volume (%1 × %2 × %3) dépasse ce que le GPU peut contenir ; il est affiché rééchantillonné en %4 × %5 × %6.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="227"/>
+        <location filename="../ui/RenderView.cpp" line="241"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>Mémoire GPU insuffisante pour la texture du volume (%1 Mio) : le volume n&apos;est pas affiché.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="230"/>
+        <location filename="../ui/RenderView.cpp" line="244"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>Mémoire GPU insuffisante pour les listes de fragments (%1 Mio) : moins de couches transparentes tiennent.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="233"/>
+        <location filename="../ui/RenderView.cpp" line="247"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>Mémoire GPU insuffisante pour les tampons d&apos;image (%1 Mio) : la vue 3D ne peut pas être dessinée à cette taille.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="377"/>
+        <location filename="../ui/RenderView.cpp" line="436"/>
         <source>Rotate view</source>
         <translation>Faire pivoter la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="377"/>
+        <location filename="../ui/RenderView.cpp" line="436"/>
         <source>Pan view</source>
         <translation>Déplacer la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="395"/>
+        <location filename="../ui/RenderView.cpp" line="454"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="411"/>
+        <location filename="../ui/RenderView.cpp" line="470"/>
         <source>Zoom view</source>
         <translation>Zoomer la vue</translation>
     </message>

@@ -158,6 +158,9 @@ void MainWindow::connectPanels() {
     settings.stepMm = stepMm;
     renderView_->setRendererSettings(settings);
   });
+  connect(renderPanel_, &RenderPanel::stereoChanged, renderView_, &RenderView::setStereo);
+  connect(renderPanel_, &RenderPanel::stereoChanged, this, [this](render::StereoMode mode) { showStereoInMenu(mode); });
+  renderView_->setStereo(renderPanel_->stereoMode(), renderPanel_->interpupillaryMm());
 }
 
 void MainWindow::createMenus() {
@@ -215,6 +218,8 @@ void MainWindow::createViewMenu() {
   view->addAction(tr("&Reset 3D view"), QKeySequence(Qt::Key_Home), this,
                   [this] { renderView_->goToStandardView(QStringLiteral("anterior"), tr("Anterior")); });
   view->addSeparator();
+  createStereoMenu(view);
+  view->addSeparator();
   QMenu* language = view->addMenu(tr("&Language"));
   language->setObjectName(QStringLiteral("languageMenu"));
   auto* languages = new QActionGroup(language);
@@ -230,6 +235,30 @@ void MainWindow::createViewMenu() {
   }
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+}
+
+// The same choice as the Render dock's stereo box, which keeps it: the menu only sets the box.
+void MainWindow::createStereoMenu(QMenu* view) {
+  QMenu* stereo = view->addMenu(tr("&Stereo"));
+  stereo->setObjectName(QStringLiteral("stereoMenu"));
+  auto* modes = new QActionGroup(stereo);
+  stereoActions_.clear();
+  const std::array<std::pair<render::StereoMode, QString>, 3> choices{
+      {{render::StereoMode::Off, tr("&Off")},
+       {render::StereoMode::SideBySide, tr("&Side by side")},
+       {render::StereoMode::Anaglyph, tr("&Anaglyph (red-cyan)")}}};
+  for (const auto& [mode, label] : choices) {
+    QAction* action = stereo->addAction(label, this, [this, mode] { renderPanel_->setStereoMode(mode); });
+    action->setCheckable(true);
+    action->setData(static_cast<int>(mode));
+    modes->addAction(action);
+    stereoActions_.push_back(action);
+  }
+  showStereoInMenu(renderPanel_->stereoMode());
+}
+
+void MainWindow::showStereoInMenu(render::StereoMode mode) {
+  for (QAction* action : stereoActions_) action->setChecked(action->data().toInt() == static_cast<int>(mode));
 }
 
 void MainWindow::createHelpMenu() {

@@ -18,6 +18,7 @@
 
 #include "ExportOptions.h"
 #include "FrameStatistics.h"
+#include "StereoMode.h"
 #include "model/Case.h"
 #include "model/Diagnostic.h"
 
@@ -86,6 +87,8 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void createFileMenu();
   void createViewMenu();
+  void createStereoMenu(QMenu* view);
+  void showStereoInMenu(render::StereoMode mode);
   void createHelpMenu();
   void retranslate();
   void updateTitle();
@@ -128,6 +131,7 @@ class MainWindow : public QMainWindow {
   RecentFiles* recentFiles_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   std::vector<QAction*> layoutActions_;  // in ViewGrid::Layout order
+  std::vector<QAction*> stereoActions_;  // Off, side by side, anaglyph
   QLabel* frameLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;
   CaseLoadTask* task_ = nullptr;

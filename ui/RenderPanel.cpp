@@ -14,6 +14,7 @@
 #include <array>
 
 #include "EditId.h"
+#include "model/StereoRig.h"
 
 namespace diaphane::ui {
 namespace {
@@ -35,6 +36,21 @@ constexpr std::array<BackgroundChoice, 4> kBackgrounds{
      {QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Light grey"), {0.75F, 0.75F, 0.75F}},
      {QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "White"), {1.0F, 1.0F, 1.0F}}}};
 
+// In the order of the stereo box; the settings keep the name, so that a reordering keeps them.
+struct StereoChoice {
+  render::StereoMode mode;
+  const char* settingsName;
+  const char* label;
+};
+constexpr std::array<StereoChoice, 3> kStereoChoices{
+    {{render::StereoMode::Off, "off", QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Off")},
+     {render::StereoMode::SideBySide, "side-by-side", QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Side by side")},
+     {render::StereoMode::Anaglyph, "anaglyph", QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Anaglyph (red-cyan)")}}};
+
+const QString kStereoKey = QStringLiteral("view/stereoMode");
+const QString kInterpupillaryKey = QStringLiteral("view/interpupillaryMm");
+constexpr double kMaxInterpupillaryMm = 100.0;
+
 }  // namespace
 
 RenderPanel::RenderPanel(QWidget* parent) : QWidget(parent) {
@@ -49,12 +65,15 @@ RenderPanel::RenderPanel(QWidget* parent) : QWidget(parent) {
     emitEdit(on ? tr("Shading on") : tr("Shading off"));
   });
   buildBackgroundBox();
+  buildStereoControls();
   auto* form = new QFormLayout;
   form->addRow(tr("Mode"), mode_);
   form->addRow(tr("Quality"), quality_);
   form->addRow(tr("Ray step"), step_);
   form->addRow(QString(), shading_);
   form->addRow(tr("Background"), background_);
+  form->addRow(tr("Stereo"), stereo_);
+  form->addRow(tr("Eye distance"), interpupillary_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addWidget(buildBookmarks(), 1);
@@ -144,6 +163,55 @@ void RenderPanel::chooseBackground(int index) {
                          static_cast<float>(chosen.blueF())};
   }
   emitEdit(tr("Background"));
+}
+
+// Stereo is remembered across sessions, like the quality: it belongs to the screen (and the
+// glasses), not to the case.
+void RenderPanel::buildStereoControls() {
+  stereo_ = new QComboBox(this);
+  stereo_->setObjectName(QStringLiteral("stereoMode"));
+  stereo_->setToolTip(tr("Shows the 3D view as a stereo pair: side by side for a 3D screen or a viewer, "
+                         "as an anaglyph for red-cyan glasses"));
+  for (const StereoChoice& choice : kStereoChoices) stereo_->addItem(tr(choice.label));
+  interpupillary_ = new QDoubleSpinBox(this);
+  interpupillary_->setObjectName(QStringLiteral("interpupillaryDistance"));
+  interpupillary_->setToolTip(tr("The distance between the two eyes' cameras (interpupillary distance); "
+                                 "objects at the focal point appear on the screen"));
+  interpupillary_->setRange(0.0, kMaxInterpupillaryMm);
+  interpupillary_->setDecimals(1);
+  interpupillary_->setSingleStep(1.0);
+  interpupillary_->setSuffix(tr(" mm"));
+  const QSettings settings;
+  const QString saved = settings.value(kStereoKey).toString();
+  for (std::size_t i = 0; i < kStereoChoices.size(); ++i) {
+    if (saved == QLatin1String(kStereoChoices[i].settingsName)) stereo_->setCurrentIndex(static_cast<int>(i));
+  }
+  // A settings file edited by hand may hold anything: the spin box clamps it to its range.
+  interpupillary_->setValue(settings.value(kInterpupillaryKey, StereoRig::kDefaultInterpupillaryMm).toDouble());
+  interpupillary_->setEnabled(stereoMode() != render::StereoMode::Off);
+  connect(stereo_, &QComboBox::currentIndexChanged, this, &RenderPanel::applyStereo);
+  connect(interpupillary_, &QDoubleSpinBox::valueChanged, this, &RenderPanel::applyStereo);
+}
+
+void RenderPanel::applyStereo() {
+  const int index = std::max(0, stereo_->currentIndex());
+  QSettings settings;
+  settings.setValue(kStereoKey, QLatin1String(kStereoChoices[static_cast<std::size_t>(index)].settingsName));
+  settings.setValue(kInterpupillaryKey, interpupillary_->value());
+  interpupillary_->setEnabled(stereoMode() != render::StereoMode::Off);
+  emit stereoChanged(stereoMode(), interpupillaryMm());
+}
+
+render::StereoMode RenderPanel::stereoMode() const {
+  return kStereoChoices[static_cast<std::size_t>(std::max(0, stereo_->currentIndex()))].mode;
+}
+
+double RenderPanel::interpupillaryMm() const { return interpupillary_->value(); }
+
+void RenderPanel::setStereoMode(render::StereoMode mode) {
+  for (std::size_t i = 0; i < kStereoChoices.size(); ++i) {
+    if (kStereoChoices[i].mode == mode) stereo_->setCurrentIndex(static_cast<int>(i));
+  }
 }
 
 QWidget* RenderPanel::buildBookmarks() {

@@ -1,10 +1,13 @@
 #pragma once
 // The Render dock: the render mode, the sampling quality (the ray step, a preference of this
-// workstation and not part of the case), gradient shading, the background, and the camera
-// bookmarks. Changes of the visual state are reported as edits, which the window makes undoable;
-// the step is reported on its own, as it is not undoable case state.
+// workstation and not part of the case), gradient shading, the background, the desktop stereo
+// mode with its interpupillary distance, and the camera bookmarks. Changes of the visual state
+// are reported as edits, which the window makes undoable; the step and the stereo settings are
+// reported on their own: like the window layout they are how this screen shows the case, kept in
+// the workstation's settings, not case state.
 #include <QWidget>
 
+#include "StereoMode.h"
 #include "model/VisualState.h"
 
 class QCheckBox;
@@ -26,11 +29,16 @@ class RenderPanel : public QWidget {
   void setAutomaticStep(double stepMm);
   // The ray step the renderer should use; 0 lets it choose (the automatic step).
   [[nodiscard]] double stepMm() const;
+  [[nodiscard]] render::StereoMode stereoMode() const;
+  [[nodiscard]] double interpupillaryMm() const;
+  // As if the user chose `mode` in the stereo box (the View menu's stereo entries use it).
+  void setStereoMode(render::StereoMode mode);
 
  signals:
   void edited(const diaphane::VisualState& after, const QString& description, int editId,
               int editSerial);
   void stepChanged(double stepMm);
+  void stereoChanged(diaphane::render::StereoMode mode, double interpupillaryMm);
   void addBookmarkRequested();
   void goToBookmarkRequested(int index);
 
@@ -38,6 +46,8 @@ class RenderPanel : public QWidget {
   void buildModeBox();
   void buildQualityControls();
   void buildBackgroundBox();
+  void buildStereoControls();
+  void applyStereo();
   QWidget* buildBookmarks();
   void applyQuality(int index);
   void chooseBackground(int index);
@@ -53,6 +63,8 @@ class RenderPanel : public QWidget {
   QDoubleSpinBox* step_ = nullptr;
   QCheckBox* shading_ = nullptr;
   QComboBox* background_ = nullptr;
+  QComboBox* stereo_ = nullptr;
+  QDoubleSpinBox* interpupillary_ = nullptr;
   QListWidget* bookmarks_ = nullptr;
 };
 

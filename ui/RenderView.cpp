@@ -17,7 +17,9 @@
 #include "EditId.h"
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
+#include "StereoCompositor.h"
 #include "model/Case.h"
+#include "model/StereoRig.h"
 #include "reference/SegmentPicker.h"
 
 namespace diaphane::ui {
@@ -73,9 +75,10 @@ RenderView::~RenderView() {
 }
 
 void RenderView::releaseGl() {
-  if (!renderer_ && !interactiveTarget_) return;
+  if (!renderer_ && !interactiveTarget_ && !stereo_) return;
   makeCurrent();
   interactiveTarget_.reset();
+  stereo_.reset();
   renderer_.reset();
   doneCurrent();
 }
@@ -102,6 +105,13 @@ void RenderView::setRendererSettings(const render::RendererSettings& settings) {
   update();
 }
 
+void RenderView::setStereo(render::StereoMode mode, double interpupillaryMm) {
+  if (mode == stereoMode_ && interpupillaryMm == interpupillaryMm_) return;
+  stereoMode_ = mode;
+  interpupillaryMm_ = interpupillaryMm;
+  update();
+}
+
 // Only the overlay moves: the frame itself does not change, so it is not rendered again.
 void RenderView::setCrosshair(const glm::dvec3& patient) {
   crosshair_ = patient;
@@ -112,14 +122,19 @@ double RenderView::aspect() const {
   return height() > 0 ? static_cast<double>(width()) / height() : 1.0;
 }
 
+// Side by side each eye has half the width: the case is framed for that.
+double RenderView::framingAspect() const {
+  return stereoMode_ == render::StereoMode::SideBySide ? aspect() / 2.0 : aspect();
+}
+
 Camera RenderView::defaultCamera() const {
   if (case_ == nullptr) return Camera{};
-  return *Camera::named("anterior", case_->sceneBounds(), aspect());
+  return *Camera::named("anterior", case_->sceneBounds(), framingAspect());
 }
 
 void RenderView::goToStandardView(const QString& name, const QString& label) {
   if (case_ == nullptr) return;
-  const auto named = Camera::named(name.toStdString(), case_->sceneBounds(), aspect());
+  const auto named = Camera::named(name.toStdString(), case_->sceneBounds(), framingAspect());
   if (!named) return;
   camera_ = *named;
   update();
@@ -194,7 +209,6 @@ void RenderView::paintGL() {
   const glm::ivec2 size(std::max(1, static_cast<int>(std::lround(width() * ratio))),
                         std::max(1, static_cast<int>(std::lround(height() * ratio))));
   renderScaled(size, isInteracting() ? kInteractiveDivisor : 1);
-  statistics_ = renderer_->statistics();
   if (renderer_->contextWasReset()) {
     recoverFromReset();
     return;
@@ -244,10 +258,8 @@ QString RenderView::describeGpuLimits() const {
 
 // Renders at size / divisor and scales the frame up to the widget's framebuffer.
 void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
-  const glm::dmat4 projection = camera_.projection(static_cast<double>(fullSize.x) / fullSize.y,
-                                                   case_->sceneBounds());
   if (divisor == 1) {
-    renderer_->render(case_->visualState, camera_.view(), projection, defaultFramebufferObject(), fullSize);
+    renderFrame(defaultFramebufferObject(), fullSize);
     lastFrameSize_ = fullSize;
     return;
   }
@@ -257,48 +269,95 @@ void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
   if (!interactiveTarget_ || interactiveTarget_->size() != small) {
     interactiveTarget_ = std::make_unique<render::OffscreenFramebuffer>(*gl, small);
   }
-  renderer_->render(case_->visualState, camera_.view(), projection, interactiveTarget_->id(), small);
+  renderFrame(interactiveTarget_->id(), small);
   gl->glBlitNamedFramebuffer(interactiveTarget_->id(), defaultFramebufferObject(), 0, 0, small.x,
                              small.y, 0, 0, fullSize.x, fullSize.y, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
-// The crosshair point as a small cross of the three patient axes, over the frame.
+// One mono frame, or the stereo pair of the camera, into `framebuffer` of `size`.
+void RenderView::renderFrame(GLuint framebuffer, glm::ivec2 size) {
+  const Bounds scene = case_->sceneBounds();
+  if (stereoMode_ == render::StereoMode::Off) {
+    const double frameAspect = static_cast<double>(size.x) / size.y;
+    renderer_->render(case_->visualState, camera_.view(), camera_.projection(frameAspect, scene), framebuffer, size);
+    statistics_ = renderer_->statistics();
+    return;
+  }
+  if (!stereo_) stereo_ = std::make_unique<render::StereoCompositor>(*functions(context()));
+  const glm::ivec2 eye = render::StereoCompositor::eyeSize(stereoMode_, size);
+  const double eyeAspect = static_cast<double>(eye.x) / eye.y;
+  const EyeView left = StereoRig::eye(camera_, Eye::Left, interpupillaryMm_, eyeAspect, scene);
+  const EyeView right = StereoRig::eye(camera_, Eye::Right, interpupillaryMm_, eyeAspect, scene);
+  stereo_->render(*renderer_, case_->visualState, left, right, stereoMode_, framebuffer, size);
+  statistics_ = stereo_->statistics();
+}
+
+// The crosshair point as a small cross of the three patient axes, over the frame (over each
+// eye's half side by side).
 void RenderView::placeCrosshair() {
   if (case_ == nullptr) return;
   if (followsDefault_) camera_ = defaultCamera();
   std::vector<std::pair<QLineF, QColor>> arms;
-  const auto centre = crosshair_ ? toWidget(*crosshair_) : std::nullopt;
   const std::array<std::pair<glm::dvec3, QColor>, 3> axes{
       {{{1.0, 0.0, 0.0}, QColor(255, 80, 80)},
        {{0.0, 1.0, 0.0}, QColor(80, 255, 80)},
        {{0.0, 0.0, 1.0}, QColor(90, 160, 255)}}};
-  for (const auto& [axis, color] : axes) {
-    const auto tip = centre ? toWidget(*crosshair_ + axis) : std::nullopt;
-    if (!tip) continue;
-    QPointF direction = *tip - *centre;
-    const double length = std::hypot(direction.x(), direction.y());
-    if (length < 1e-9) continue;
-    direction *= kCrosshairArmPixels / length;
-    arms.emplace_back(QLineF(*centre - direction, *centre + direction), color);
+  for (const Viewport& viewport : crosshair_ ? viewports() : std::vector<Viewport>{}) {
+    const auto centre = toViewport(*crosshair_, viewport);
+    for (const auto& [axis, color] : axes) {
+      const auto tip = centre ? toViewport(*crosshair_ + axis, viewport) : std::nullopt;
+      if (!tip) continue;
+      QPointF direction = *tip - *centre;
+      const double length = std::hypot(direction.x(), direction.y());
+      if (length < 1e-9) continue;
+      direction *= kCrosshairArmPixels / length;
+      arms.emplace_back(QLineF(*centre - direction, *centre + direction), color);
+    }
   }
   overlay_->resize(size());
   overlay_->setArms(std::move(arms));
 }
 
-std::optional<QPointF> RenderView::toWidget(const glm::dvec3& patient) const {
-  if (case_ == nullptr || width() <= 0 || height() <= 0) return std::nullopt;
-  const glm::dvec4 clip = viewProjection(aspect()) * glm::dvec4(patient, 1.0);
+// The eyes' viewports follow StereoCompositor::eyeSize, in widget units.
+std::vector<RenderView::Viewport> RenderView::viewports() const {
+  const Bounds scene = case_->sceneBounds();
+  const QRectF whole(0.0, 0.0, width(), height());
+  if (stereoMode_ != render::StereoMode::SideBySide) return {{viewProjection(aspect()), whole}};
+  const double half = width() / 2.0;
+  const double eyeAspect = height() > 0 ? half / height() : 1.0;
+  std::vector<Viewport> both;
+  for (const Eye eye : {Eye::Left, Eye::Right}) {
+    const EyeView view = StereoRig::eye(camera_, eye, interpupillaryMm_, eyeAspect, scene);
+    const double left = eye == Eye::Left ? 0.0 : half;
+    both.push_back({view.projection * view.view, QRectF(left, 0.0, half, height())});
+  }
+  return both;
+}
+
+std::optional<QPointF> RenderView::toViewport(const glm::dvec3& patient, const Viewport& viewport) {
+  const glm::dvec4 clip = viewport.viewProjection * glm::dvec4(patient, 1.0);
   if (clip.w <= 0.0) return std::nullopt;  // behind the camera
   const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-  return QPointF((ndc.x + 1.0) * 0.5 * width(), (1.0 - ndc.y) * 0.5 * height());
+  const QRectF& rect = viewport.rect;
+  return QPointF(rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(), rect.top() + (1.0 - ndc.y) * 0.5 * rect.height());
+}
+
+std::optional<QPointF> RenderView::toWidget(const glm::dvec3& patient) const {
+  if (case_ == nullptr || width() <= 0 || height() <= 0) return std::nullopt;
+  return toViewport(patient, viewports().front());
 }
 
 int RenderView::segmentAt(QPointF widgetPoint, glm::dvec3* point) {
-  if (case_ == nullptr || case_->segments.empty()) return -1;
+  if (case_ == nullptr || case_->segments.empty() || width() <= 0 || height() <= 0) return -1;
   if (!picker_) picker_ = std::make_unique<reference::SegmentPicker>(*case_);
-  // The picker counts pixels from the bottom-left, as GL does.
-  const glm::dvec2 pixel(widgetPoint.x(), height() - widgetPoint.y());
-  const auto pick = picker_->pick(case_->visualState, pixel, {width(), height()}, viewProjection(aspect()));
+  const std::vector<Viewport> all = viewports();
+  const auto within = std::find_if(all.begin(), all.end(), [&](const Viewport& v) { return v.rect.contains(widgetPoint); });
+  const Viewport& viewport = within != all.end() ? *within : all.front();
+  // The picker counts pixels from the bottom-left of the viewport, as GL does.
+  const QRectF& rect = viewport.rect;
+  const glm::dvec2 pixel(widgetPoint.x() - rect.left(), rect.bottom() - widgetPoint.y());
+  const glm::ivec2 extent(static_cast<int>(std::lround(rect.width())), static_cast<int>(std::lround(rect.height())));
+  const auto pick = picker_->pick(case_->visualState, pixel, extent, viewport.viewProjection);
   if (!pick) return -1;
   if (point != nullptr) *point = pick->point;
   return static_cast<int>(pick->segment);

@@ -11,6 +11,10 @@
 // - The linked crosshair of the slice views is drawn as a small 3D cross (CrosshairOverlay).
 // - When the GPU cannot hold everything (a volume resampled to fit, an allocation refused) the
 //   view says so in a label over the frame, and gpuWarningChanged() carries the same text.
+// - Desktop stereo (setStereo): side by side or anaglyph, both eyes drawn by the same hybrid
+//   renderer (render/StereoCompositor). Side by side, a click picks in the half it falls in, with
+//   that eye's camera, and the crosshair is drawn in both halves; an anaglyph picks and draws the
+//   crosshair with the mono camera between the eyes.
 // - The context asks for reset notification. When the context is destroyed (a new top-level
 //   window) or reset by the driver, every GL resource is released and built again in the new
 //   context, the case uploaded again, and the next frame is the same as before.
@@ -20,9 +24,11 @@
 #include <QTimer>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "FrameStatistics.h"
 #include "RendererSettings.h"
+#include "StereoMode.h"
 #include "model/Camera.h"
 
 namespace diaphane {
@@ -36,6 +42,7 @@ class SegmentPicker;
 namespace diaphane::render {
 class HybridRenderer;
 class OffscreenFramebuffer;
+class StereoCompositor;
 }  // namespace diaphane::render
 
 namespace diaphane::ui {
@@ -54,6 +61,9 @@ class RenderView : public QOpenGLWidget {
   void showCamera(const std::optional<Camera>& camera);
   void setRendererSettings(const render::RendererSettings& settings);
   void setCrosshair(const glm::dvec3& patient);
+  void setStereo(render::StereoMode mode, double interpupillaryMm);
+  [[nodiscard]] render::StereoMode stereoMode() const { return stereoMode_; }
+  [[nodiscard]] double interpupillaryMm() const { return interpupillaryMm_; }
   // Reports a camera edit to a named view ("anterior", "left", ...) of the whole case; `label`
   // is the translated name for the history.
   void goToStandardView(const QString& name, const QString& label);
@@ -74,10 +84,12 @@ class RenderView : public QOpenGLWidget {
   [[nodiscard]] Camera camera() const { return camera_; }
   // The GL implementation (vendor, renderer, version), once the view has been shown.
   [[nodiscard]] QString openGlDescription() const { return glDescription_; }
-  // The default camera for this viewport: the anterior view framing the case.
+  // The default camera for this viewport: the anterior view framing the case (in each half, side
+  // by side).
   [[nodiscard]] Camera defaultCamera() const;
   [[nodiscard]] bool isInteracting() const { return dragFrom_.has_value() || wheelTimer_.isActive(); }
-  // Where a patient point appears in widget coordinates (for tests and overlays).
+  // Where a patient point appears in widget coordinates (for tests and overlays); side by side,
+  // in the left eye's half.
   [[nodiscard]] std::optional<QPointF> toWidget(const glm::dvec3& patient) const;
   // The nearest drawn segment under a widget point, or -1.
   [[nodiscard]] int segmentAt(QPointF widgetPoint, glm::dvec3* point = nullptr);
@@ -103,16 +115,25 @@ class RenderView : public QOpenGLWidget {
 
  private:
   enum class Drag { Orbit, Pan };
+  // Where one camera's frame lies in the widget: the whole widget in mono, a half side by side.
+  struct Viewport {
+    glm::dmat4 viewProjection{1.0};
+    QRectF rect;
+  };
 
   void uploadIfNeeded();
   void orbit(QPoint delta);
   void pan(QPoint delta);
   void renderScaled(glm::ivec2 fullSize, int divisor);
+  void renderFrame(GLuint framebuffer, glm::ivec2 size);
+  [[nodiscard]] std::vector<Viewport> viewports() const;
+  [[nodiscard]] static std::optional<QPointF> toViewport(const glm::dvec3& patient, const Viewport& viewport);
   void placeCrosshair();
   void finishClick(QMouseEvent* event);
   void showSegmentMenu(int segment, QPoint globalPosition);
   [[nodiscard]] glm::dmat4 viewProjection(double aspect) const;
   [[nodiscard]] double aspect() const;
+  [[nodiscard]] double framingAspect() const;
   void releaseGl();
   void buildGl();
   void recoverFromReset();
@@ -123,6 +144,9 @@ class RenderView : public QOpenGLWidget {
   bool uploaded_ = false;
   std::unique_ptr<render::HybridRenderer> renderer_;
   std::unique_ptr<render::OffscreenFramebuffer> interactiveTarget_;
+  std::unique_ptr<render::StereoCompositor> stereo_;  // made at the first stereo frame
+  render::StereoMode stereoMode_ = render::StereoMode::Off;
+  double interpupillaryMm_ = 0.0;
   std::unique_ptr<reference::SegmentPicker> picker_;  // built at the first click
   render::RendererSettings settings_;
   render::FrameStatistics statistics_;

@@ -88,6 +88,14 @@ class PrivacyLogTest : public QObject {
   }
 
  private slots:
+  // The GUI runs record recent files and may autosave: into folders of the test, not the
+  // settings and data of whoever runs it (and their settings, a language say, do not reach it).
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    qputenv("XDG_CONFIG_HOME", dir_.filePath(QStringLiteral("config")).toLocal8Bit());
+    qputenv("XDG_DATA_HOME", dir_.filePath(QStringLiteral("data")).toLocal8Bit());
+  }
+
   void realDicomIdentityStaysOutOfTheOutput() {
     DIAPHANE_REQUIRE_SHARED_DATA();
     const QString folder = dir_.filePath(QStringLiteral("two-series"));
