@@ -22,7 +22,8 @@ namespace {
 
 constexpr const char* kUsage =
     "Usage:\n"
-    "  diaphane [PATH...] [--screenshot FILE.png]   open the GUI (the demo case without PATH)\n"
+    "  diaphane [PATH...] [--screenshot FILE.png] [--verbose]\n"
+    "                                               open the GUI (the demo case without PATH)\n"
     "  diaphane info [--json] PATH...               describe series, volumes, meshes, cases\n"
     "  diaphane make-case OUT.diaphane.json [--name NAME] INPUT...\n"
     "                                               build a case file with extracted meshes\n"
@@ -129,9 +130,15 @@ int runGui(int argc, char** argv) {
                                   QStringLiteral("Arrange the views: 3d, 2x2 or 1+3 (the default)."),
                                   QStringLiteral("layout"));
   parser.addOption(layout);
+  const QCommandLineOption verbose(QStringLiteral("verbose"),
+                                   QStringLiteral("Let libraries log to the terminal (the OpenXR loader among them)."));
+  parser.addOption(verbose);
   parser.addPositionalArgument(QStringLiteral("paths"),
                                QStringLiteral("Case file, DICOM folder, volume, meshes or segmentation"));
   parser.process(application);
+  // Read by the code that quiets noisy libraries (xr::OpenXrRuntimeProbe), before the window
+  // makes its first check.
+  if (parser.isSet(verbose)) qputenv("DIAPHANE_VERBOSE", "1");
 
   QStringList paths = parser.positionalArguments();
   if (paths.isEmpty()) {

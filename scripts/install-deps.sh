@@ -17,6 +17,9 @@ packages=(
   libassimp-dev libvtk9-dev
   # headless GL tests: Xvfb with Mesa llvmpipe
   xvfb xauth libgl1-mesa-dri libegl-mesa0 mesa-utils
+  # the optional OpenXR headset session: the Khronos loader and headers (no runtime: a headset's
+  # runtime, Monado or SteamVR, comes from its vendor; docs/xr.md)
+  libopenxr-dev libopenxr-loader1 libx11-dev
   # benchmark peer for DICOM loading speed
   dcm2niix
   # fuzzing (scripts/run-fuzz.sh): clang++-14 and its libFuzzer, ASan and UBSan runtimes

@@ -14,6 +14,10 @@ fi
 cmake -S . -B build-asan -G Ninja -DDIAPHANE_SANITIZE=ON -DDIAPHANE_BUILD_BENCH=OFF "${launcher[@]}"
 cmake --build build-asan -j"$(nproc)"
 export QT_QPA_PLATFORM=xcb
+# llvmpipe draws on the calling thread: no rasteriser threads left exiting while LeakSanitizer
+# stops every thread at exit (its tracer crashed there, "Tracer caught signal 11", in GL test
+# processes and in `diaphane render` children of app.CommandLineTest). The image is the same.
+export LP_NUM_THREADS=0
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizers/ubsan.supp"

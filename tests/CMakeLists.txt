@@ -62,3 +62,27 @@ foreach(_target IN ITEMS app_CommandLineTest app_PrivacyLogTest)
   target_compile_definitions(${_target} PRIVATE DIAPHANE_EXECUTABLE="$<TARGET_FILE:diaphane>")
   add_dependencies(${_target} diaphane)
 endforeach()
+# The OpenXR session (DIAPHANE_WITH_OPENXR): the real Khronos loader, with no runtime or with the
+# test double of a runtime (xr/TestXrRuntime.cpp), a test library selected through
+# XR_RUNTIME_JSON and never installed.
+if(DIAPHANE_WITH_OPENXR)
+  add_library(diaphane_test_xr_runtime MODULE xr/TestXrRuntime.cpp)
+  diaphane_set_warnings(diaphane_test_xr_runtime)
+  set_target_properties(diaphane_test_xr_runtime PROPERTIES CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/xr")
+  target_link_libraries(diaphane_test_xr_runtime PRIVATE OpenXR::headers OpenGL::GLX)
+  set(_test_runtime_json "${CMAKE_CURRENT_BINARY_DIR}/xr/diaphane_test_xr_runtime.json")
+  file(GENERATE OUTPUT "${_test_runtime_json}" CONTENT
+"{\"file_format_version\": \"1.0.0\", \"runtime\": {\"name\": \"Diaphane test runtime (test double)\", \"library_path\": \"$<TARGET_FILE:diaphane_test_xr_runtime>\"}}\n")
+  diaphane_add_test_group(xr diaphane_xr diaphane_ui diaphane_rendertestsupport OpenXR::headers ${CMAKE_DL_LIBS})
+  file(GLOB _xr_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/xr/*Test.cpp")
+  foreach(_source IN LISTS _xr_tests)
+    get_filename_component(_name "${_source}" NAME_WE)
+    target_sources(xr_${_name} PRIVATE xr/XrTestRuntime.cpp)
+    target_include_directories(xr_${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/xr")
+    target_compile_definitions(xr_${_name} PRIVATE
+      DIAPHANE_TEST_XR_RUNTIME_JSON="${_test_runtime_json}"
+      DIAPHANE_TEST_XR_RUNTIME_LIBRARY="$<TARGET_FILE:diaphane_test_xr_runtime>")
+    add_dependencies(xr_${_name} diaphane_test_xr_runtime)
+  endforeach()
+endif()

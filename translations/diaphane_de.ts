@@ -497,353 +497,406 @@ Die Datei wurde nach %2 verschoben.</translation>
     </message>
 </context>
 <context>
+    <name>diaphane::ui::HeadsetSupport</name>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="17"/>
+        <source>No OpenXR runtime is installed or running (%1). Start Monado or SteamVR with the headset connected, then open this menu again.</source>
+        <translation>Keine OpenXR-Laufzeit ist installiert oder gestartet (%1). Starten Sie Monado oder SteamVR mit angeschlossenem Headset und öffnen Sie dieses Menü erneut.</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="20"/>
+        <source>The OpenXR runtime cannot show OpenGL frames (%1).</source>
+        <translation>Die OpenXR-Laufzeit kann keine OpenGL-Bilder anzeigen (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="24"/>
+        <source>The OpenXR runtime failed to answer (%1).</source>
+        <translation>Die OpenXR-Laufzeit antwortet nicht (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="26"/>
+        <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
+        <translation>Diese Version von Diaphane hat keine OpenXR-Unterstützung (gebaut mit DIAPHANE_WITH_OPENXR aus).</translation>
+    </message>
+</context>
+<context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="358"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="124"/>
+        <location filename="../ui/MainWindow.cpp" line="126"/>
         <source>Case</source>
         <translation>Fall</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="85"/>
+        <location filename="../ui/MainWindow.cpp" line="86"/>
         <source>No case open</source>
         <translation>Kein Fall geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="140"/>
+        <location filename="../ui/MainWindow.cpp" line="142"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
+        <location filename="../ui/MainWindow.cpp" line="137"/>
         <source>Opened</source>
         <translation>Geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="443"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="443"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Der Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="180"/>
-        <location filename="../ui/MainWindow.cpp" line="290"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>&amp;Open files...</source>
         <translation>Dateien ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="182"/>
+        <location filename="../ui/MainWindow.cpp" line="184"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>&amp;DICOM-Ordner öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>Save case &amp;as...</source>
         <translation>Fall speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="191"/>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <location filename="../ui/MainWindow.cpp" line="170"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="71"/>
+        <location filename="../ui/MainWindow.cpp" line="72"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="127"/>
+        <location filename="../ui/MainWindow.cpp" line="129"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="131"/>
+        <location filename="../ui/MainWindow.cpp" line="133"/>
         <source>Render</source>
         <translation>Darstellung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="169"/>
+        <location filename="../ui/MainWindow.cpp" line="171"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>&amp;Save case</source>
         <translation>Fall &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>&amp;Export image...</source>
         <translation>Bild &amp;exportieren...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="197"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>3D only</source>
         <translation>Nur 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>3D with three slices</source>
         <translation>3D mit drei Schichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="208"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>Standard &amp;views</source>
         <translation>Standard&amp;ansichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="209"/>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="221"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="210"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="212"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="213"/>
+        <location filename="../ui/MainWindow.cpp" line="215"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
+        <location filename="../ui/MainWindow.cpp" line="220"/>
         <source>&amp;Reset 3D view</source>
         <translation>3D-Ansicht &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="223"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/MainWindow.cpp" line="229"/>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="242"/>
+        <location filename="../ui/MainWindow.cpp" line="245"/>
         <source>&amp;Stereo</source>
         <translation>S&amp;tereo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <location filename="../ui/MainWindow.cpp" line="250"/>
         <source>&amp;Off</source>
         <translation>&amp;Aus</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <location filename="../ui/MainWindow.cpp" line="251"/>
         <source>&amp;Side by side</source>
         <translation>&amp;Nebeneinander</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="252"/>
         <source>&amp;Anaglyph (red-cyan)</source>
         <translation>&amp;Anaglyphe (Rot-Cyan)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <source>&amp;Headset (OpenXR)</source>
+        <translation>&amp;Headset (OpenXR)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <source>Shows the case in the headset and mirrors it here</source>
+        <translation>Zeigt den Fall im Headset und spiegelt ihn hier</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
+        <source>Headset session started</source>
+        <translation>Headset-Sitzung gestartet</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="295"/>
+        <source>Headset</source>
+        <translation>Headset</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <source>Headset session ended</source>
+        <translation>Headset-Sitzung beendet</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <source>Headset session ended: %1</source>
+        <translation>Headset-Sitzung beendet: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Über Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="379"/>
         <source>View %1</source>
         <translation>Ansicht %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="336"/>
+        <location filename="../ui/MainWindow.cpp" line="380"/>
         <source>Bookmark view</source>
         <translation>Ansicht merken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="386"/>
         <source>Go to %1</source>
         <translation>Zu %1 wechseln</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Show %1</source>
         <translation>%1 einblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="362"/>
+        <location filename="../ui/MainWindow.cpp" line="406"/>
         <source>No segment under the cursor</source>
         <translation>Kein Segment unter dem Mauszeiger</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="368"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Picked %1</source>
         <translation>%1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="424"/>
+        <location filename="../ui/MainWindow.cpp" line="468"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="431"/>
+        <location filename="../ui/MainWindow.cpp" line="475"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <location filename="../ui/MainWindow.cpp" line="489"/>
         <source>Save case</source>
         <translation>Fall speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="446"/>
+        <location filename="../ui/MainWindow.cpp" line="490"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Diaphane-Fall (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="464"/>
+        <location filename="../ui/MainWindow.cpp" line="508"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="664"/>
+        <location filename="../ui/MainWindow.cpp" line="708"/>
         <source>Recovered changes</source>
         <translation>Wiederhergestellte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="671"/>
+        <location filename="../ui/MainWindow.cpp" line="715"/>
         <source>Recovered the unsaved changes</source>
         <translation>Die nicht gespeicherten Änderungen wurden wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="439"/>
-        <location filename="../ui/MainWindow.cpp" line="449"/>
+        <location filename="../ui/MainWindow.cpp" line="483"/>
+        <location filename="../ui/MainWindow.cpp" line="493"/>
         <source>Cannot save the case</source>
         <translation>Der Fall kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
         <source>Export image</source>
         <translation>Bild exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="476"/>
+        <location filename="../ui/MainWindow.cpp" line="520"/>
         <source>Cannot export the image</source>
         <translation>Das Bild kann nicht exportiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="499"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>The 3D view cannot render: %1</source>
         <translation>Die 3D-Ansicht kann nicht dargestellt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="547"/>
         <source>Cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="550"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Der geöffnete Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="525"/>
+        <location filename="../ui/MainWindow.cpp" line="569"/>
         <source>Loading %1...</source>
         <translation>%1 wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="526"/>
+        <location filename="../ui/MainWindow.cpp" line="570"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="576"/>
         <source>Loading...</source>
         <translation>Wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="547"/>
+        <location filename="../ui/MainWindow.cpp" line="591"/>
         <source>Case loaded</source>
         <translation>Fall geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="548"/>
+        <location filename="../ui/MainWindow.cpp" line="592"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Fall mit %n Warnung geladen</numerusform>
@@ -851,22 +904,22 @@ Die Datei wurde nach %2 verschoben.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="557"/>
+        <location filename="../ui/MainWindow.cpp" line="601"/>
         <source>Loading cancelled</source>
         <translation>Laden abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="558"/>
+        <location filename="../ui/MainWindow.cpp" line="602"/>
         <source>Loading failed</source>
         <translation>Laden fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="562"/>
+        <location filename="../ui/MainWindow.cpp" line="606"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="357"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -1077,62 +1130,87 @@ Die Datei wurde nach %2 verschoben.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="136"/>
+        <location filename="../ui/RenderView.cpp" line="99"/>
+        <source>The headset session ended because another case was opened.</source>
+        <translation>Die Headset-Sitzung wurde beendet, weil ein anderer Fall geöffnet wurde.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="155"/>
         <source>View from %1</source>
         <translation>Standardansicht: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="166"/>
+        <location filename="../ui/RenderView.cpp" line="185"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="191"/>
+        <location filename="../ui/RenderView.cpp" line="210"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Das Volumen kann nicht angezeigt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="231"/>
+        <location filename="../ui/RenderView.cpp" line="242"/>
+        <source>Open a case first.</source>
+        <translation>Öffnen Sie zuerst einen Fall.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="248"/>
+        <source>The headset session cannot start: %1</source>
+        <translation>Die Headset-Sitzung kann nicht starten: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="298"/>
+        <source>Headset view</source>
+        <translation>Headset-Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="303"/>
+        <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
+        <translation>Diese Version von Diaphane hat keine OpenXR-Unterstützung (gebaut mit DIAPHANE_WITH_OPENXR aus).</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="325"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>Der Grafiktreiber hat die GPU zurückgesetzt; die 3D-Ansicht wurde neu aufgebaut.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="233"/>
+        <location filename="../ui/RenderView.cpp" line="327"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>Das Volumen (%1 × %2 × %3) ist größer, als die GPU aufnehmen kann; es wird auf %4 × %5 × %6 umgetastet angezeigt.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="241"/>
+        <location filename="../ui/RenderView.cpp" line="335"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>Der GPU-Speicher reichte nicht für die Volumentextur (%1 MiB): das Volumen wird nicht angezeigt.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="244"/>
+        <location filename="../ui/RenderView.cpp" line="338"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>Der GPU-Speicher reichte nicht für die Fragmentlisten (%1 MiB): es passen weniger transparente Schichten hinein.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="247"/>
+        <location filename="../ui/RenderView.cpp" line="341"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>Der GPU-Speicher reichte nicht für die Bildpuffer (%1 MiB): die 3D-Ansicht kann in dieser Größe nicht gezeichnet werden.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="436"/>
+        <location filename="../ui/RenderView.cpp" line="530"/>
         <source>Rotate view</source>
         <translation>Ansicht drehen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="436"/>
+        <location filename="../ui/RenderView.cpp" line="530"/>
         <source>Pan view</source>
         <translation>Ansicht verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="454"/>
+        <location filename="../ui/RenderView.cpp" line="548"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="470"/>
+        <location filename="../ui/RenderView.cpp" line="564"/>
         <source>Zoom view</source>
         <translation>Ansicht zoomen</translation>
     </message>

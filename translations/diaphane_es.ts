@@ -497,353 +497,406 @@ El archivo se movió a %2.</translation>
     </message>
 </context>
 <context>
+    <name>diaphane::ui::HeadsetSupport</name>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="17"/>
+        <source>No OpenXR runtime is installed or running (%1). Start Monado or SteamVR with the headset connected, then open this menu again.</source>
+        <translation>No hay ningún runtime de OpenXR instalado o en marcha (%1). Inicie Monado o SteamVR con el visor conectado y vuelva a abrir este menú.</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="20"/>
+        <source>The OpenXR runtime cannot show OpenGL frames (%1).</source>
+        <translation>El runtime de OpenXR no puede mostrar imágenes OpenGL (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="24"/>
+        <source>The OpenXR runtime failed to answer (%1).</source>
+        <translation>El runtime de OpenXR no responde (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="26"/>
+        <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
+        <translation>Esta versión de Diaphane no admite OpenXR (compilada con DIAPHANE_WITH_OPENXR desactivado).</translation>
+    </message>
+</context>
+<context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="358"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="124"/>
+        <location filename="../ui/MainWindow.cpp" line="126"/>
         <source>Case</source>
         <translation>Caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="85"/>
+        <location filename="../ui/MainWindow.cpp" line="86"/>
         <source>No case open</source>
         <translation>Ningún caso abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="140"/>
+        <location filename="../ui/MainWindow.cpp" line="142"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
+        <location filename="../ui/MainWindow.cpp" line="137"/>
         <source>Opened</source>
         <translation>Abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="443"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="443"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="180"/>
-        <location filename="../ui/MainWindow.cpp" line="290"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Abrir archivos...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="182"/>
+        <location filename="../ui/MainWindow.cpp" line="184"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Abrir carpeta &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>Save case &amp;as...</source>
         <translation>Guardar caso &amp;como...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="191"/>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <location filename="../ui/MainWindow.cpp" line="170"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="71"/>
+        <location filename="../ui/MainWindow.cpp" line="72"/>
         <source>Autosave failed: %1</source>
         <translation>Error del guardado automático: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="127"/>
+        <location filename="../ui/MainWindow.cpp" line="129"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="131"/>
+        <location filename="../ui/MainWindow.cpp" line="133"/>
         <source>Render</source>
         <translation>Renderizado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="169"/>
+        <location filename="../ui/MainWindow.cpp" line="171"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>Open &amp;recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>&amp;Save case</source>
         <translation>&amp;Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>&amp;Export image...</source>
         <translation>&amp;Exportar imagen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="197"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>3D only</source>
         <translation>Solo 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>3D with three slices</source>
         <translation>3D con tres cortes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="208"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vistas estándar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="209"/>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="221"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="210"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>Left</source>
         <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="212"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Right</source>
         <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="213"/>
+        <location filename="../ui/MainWindow.cpp" line="215"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
+        <location filename="../ui/MainWindow.cpp" line="220"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Restablecer vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="223"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/MainWindow.cpp" line="229"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="242"/>
+        <location filename="../ui/MainWindow.cpp" line="245"/>
         <source>&amp;Stereo</source>
         <translation>&amp;Estéreo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <location filename="../ui/MainWindow.cpp" line="250"/>
         <source>&amp;Off</source>
         <translation>&amp;Desactivado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <location filename="../ui/MainWindow.cpp" line="251"/>
         <source>&amp;Side by side</source>
         <translation>&amp;Lado a lado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="252"/>
         <source>&amp;Anaglyph (red-cyan)</source>
         <translation>&amp;Anaglifo (rojo-cian)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <source>&amp;Headset (OpenXR)</source>
+        <translation>Vis&amp;or (OpenXR)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <source>Shows the case in the headset and mirrors it here</source>
+        <translation>Muestra el caso en el visor y lo refleja aquí</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
+        <source>Headset session started</source>
+        <translation>Sesión del visor iniciada</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="295"/>
+        <source>Headset</source>
+        <translation>Visor</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <source>Headset session ended</source>
+        <translation>Sesión del visor terminada</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <source>Headset session ended: %1</source>
+        <translation>Sesión del visor terminada: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Acerca de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="379"/>
         <source>View %1</source>
         <translation>Vista %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="336"/>
+        <location filename="../ui/MainWindow.cpp" line="380"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="386"/>
         <source>Go to %1</source>
         <translation>Ir a %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Show %1</source>
         <translation>Mostrar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="362"/>
+        <location filename="../ui/MainWindow.cpp" line="406"/>
         <source>No segment under the cursor</source>
         <translation>Ningún segmento bajo el cursor</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="368"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Picked %1</source>
         <translation>Seleccionado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="424"/>
+        <location filename="../ui/MainWindow.cpp" line="468"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Abrir caso, volumen, mallas o segmentación</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="431"/>
+        <location filename="../ui/MainWindow.cpp" line="475"/>
         <source>Open DICOM folder</source>
         <translation>Abrir carpeta DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <location filename="../ui/MainWindow.cpp" line="489"/>
         <source>Save case</source>
         <translation>Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="446"/>
+        <location filename="../ui/MainWindow.cpp" line="490"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Caso de Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="464"/>
+        <location filename="../ui/MainWindow.cpp" line="508"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="664"/>
+        <location filename="../ui/MainWindow.cpp" line="708"/>
         <source>Recovered changes</source>
         <translation>Cambios recuperados</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="671"/>
+        <location filename="../ui/MainWindow.cpp" line="715"/>
         <source>Recovered the unsaved changes</source>
         <translation>Se han recuperado los cambios no guardados</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="439"/>
-        <location filename="../ui/MainWindow.cpp" line="449"/>
+        <location filename="../ui/MainWindow.cpp" line="483"/>
+        <location filename="../ui/MainWindow.cpp" line="493"/>
         <source>Cannot save the case</source>
         <translation>No se puede guardar el caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
         <source>Export image</source>
         <translation>Exportar imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
         <source>PNG image (*.png)</source>
         <translation>Imagen PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="476"/>
+        <location filename="../ui/MainWindow.cpp" line="520"/>
         <source>Cannot export the image</source>
         <translation>No se puede exportar la imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="499"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vista 3D no puede renderizar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="547"/>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="550"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>El caso abierto tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="525"/>
+        <location filename="../ui/MainWindow.cpp" line="569"/>
         <source>Loading %1...</source>
         <translation>Cargando %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="526"/>
+        <location filename="../ui/MainWindow.cpp" line="570"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="576"/>
         <source>Loading...</source>
         <translation>Cargando...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="547"/>
+        <location filename="../ui/MainWindow.cpp" line="591"/>
         <source>Case loaded</source>
         <translation>Caso cargado</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="548"/>
+        <location filename="../ui/MainWindow.cpp" line="592"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Caso cargado con %n advertencia</numerusform>
@@ -851,22 +904,22 @@ El archivo se movió a %2.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="557"/>
+        <location filename="../ui/MainWindow.cpp" line="601"/>
         <source>Loading cancelled</source>
         <translation>Carga cancelada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="558"/>
+        <location filename="../ui/MainWindow.cpp" line="602"/>
         <source>Loading failed</source>
         <translation>La carga ha fallado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="562"/>
+        <location filename="../ui/MainWindow.cpp" line="606"/>
         <source>Cannot open</source>
         <translation>No se puede abrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="357"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -1077,62 +1130,87 @@ El archivo se movió a %2.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="136"/>
+        <location filename="../ui/RenderView.cpp" line="99"/>
+        <source>The headset session ended because another case was opened.</source>
+        <translation>La sesión del visor terminó porque se abrió otro caso.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="155"/>
         <source>View from %1</source>
         <translation>Vista estándar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="166"/>
+        <location filename="../ui/RenderView.cpp" line="185"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vista 3D necesita OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="191"/>
+        <location filename="../ui/RenderView.cpp" line="210"/>
         <source>The volume cannot be shown: %1</source>
         <translation>No se puede mostrar el volumen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="231"/>
+        <location filename="../ui/RenderView.cpp" line="242"/>
+        <source>Open a case first.</source>
+        <translation>Abra primero un caso.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="248"/>
+        <source>The headset session cannot start: %1</source>
+        <translation>La sesión del visor no puede iniciarse: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="298"/>
+        <source>Headset view</source>
+        <translation>Vista del visor</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="303"/>
+        <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
+        <translation>Esta versión de Diaphane no admite OpenXR (compilada con DIAPHANE_WITH_OPENXR desactivado).</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="325"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>El controlador gráfico reinició la GPU; la vista 3D se ha reconstruido.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="233"/>
+        <location filename="../ui/RenderView.cpp" line="327"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>El volumen (%1 × %2 × %3) es mayor de lo que la GPU puede contener; se muestra remuestreado a %4 × %5 × %6.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="241"/>
+        <location filename="../ui/RenderView.cpp" line="335"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>La GPU se quedó sin memoria para la textura del volumen (%1 MiB): el volumen no se muestra.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="244"/>
+        <location filename="../ui/RenderView.cpp" line="338"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>La GPU se quedó sin memoria para las listas de fragmentos (%1 MiB): caben menos capas transparentes.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="247"/>
+        <location filename="../ui/RenderView.cpp" line="341"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>La GPU se quedó sin memoria para los búferes de imagen (%1 MiB): la vista 3D no se puede dibujar a este tamaño.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="436"/>
+        <location filename="../ui/RenderView.cpp" line="530"/>
         <source>Rotate view</source>
         <translation>Girar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="436"/>
+        <location filename="../ui/RenderView.cpp" line="530"/>
         <source>Pan view</source>
         <translation>Desplazar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="454"/>
+        <location filename="../ui/RenderView.cpp" line="548"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="470"/>
+        <location filename="../ui/RenderView.cpp" line="564"/>
         <source>Zoom view</source>
         <translation>Hacer zoom en la vista</translation>
     </message>

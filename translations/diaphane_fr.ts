@@ -497,353 +497,406 @@ Le fichier a été déplacé vers %2.</translation>
     </message>
 </context>
 <context>
+    <name>diaphane::ui::HeadsetSupport</name>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="17"/>
+        <source>No OpenXR runtime is installed or running (%1). Start Monado or SteamVR with the headset connected, then open this menu again.</source>
+        <translation>Aucun runtime OpenXR n&apos;est installé ou lancé (%1). Lancez Monado ou SteamVR avec le casque branché, puis rouvrez ce menu.</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="20"/>
+        <source>The OpenXR runtime cannot show OpenGL frames (%1).</source>
+        <translation>Le runtime OpenXR ne peut pas afficher d&apos;images OpenGL (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="24"/>
+        <source>The OpenXR runtime failed to answer (%1).</source>
+        <translation>Le runtime OpenXR ne répond pas (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/HeadsetSupport.cpp" line="26"/>
+        <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
+        <translation>Cette version de Diaphane n&apos;a pas de prise en charge d&apos;OpenXR (compilée avec DIAPHANE_WITH_OPENXR désactivé).</translation>
+    </message>
+</context>
+<context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="358"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="124"/>
+        <location filename="../ui/MainWindow.cpp" line="126"/>
         <source>Case</source>
         <translation>Cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="85"/>
+        <location filename="../ui/MainWindow.cpp" line="86"/>
         <source>No case open</source>
         <translation>Aucun cas ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="140"/>
+        <location filename="../ui/MainWindow.cpp" line="142"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
+        <location filename="../ui/MainWindow.cpp" line="137"/>
         <source>Opened</source>
         <translation>Ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="443"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="443"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="180"/>
-        <location filename="../ui/MainWindow.cpp" line="290"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="183"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Ouvrir des fichiers...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="182"/>
+        <location filename="../ui/MainWindow.cpp" line="184"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Ouvrir un dossier &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="190"/>
         <source>Save case &amp;as...</source>
         <translation>Enregistrer le cas &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="191"/>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="168"/>
+        <location filename="../ui/MainWindow.cpp" line="170"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="71"/>
+        <location filename="../ui/MainWindow.cpp" line="72"/>
         <source>Autosave failed: %1</source>
         <translation>Échec de l&apos;enregistrement automatique : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="127"/>
+        <location filename="../ui/MainWindow.cpp" line="129"/>
         <source>Volume</source>
         <translation>Volume</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="131"/>
+        <location filename="../ui/MainWindow.cpp" line="133"/>
         <source>Render</source>
         <translation>Rendu</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="169"/>
+        <location filename="../ui/MainWindow.cpp" line="171"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="172"/>
+        <location filename="../ui/MainWindow.cpp" line="174"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="183"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>Open &amp;recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="189"/>
         <source>&amp;Save case</source>
         <translation>&amp;Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="191"/>
         <source>&amp;Export image...</source>
         <translation>E&amp;xporter l&apos;image...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="197"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>3D only</source>
         <translation>3D uniquement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="198"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>3D with three slices</source>
         <translation>3D avec trois coupes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="208"/>
+        <location filename="../ui/MainWindow.cpp" line="210"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vues standard</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="209"/>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="221"/>
         <source>Anterior</source>
         <translation>Antérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="210"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Posterior</source>
         <translation>Postérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="211"/>
+        <location filename="../ui/MainWindow.cpp" line="213"/>
         <source>Left</source>
         <translation>Gauche</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="212"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Right</source>
         <translation>Droite</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="213"/>
+        <location filename="../ui/MainWindow.cpp" line="215"/>
         <source>Superior</source>
         <translation>Supérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="216"/>
         <source>Inferior</source>
         <translation>Inférieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
+        <location filename="../ui/MainWindow.cpp" line="220"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Réinitialiser la vue 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="223"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/MainWindow.cpp" line="229"/>
         <source>System language</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="242"/>
+        <location filename="../ui/MainWindow.cpp" line="245"/>
         <source>&amp;Stereo</source>
         <translation>&amp;Stéréo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <location filename="../ui/MainWindow.cpp" line="250"/>
         <source>&amp;Off</source>
         <translation>&amp;Désactivée</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <location filename="../ui/MainWindow.cpp" line="251"/>
         <source>&amp;Side by side</source>
         <translation>&amp;Côte à côte</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="252"/>
         <source>&amp;Anaglyph (red-cyan)</source>
         <translation>&amp;Anaglyphe (rouge-cyan)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <source>&amp;Headset (OpenXR)</source>
+        <translation>&amp;Casque (OpenXR)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <source>Shows the case in the headset and mirrors it here</source>
+        <translation>Affiche le cas dans le casque et le reflète ici</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
+        <source>Headset session started</source>
+        <translation>Session du casque démarrée</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="295"/>
+        <source>Headset</source>
+        <translation>Casque</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <source>Headset session ended</source>
+        <translation>Session du casque terminée</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <source>Headset session ended: %1</source>
+        <translation>Session du casque terminée : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;About Diaphane</source>
         <translation>À &amp;propos de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="379"/>
         <source>View %1</source>
         <translation>Vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="336"/>
+        <location filename="../ui/MainWindow.cpp" line="380"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="342"/>
+        <location filename="../ui/MainWindow.cpp" line="386"/>
         <source>Go to %1</source>
         <translation>Aller à %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Show %1</source>
         <translation>Afficher %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="362"/>
+        <location filename="../ui/MainWindow.cpp" line="406"/>
         <source>No segment under the cursor</source>
         <translation>Aucun segment sous le curseur</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="368"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Picked %1</source>
         <translation>Sélectionné : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="424"/>
+        <location filename="../ui/MainWindow.cpp" line="468"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="431"/>
+        <location filename="../ui/MainWindow.cpp" line="475"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="445"/>
+        <location filename="../ui/MainWindow.cpp" line="489"/>
         <source>Save case</source>
         <translation>Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="446"/>
+        <location filename="../ui/MainWindow.cpp" line="490"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Cas Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="464"/>
+        <location filename="../ui/MainWindow.cpp" line="508"/>
         <source>Saved %1</source>
         <translation>Enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="664"/>
+        <location filename="../ui/MainWindow.cpp" line="708"/>
         <source>Recovered changes</source>
         <translation>Modifications récupérées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="671"/>
+        <location filename="../ui/MainWindow.cpp" line="715"/>
         <source>Recovered the unsaved changes</source>
         <translation>Les modifications non enregistrées ont été récupérées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="439"/>
-        <location filename="../ui/MainWindow.cpp" line="449"/>
+        <location filename="../ui/MainWindow.cpp" line="483"/>
+        <location filename="../ui/MainWindow.cpp" line="493"/>
         <source>Cannot save the case</source>
         <translation>Impossible d&apos;enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
         <source>Export image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="474"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
         <source>PNG image (*.png)</source>
         <translation>Image PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="476"/>
+        <location filename="../ui/MainWindow.cpp" line="520"/>
         <source>Cannot export the image</source>
         <translation>Impossible d&apos;exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="499"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vue 3D ne peut pas effectuer le rendu : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="547"/>
         <source>Cannot write %1</source>
         <translation>Impossible d&apos;écrire %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="550"/>
         <source>Exported %1</source>
         <translation>Exporté : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="514"/>
+        <location filename="../ui/MainWindow.cpp" line="558"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Le cas ouvert a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="525"/>
+        <location filename="../ui/MainWindow.cpp" line="569"/>
         <source>Loading %1...</source>
         <translation>Chargement de %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="526"/>
+        <location filename="../ui/MainWindow.cpp" line="570"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="576"/>
         <source>Loading...</source>
         <translation>Chargement...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="547"/>
+        <location filename="../ui/MainWindow.cpp" line="591"/>
         <source>Case loaded</source>
         <translation>Cas chargé</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="548"/>
+        <location filename="../ui/MainWindow.cpp" line="592"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Cas chargé avec %n avertissement</numerusform>
@@ -851,22 +904,22 @@ Le fichier a été déplacé vers %2.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="557"/>
+        <location filename="../ui/MainWindow.cpp" line="601"/>
         <source>Loading cancelled</source>
         <translation>Chargement annulé</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="558"/>
+        <location filename="../ui/MainWindow.cpp" line="602"/>
         <source>Loading failed</source>
         <translation>Échec du chargement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="562"/>
+        <location filename="../ui/MainWindow.cpp" line="606"/>
         <source>Cannot open</source>
         <translation>Impossible d&apos;ouvrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="357"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -1077,62 +1130,87 @@ Le fichier a été déplacé vers %2.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="136"/>
+        <location filename="../ui/RenderView.cpp" line="99"/>
+        <source>The headset session ended because another case was opened.</source>
+        <translation>La session du casque s&apos;est terminée car un autre cas a été ouvert.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="155"/>
         <source>View from %1</source>
         <translation>Vue standard : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="166"/>
+        <location filename="../ui/RenderView.cpp" line="185"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="191"/>
+        <location filename="../ui/RenderView.cpp" line="210"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Le volume ne peut pas être affiché : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="231"/>
+        <location filename="../ui/RenderView.cpp" line="242"/>
+        <source>Open a case first.</source>
+        <translation>Ouvrez d&apos;abord un cas.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="248"/>
+        <source>The headset session cannot start: %1</source>
+        <translation>La session du casque ne peut pas démarrer : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="298"/>
+        <source>Headset view</source>
+        <translation>Vue du casque</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="303"/>
+        <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
+        <translation>Cette version de Diaphane n&apos;a pas de prise en charge d&apos;OpenXR (compilée avec DIAPHANE_WITH_OPENXR désactivé).</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="325"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>Le pilote graphique a réinitialisé le GPU ; la vue 3D a été reconstruite.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="233"/>
+        <location filename="../ui/RenderView.cpp" line="327"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>Le volume (%1 × %2 × %3) dépasse ce que le GPU peut contenir ; il est affiché rééchantillonné en %4 × %5 × %6.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="241"/>
+        <location filename="../ui/RenderView.cpp" line="335"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>Mémoire GPU insuffisante pour la texture du volume (%1 Mio) : le volume n&apos;est pas affiché.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="244"/>
+        <location filename="../ui/RenderView.cpp" line="338"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>Mémoire GPU insuffisante pour les listes de fragments (%1 Mio) : moins de couches transparentes tiennent.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="247"/>
+        <location filename="../ui/RenderView.cpp" line="341"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>Mémoire GPU insuffisante pour les tampons d&apos;image (%1 Mio) : la vue 3D ne peut pas être dessinée à cette taille.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="436"/>
+        <location filename="../ui/RenderView.cpp" line="530"/>
         <source>Rotate view</source>
         <translation>Faire pivoter la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="436"/>
+        <location filename="../ui/RenderView.cpp" line="530"/>
         <source>Pan view</source>
         <translation>Déplacer la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="454"/>
+        <location filename="../ui/RenderView.cpp" line="548"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="470"/>
+        <location filename="../ui/RenderView.cpp" line="564"/>
         <source>Zoom view</source>
         <translation>Zoomer la vue</translation>
     </message>

@@ -1,6 +1,9 @@
 # diaphane_ui: Qt Widgets: the main window, views, panels and the undo commands.
 file(GLOB DIAPHANE_UI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+if(NOT DIAPHANE_WITH_OPENXR)
+  list(FILTER DIAPHANE_UI_SOURCES EXCLUDE REGEX "/HeadsetMirror\\.(cpp|h)$")
+endif()
 add_library(diaphane_ui STATIC ${DIAPHANE_UI_SOURCES})
 set_target_properties(diaphane_ui PROPERTIES AUTOMOC ON)
 target_include_directories(diaphane_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -18,3 +21,9 @@ qt_add_translations(diaphane_ui
            "${PROJECT_SOURCE_DIR}/translations/diaphane_fr.ts"
            "${PROJECT_SOURCE_DIR}/translations/diaphane_es.ts"
   RESOURCE_PREFIX /i18n)
+# The headset session, where the build has it (DIAPHANE_WITH_OPENXR); without it the View menu's
+# headset entry says that this build has none.
+if(DIAPHANE_WITH_OPENXR)
+  target_link_libraries(diaphane_ui PUBLIC diaphane_xr)
+  target_compile_definitions(diaphane_ui PRIVATE DIAPHANE_WITH_OPENXR=1)
+endif()

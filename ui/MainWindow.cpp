@@ -26,6 +26,7 @@
 #include "ExportAnnotation.h"
 #include "ExportDialog.h"
 #include "FrameStatusText.h"
+#include "HeadsetSupport.h"
 #include "Language.h"
 #include "RecentFiles.h"
 #include "RecoverableAutosave.h"
@@ -103,6 +104,7 @@ void MainWindow::createViews() {
     if (!warning.isEmpty()) statusBar()->showMessage(warning);
   });
   connect(renderView_, &RenderView::segmentPicked, this, &MainWindow::onSegmentPicked);
+  connect(renderView_, &RenderView::headsetEnded, this, &MainWindow::onHeadsetEnded);
   connect(renderView_, &RenderView::hideSegmentRequested, this,
           [this](int segment) { setSegmentVisible(segment, false); });
   std::array<QWidget*, 3> slices{};
@@ -219,6 +221,7 @@ void MainWindow::createViewMenu() {
                   [this] { renderView_->goToStandardView(QStringLiteral("anterior"), tr("Anterior")); });
   view->addSeparator();
   createStereoMenu(view);
+  createHeadsetAction(view);
   view->addSeparator();
   QMenu* language = view->addMenu(tr("&Language"));
   language->setObjectName(QStringLiteral("languageMenu"));
@@ -255,6 +258,47 @@ void MainWindow::createStereoMenu(QMenu* view) {
     stereoActions_.push_back(action);
   }
   showStereoInMenu(renderPanel_->stereoMode());
+}
+
+// The headset entry is enabled only where a session can start; its tooltip says why not. The
+// check runs at start and each time the View menu opens, so a runtime started later is found.
+void MainWindow::createHeadsetAction(QMenu* view) {
+  headsetAction_ = view->addAction(tr("&Headset (OpenXR)"));
+  headsetAction_->setObjectName(QStringLiteral("headsetAction"));
+  headsetAction_->setCheckable(true);
+  headsetAction_->setChecked(renderView_->headsetActive());
+  view->setToolTipsVisible(true);
+  connect(headsetAction_, &QAction::triggered, this, &MainWindow::toggleHeadset);
+  connect(view, &QMenu::aboutToShow, this, &MainWindow::refreshHeadsetAction);
+  refreshHeadsetAction();
+}
+
+void MainWindow::refreshHeadsetAction() {
+  if (headsetAction_ == nullptr || renderView_->headsetActive()) return;
+  const HeadsetSupport::Availability support = HeadsetSupport::check();
+  headsetAction_->setEnabled(support.available);
+  headsetAction_->setToolTip(support.available ? tr("Shows the case in the headset and mirrors it here") : support.reason);
+}
+
+void MainWindow::toggleHeadset(bool on) {
+  if (!on) {
+    renderView_->stopHeadset();
+    return;
+  }
+  const QString error = renderView_->startHeadset();
+  if (error.isEmpty()) {
+    statusBar()->showMessage(tr("Headset session started"));
+    return;
+  }
+  headsetAction_->setChecked(false);
+  statusBar()->showMessage(error);
+  if (!quiet_) QMessageBox::warning(this, tr("Headset"), error);
+}
+
+void MainWindow::onHeadsetEnded(const QString& error) {
+  if (headsetAction_ != nullptr) headsetAction_->setChecked(false);
+  statusBar()->showMessage(error.isEmpty() ? tr("Headset session ended") : tr("Headset session ended: %1").arg(error));
+  refreshHeadsetAction();
 }
 
 void MainWindow::showStereoInMenu(render::StereoMode mode) {

@@ -89,6 +89,10 @@ class MainWindow : public QMainWindow {
   void createViewMenu();
   void createStereoMenu(QMenu* view);
   void showStereoInMenu(render::StereoMode mode);
+  void createHeadsetAction(QMenu* view);
+  void refreshHeadsetAction();
+  void toggleHeadset(bool on);
+  void onHeadsetEnded(const QString& error);
   void createHelpMenu();
   void retranslate();
   void updateTitle();
@@ -132,6 +136,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   std::vector<QAction*> layoutActions_;  // in ViewGrid::Layout order
   std::vector<QAction*> stereoActions_;  // Off, side by side, anaglyph
+  QAction* headsetAction_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;
   CaseLoadTask* task_ = nullptr;

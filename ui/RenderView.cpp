@@ -18,6 +18,9 @@
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
 #include "StereoCompositor.h"
+#ifdef DIAPHANE_WITH_OPENXR
+#include "HeadsetMirror.h"
+#endif
 #include "model/Case.h"
 #include "model/StereoRig.h"
 #include "reference/SegmentPicker.h"
@@ -65,6 +68,9 @@ RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
   wheelTimer_.setSingleShot(true);
   wheelTimer_.setInterval(kWheelRunMs);
   connect(&wheelTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+  headsetTimer_.setSingleShot(true);
+  headsetTimer_.setInterval(0);
+  connect(&headsetTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
 }
 
 RenderView::~RenderView() {
@@ -75,8 +81,9 @@ RenderView::~RenderView() {
 }
 
 void RenderView::releaseGl() {
-  if (!renderer_ && !interactiveTarget_ && !stereo_) return;
+  if (!renderer_ && !interactiveTarget_ && !stereo_ && !headset_) return;
   makeCurrent();
+  headset_.reset();  // its swapchains and frames live in this context
   interactiveTarget_.reset();
   stereo_.reset();
   renderer_.reset();
@@ -84,6 +91,13 @@ void RenderView::releaseGl() {
 }
 
 void RenderView::setCase(const Case* shownCase) {
+  if (headset_) {  // it shows the case it was placed with
+    makeCurrent();
+    headset_.reset();
+    doneCurrent();
+    headsetTimer_.stop();
+    emit headsetEnded(tr("The headset session ended because another case was opened."));
+  }
   case_ = shownCase;
   uploaded_ = false;
   wasReset_ = false;
@@ -208,6 +222,10 @@ void RenderView::paintGL() {
   const qreal ratio = devicePixelRatioF();
   const glm::ivec2 size(std::max(1, static_cast<int>(std::lround(width() * ratio))),
                         std::max(1, static_cast<int>(std::lround(height() * ratio))));
+  if (headset_) {
+    paintHeadsetFrame(size);
+    return;
+  }
   renderScaled(size, isInteracting() ? kInteractiveDivisor : 1);
   if (renderer_->contextWasReset()) {
     recoverFromReset();
@@ -217,6 +235,77 @@ void RenderView::paintGL() {
   updateGpuWarning();
   emit frameRendered(statistics_);
 }
+
+#ifdef DIAPHANE_WITH_OPENXR
+QString RenderView::startHeadset() {
+  if (headset_) return {};
+  if (!renderer_ || case_ == nullptr) return tr("Open a case first.");
+  makeCurrent();
+  try {
+    headset_ = std::make_unique<HeadsetMirror>(*functions(context()));
+  } catch (const std::exception& failure) {
+    doneCurrent();
+    return tr("The headset session cannot start: %1").arg(QString::fromUtf8(failure.what()));
+  }
+  doneCurrent();
+  dragFrom_.reset();
+  update();
+  return {};
+}
+
+void RenderView::stopHeadset() {
+  if (!headset_) return;
+  makeCurrent();
+  try {
+    headset_->requestEnd();
+  } catch (const std::exception& failure) {
+    endHeadset(QString::fromUtf8(failure.what()));
+  }
+  doneCurrent();
+  update();
+}
+
+// One headset frame, the head camera, and the mirror; the GL context is current (paintGL).
+void RenderView::paintHeadsetFrame(glm::ivec2 size) {
+  try {
+    headset_->frame(*renderer_, *case_, camera_);
+  } catch (const std::exception& failure) {
+    endHeadset(QString::fromUtf8(failure.what()));
+    return;
+  }
+  if (const auto head = headset_->headCamera(camera_.viewAngleDegrees)) {
+    camera_ = *head;
+    followsDefault_ = false;
+  }
+  headset_->mirror(defaultFramebufferObject(), size, stereoMode_ == render::StereoMode::SideBySide);
+  lastFrameSize_ = size;
+  statistics_ = headset_->statistics();
+  if (headset_->ended()) {
+    endHeadset({});
+    return;
+  }
+  placeCrosshair();
+  headsetTimer_.start();
+  emit frameRendered(statistics_);
+}
+
+// The session's GL objects go with it; the context is current (paintGL or stopHeadset).
+void RenderView::endHeadset(const QString& error) {
+  const bool moved = headset_ && headset_->headCamera(camera_.viewAngleDegrees).has_value();
+  headset_.reset();
+  headsetTimer_.stop();
+  update();
+  if (moved) emit cameraEdited(camera_, tr("Headset view"), EditId::kNone, 0);
+  emit headsetEnded(error);
+}
+#else
+QString RenderView::startHeadset() {
+  return tr("This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).");
+}
+void RenderView::stopHeadset() {}
+void RenderView::paintHeadsetFrame(glm::ivec2) {}
+void RenderView::endHeadset(const QString&) {}
+#endif
 
 void RenderView::updateGpuWarning() {
   const QString warning = describeGpuLimits();
@@ -407,7 +496,7 @@ void RenderView::pan(QPoint delta) {
 }
 
 void RenderView::mousePressEvent(QMouseEvent* event) {
-  if (case_ == nullptr) return;
+  if (case_ == nullptr || headset_) return;  // the head moves the camera
   const bool panning = event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
                        (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
   if (!panning && event->button() != Qt::LeftButton) return;
@@ -462,7 +551,7 @@ void RenderView::showSegmentMenu(int segment, QPoint globalPosition) {
 
 void RenderView::wheelEvent(QWheelEvent* event) {
   event->accept();
-  if (case_ == nullptr) return;
+  if (case_ == nullptr || headset_) return;
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0.0) return;
   // A run of wheel steps (none more than kWheelRunMs apart) is one history entry.

@@ -15,6 +15,10 @@
 //   renderer (render/StereoCompositor). Side by side, a click picks in the half it falls in, with
 //   that eye's camera, and the crosshair is drawn in both halves; an anaglyph picks and draws the
 //   crosshair with the mono camera between the eyes.
+// - A headset session (startHeadset, with DIAPHANE_WITH_OPENXR) renders the case into the
+//   headset with the view's renderer and mirrors it here; the head moves the view's camera, and
+//   when the session ends the last head view becomes one undoable camera edit. The mouse does
+//   not move the camera meanwhile.
 // - The context asks for reset notification. When the context is destroyed (a new top-level
 //   window) or reset by the driver, every GL resource is released and built again in the new
 //   context, the case uploaded again, and the next frame is the same as before.
@@ -48,6 +52,7 @@ class StereoCompositor;
 namespace diaphane::ui {
 
 class CrosshairOverlay;
+class HeadsetMirror;
 
 class RenderView : public QOpenGLWidget {
   Q_OBJECT
@@ -64,6 +69,11 @@ class RenderView : public QOpenGLWidget {
   void setStereo(render::StereoMode mode, double interpupillaryMm);
   [[nodiscard]] render::StereoMode stereoMode() const { return stereoMode_; }
   [[nodiscard]] double interpupillaryMm() const { return interpupillaryMm_; }
+  // Starts the headset session in this view's GL context: empty when it started, otherwise why
+  // not. stopHeadset() asks the runtime to end it; headsetEnded() follows.
+  QString startHeadset();
+  void stopHeadset();
+  [[nodiscard]] bool headsetActive() const { return headset_ != nullptr; }
   // Reports a camera edit to a named view ("anterior", "left", ...) of the whole case; `label`
   // is the translated name for the history.
   void goToStandardView(const QString& name, const QString& label);
@@ -104,6 +114,8 @@ class RenderView : public QOpenGLWidget {
   void segmentPicked(int segment, const glm::dvec3& point);
   void hideSegmentRequested(int segment);
   void gpuWarningChanged(const QString& warning);
+  // The session ended: `error` says why when it failed, and is empty when it ended normally.
+  void headsetEnded(const QString& error);
 
  protected:
   void initializeGL() override;
@@ -126,6 +138,8 @@ class RenderView : public QOpenGLWidget {
   void pan(QPoint delta);
   void renderScaled(glm::ivec2 fullSize, int divisor);
   void renderFrame(GLuint framebuffer, glm::ivec2 size);
+  void paintHeadsetFrame(glm::ivec2 size);
+  void endHeadset(const QString& error);
   [[nodiscard]] std::vector<Viewport> viewports() const;
   [[nodiscard]] static std::optional<QPointF> toViewport(const glm::dvec3& patient, const Viewport& viewport);
   void placeCrosshair();
@@ -145,6 +159,8 @@ class RenderView : public QOpenGLWidget {
   std::unique_ptr<render::HybridRenderer> renderer_;
   std::unique_ptr<render::OffscreenFramebuffer> interactiveTarget_;
   std::unique_ptr<render::StereoCompositor> stereo_;  // made at the first stereo frame
+  std::unique_ptr<HeadsetMirror> headset_;
+  QTimer headsetTimer_;  // asks for the next headset frame; the runtime's xrWaitFrame paces it
   render::StereoMode stereoMode_ = render::StereoMode::Off;
   double interpupillaryMm_ = 0.0;
   std::unique_ptr<reference::SegmentPicker> picker_;  // built at the first click

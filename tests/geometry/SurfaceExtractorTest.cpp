@@ -215,8 +215,15 @@ class SurfaceExtractorTest : public QObject {
     verifyClosedOutward(mesh);
   }
 
-  // The demo case size: 512 x 512 x 20 with dozens of labels must take seconds, not minutes.
+  // The demo case size: 512 x 512 x 20 with dozens of labels must take seconds, not minutes
+  // (a guard against a complexity blow-up; the speed itself is measured in bench/).
   void manyLabelsOnALargeGridAreFast() {
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan and UBSan at -O1: 71 s in a fresh-clone CI run with the other core busy.
+    constexpr double kSecondsAllowed = 240.0;
+#else
+    constexpr double kSecondsAllowed = 30.0;
+#endif
     const glm::ivec3 dims(512, 512, 20);
     const glm::dmat4 matrix = test::gridMatrix(dims, {0.977, 0.977, 2.0}, 0.0, {0, 0, 1}, false);
     std::vector<Ellipsoid> shapes;
@@ -236,7 +243,7 @@ class SurfaceExtractorTest : public QObject {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     qInfo("40 labels on 512x512x20, one thread: %.2f s, %zu triangles", seconds, triangles);
-    QVERIFY(seconds < 30.0);  // generous: the machine is shared; typical value is printed above
+    QVERIFY2(seconds < kSecondsAllowed, qPrintable(QString::number(seconds)));  // generous: the machine is shared
   }
 };
 

@@ -41,6 +41,16 @@ glm::dmat4 GlRenderHarness::projectionFor(const Camera& camera, glm::ivec2 size,
   return camera.projection(static_cast<double>(size.x) / size.y, scene.sceneBounds());
 }
 
+QOpenGLFunctions_4_5_Core& GlRenderHarness::gl() const {
+  return *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+}
+
+void GlRenderHarness::renderInto(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                                 GLuint framebuffer, glm::ivec2 size) {
+  applySettings({});
+  renderer_->render(state, view, projection, framebuffer, size);
+}
+
 GlFrame GlRenderHarness::render(const VisualState& state, const Camera& camera, glm::ivec2 size,
                                 const render::RendererSettings& settings) {
   return render(state, camera.view(), projectionFor(camera, size, *case_), size, settings);

@@ -2,6 +2,7 @@
 // Renders a scene with the GL renderer into an offscreen target and with the CPU reference at
 // the same sampling, and compares them. A failing comparison writes the GL image, the reference
 // and an amplified difference image (PNG) under <build>/test-output/<name>-*.png, and says where.
+#include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -81,6 +82,12 @@ class GlRenderHarness {
                                                     int maxAbs = 2, double within1 = 0.999);
 
   static glm::dmat4 projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene);
+
+  // For code under test that renders with the harness's renderer in the harness's context (the
+  // OpenXR session): the context's GL functions, and a frame into a framebuffer of its own.
+  [[nodiscard]] QOpenGLFunctions_4_5_Core& gl() const;
+  void renderInto(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                  GLuint framebuffer, glm::ivec2 size);
 
  private:
   void applySettings(const render::RendererSettings& settings);

@@ -1,0 +1,33 @@
+#pragma once
+// One eye's swapchain: the runtime's GL textures, each with a framebuffer to blit into. The eye
+// is rendered into a frame of the session's own, copied into the next image and handed back, so
+// the session keeps the frame for the desktop mirror without reading the runtime's image.
+#include <QOpenGLFunctions_4_5_Core>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <openxr/openxr.h>
+#include <vector>
+
+namespace diaphane::xr {
+
+class XrEyeSwapchain {
+ public:
+  // Throws XrFailure.
+  XrEyeSwapchain(QOpenGLFunctions_4_5_Core& gl, XrSession session, std::int64_t format, glm::ivec2 size);
+  ~XrEyeSwapchain();
+  XrEyeSwapchain(const XrEyeSwapchain&) = delete;
+  XrEyeSwapchain& operator=(const XrEyeSwapchain&) = delete;
+
+  // Acquires the next image, copies `source` (a framebuffer of size()) into it, releases it.
+  void submit(GLuint source);
+  [[nodiscard]] XrSwapchain handle() const { return swapchain_; }
+  [[nodiscard]] glm::ivec2 size() const { return size_; }
+
+ private:
+  QOpenGLFunctions_4_5_Core& gl_;
+  XrSwapchain swapchain_ = XR_NULL_HANDLE;
+  glm::ivec2 size_;
+  std::vector<GLuint> framebuffers_;
+};
+
+}  // namespace diaphane::xr
