@@ -22,6 +22,7 @@ enum : int {
   kCameraPan,
   kCameraZoom,
   kGreyscaleOpacity,
+  kRoiHeadsetGrab,
 };
 
 // A new serial for the next continuous edit, from one counter for the whole process: panels are

@@ -1,14 +1,20 @@
 #include "HeadsetMirror.h"
 
+#include <QElapsedTimer>
+#include <algorithm>
 #include <array>
 
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
 #include "OpenXrSession.h"
 #include "model/Case.h"
+#include "reference/SegmentPicker.h"
 
 namespace diaphane::ui {
 namespace {
+
+constexpr double kPointerReachMm = 3000.0;
+constexpr double kBudgetShare = 0.8;
 
 // The largest rectangle of `content`'s aspect centred in `area` (x, y, width, height).
 glm::ivec4 letterbox(glm::ivec2 content, glm::ivec4 area) {
@@ -24,17 +30,48 @@ HeadsetMirror::HeadsetMirror(QOpenGLFunctions_4_5_Core& gl)
 
 HeadsetMirror::~HeadsetMirror() = default;
 
-bool HeadsetMirror::frame(render::HybridRenderer& renderer, const Case& shownCase, const Camera& desktop) {
+bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::RendererSettings& settings,
+                          const Case& shownCase, const Camera& desktop) {
   const Bounds scene = shownCase.sceneBounds();
+  double slowestEyeMs = 0.0;
   const bool rendered = session_->frame([&](const xr::HeadsetFrame& located, int eye, GLuint framebuffer, glm::ivec2 size) {
     if (!scene_) scene_ = HeadsetScene::placeInFront(desktop, located.head);
     const auto index = static_cast<std::size_t>(eye);
     const EyeView view = scene_->eye(located.eyes[index], located.fovs[index], scene);
-    renderer.render(shownCase.visualState, view.view, view.projection, framebuffer, size);
-    statistics_ = renderer.statistics();
+    slowestEyeMs = std::max(slowestEyeMs, renderEye(renderer, settings, shownCase, view, framebuffer, size));
   });
+  renderer.setSettings(settings);  // the desktop's own again
+  if (rendered) {
+    // Each eye's share of the display period, less a fifth for the copies and the compositor.
+    if (session_->displayPeriodMs() > 0.0) budget_.setBudget(session_->displayPeriodMs() * kBudgetShare / 2.0);
+    budget_.record(slowestEyeMs);
+  }
   framed_ = framed_ || rendered;
+  rendered_ = rendered;
   return rendered;
+}
+
+double HeadsetMirror::renderEye(render::HybridRenderer& renderer, const render::RendererSettings& settings,
+                                const Case& shownCase, const EyeView& view, GLuint framebuffer, glm::ivec2 size) {
+  const FrameBudget::Quality quality = budget_.quality();
+  render::RendererSettings cheaper = settings;
+  renderer.setSettings(settings);
+  cheaper.stepMm = renderer.stepMm() * quality.stepFactor;
+  renderer.setSettings(cheaper);
+  QElapsedTimer clock;
+  clock.start();
+  if (quality.resolutionScale >= 1.0) {
+    renderer.render(shownCase.visualState, view.view, view.projection, framebuffer, size);
+  } else {
+    const glm::ivec2 reduced = glm::max(glm::ivec2(glm::dvec2(size) * quality.resolutionScale), glm::ivec2(1));
+    if (!reduced_ || reduced_->size() != reduced) reduced_ = std::make_unique<render::OffscreenFramebuffer>(gl_, reduced);
+    renderer.render(shownCase.visualState, view.view, view.projection, reduced_->id(), reduced);
+    gl_.glBlitNamedFramebuffer(reduced_->id(), framebuffer, 0, 0, reduced.x, reduced.y, 0, 0, size.x, size.y,
+                               GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  }
+  statistics_ = renderer.statistics();
+  // The GPU's own time where the timer queries give it; the time to submit otherwise.
+  return statistics_.totalGpuMs > 0.0 ? statistics_.totalGpuMs : static_cast<double>(clock.nsecsElapsed()) / 1e6;
 }
 
 void HeadsetMirror::mirror(GLuint framebuffer, glm::ivec2 size, bool bothEyes) {
@@ -54,6 +91,30 @@ void HeadsetMirror::mirror(GLuint framebuffer, glm::ivec2 size, bool bothEyes) {
 std::optional<Camera> HeadsetMirror::headCamera(double viewAngleDegrees) const {
   if (!scene_ || !framed_) return std::nullopt;
   return scene_->headCamera(session_->lastFrame().head, viewAngleDegrees);
+}
+
+HeadsetActions HeadsetMirror::takeActions(const Case& shownCase) {
+  HeadsetActions actions;
+  if (!rendered_ || !scene_) return actions;
+  rendered_ = false;
+  const std::array<HeadsetHand, 2>& hands = session_->lastFrame().hands;
+  const bool wasGrabbing = roiGesture_.active();
+  actions.roi = roiGesture_.update(*scene_, hands, shownCase.visualState.roi);
+  actions.roiGrabStarted = actions.roi.has_value() && !wasGrabbing;
+  for (std::size_t hand = 0; hand < 2; ++hand) {
+    const bool select = hands[hand].tracked && hands[hand].select;
+    if (select && !selectWasDown_[hand] && !shownCase.segments.empty()) {
+      if (!picker_) picker_ = std::make_unique<reference::SegmentPicker>(shownCase);
+      const auto hit = picker_->pickAlong(shownCase.visualState, scene_->patientPosition(hands[hand].aim),
+                                          scene_->patientForward(hands[hand].aim), kPointerReachMm);
+      if (hit) actions.segmentToHide = static_cast<int>(hit->segment);
+    }
+    selectWasDown_[hand] = select;
+    const bool undo = hands[hand].tracked && hands[hand].undo;
+    actions.undo = actions.undo || (undo && !undoWasDown_[hand]);
+    undoWasDown_[hand] = undo;
+  }
+  return actions;
 }
 
 void HeadsetMirror::requestEnd() { session_->requestEnd(); }

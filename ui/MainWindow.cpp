@@ -25,6 +25,7 @@
 #include "DiagnosticText.h"
 #include "ExportAnnotation.h"
 #include "ExportDialog.h"
+#include "EditId.h"
 #include "FrameStatusText.h"
 #include "HeadsetSupport.h"
 #include "Language.h"
@@ -105,6 +106,9 @@ void MainWindow::createViews() {
   });
   connect(renderView_, &RenderView::segmentPicked, this, &MainWindow::onSegmentPicked);
   connect(renderView_, &RenderView::headsetEnded, this, &MainWindow::onHeadsetEnded);
+  connect(renderView_, &RenderView::headsetRoiMoved, this, &MainWindow::moveRoiFromHeadset);
+  connect(renderView_, &RenderView::headsetHidSegment, this, [this](int segment) { setSegmentVisible(segment, false); });
+  connect(renderView_, &RenderView::headsetUndoRequested, undoStack_, &QUndoStack::undo);
   connect(renderView_, &RenderView::hideSegmentRequested, this,
           [this](int segment) { setSegmentVisible(segment, false); });
   std::array<QWidget*, 3> slices{};
@@ -299,6 +303,15 @@ void MainWindow::onHeadsetEnded(const QString& error) {
   if (headsetAction_ != nullptr) headsetAction_->setChecked(false);
   statusBar()->showMessage(error.isEmpty() ? tr("Headset session ended") : tr("Headset session ended: %1").arg(error));
   refreshHeadsetAction();
+}
+
+// One grab of the controllers is one history entry, as one drag of an ROI handle is.
+void MainWindow::moveRoiFromHeadset(const RegionOfInterest& roi, bool newGrab) {
+  if (!case_) return;
+  if (newGrab) headsetGrabSerial_ = EditId::nextEditSerial();
+  VisualState after = case_->visualState;
+  after.roi = roi;
+  pushEdit(after, tr("Move ROI (headset)"), EditId::kRoiHeadsetGrab, headsetGrabSerial_);
 }
 
 void MainWindow::showStereoInMenu(render::StereoMode mode) {

@@ -93,6 +93,7 @@ class MainWindow : public QMainWindow {
   void refreshHeadsetAction();
   void toggleHeadset(bool on);
   void onHeadsetEnded(const QString& error);
+  void moveRoiFromHeadset(const RegionOfInterest& roi, bool newGrab);
   void createHelpMenu();
   void retranslate();
   void updateTitle();
@@ -137,6 +138,7 @@ class MainWindow : public QMainWindow {
   std::vector<QAction*> layoutActions_;  // in ViewGrid::Layout order
   std::vector<QAction*> stereoActions_;  // Off, side by side, anaglyph
   QAction* headsetAction_ = nullptr;
+  int headsetGrabSerial_ = 0;
   QLabel* frameLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;
   CaseLoadTask* task_ = nullptr;

@@ -253,6 +253,10 @@ QString RenderView::startHeadset() {
   return {};
 }
 
+int RenderView::headsetQualityLevel() const {
+  return headset_ ? static_cast<int>(headset_->budget().level()) : -1;
+}
+
 void RenderView::stopHeadset() {
   if (!headset_) return;
   makeCurrent();
@@ -268,7 +272,7 @@ void RenderView::stopHeadset() {
 // One headset frame, the head camera, and the mirror; the GL context is current (paintGL).
 void RenderView::paintHeadsetFrame(glm::ivec2 size) {
   try {
-    headset_->frame(*renderer_, *case_, camera_);
+    headset_->frame(*renderer_, settings_, *case_, camera_);
   } catch (const std::exception& failure) {
     endHeadset(QString::fromUtf8(failure.what()));
     return;
@@ -286,7 +290,11 @@ void RenderView::paintHeadsetFrame(glm::ivec2 size) {
   }
   placeCrosshair();
   headsetTimer_.start();
+  const HeadsetActions actions = headset_->takeActions(*case_);
   emit frameRendered(statistics_);
+  if (actions.roi) emit headsetRoiMoved(*actions.roi, actions.roiGrabStarted);
+  if (actions.segmentToHide >= 0) emit headsetHidSegment(actions.segmentToHide);
+  if (actions.undo) emit headsetUndoRequested();
 }
 
 // The session's GL objects go with it; the context is current (paintGL or stopHeadset).
@@ -303,6 +311,7 @@ QString RenderView::startHeadset() {
   return tr("This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).");
 }
 void RenderView::stopHeadset() {}
+int RenderView::headsetQualityLevel() const { return -1; }
 void RenderView::paintHeadsetFrame(glm::ivec2) {}
 void RenderView::endHeadset(const QString&) {}
 #endif

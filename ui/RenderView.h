@@ -34,6 +34,7 @@
 #include "RendererSettings.h"
 #include "StereoMode.h"
 #include "model/Camera.h"
+#include "model/RegionOfInterest.h"
 
 namespace diaphane {
 class Case;
@@ -74,6 +75,8 @@ class RenderView : public QOpenGLWidget {
   QString startHeadset();
   void stopHeadset();
   [[nodiscard]] bool headsetActive() const { return headset_ != nullptr; }
+  // The budget's quality level of the headset's frames (0 full); -1 without a session.
+  [[nodiscard]] int headsetQualityLevel() const;
   // Reports a camera edit to a named view ("anterior", "left", ...) of the whole case; `label`
   // is the translated name for the history.
   void goToStandardView(const QString& name, const QString& label);
@@ -116,6 +119,11 @@ class RenderView : public QOpenGLWidget {
   void gpuWarningChanged(const QString& warning);
   // The session ended: `error` says why when it failed, and is empty when it ended normally.
   void headsetEnded(const QString& error);
+  // The headset's controllers: the ROI the hands hold (a new grab starts a new history entry),
+  // a segment the pointer hid, and the undo button.
+  void headsetRoiMoved(const diaphane::RegionOfInterest& roi, bool newGrab);
+  void headsetHidSegment(int segment);
+  void headsetUndoRequested();
 
  protected:
   void initializeGL() override;

@@ -1,7 +1,9 @@
 #pragma once
-// Where the head and the two eyes are for one headset frame, as the runtime located them.
+// Where the head, the two eyes and the two hands are for one headset frame, as the runtime
+// located them.
 #include <array>
 
+#include "model/HeadsetHand.h"
 #include "model/HeadsetPose.h"
 
 namespace diaphane::xr {
@@ -10,6 +12,7 @@ struct HeadsetFrame {
   HeadsetPose head;
   std::array<HeadsetPose, 2> eyes;  // left, right
   std::array<HeadsetFov, 2> fovs;
+  std::array<HeadsetHand, 2> hands;  // left, right: the controllers, where present
 };
 
 }  // namespace diaphane::xr

@@ -10,6 +10,7 @@
 #include "GlxGraphicsBinding.h"
 #include "OffscreenFramebuffer.h"
 #include "OpenXrRuntimeProbe.h"
+#include "XrControllerInput.h"
 #include "XrEyeSwapchain.h"
 #include "XrFailure.h"
 
@@ -47,6 +48,7 @@ OpenXrSession::OpenXrSession(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
     createSystem();
     createSession();
     createSwapchains();
+    controllers_ = std::make_unique<XrControllerInput>(instance_, session_);
   } catch (...) {
     destroy();
     throw;
@@ -56,6 +58,7 @@ OpenXrSession::OpenXrSession(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
 OpenXrSession::~OpenXrSession() { destroy(); }
 
 void OpenXrSession::destroy() {
+  controllers_.reset();
   for (auto& swapchain : swapchains_) swapchain.reset();
   for (auto& eyeFrame : eyeFrames_) eyeFrame.reset();
   if (head_ != XR_NULL_HANDLE) xrDestroySpace(head_);
@@ -190,6 +193,7 @@ bool OpenXrSession::locate(XrTime time, HeadsetFrame& located) {
   XrFailure::check(xrLocateSpace(head_, local_, time, &head), "xrLocateSpace(VIEW)");
   const XrSpaceLocationFlags headNeeded = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
   located.head = (head.locationFlags & headNeeded) == headNeeded ? toPose(head.pose) : located.eyes[0];
+  located.hands = controllers_->read(local_, time);
   return true;
 }
 
@@ -199,6 +203,7 @@ bool OpenXrSession::frame(const EyeRenderer& render) {
   auto state = xrStruct<XrFrameState>(XR_TYPE_FRAME_STATE);
   const auto wait = xrStruct<XrFrameWaitInfo>(XR_TYPE_FRAME_WAIT_INFO);
   XrFailure::check(xrWaitFrame(session_, &wait, &state), "xrWaitFrame");
+  displayPeriodMs_ = static_cast<double>(state.predictedDisplayPeriod) / 1e6;
   const auto begin = xrStruct<XrFrameBeginInfo>(XR_TYPE_FRAME_BEGIN_INFO);
   XrFailure::check(xrBeginFrame(session_, &begin), "xrBeginFrame");
   std::array<XrCompositionLayerProjectionView, 2> views{};

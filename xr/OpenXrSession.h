@@ -2,6 +2,7 @@
 // An OpenXR session on the GL context current on this thread (XR_KHR_opengl_enable, GLX):
 // instance, head-mounted system, session, the LOCAL and VIEW reference spaces, and one
 // swapchain per eye at the runtime's recommended size.
+// - The controllers are read each frame (XrControllerInput) into HeadsetFrame::hands.
 // - frame() handles the runtime's events (the session begins when the runtime says it is ready,
 //   and ends when it stops) and, while it runs, waits for the runtime's frame, locates the head
 //   and eyes, has each eye rendered into the session's own frame by the caller (the same hybrid
@@ -25,6 +26,7 @@ class OffscreenFramebuffer;
 
 namespace diaphane::xr {
 
+class XrControllerInput;
 class XrEyeSwapchain;
 
 class OpenXrSession {
@@ -47,6 +49,8 @@ class OpenXrSession {
   // The last frame rendered for `eye` (0 left, 1 right); null before the first.
   [[nodiscard]] render::OffscreenFramebuffer* eyeFrame(int eye) const;
   [[nodiscard]] const HeadsetFrame& lastFrame() const { return lastFrame_; }
+  // The runtime's display period at the last xrWaitFrame (11.1 ms at 90 Hz); 0 before.
+  [[nodiscard]] double displayPeriodMs() const { return displayPeriodMs_; }
 
  private:
   void createInstance();
@@ -66,10 +70,12 @@ class OpenXrSession {
   XrSpace head_ = XR_NULL_HANDLE;
   std::array<glm::ivec2, 2> eyeSizes_{};
   std::array<std::unique_ptr<XrEyeSwapchain>, 2> swapchains_;
+  std::unique_ptr<XrControllerInput> controllers_;
   std::array<std::unique_ptr<render::OffscreenFramebuffer>, 2> eyeFrames_;
   std::array<bool, 2> eyeRendered_{false, false};
   HeadsetFrame lastFrame_;
   std::string runtimeName_;
+  double displayPeriodMs_ = 0.0;
   bool running_ = false;
   bool ended_ = false;
 };

@@ -70,6 +70,15 @@ EyeView HeadsetScene::eye(const HeadsetPose& pose, const HeadsetFov& fov, const 
   return result;
 }
 
+glm::dvec3 HeadsetScene::patientPosition(const HeadsetPose& pose) const {
+  return glm::dvec3(patientFromRoom_ * glm::dvec4(pose.positionMetres * kMillimetresPerMetre, 1.0));
+}
+
+glm::dvec3 HeadsetScene::patientForward(const HeadsetPose& pose) const {
+  const glm::dvec3 roomForward = glm::normalize(pose.orientation) * kPoseForward;
+  return glm::normalize(glm::dvec3(patientFromRoom_ * glm::dvec4(roomForward, 0.0)));
+}
+
 Camera HeadsetScene::headCamera(const HeadsetPose& head, double viewAngleDegrees) const {
   const glm::dmat4 patientFromHead = patientFromRoom_ * roomFromPose(head);
   Camera camera;

@@ -32,6 +32,9 @@ class HeadsetScene {
   // The desktop camera at `head`: its position, forward and up in patient space, focused as far
   // ahead as the case was placed, with `viewAngleDegrees` as the desktop's field of view.
   [[nodiscard]] Camera headCamera(const HeadsetPose& head, double viewAngleDegrees) const;
+  // Where a pose of the room is in patient millimetres, and its forward (-z) direction there.
+  [[nodiscard]] glm::dvec3 patientPosition(const HeadsetPose& pose) const;
+  [[nodiscard]] glm::dvec3 patientForward(const HeadsetPose& pose) const;
   // Patient millimetres to the tracking space in millimetres (a rigid transform).
   [[nodiscard]] const glm::dmat4& roomFromPatient() const { return roomFromPatient_; }
 

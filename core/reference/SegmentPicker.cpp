@@ -25,7 +25,19 @@ SegmentPicker::~SegmentPicker() = default;
 std::optional<SegmentPick> SegmentPicker::pick(const VisualState& state, glm::dvec2 pixel,
                                                glm::ivec2 viewport,
                                                const glm::dmat4& viewProjection) const {
-  const PixelRay ray = PixelRay::through(pixel, viewport, glm::inverse(viewProjection));
+  return nearestDrawn(state, PixelRay::through(pixel, viewport, glm::inverse(viewProjection)));
+}
+
+std::optional<SegmentPick> SegmentPicker::pickAlong(const VisualState& state, const glm::dvec3& origin,
+                                                    const glm::dvec3& direction, double length) const {
+  PixelRay ray;
+  ray.origin = origin;
+  ray.direction = glm::normalize(direction);
+  ray.farT = length;
+  return nearestDrawn(state, ray);
+}
+
+std::optional<SegmentPick> SegmentPicker::nearestDrawn(const VisualState& state, const PixelRay& ray) const {
   std::vector<RayHit> hits;
   bvh_->intersectAll(ray, 0.0, ray.farT, drawnSegments(case_, state), hits);
   for (const RayHit& hit : hits) {

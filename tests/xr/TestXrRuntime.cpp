@@ -8,6 +8,9 @@
 // - Swapchain images are GL textures made in the application's context, which must be current
 //   (it is the one named in the session's GLX binding); xrEndFrame reads back the image each
 //   projection view names, so a test can compare what the headset would show.
+// - Actions: paths, action sets, actions, suggested bindings per interaction profile, attaching,
+//   action spaces and boolean states; the controllers connected are one profile
+//   (TestXrRuntimeControl::controllerProfile), so bindings suggested for others do not reach them.
 // - Calls the specification does not allow in the session's state are answered with its error
 //   and recorded in TestXrRuntimeControl::violations.
 #include <GL/glx.h>
@@ -49,7 +52,6 @@ struct TestNegotiateRuntimeRequest {
 };
 
 constexpr XrSystemId kSystem = 1;
-constexpr std::int64_t kFrameNanoseconds = 11'111'111;
 constexpr std::int64_t kSrgb8Alpha8 = 0x8C43;
 constexpr std::int64_t kRgba8 = 0x8058;
 constexpr std::uint32_t kImagesPerSwapchain = 3;
@@ -79,8 +81,14 @@ Function glFunction(const char* name) {
   return reinterpret_cast<Function>(glXGetProcAddressARB(reinterpret_cast<const GLubyte*>(name)));
 }
 
+struct TestAction;
+
 struct TestInstance {
   bool askedGraphicsRequirements = false;
+  std::vector<std::string> paths;  // XrPath n is paths[n - 1]
+  // Suggested bindings per interaction profile: (action, input path).
+  std::vector<std::pair<std::string, std::vector<std::pair<TestAction*, std::string>>>> bindings;
+  bool actionSetsAttached = false;
   std::deque<XrSessionState> events;
   XrSession eventSession = XR_NULL_HANDLE;
 };
@@ -108,9 +116,23 @@ struct TestSwapchain {
   std::int32_t lastReleased = -1;
 };
 
-enum class TestSpaceKind { Local, View };
+enum class TestSpaceKind { Local, View, Action };
 struct TestSpace {
   TestSpaceKind kind = TestSpaceKind::Local;
+  TestAction* action = nullptr;  // an action space: the pose action and hand it follows
+  XrPath hand = XR_NULL_PATH;
+};
+
+struct TestActionSet {
+  TestInstance* instance = nullptr;
+  std::vector<TestAction*> actions;  // destroyed with the set
+};
+
+struct TestAction {
+  TestActionSet* set = nullptr;
+  std::string name;
+  XrActionType type = XR_ACTION_TYPE_BOOLEAN_INPUT;
+  std::vector<XrPath> hands;
 };
 
 template <typename Object, typename Handle>
@@ -367,7 +389,17 @@ XrResult XRAPI_CALL destroySpace(XrSpace space) {
   return XR_SUCCESS;
 }
 
+const TestXrHand* boundHand(const TestAction& action, XrPath hand, const char* component);
+
 XrResult XRAPI_CALL locateSpace(XrSpace space, XrSpace base, XrTime, XrSpaceLocation* location) {
+  const TestSpace* located = object<TestSpace>(space);
+  if (located->kind == TestSpaceKind::Action) {
+    const TestXrHand* hand = boundHand(*located->action, located->hand, "/pose");
+    const bool valid = hand != nullptr && hand->tracked && object<TestSpace>(base)->kind == TestSpaceKind::Local;
+    location->locationFlags = valid ? (XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT) : 0;
+    location->pose = valid ? hand->pose : XrPosef{{0.0F, 0.0F, 0.0F, 1.0F}, {0.0F, 0.0F, 0.0F}};
+    return XR_SUCCESS;
+  }
   const bool headInLocal = object<TestSpace>(space)->kind == TestSpaceKind::View &&
                            object<TestSpace>(base)->kind == TestSpaceKind::Local;
   location->locationFlags = headInLocal ? (XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT |
@@ -458,6 +490,159 @@ XrResult XRAPI_CALL releaseSwapchainImage(XrSwapchain handle, const XrSwapchainI
   return XR_SUCCESS;
 }
 
+// --- paths and actions -----------------------------------------------------------------------------
+
+TestInstance* instanceOfSession(XrSession session) { return object<TestSession>(session)->instance; }
+
+XrResult XRAPI_CALL stringToPath(XrInstance handle, const char* text, XrPath* path) {
+  TestInstance* instance = object<TestInstance>(handle);
+  if (text == nullptr || text[0] != '/') return XR_ERROR_PATH_FORMAT_INVALID;
+  const auto found = std::find(instance->paths.begin(), instance->paths.end(), text);
+  if (found == instance->paths.end()) instance->paths.emplace_back(text);
+  *path = static_cast<XrPath>(std::find(instance->paths.begin(), instance->paths.end(), text) - instance->paths.begin() + 1);
+  return XR_SUCCESS;
+}
+
+const std::string* pathText(const TestInstance& instance, XrPath path) {
+  if (path == XR_NULL_PATH || path > instance.paths.size()) return nullptr;
+  return &instance.paths[path - 1];
+}
+
+XrResult XRAPI_CALL pathToString(XrInstance handle, XrPath path, std::uint32_t capacity, std::uint32_t* count, char* buffer) {
+  const std::string* text = pathText(*object<TestInstance>(handle), path);
+  if (text == nullptr) return XR_ERROR_PATH_INVALID;
+  *count = static_cast<std::uint32_t>(text->size() + 1);
+  if (capacity == 0) return XR_SUCCESS;
+  if (capacity < *count) return XR_ERROR_SIZE_INSUFFICIENT;
+  std::memcpy(buffer, text->c_str(), *count);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL createActionSet(XrInstance handle, const XrActionSetCreateInfo*, XrActionSet* set) {
+  TestInstance* instance = object<TestInstance>(handle);
+  if (instance->actionSetsAttached) return violation("xrCreateActionSet after attaching", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+  auto* created = new TestActionSet;
+  created->instance = instance;
+  *set = handleOf<XrActionSet>(created);
+  return XR_SUCCESS;
+}
+
+// The actions of a set are destroyed with it (the specification's rule).
+XrResult XRAPI_CALL destroyActionSet(XrActionSet handle) {
+  TestActionSet* set = object<TestActionSet>(handle);
+  for (TestAction* action : set->actions) delete action;
+  delete set;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL createAction(XrActionSet set, const XrActionCreateInfo* info, XrAction* action) {
+  auto* created = new TestAction;
+  created->set = object<TestActionSet>(set);
+  created->name = info->actionName;
+  created->type = info->actionType;
+  created->hands.assign(info->subactionPaths, info->subactionPaths + info->countSubactionPaths);
+  created->set->actions.push_back(created);
+  *action = handleOf<XrAction>(created);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL destroyAction(XrAction handle) {
+  TestAction* action = object<TestAction>(handle);
+  auto& actions = action->set->actions;
+  actions.erase(std::remove(actions.begin(), actions.end(), action), actions.end());
+  delete action;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL suggestBindings(XrInstance handle, const XrInteractionProfileSuggestedBinding* suggested) {
+  TestInstance* instance = object<TestInstance>(handle);
+  if (instance->actionSetsAttached) {
+    return violation("xrSuggestInteractionProfileBindings after attaching", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+  }
+  const std::string* profile = pathText(*instance, suggested->interactionProfile);
+  if (profile == nullptr) return XR_ERROR_PATH_INVALID;
+  std::vector<std::pair<TestAction*, std::string>> bindings;
+  for (std::uint32_t i = 0; i < suggested->countSuggestedBindings; ++i) {
+    const std::string* input = pathText(*instance, suggested->suggestedBindings[i].binding);
+    if (input == nullptr || input->rfind("/user/hand/", 0) != 0) return XR_ERROR_PATH_UNSUPPORTED;
+    bindings.emplace_back(object<TestAction>(suggested->suggestedBindings[i].action), *input);
+  }
+  instance->bindings.emplace_back(*profile, std::move(bindings));
+  control().suggestedProfiles.push_back(*profile);
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL attachActionSets(XrSession session, const XrSessionActionSetsAttachInfo*) {
+  TestInstance* instance = instanceOfSession(session);
+  if (instance->actionSetsAttached) return violation("xrAttachSessionActionSets twice", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+  instance->actionSetsAttached = true;
+  return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL createActionSpace(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* space) {
+  if (!instanceOfSession(session)->actionSetsAttached) {
+    return violation("xrCreateActionSpace before attaching", XR_ERROR_ACTIONSET_NOT_ATTACHED);
+  }
+  auto* created = new TestSpace;
+  created->kind = TestSpaceKind::Action;
+  created->action = object<TestAction>(info->action);
+  created->hand = info->subactionPath;
+  *space = handleOf<XrSpace>(created);
+  return XR_SUCCESS;
+}
+
+// The connected controller's input bound to `action` for `hand` whose path holds `component`.
+const TestXrHand* boundHand(const TestAction& action, XrPath hand, const char* component) {
+  const TestInstance& instance = *action.set->instance;
+  const std::string* handText = pathText(instance, hand);
+  if (handText == nullptr) return nullptr;
+  const std::size_t index = *handText == "/user/hand/left" ? 0 : 1;
+  for (const auto& [profile, bindings] : instance.bindings) {
+    if (profile != control().controllerProfile) continue;
+    for (const auto& [bound, input] : bindings) {
+      if (bound == &action && input.rfind(*handText + "/", 0) == 0 && input.find(component) != std::string::npos) {
+        return &control().hands[index];
+      }
+    }
+  }
+  return nullptr;
+}
+
+std::string boundInput(const TestAction& action, XrPath hand) {
+  const TestInstance& instance = *action.set->instance;
+  const std::string* handText = pathText(instance, hand);
+  for (const auto& [profile, bindings] : instance.bindings) {
+    if (profile != control().controllerProfile || handText == nullptr) continue;
+    for (const auto& [bound, input] : bindings) {
+      if (bound == &action && input.rfind(*handText + "/", 0) == 0) return input;
+    }
+  }
+  return {};
+}
+
+XrResult XRAPI_CALL syncActions(XrSession handle, const XrActionsSyncInfo*) {
+  TestSession* session = object<TestSession>(handle);
+  if (!session->instance->actionSetsAttached) return violation("xrSyncActions before attaching", XR_ERROR_ACTIONSET_NOT_ATTACHED);
+  return session->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
+}
+
+XrResult XRAPI_CALL getActionStateBoolean(XrSession, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+  const TestAction& action = *object<TestAction>(info->action);
+  if (action.type != XR_ACTION_TYPE_BOOLEAN_INPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
+  const std::string input = boundInput(action, info->subactionPath);
+  const std::size_t index = input.rfind("/user/hand/left/", 0) == 0 ? 0 : 1;
+  const TestXrHand& hand = control().hands[index];
+  bool value = false;
+  if (input.find("/squeeze/") != std::string::npos) value = hand.squeeze;
+  else if (input.find("/trigger/") != std::string::npos || input.find("/select/") != std::string::npos) value = hand.trigger;
+  else value = hand.button;
+  state->isActive = !input.empty() && hand.tracked ? XR_TRUE : XR_FALSE;
+  state->currentState = state->isActive == XR_TRUE && value ? XR_TRUE : XR_FALSE;
+  state->changedSinceLastSync = XR_FALSE;
+  state->lastChangeTime = 0;
+  return XR_SUCCESS;
+}
+
 // --- frames --------------------------------------------------------------------------------------
 
 bool showsFrames(const TestSession& session) {
@@ -467,10 +652,10 @@ bool showsFrames(const TestSession& session) {
 XrResult XRAPI_CALL waitFrame(XrSession handle, const XrFrameWaitInfo*, XrFrameState* state) {
   TestSession* session = object<TestSession>(handle);
   if (!session->running) return violation("xrWaitFrame on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
-  session->time += kFrameNanoseconds;
+  session->time += control().displayPeriodNanoseconds;
   session->frameWaited = true;
   state->predictedDisplayTime = session->time;
-  state->predictedDisplayPeriod = kFrameNanoseconds;
+  state->predictedDisplayPeriod = control().displayPeriodNanoseconds;
   state->shouldRender = showsFrames(*session) ? XR_TRUE : XR_FALSE;
   return XR_SUCCESS;
 }
@@ -593,6 +778,17 @@ const std::vector<TestEntry>& entries() {
       {"xrBeginFrame", entry(&beginFrame), false},
       {"xrEndFrame", entry(&endFrame), false},
       {"xrLocateViews", entry(&locateViews), false},
+      {"xrStringToPath", entry(&stringToPath), false},
+      {"xrPathToString", entry(&pathToString), false},
+      {"xrCreateActionSet", entry(&createActionSet), false},
+      {"xrDestroyActionSet", entry(&destroyActionSet), false},
+      {"xrCreateAction", entry(&createAction), false},
+      {"xrDestroyAction", entry(&destroyAction), false},
+      {"xrSuggestInteractionProfileBindings", entry(&suggestBindings), false},
+      {"xrAttachSessionActionSets", entry(&attachActionSets), false},
+      {"xrCreateActionSpace", entry(&createActionSpace), false},
+      {"xrSyncActions", entry(&syncActions), false},
+      {"xrGetActionStateBoolean", entry(&getActionStateBoolean), false},
   };
   return all;
 }

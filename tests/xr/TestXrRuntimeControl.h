@@ -18,6 +18,17 @@ struct TestXrSubmittedView {
   std::vector<std::uint8_t> rgbaTopDown;  // the swapchain image the view named, as submitted
 };
 
+// One controller of the test headset: its pose (grip and aim alike) in LOCAL space and its
+// three inputs as the runtime's bindings name them (squeeze, trigger or select, and a face or
+// menu button).
+struct TestXrHand {
+  bool tracked = false;
+  XrPosef pose{{0.0F, 0.0F, 0.0F, 1.0F}, {0.0F, 1.4F, -0.4F}};
+  bool squeeze = false;
+  bool trigger = false;
+  bool button = false;
+};
+
 struct TestXrRuntimeControl {
   // --- set by the test ---
   bool noHeadset = false;  // xrGetSystem answers XR_ERROR_FORM_FACTOR_UNAVAILABLE
@@ -26,11 +37,17 @@ struct TestXrRuntimeControl {
   std::array<XrFovf, 2> fov{{{-0.70F, 0.60F, 0.65F, -0.72F}, {-0.60F, 0.70F, 0.65F, -0.72F}}};
   std::uint32_t eyeWidth = 96;
   std::uint32_t eyeHeight = 80;
+  std::int64_t displayPeriodNanoseconds = 11'111'111;  // 90 Hz
+  // The controllers connected, and the interaction profile they are (bindings suggested for
+  // other profiles do not reach them).
+  std::array<TestXrHand, 2> hands{};
+  std::string controllerProfile = "/interaction_profiles/oculus/touch_controller";
   // --- seen by the runtime ---
   int framesSubmitted = 0;
   std::vector<TestXrSubmittedView> lastViews;
   std::vector<std::string> violations;  // calls the OpenXR specification does not allow
   std::string applicationName;
+  std::vector<std::string> suggestedProfiles;
 
   void reset() { *this = TestXrRuntimeControl{}; }
 };
