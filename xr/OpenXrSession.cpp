@@ -13,6 +13,7 @@
 #include "XrControllerInput.h"
 #include "XrEyeSwapchain.h"
 #include "XrFailure.h"
+#include "XrPoseConversion.h"
 
 #include "XrStruct.h"
 
@@ -23,15 +24,6 @@ constexpr XrViewConfigurationType kStereo = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_S
 // Formats in order of preference. sRGB first: the renderer writes display-ready 8-bit values,
 // which an sRGB image holds as they are (a linear one would be brightened by the compositor).
 constexpr std::array<std::int64_t, 2> kFormats{0x8C43 /* GL_SRGB8_ALPHA8 */, 0x8058 /* GL_RGBA8 */};
-
-HeadsetPose toPose(const XrPosef& pose) {
-  HeadsetPose result;
-  result.orientation = glm::dquat(pose.orientation.w, pose.orientation.x, pose.orientation.y, pose.orientation.z);
-  result.positionMetres = {pose.position.x, pose.position.y, pose.position.z};
-  return result;
-}
-
-HeadsetFov toFov(const XrFovf& fov) { return {fov.angleLeft, fov.angleRight, fov.angleUp, fov.angleDown}; }
 
 XrReferenceSpaceCreateInfo referenceSpace(XrReferenceSpaceType type) {
   auto info = xrStruct<XrReferenceSpaceCreateInfo>(XR_TYPE_REFERENCE_SPACE_CREATE_INFO);
@@ -186,13 +178,13 @@ bool OpenXrSession::locate(XrTime time, HeadsetFrame& located) {
   const XrViewStateFlags needed = XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT;
   if (count != 2 || (state.viewStateFlags & needed) != needed) return false;
   for (std::size_t eye = 0; eye < 2; ++eye) {
-    located.eyes[eye] = toPose(views[eye].pose);
-    located.fovs[eye] = toFov(views[eye].fov);
+    located.eyes[eye] = toHeadsetPose(views[eye].pose);
+    located.fovs[eye] = toHeadsetFov(views[eye].fov);
   }
   auto head = xrStruct<XrSpaceLocation>(XR_TYPE_SPACE_LOCATION);
   XrFailure::check(xrLocateSpace(head_, local_, time, &head), "xrLocateSpace(VIEW)");
   const XrSpaceLocationFlags headNeeded = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
-  located.head = (head.locationFlags & headNeeded) == headNeeded ? toPose(head.pose) : located.eyes[0];
+  located.head = (head.locationFlags & headNeeded) == headNeeded ? toHeadsetPose(head.pose) : located.eyes[0];
   located.hands = controllers_->read(local_, time);
   return true;
 }
@@ -218,12 +210,8 @@ bool OpenXrSession::frame(const EyeRenderer& render) {
       eyeRendered_[eye] = true;
       XrCompositionLayerProjectionView& view = views[eye];
       view = xrStruct<XrCompositionLayerProjectionView>(XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW);
-      view.pose.orientation = {static_cast<float>(located.eyes[eye].orientation.x), static_cast<float>(located.eyes[eye].orientation.y),
-                               static_cast<float>(located.eyes[eye].orientation.z), static_cast<float>(located.eyes[eye].orientation.w)};
-      view.pose.position = {static_cast<float>(located.eyes[eye].positionMetres.x), static_cast<float>(located.eyes[eye].positionMetres.y),
-                            static_cast<float>(located.eyes[eye].positionMetres.z)};
-      view.fov = {static_cast<float>(located.fovs[eye].left), static_cast<float>(located.fovs[eye].right),
-                  static_cast<float>(located.fovs[eye].up), static_cast<float>(located.fovs[eye].down)};
+      view.pose = toXrPose(located.eyes[eye]);
+      view.fov = toXrFov(located.fovs[eye]);
       view.subImage.swapchain = swapchains_[eye]->handle();
       view.subImage.imageRect.extent = {eyeSizes_[eye].x, eyeSizes_[eye].y};
     }

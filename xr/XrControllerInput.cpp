@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "XrFailure.h"
+#include "XrPoseConversion.h"
 #include "XrStruct.h"
 
 namespace diaphane::xr {
@@ -48,13 +49,6 @@ const std::vector<Profile>& profiles() {
         {"aim", "/user/hand/left/input/aim/pose"}, {"aim", "/user/hand/right/input/aim/pose"}}},
   };
   return all;
-}
-
-HeadsetPose toPose(const XrPosef& pose) {
-  HeadsetPose result;
-  result.orientation = glm::dquat(pose.orientation.w, pose.orientation.x, pose.orientation.y, pose.orientation.z);
-  result.positionMetres = {pose.position.x, pose.position.y, pose.position.z};
-  return result;
 }
 
 }  // namespace
@@ -153,7 +147,7 @@ bool XrControllerInput::locate(XrSpace space, XrSpace room, XrTime time, Headset
   XrFailure::check(xrLocateSpace(space, room, time, &location), "xrLocateSpace(hand)");
   const XrSpaceLocationFlags needed = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
   if ((location.locationFlags & needed) != needed) return false;
-  pose = toPose(location.pose);
+  pose = toHeadsetPose(location.pose);
   return true;
 }
 

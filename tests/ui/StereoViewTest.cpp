@@ -20,24 +20,19 @@
 #include "MainWindow.h"
 #include "RenderPanel.h"
 #include "RenderView.h"
+#include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostics.h"
 
 using namespace diaphane;
 using diaphane::render::StereoMode;
+using diaphane::test::renderedFrame;
 using diaphane::ui::RenderView;
 
 namespace {
 
 constexpr QSize kViewSize{320, 240};
-
-QImage renderedFrame(RenderView* view) {
-  QSignalSpy rendered(view, &RenderView::frameRendered);
-  view->update();
-  if (!rendered.wait(60000)) return {};
-  return view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
-}
 
 // A top-level window holding the view at a fixed size, shown.
 std::unique_ptr<QWidget> showInWindow(RenderView* view, QSize size) {

@@ -6,21 +6,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "model/HeadsetScene.h"
+#include "ObliqueView.h"
 
 using namespace diaphane;
+using diaphane::test::obliqueCamera;
+using diaphane::test::obliqueScene;
 
 namespace {
 
-Camera obliqueCamera() {
-  Camera camera;
-  camera.position = {120.0, -380.0, 90.0};
-  camera.focalPoint = {10.0, 20.0, -5.0};
-  camera.viewUp = glm::normalize(glm::dvec3(0.1, 0.2, 1.0));
-  camera.viewAngleDegrees = 35.0;
-  return camera;
-}
-
-Bounds scene() { return {{-80.0, -60.0, -70.0}, {90.0, 110.0, 60.0}, false}; }
 
 // A standing head 1.7 m up, 0.3 m to the side, looking along -z.
 HeadsetPose standingHead() {
@@ -48,7 +41,7 @@ class HeadsetSceneTest : public QObject {
     const Camera desktop = obliqueCamera();
     const HeadsetPose head = standingHead();
     const HeadsetScene placed = HeadsetScene::placeInFront(desktop, head);
-    const EyeView eye = placed.eye(head, HeadsetFov{}, scene());
+    const EyeView eye = placed.eye(head, HeadsetFov{}, obliqueScene());
     const glm::dvec3 centre = ndc(eye, desktop.focalPoint);
     QVERIFY(std::abs(centre.x) < 1e-9 && std::abs(centre.y) < 1e-9);
     // 0.6 m away, back along the desktop camera's line of sight: life size.
@@ -65,7 +58,7 @@ class HeadsetSceneTest : public QObject {
     HeadsetPose eyePose = standingHead();
     eyePose.orientation = glm::angleAxis(0.4, glm::normalize(glm::dvec3(0.3, 1.0, -0.2)));
     eyePose.positionMetres += glm::dvec3(-0.032, 0.01, 0.05);
-    const glm::dmat3 rotation(placed.eye(eyePose, HeadsetFov{}, scene()).view);
+    const glm::dmat3 rotation(placed.eye(eyePose, HeadsetFov{}, obliqueScene()).view);
     const glm::dmat3 identity = glm::transpose(rotation) * rotation;
     for (int c = 0; c < 3; ++c) {
       for (int r = 0; r < 3; ++r) QVERIFY(std::abs(identity[c][r] - (c == r ? 1.0 : 0.0)) < 1e-12);
@@ -78,7 +71,7 @@ class HeadsetSceneTest : public QObject {
     const HeadsetPose head = standingHead();
     const HeadsetScene placed = HeadsetScene::placeInFront(desktop, head);
     const HeadsetFov fov{-0.80, 0.65, 0.75, -0.70};
-    const EyeView eye = placed.eye(head, fov, scene());
+    const EyeView eye = placed.eye(head, fov, obliqueScene());
     // A point on each edge of the field of view, 600 mm ahead, lands on that edge of the image.
     const glm::dvec3 ahead = desktop.focalPoint;
     const glm::dvec3 right = rightOf(desktop);
@@ -88,7 +81,7 @@ class HeadsetSceneTest : public QObject {
     QVERIFY(std::abs(ndc(eye, ahead + up * (600.0 * std::tan(fov.up))).y - 1.0) < 1e-9);
     QVERIFY(std::abs(ndc(eye, ahead + up * (600.0 * std::tan(fov.down))).y + 1.0) < 1e-9);
     // The whole case lies between the clip planes.
-    const Bounds box = scene();
+    const Bounds box = obliqueScene();
     for (int corner = 0; corner < 8; ++corner) {
       const glm::dvec3 p((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
                          (corner & 4) ? box.max.z : box.min.z);
@@ -127,7 +120,7 @@ class HeadsetSceneTest : public QObject {
     const Camera moved = placed.headCamera(stepped, desktop.viewAngleDegrees);
     QVERIFY(glm::distance(moved.position - start.position, rightOf(desktop) * 100.0) < 1e-9);
     // The camera's view is the eye's view of a head with that pose.
-    const EyeView eye = placed.eye(stepped, HeadsetFov{}, scene());
+    const EyeView eye = placed.eye(stepped, HeadsetFov{}, obliqueScene());
     const glm::dmat4 difference = moved.view() - eye.view;
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 4; ++r) QVERIFY(std::abs(difference[c][r]) < 1e-9);

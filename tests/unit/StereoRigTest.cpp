@@ -7,21 +7,14 @@
 
 #include "VolumeTestHelpers.h"
 #include "model/StereoRig.h"
+#include "ObliqueView.h"
 
 using namespace diaphane;
+using diaphane::test::obliqueCamera;
+using diaphane::test::obliqueScene;
 
 namespace {
 
-Camera obliqueCamera() {
-  Camera camera;
-  camera.position = {120.0, -380.0, 90.0};
-  camera.focalPoint = {10.0, 20.0, -5.0};
-  camera.viewUp = glm::normalize(glm::dvec3(0.1, 0.2, 1.0));
-  camera.viewAngleDegrees = 35.0;
-  return camera;
-}
-
-Bounds scene() { return {{-80.0, -60.0, -70.0}, {90.0, 110.0, 60.0}, false}; }
 
 constexpr double kAspect = 0.8;  // one half of a 1.6:1 side-by-side view
 
@@ -39,8 +32,8 @@ class StereoRigTest : public QObject {
  private slots:
   void eyesAreOneDistanceApartAlongTheRightAxis() {
     const Camera camera = obliqueCamera();
-    const EyeView left = StereoRig::eye(camera, Eye::Left, 64.0, kAspect, scene());
-    const EyeView right = StereoRig::eye(camera, Eye::Right, 64.0, kAspect, scene());
+    const EyeView left = StereoRig::eye(camera, Eye::Left, 64.0, kAspect, obliqueScene());
+    const EyeView right = StereoRig::eye(camera, Eye::Right, 64.0, kAspect, obliqueScene());
     QVERIFY(std::abs(glm::distance(left.position, right.position) - 64.0) < 1e-9);
     QVERIFY(glm::length(0.5 * (left.position + right.position) - camera.position) < 1e-9);
     const glm::dvec3 rightAxis = glm::normalize(glm::cross(forwardOf(camera), camera.viewUp));
@@ -54,8 +47,8 @@ class StereoRigTest : public QObject {
 
   void theFocalPlaneHasZeroParallaxAndNoPointHasVertical() {
     const Camera camera = obliqueCamera();
-    const EyeView left = StereoRig::eye(camera, Eye::Left, 63.0, kAspect, scene());
-    const EyeView right = StereoRig::eye(camera, Eye::Right, 63.0, kAspect, scene());
+    const EyeView left = StereoRig::eye(camera, Eye::Left, 63.0, kAspect, obliqueScene());
+    const EyeView right = StereoRig::eye(camera, Eye::Right, 63.0, kAspect, obliqueScene());
     const glm::dvec3 forward = forwardOf(camera);
     const glm::dvec3 rightAxis = glm::normalize(glm::cross(forward, camera.viewUp));
     const glm::dvec3 upAxis = glm::cross(rightAxis, forward);
@@ -80,8 +73,8 @@ class StereoRigTest : public QObject {
   void disparityFollowsTheClosedForm() {
     const Camera camera = obliqueCamera();
     const double ipd = 70.0;
-    const EyeView left = StereoRig::eye(camera, Eye::Left, ipd, kAspect, scene());
-    const EyeView right = StereoRig::eye(camera, Eye::Right, ipd, kAspect, scene());
+    const EyeView left = StereoRig::eye(camera, Eye::Left, ipd, kAspect, obliqueScene());
+    const EyeView right = StereoRig::eye(camera, Eye::Right, ipd, kAspect, obliqueScene());
     const double focal = glm::distance(camera.focalPoint, camera.position);
     const double tangent = std::tan(glm::radians(camera.viewAngleDegrees) * 0.5);
     for (const double depth : {0.6 * focal, focal, 1.3 * focal}) {
@@ -95,9 +88,9 @@ class StereoRigTest : public QObject {
   void zeroDistanceIsTheMonoCamera() {
     const Camera camera = obliqueCamera();
     for (const Eye which : {Eye::Left, Eye::Right}) {
-      const EyeView eye = StereoRig::eye(camera, which, 0.0, kAspect, scene());
+      const EyeView eye = StereoRig::eye(camera, which, 0.0, kAspect, obliqueScene());
       test::compareMatrix(eye.view, camera.view(), 1e-12);
-      test::compareMatrix(eye.projection, camera.projection(kAspect, scene()), 1e-12);
+      test::compareMatrix(eye.projection, camera.projection(kAspect, obliqueScene()), 1e-12);
     }
   }
 };
