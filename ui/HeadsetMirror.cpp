@@ -34,13 +34,18 @@ bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::Render
                           const Case& shownCase, const Camera& desktop) {
   const Bounds scene = shownCase.sceneBounds();
   double slowestEyeMs = 0.0;
+  // The desktop's own settings again when the frame is done, or fails.
+  struct RestoreSettings {
+    render::HybridRenderer& renderer;
+    const render::RendererSettings& settings;
+    ~RestoreSettings() { renderer.setSettings(settings); }
+  } restore{renderer, settings};
   const bool rendered = session_->frame([&](const xr::HeadsetFrame& located, int eye, GLuint framebuffer, glm::ivec2 size) {
     if (!scene_) scene_ = HeadsetScene::placeInFront(desktop, located.head);
     const auto index = static_cast<std::size_t>(eye);
     const EyeView view = scene_->eye(located.eyes[index], located.fovs[index], scene);
     slowestEyeMs = std::max(slowestEyeMs, renderEye(renderer, settings, shownCase, view, framebuffer, size));
   });
-  renderer.setSettings(settings);  // the desktop's own again
   if (rendered) {
     // Each eye's share of the display period, less a fifth for the copies and the compositor.
     if (session_->displayPeriodMs() > 0.0) budget_.setBudget(session_->displayPeriodMs() * kBudgetShare / 2.0);
@@ -120,6 +125,8 @@ HeadsetActions HeadsetMirror::takeActions(const Case& shownCase) {
 void HeadsetMirror::requestEnd() { session_->requestEnd(); }
 
 bool HeadsetMirror::ended() const { return session_->ended(); }
+
+bool HeadsetMirror::running() const { return session_->running(); }
 
 QString HeadsetMirror::runtimeName() const { return QString::fromStdString(session_->runtimeName()); }
 

@@ -76,6 +76,7 @@ class HeadsetMirror {
   [[nodiscard]] HeadsetActions takeActions(const Case& shownCase);
   void requestEnd();
   [[nodiscard]] bool ended() const;
+  [[nodiscard]] bool running() const;
   [[nodiscard]] QString runtimeName() const;
   [[nodiscard]] const FrameBudget& budget() const { return budget_; }
   // The statistics of the last eye rendered.

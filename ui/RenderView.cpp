@@ -20,6 +20,10 @@
 #include "StereoCompositor.h"
 #ifdef DIAPHANE_WITH_OPENXR
 #include "HeadsetMirror.h"
+#else
+namespace diaphane::ui {
+class HeadsetMirror {};  // never made: a build without OpenXR has no headset session
+}  // namespace diaphane::ui
 #endif
 #include "model/Case.h"
 #include "model/StereoRig.h"
@@ -33,6 +37,9 @@ constexpr int kInteractiveDivisor = 2;
 constexpr int kClickTolerancePixels = 3;
 constexpr int kWheelRunMs = 300;
 constexpr double kCrosshairArmPixels = 14.0;
+// While the runtime has not begun the session (or stopped it) there is no xrWaitFrame to pace
+// the loop: the events are polled this often instead of spinning.
+constexpr int kHeadsetIdleMs = 50;
 
 QSurfaceFormat coreFormat() {
   QSurfaceFormat format;
@@ -83,7 +90,14 @@ RenderView::~RenderView() {
 void RenderView::releaseGl() {
   if (!renderer_ && !interactiveTarget_ && !stereo_ && !headset_) return;
   makeCurrent();
-  headset_.reset();  // its swapchains and frames live in this context
+  if (headset_) {
+    headset_.reset();  // its swapchains and frames live in this context
+    headsetTimer_.stop();
+    // Queued: releaseGl runs while the context goes away (and, then, not at all once destroyed).
+    QMetaObject::invokeMethod(
+        this, [this] { emit headsetEnded(tr("The 3D view's OpenGL context was replaced; the headset session ended.")); },
+        Qt::QueuedConnection);
+  }
   interactiveTarget_.reset();
   stereo_.reset();
   renderer_.reset();
@@ -289,12 +303,18 @@ void RenderView::paintHeadsetFrame(glm::ivec2 size) {
     return;
   }
   placeCrosshair();
-  headsetTimer_.start();
+  headsetTimer_.start(headset_->running() ? 0 : kHeadsetIdleMs);
   const HeadsetActions actions = headset_->takeActions(*case_);
   emit frameRendered(statistics_);
-  if (actions.roi) emit headsetRoiMoved(*actions.roi, actions.roiGrabStarted);
-  if (actions.segmentToHide >= 0) emit headsetHidSegment(actions.segmentToHide);
-  if (actions.undo) emit headsetUndoRequested();
+  // The edits run the undo stack and the panels: after paintGL, not inside it.
+  QMetaObject::invokeMethod(
+      this,
+      [this, actions] {
+        if (actions.roi) emit headsetRoiMoved(*actions.roi, actions.roiGrabStarted);
+        if (actions.segmentToHide >= 0) emit headsetHidSegment(actions.segmentToHide);
+        if (actions.undo) emit headsetUndoRequested();
+      },
+      Qt::QueuedConnection);
 }
 
 // The session's GL objects go with it; the context is current (paintGL or stopHeadset).
@@ -303,8 +323,14 @@ void RenderView::endHeadset(const QString& error) {
   headset_.reset();
   headsetTimer_.stop();
   update();
-  if (moved) emit cameraEdited(camera_, tr("Headset view"), EditId::kNone, 0);
-  emit headsetEnded(error);
+  // Queued: the window's slots push an edit and probe the runtime again, not inside paintGL.
+  QMetaObject::invokeMethod(
+      this,
+      [this, moved, error, camera = camera_] {
+        if (moved) emit cameraEdited(camera, tr("Headset view"), EditId::kNone, 0);
+        emit headsetEnded(error);
+      },
+      Qt::QueuedConnection);
 }
 #else
 QString RenderView::startHeadset() {

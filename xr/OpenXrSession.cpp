@@ -69,7 +69,8 @@ void OpenXrSession::createInstance() {
   auto info = xrStruct<XrInstanceCreateInfo>(XR_TYPE_INSTANCE_CREATE_INFO);
   std::strncpy(info.applicationInfo.applicationName, "Diaphane", XR_MAX_APPLICATION_NAME_SIZE - 1);
   std::strncpy(info.applicationInfo.engineName, "Diaphane hybrid renderer", XR_MAX_ENGINE_NAME_SIZE - 1);
-  info.applicationInfo.apiVersion = XR_CURRENT_API_VERSION;
+  // OpenXR 1.0, whatever the headers are: a 1.0 runtime refuses an instance asking for 1.1.
+  info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, XR_VERSION_PATCH(XR_CURRENT_API_VERSION));
   info.enabledExtensionCount = 1;
   info.enabledExtensionNames = extensions;
   XrFailure::check(xrCreateInstance(&info, &instance_), "xrCreateInstance");
@@ -95,11 +96,25 @@ void OpenXrSession::createSystem() {
   std::vector<XrViewConfigurationView> views(count, xrStruct<XrViewConfigurationView>(XR_TYPE_VIEW_CONFIGURATION_VIEW));
   XrFailure::check(xrEnumerateViewConfigurationViews(instance_, system_, kStereo, count, &count, views.data()),
                    "xrEnumerateViewConfigurationViews");
+  chooseBlendMode();
   for (std::size_t eye = 0; eye < 2; ++eye) {
     eyeSizes_[eye] = {static_cast<int>(views[eye].recommendedImageRectWidth),
                       static_cast<int>(views[eye].recommendedImageRectHeight)};
     if (eyeSizes_[eye].x < 1 || eyeSizes_[eye].y < 1) throw XrFailure("the headset recommends an empty eye image");
   }
+}
+
+// Opaque where the headset offers it (every VR headset does); otherwise the first it offers.
+void OpenXrSession::chooseBlendMode() {
+  std::uint32_t count = 0;
+  XrFailure::check(xrEnumerateEnvironmentBlendModes(instance_, system_, kStereo, 0, &count, nullptr),
+                   "xrEnumerateEnvironmentBlendModes");
+  std::vector<XrEnvironmentBlendMode> modes(count);
+  XrFailure::check(xrEnumerateEnvironmentBlendModes(instance_, system_, kStereo, count, &count, modes.data()),
+                   "xrEnumerateEnvironmentBlendModes");
+  if (modes.empty()) throw XrFailure("the headset offers no environment blend mode");
+  const bool opaque = std::find(modes.begin(), modes.end(), XR_ENVIRONMENT_BLEND_MODE_OPAQUE) != modes.end();
+  blendMode_ = opaque ? XR_ENVIRONMENT_BLEND_MODE_OPAQUE : modes.front();
 }
 
 void OpenXrSession::createSession() {
@@ -110,8 +125,13 @@ void OpenXrSession::createSession() {
                    "xrGetInstanceProcAddr(xrGetOpenGLGraphicsRequirementsKHR)");
   auto requirements = xrStruct<XrGraphicsRequirementsOpenGLKHR>(XR_TYPE_GRAPHICS_REQUIREMENTS_OPENGL_KHR);
   XrFailure::check(requirementsOf(instance_, system_, &requirements), "xrGetOpenGLGraphicsRequirementsKHR");
-  if (requirements.minApiVersionSupported > XR_MAKE_VERSION(4, 5, 0)) {
-    throw XrFailure(runtimeName_ + " needs a newer OpenGL than 4.5");
+  GLint major = 0;
+  GLint minor = 0;
+  gl_.glGetIntegerv(GL_MAJOR_VERSION, &major);
+  gl_.glGetIntegerv(GL_MINOR_VERSION, &minor);
+  const XrVersion context = XR_MAKE_VERSION(static_cast<std::uint64_t>(major), static_cast<std::uint64_t>(minor), 0);
+  if (requirements.minApiVersionSupported > context) {
+    throw XrFailure(runtimeName_ + " needs a newer OpenGL than " + std::to_string(major) + "." + std::to_string(minor));
   }
   std::string error;
   const std::unique_ptr<GlxGraphicsBinding> binding = GlxGraphicsBinding::ofCurrentContext(error);
@@ -185,7 +205,12 @@ bool OpenXrSession::locate(XrTime time, HeadsetFrame& located) {
   XrFailure::check(xrLocateSpace(head_, local_, time, &head), "xrLocateSpace(VIEW)");
   const XrSpaceLocationFlags headNeeded = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
   located.head = (head.locationFlags & headNeeded) == headNeeded ? toHeadsetPose(head.pose) : located.eyes[0];
-  located.hands = controllers_->read(local_, time);
+  // A failed controller read leaves the hands untracked for this frame, not the session ended.
+  try {
+    located.hands = controllers_->read(local_, time);
+  } catch (const XrFailure&) {
+    located.hands = {};
+  }
   return true;
 }
 
@@ -198,6 +223,19 @@ bool OpenXrSession::frame(const EyeRenderer& render) {
   displayPeriodMs_ = static_cast<double>(state.predictedDisplayPeriod) / 1e6;
   const auto begin = xrStruct<XrFrameBeginInfo>(XR_TYPE_FRAME_BEGIN_INFO);
   XrFailure::check(xrBeginFrame(session_, &begin), "xrBeginFrame");
+  try {
+    return renderAndEnd(state, render);
+  } catch (...) {
+    // A begun frame must be ended, or the runtime waits for it: with no layer, then rethrown.
+    auto end = xrStruct<XrFrameEndInfo>(XR_TYPE_FRAME_END_INFO);
+    end.displayTime = state.predictedDisplayTime;
+    end.environmentBlendMode = blendMode_;
+    (void)xrEndFrame(session_, &end);
+    throw;
+  }
+}
+
+bool OpenXrSession::renderAndEnd(const XrFrameState& state, const EyeRenderer& render) {
   std::array<XrCompositionLayerProjectionView, 2> views{};
   auto layer = xrStruct<XrCompositionLayerProjection>(XR_TYPE_COMPOSITION_LAYER_PROJECTION);
   const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
@@ -222,7 +260,7 @@ bool OpenXrSession::frame(const EyeRenderer& render) {
   }
   auto end = xrStruct<XrFrameEndInfo>(XR_TYPE_FRAME_END_INFO);
   end.displayTime = state.predictedDisplayTime;
-  end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+  end.environmentBlendMode = blendMode_;
   end.layerCount = rendering ? 1 : 0;
   end.layers = layers;
   XrFailure::check(xrEndFrame(session_, &end), "xrEndFrame");

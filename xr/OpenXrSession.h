@@ -10,7 +10,8 @@
 //   swapchain image and submits one projection layer.
 // - The eyes' frames stay readable after the frame (eyeFrame), for the desktop mirror.
 // - The GL context must be current for every call, the destructor included.
-// Everything that fails throws XrFailure naming the OpenXR call and its result.
+// Everything that fails throws XrFailure naming the OpenXR call and its result; a frame that
+// fails after xrBeginFrame is ended (with no layer) before the failure is thrown on.
 #include <QOpenGLFunctions_4_5_Core>
 #include <array>
 #include <functional>
@@ -55,11 +56,13 @@ class OpenXrSession {
  private:
   void createInstance();
   void createSystem();
+  void chooseBlendMode();
   void createSession();
   void createSwapchains();
   void pollEvents();
   void onStateChanged(XrSessionState state);
   bool locate(XrTime time, HeadsetFrame& located);
+  bool renderAndEnd(const XrFrameState& state, const EyeRenderer& render);
   void destroy();
 
   QOpenGLFunctions_4_5_Core& gl_;
@@ -76,6 +79,7 @@ class OpenXrSession {
   HeadsetFrame lastFrame_;
   std::string runtimeName_;
   double displayPeriodMs_ = 0.0;
+  XrEnvironmentBlendMode blendMode_ = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
   bool running_ = false;
   bool ended_ = false;
 };

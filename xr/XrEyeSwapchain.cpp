@@ -46,12 +46,16 @@ void XrEyeSwapchain::submit(GLuint source) {
   auto wait = xrStruct<XrSwapchainImageWaitInfo>(XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO);
   wait.timeout = XR_INFINITE_DURATION;
   XrFailure::check(xrWaitSwapchainImage(swapchain_, &wait), "xrWaitSwapchainImage");
-  if (index >= framebuffers_.size()) throw XrFailure("xrAcquireSwapchainImage: image index out of range");
-  // Values are copied as they are: an sRGB image then holds the bytes the desktop shows.
-  gl_.glBlitNamedFramebuffer(source, framebuffers_[index], 0, 0, size_.x, size_.y, 0, 0, size_.x, size_.y,
-                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // Values are copied as they are: an sRGB image then holds the bytes the desktop shows. A
+  // waited image is handed back even when its index is wrong, so the swapchain stays usable.
+  const bool known = index < framebuffers_.size();
+  if (known) {
+    gl_.glBlitNamedFramebuffer(source, framebuffers_[index], 0, 0, size_.x, size_.y, 0, 0, size_.x, size_.y,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   const auto release = xrStruct<XrSwapchainImageReleaseInfo>(XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO);
   XrFailure::check(xrReleaseSwapchainImage(swapchain_, &release), "xrReleaseSwapchainImage");
+  if (!known) throw XrFailure("xrAcquireSwapchainImage: image index out of range");
 }
 
 }  // namespace diaphane::xr

@@ -121,6 +121,22 @@ class OpenXrSessionTest : public QObject {
     QVERIFY(runtime_->violations.empty());
   }
 
+  // A frame whose eye fails is still ended, so the runtime is not left waiting for it, and the
+  // next frame goes on.
+  void aFailingEyeStillEndsItsFrame() {
+    runtime_->reset();
+    xr::OpenXrSession session(harness_->gl());
+    EyeRendering rendering;
+    for (int i = 0; i < kMostFramesToStart && !session.frame(rendererFor(rendering)); ++i) {
+    }
+    QCOMPARE(runtime_->framesSubmitted, 1);
+    const auto failing = [](const xr::HeadsetFrame&, int, GLuint, glm::ivec2) { throw std::runtime_error("eye failed"); };
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, session.frame(failing));
+    QVERIFY(session.frame(rendererFor(rendering)));
+    QCOMPARE(runtime_->framesSubmitted, 2);
+    QVERIFY2(runtime_->violations.empty(), runtime_->violations.empty() ? "" : runtime_->violations.front().c_str());
+  }
+
   void aRuntimeWithoutAHeadsetIsAClearError() {
     runtime_->reset();
     runtime_->noHeadset = true;

@@ -663,6 +663,7 @@ XrResult XRAPI_CALL waitFrame(XrSession handle, const XrFrameWaitInfo*, XrFrameS
 XrResult XRAPI_CALL beginFrame(XrSession handle, const XrFrameBeginInfo*) {
   TestSession* session = object<TestSession>(handle);
   if (!session->frameWaited) return violation("xrBeginFrame without xrWaitFrame", XR_ERROR_CALL_ORDER_INVALID);
+  if (session->frameBegun) violation("xrBeginFrame with the previous frame not ended", XR_FRAME_DISCARDED);
   session->frameWaited = false;
   session->frameBegun = true;
   return XR_SUCCESS;
