@@ -265,7 +265,8 @@ void MainWindow::createStereoMenu(QMenu* view) {
 }
 
 // The headset entry is enabled only where a session can start; its tooltip says why not. The
-// check runs at start and each time the View menu opens, so a runtime started later is found.
+// check runs at start, and again when the View menu opens while the entry is disabled, so a
+// runtime started later is found.
 void MainWindow::createHeadsetAction(QMenu* view) {
   headsetAction_ = view->addAction(tr("&Headset (OpenXR)"));
   headsetAction_->setObjectName(QStringLiteral("headsetAction"));
@@ -273,7 +274,11 @@ void MainWindow::createHeadsetAction(QMenu* view) {
   headsetAction_->setChecked(renderView_->headsetActive());
   view->setToolTipsVisible(true);
   connect(headsetAction_, &QAction::triggered, this, &MainWindow::toggleHeadset);
-  connect(view, &QMenu::aboutToShow, this, &MainWindow::refreshHeadsetAction);
+  // Asked again only while unavailable: a runtime's probe loads its library (SteamVR's is large),
+  // and one that went away since is reported when the session cannot start.
+  connect(view, &QMenu::aboutToShow, this, [this] {
+    if (!headsetAction_->isEnabled()) refreshHeadsetAction();
+  });
   refreshHeadsetAction();
 }
 

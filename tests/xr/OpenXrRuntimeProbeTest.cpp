@@ -55,7 +55,7 @@ class OpenXrRuntimeProbeTest : public QObject {
     QCOMPARE(availability.state, XrAvailability::State::NoRuntime);
     QCOMPARE(QString::fromStdString(availability.detail), QStringLiteral("XR_ERROR_RUNTIME_UNAVAILABLE"));
     QVERIFY2(printed.isEmpty(), printed.constData());
-    // Asked again (the View menu asks each time it opens), the same, and still quiet.
+    // Asked again (the View menu asks again while no runtime was found), the same, and still quiet.
     const QByteArray again = stderrOf([&] { availability = xr::OpenXrRuntimeProbe::probe(); });
     QCOMPARE(availability.state, XrAvailability::State::NoRuntime);
     QVERIFY2(again.isEmpty(), again.constData());
