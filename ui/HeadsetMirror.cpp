@@ -40,11 +40,13 @@ bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::Render
     const render::RendererSettings& settings;
     ~RestoreSettings() { renderer.setSettings(settings); }
   } restore{renderer, settings};
+  renderer.setSettings(settings);
+  const double fullQualityStepMm = renderer.stepMm();  // the view's step, or the automatic one
   const bool rendered = session_->frame([&](const xr::HeadsetFrame& located, int eye, GLuint framebuffer, glm::ivec2 size) {
     if (!scene_) scene_ = HeadsetScene::placeInFront(desktop, located.head);
     const auto index = static_cast<std::size_t>(eye);
     const EyeView view = scene_->eye(located.eyes[index], located.fovs[index], scene);
-    slowestEyeMs = std::max(slowestEyeMs, renderEye(renderer, settings, shownCase, view, framebuffer, size));
+    slowestEyeMs = std::max(slowestEyeMs, renderEye(renderer, settings, fullQualityStepMm, shownCase, view, framebuffer, size));
   });
   if (rendered) {
     // Each eye's share of the display period, less a fifth for the copies and the compositor.
@@ -57,11 +59,11 @@ bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::Render
 }
 
 double HeadsetMirror::renderEye(render::HybridRenderer& renderer, const render::RendererSettings& settings,
-                                const Case& shownCase, const EyeView& view, GLuint framebuffer, glm::ivec2 size) {
+                                double fullQualityStepMm, const Case& shownCase, const EyeView& view,
+                                GLuint framebuffer, glm::ivec2 size) {
   const FrameBudget::Quality quality = budget_.quality();
   render::RendererSettings cheaper = settings;
-  renderer.setSettings(settings);
-  cheaper.stepMm = renderer.stepMm() * quality.stepFactor;
+  cheaper.stepMm = fullQualityStepMm * quality.stepFactor;
   renderer.setSettings(cheaper);
   QElapsedTimer clock;
   clock.start();

@@ -84,8 +84,9 @@ class HeadsetMirror {
 
  private:
   // One eye at the budget's quality into `framebuffer` of `size`; its time in ms.
-  double renderEye(render::HybridRenderer& renderer, const render::RendererSettings& settings, const Case& shownCase,
-                   const EyeView& view, GLuint framebuffer, glm::ivec2 size);
+  double renderEye(render::HybridRenderer& renderer, const render::RendererSettings& settings,
+                   double fullQualityStepMm, const Case& shownCase, const EyeView& view, GLuint framebuffer,
+                   glm::ivec2 size);
 
   QOpenGLFunctions_4_5_Core& gl_;
   std::unique_ptr<xr::OpenXrSession> session_;

@@ -90,14 +90,8 @@ RenderView::~RenderView() {
 void RenderView::releaseGl() {
   if (!renderer_ && !interactiveTarget_ && !stereo_ && !headset_) return;
   makeCurrent();
-  if (headset_) {
-    headset_.reset();  // its swapchains and frames live in this context
-    headsetTimer_.stop();
-    // Queued: releaseGl runs while the context goes away (and, then, not at all once destroyed).
-    QMetaObject::invokeMethod(
-        this, [this] { emit headsetEnded(tr("The 3D view's OpenGL context was replaced; the headset session ended.")); },
-        Qt::QueuedConnection);
-  }
+  // Its swapchains and frames live in this context.
+  if (headset_) dropHeadset(tr("The 3D view's OpenGL context was replaced; the headset session ended."));
   interactiveTarget_.reset();
   stereo_.reset();
   renderer_.reset();
@@ -107,10 +101,8 @@ void RenderView::releaseGl() {
 void RenderView::setCase(const Case* shownCase) {
   if (headset_) {  // it shows the case it was placed with
     makeCurrent();
-    headset_.reset();
+    dropHeadset(tr("The headset session ended because another case was opened."));
     doneCurrent();
-    headsetTimer_.stop();
-    emit headsetEnded(tr("The headset session ended because another case was opened."));
   }
   case_ = shownCase;
   uploaded_ = false;
@@ -341,6 +333,15 @@ int RenderView::headsetQualityLevel() const { return -1; }
 void RenderView::paintHeadsetFrame(glm::ivec2) {}
 void RenderView::endHeadset(const QString&) {}
 #endif
+
+// A session that cannot go on (the context or the case went away): no head view is kept. The
+// context is current; the end is reported once control is back in the event loop (and not at
+// all once the view is destroyed).
+void RenderView::dropHeadset(const QString& why) {
+  headset_.reset();
+  headsetTimer_.stop();
+  QMetaObject::invokeMethod(this, [this, why] { emit headsetEnded(why); }, Qt::QueuedConnection);
+}
 
 void RenderView::updateGpuWarning() {
   const QString warning = describeGpuLimits();

@@ -148,6 +148,7 @@ class RenderView : public QOpenGLWidget {
   void renderFrame(GLuint framebuffer, glm::ivec2 size);
   void paintHeadsetFrame(glm::ivec2 size);
   void endHeadset(const QString& error);
+  void dropHeadset(const QString& why);
   [[nodiscard]] std::vector<Viewport> viewports() const;
   [[nodiscard]] static std::optional<QPointF> toViewport(const glm::dvec3& patient, const Viewport& viewport);
   void placeCrosshair();

@@ -591,33 +591,25 @@ XrResult XRAPI_CALL createActionSpace(XrSession session, const XrActionSpaceCrea
   return XR_SUCCESS;
 }
 
-// The connected controller's input bound to `action` for `hand` whose path holds `component`.
-const TestXrHand* boundHand(const TestAction& action, XrPath hand, const char* component) {
-  const TestInstance& instance = *action.set->instance;
-  const std::string* handText = pathText(instance, hand);
-  if (handText == nullptr) return nullptr;
-  const std::size_t index = *handText == "/user/hand/left" ? 0 : 1;
-  for (const auto& [profile, bindings] : instance.bindings) {
-    if (profile != control().controllerProfile) continue;
-    for (const auto& [bound, input] : bindings) {
-      if (bound == &action && input.rfind(*handText + "/", 0) == 0 && input.find(component) != std::string::npos) {
-        return &control().hands[index];
-      }
-    }
-  }
-  return nullptr;
-}
-
+// The input of the connected controller that `action` is bound to for `hand`; empty when none.
 std::string boundInput(const TestAction& action, XrPath hand) {
   const TestInstance& instance = *action.set->instance;
   const std::string* handText = pathText(instance, hand);
+  if (handText == nullptr) return {};
   for (const auto& [profile, bindings] : instance.bindings) {
-    if (profile != control().controllerProfile || handText == nullptr) continue;
+    if (profile != control().controllerProfile) continue;
     for (const auto& [bound, input] : bindings) {
       if (bound == &action && input.rfind(*handText + "/", 0) == 0) return input;
     }
   }
   return {};
+}
+
+// The controller whose input holding `component` is bound to `action` for `hand`, or null.
+const TestXrHand* boundHand(const TestAction& action, XrPath hand, const char* component) {
+  const std::string input = boundInput(action, hand);
+  if (input.find(component) == std::string::npos) return nullptr;
+  return &control().hands[input.rfind("/user/hand/left/", 0) == 0 ? 0 : 1];
 }
 
 XrResult XRAPI_CALL syncActions(XrSession handle, const XrActionsSyncInfo*) {
