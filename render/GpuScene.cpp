@@ -15,12 +15,9 @@ std::string mebibytes(std::uint64_t bytes) { return std::to_string((bytes + kMiB
 
 GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory) : gl_(gl), memory_(memory) {}
 
-GpuScene::~GpuScene() { release(); }
-
 void GpuScene::releaseVolume() {
-  if (volumeTexture_ != 0) gl_.glDeleteTextures(1, &volumeTexture_);
-  if (brickTexture_ != 0) gl_.glDeleteTextures(1, &brickTexture_);
-  volumeTexture_ = brickTexture_ = 0;
+  volumeTexture_.reset();
+  brickTexture_.reset();
   brickRanges_.reset();
   contributingBrickFraction_ = 1.0;
   dimensions_ = glm::ivec3(0);
@@ -32,10 +29,9 @@ void GpuScene::releaseVolume() {
 void GpuScene::release() {
   releaseVolume();
   resampling_.reset();
-  if (vertexArray_ != 0) gl_.glDeleteVertexArrays(1, &vertexArray_);
-  if (vertexBuffer_ != 0) gl_.glDeleteBuffers(1, &vertexBuffer_);
-  if (indexBuffer_ != 0) gl_.glDeleteBuffers(1, &indexBuffer_);
-  vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
+  vertexArray_.reset();
+  vertexBuffer_.reset();
+  indexBuffer_.reset();
   segments_.clear();
   meshBytes_ = 0;
 }
@@ -73,20 +69,20 @@ bool GpuScene::createVolumeTexture(const Volume& volume) {
   dimensions_ = size;
   patientToIndex_ = volume.patientToIndex();
   spacing_ = volume.spacing();
-  gl_.glCreateTextures(GL_TEXTURE_3D, 1, &volumeTexture_);
+  volumeTexture_ = GlTexture::create(gl_, GL_TEXTURE_3D);
   // R32F holds every int16 HU exactly. A 16-bit normalized format cannot: SNORM maps both
   // -32768 and -32767 to -1, and UNORM with an offset loses about 0.004 HU near 0 HU to float
   // rounding. On llvmpipe R32F measured no slower than R16_SNORM (docs/benchmarks.md).
-  gl_.glTextureStorage3D(volumeTexture_, 1, GL_R32F, size.x, size.y, size.z);
+  gl_.glTextureStorage3D(volumeTexture_.id(), 1, GL_R32F, size.x, size.y, size.z);
   if (!memory_.succeeded(GpuResource::VolumeTexture, volume.voxelCount() * sizeof(float))) {
     releaseVolume();
     return false;
   }
   uploadSlabs(volume);
-  gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  gl_.glTextureParameteri(volumeTexture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.glTextureParameteri(volumeTexture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.glTextureParameteri(volumeTexture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (const GLenum wrap : {GLenum{GL_TEXTURE_WRAP_S}, GLenum{GL_TEXTURE_WRAP_T}, GLenum{GL_TEXTURE_WRAP_R}}) {
-    gl_.glTextureParameteri(volumeTexture_, wrap, GL_CLAMP_TO_EDGE);
+    gl_.glTextureParameteri(volumeTexture_.id(), wrap, GL_CLAMP_TO_EDGE);
   }
   textureBytes_ = volume.voxelCount() * sizeof(float);
   createBrickTexture(volume);
@@ -101,10 +97,10 @@ bool GpuScene::createVolumeTexture(const Volume& volume) {
 void GpuScene::createBrickTexture(const Volume& volume) {
   brickRanges_.emplace(volume);
   const glm::ivec3 bricks = brickRanges_->bricks();
-  gl_.glCreateTextures(GL_TEXTURE_3D, 1, &brickTexture_);
-  gl_.glTextureStorage3D(brickTexture_, 1, GL_R8UI, bricks.x, bricks.y, bricks.z);
-  gl_.glTextureParameteri(brickTexture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl_.glTextureParameteri(brickTexture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  brickTexture_ = GlTexture::create(gl_, GL_TEXTURE_3D);
+  gl_.glTextureStorage3D(brickTexture_.id(), 1, GL_R8UI, bricks.x, bricks.y, bricks.z);
+  gl_.glTextureParameteri(brickTexture_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.glTextureParameteri(brickTexture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   textureBytes_ += brickRanges_->brickCount();
   // Until a classification says otherwise, every brick may contribute.
   const std::vector<std::uint8_t> all(brickRanges_->brickCount(), 1);
@@ -121,10 +117,12 @@ void GpuScene::classifyBricks(const reference::ClassificationLut& table) {
 
 void GpuScene::uploadBrickFlags(const std::vector<std::uint8_t>& flags) {
   const glm::ivec3 bricks = brickRanges_->bricks();
-  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl_.glTextureSubImage3D(brickTexture_, 0, 0, 0, 0, bricks.x, bricks.y, bricks.z, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
-                          flags.data());
-  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  GLint alignment = 4;
+  gl_.glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // one byte a brick: rows are not 4-byte aligned
+  gl_.glTextureSubImage3D(brickTexture_.id(), 0, 0, 0, 0, bricks.x, bricks.y, bricks.z, GL_RED_INTEGER,
+                          GL_UNSIGNED_BYTE, flags.data());
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
 }
 
 void GpuScene::uploadSlabs(const Volume& volume) {
@@ -138,7 +136,7 @@ void GpuScene::uploadSlabs(const Volume& volume) {
     const int slices = std::min(slicesPerSlab, size.z - firstSlice);
     const auto begin = volume.voxels().begin() + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(firstSlice));
     slab.assign(begin, begin + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(slices)));
-    gl_.glTextureSubImage3D(volumeTexture_, 0, 0, 0, firstSlice, size.x, size.y, slices, GL_RED, GL_FLOAT,
+    gl_.glTextureSubImage3D(volumeTexture_.id(), 0, 0, 0, firstSlice, size.x, size.y, slices, GL_RED, GL_FLOAT,
                             slab.data());
   }
 }
@@ -163,23 +161,29 @@ void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
     }
     segments_.push_back(range);
   }
-  gl_.glCreateVertexArrays(1, &vertexArray_);
-  gl_.glCreateBuffers(1, &vertexBuffer_);
-  gl_.glCreateBuffers(1, &indexBuffer_);
+  vertexArray_ = GlVertexArray::create(gl_);
+  vertexBuffer_ = GlBuffer::create(gl_);
+  indexBuffer_ = GlBuffer::create(gl_);
   // Never a zero-sized store: a case may have no meshes.
-  gl_.glNamedBufferData(vertexBuffer_, static_cast<GLsizei>(std::max<std::size_t>(vertices.size(), 6) * sizeof(float)),
+  gl_.glNamedBufferData(vertexBuffer_.id(), static_cast<GLsizei>(std::max<std::size_t>(vertices.size(), 6) * sizeof(float)),
                         vertices.empty() ? nullptr : vertices.data(), GL_STATIC_DRAW);
-  gl_.glNamedBufferData(indexBuffer_, static_cast<GLsizei>(std::max<std::size_t>(indices.size(), 3) * sizeof(std::uint32_t)),
+  gl_.glNamedBufferData(indexBuffer_.id(), static_cast<GLsizei>(std::max<std::size_t>(indices.size(), 3) * sizeof(std::uint32_t)),
                         indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
-  gl_.glVertexArrayVertexBuffer(vertexArray_, 0, vertexBuffer_, 0, static_cast<GLsizei>(6 * sizeof(float)));
-  gl_.glVertexArrayElementBuffer(vertexArray_, indexBuffer_);
+  gl_.glVertexArrayVertexBuffer(vertexArray_.id(), 0, vertexBuffer_.id(), 0, static_cast<GLsizei>(6 * sizeof(float)));
+  gl_.glVertexArrayElementBuffer(vertexArray_.id(), indexBuffer_.id());
   for (GLuint attribute = 0; attribute < 2; ++attribute) {
-    gl_.glEnableVertexArrayAttrib(vertexArray_, attribute);
-    gl_.glVertexArrayAttribFormat(vertexArray_, attribute, 3, GL_FLOAT, GL_FALSE,
+    gl_.glEnableVertexArrayAttrib(vertexArray_.id(), attribute);
+    gl_.glVertexArrayAttribFormat(vertexArray_.id(), attribute, 3, GL_FLOAT, GL_FALSE,
                                   attribute * 3 * sizeof(float));
-    gl_.glVertexArrayAttribBinding(vertexArray_, attribute, 0);
+    gl_.glVertexArrayAttribBinding(vertexArray_.id(), attribute, 0);
   }
   meshBytes_ = vertices.size() * sizeof(float) + indices.size() * sizeof(std::uint32_t);
+}
+
+void GpuScene::draw(std::size_t segment) const {
+  const SegmentRange& range = segments_[segment];
+  gl_.glDrawElementsBaseVertex(GL_TRIANGLES, range.indexCount, GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(range.firstIndexByte), range.baseVertex);
 }
 
 }  // namespace diaphane::render

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "GlObject.h"
 #include "GpuMemoryCheck.h"
 #include "VolumeResampling.h"
 #include "VolumeTextureLimits.h"
@@ -32,9 +33,6 @@ class GpuScene {
  public:
   // Allocations are checked through `memory`, which must outlive the scene.
   GpuScene(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory);
-  ~GpuScene();
-  GpuScene(const GpuScene&) = delete;
-  GpuScene& operator=(const GpuScene&) = delete;
 
   // Returns false (and sets error()) when the GPU refused the volume texture (GL_OUT_OF_MEMORY,
   // see `memory`): the scene then has no volume. The meshes are uploaded in any case.
@@ -42,18 +40,20 @@ class GpuScene {
   // Set when the uploaded volume is a resampled copy of the case's.
   [[nodiscard]] const std::optional<VolumeResampling>& resampling() const { return resampling_; }
 
-  [[nodiscard]] bool hasVolume() const { return volumeTexture_ != 0; }
-  [[nodiscard]] GLuint volumeTexture() const { return volumeTexture_; }
+  [[nodiscard]] bool hasVolume() const { return static_cast<bool>(volumeTexture_); }
+  [[nodiscard]] GLuint volumeTexture() const { return volumeTexture_.id(); }
   [[nodiscard]] glm::ivec3 dimensions() const { return dimensions_; }
   [[nodiscard]] const glm::dmat4& patientToIndex() const { return patientToIndex_; }
   [[nodiscard]] glm::dvec3 spacing() const { return spacing_; }
   [[nodiscard]] const std::vector<SegmentRange>& segments() const { return segments_; }
-  [[nodiscard]] GLuint vertexArray() const { return vertexArray_; }
+  [[nodiscard]] GLuint vertexArray() const { return vertexArray_.id(); }
+  // Draws one segment's triangles; the vertex array must be bound.
+  void draw(std::size_t segment) const;
   [[nodiscard]] std::uint64_t textureBytes() const { return textureBytes_; }
 
   // Marks, per brick, whether any sample in it may be visible under this table.
   void classifyBricks(const reference::ClassificationLut& table);
-  [[nodiscard]] GLuint brickTexture() const { return brickTexture_; }
+  [[nodiscard]] GLuint brickTexture() const { return brickTexture_.id(); }
   [[nodiscard]] int brickSize() const { return brickRanges_ ? brickRanges_->brickSize() : 1; }
   // The share of bricks that may contribute after the last classifyBricks; 1 before it.
   [[nodiscard]] double contributingBrickFraction() const { return contributingBrickFraction_; }
@@ -73,13 +73,13 @@ class GpuScene {
   QOpenGLFunctions_4_5_Core& gl_;
   GpuMemoryCheck& memory_;
   std::optional<VolumeResampling> resampling_;
-  GLuint volumeTexture_ = 0;
-  GLuint brickTexture_ = 0;
+  GlTexture volumeTexture_;
+  GlTexture brickTexture_;
   std::optional<reference::BrickValueRange> brickRanges_;
   double contributingBrickFraction_ = 1.0;
-  GLuint vertexArray_ = 0;
-  GLuint vertexBuffer_ = 0;
-  GLuint indexBuffer_ = 0;
+  GlVertexArray vertexArray_;
+  GlBuffer vertexBuffer_;
+  GlBuffer indexBuffer_;
   glm::ivec3 dimensions_{0};
   glm::dmat4 patientToIndex_{1.0};
   glm::dvec3 spacing_{1.0};

@@ -12,17 +12,11 @@ constexpr std::uint64_t kLargestBuffer = 0x7FFFFFF0ULL;
 NodeBuffer::NodeBuffer(QOpenGLFunctions_4_5_Core& gl, std::uint64_t maxChunkBytes)
     : gl_(gl),
       nodesPerChunk_(std::max<std::uint64_t>(std::min(maxChunkBytes, kLargestBuffer) / kNodeBytes, 1)) {
-  gl_.glCreateBuffers(kMaxChunks, chunks_.data());
-  gl_.glCreateBuffers(1, &unusedBindingBuffer_);
-  gl_.glNamedBufferData(unusedBindingBuffer_, static_cast<GLsizei>(kNodeBytes), nullptr, GL_DYNAMIC_COPY);
-  gl_.glCreateBuffers(1, &counter_);
-  gl_.glNamedBufferData(counter_, sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
-}
-
-NodeBuffer::~NodeBuffer() {
-  gl_.glDeleteBuffers(kMaxChunks, chunks_.data());
-  gl_.glDeleteBuffers(1, &unusedBindingBuffer_);
-  gl_.glDeleteBuffers(1, &counter_);
+  for (GlBuffer& chunk : chunks_) chunk = GlBuffer::create(gl_);
+  unusedBindingBuffer_ = GlBuffer::create(gl_);
+  gl_.glNamedBufferData(unusedBindingBuffer_.id(), static_cast<GLsizei>(kNodeBytes), nullptr, GL_DYNAMIC_COPY);
+  counter_ = GlBuffer::create(gl_);
+  gl_.glNamedBufferData(counter_.id(), sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
 }
 
 int NodeBuffer::chunkCount() const {
@@ -36,28 +30,29 @@ void NodeBuffer::resize(std::uint64_t nodes) {
     const std::uint64_t count = capacity_ > first ? std::min(nodesPerChunk_, capacity_ - first) : 0;
     // An empty chunk keeps a minimal store so that no binding is ever left without a buffer.
     const auto bytes = static_cast<GLsizei>(std::max<std::uint64_t>(count, 1) * kNodeBytes);
-    gl_.glNamedBufferData(chunks_[static_cast<std::size_t>(chunk)], bytes, nullptr, GL_DYNAMIC_COPY);
+    gl_.glNamedBufferData(chunks_[static_cast<std::size_t>(chunk)].id(), bytes, nullptr, GL_DYNAMIC_COPY);
   }
 }
 
 void NodeBuffer::resetCounter() {
   const GLuint zero = 0;
-  gl_.glNamedBufferSubData(counter_, 0, sizeof zero, &zero);
+  gl_.glNamedBufferSubData(counter_.id(), 0, sizeof zero, &zero);
 }
 
 void NodeBuffer::bind() const {
   for (int chunk = 0; chunk < kMaxChunks; ++chunk) {
     const bool used = chunk < chunkCount();
-    gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(1 + chunk),
-                         used ? chunks_[static_cast<std::size_t>(chunk)] : unusedBindingBuffer_);
+    const GlBuffer& buffer = used ? chunks_[static_cast<std::size_t>(chunk)] : unusedBindingBuffer_;
+    gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kFirstNodeChunkBuffer + static_cast<GLuint>(chunk),
+                         buffer.id());
   }
-  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_);
+  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kNodeCounterBuffer, counter_.id());
 }
 
 std::uint64_t NodeBuffer::readCounter() {
   gl_.glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   GLuint value = 0;
-  gl_.glGetNamedBufferSubData(counter_, 0, sizeof value, &value);
+  gl_.glGetNamedBufferSubData(counter_.id(), 0, sizeof value, &value);
   return value;
 }
 

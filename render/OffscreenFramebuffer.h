@@ -6,25 +6,24 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "GlObject.h"
+
 namespace diaphane::render {
 
 class OffscreenFramebuffer {
  public:
   OffscreenFramebuffer(QOpenGLFunctions_4_5_Core& gl, glm::ivec2 size);
-  ~OffscreenFramebuffer();
-  OffscreenFramebuffer(const OffscreenFramebuffer&) = delete;
-  OffscreenFramebuffer& operator=(const OffscreenFramebuffer&) = delete;
 
-  [[nodiscard]] GLuint id() const { return framebuffer_; }
+  [[nodiscard]] GLuint id() const { return framebuffer_.id(); }
   [[nodiscard]] glm::ivec2 size() const { return size_; }
-  [[nodiscard]] GLuint colorTexture() const { return color_; }
+  [[nodiscard]] GLuint colorTexture() const { return color_.id(); }
   [[nodiscard]] std::vector<std::uint8_t> readRgba8TopDown();
 
  private:
   QOpenGLFunctions_4_5_Core& gl_;
   glm::ivec2 size_;
-  GLuint framebuffer_ = 0;
-  GLuint color_ = 0;
+  GlTexture color_;
+  GlFramebuffer framebuffer_;
 };
 
 }  // namespace diaphane::render

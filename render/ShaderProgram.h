@@ -1,26 +1,34 @@
 #pragma once
 // A linked GLSL program with uniform setters for GLM types (glProgramUniform*, so the program
-// need not be bound). Compile and link errors throw std::runtime_error with the driver's log.
+// need not be bound). Sources come through ShaderSource. Compile and link errors throw
+// std::runtime_error with the driver's log.
 #include <QOpenGLFunctions_4_5_Core>
 #include <glm/glm.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "GlObject.h"
+
 namespace diaphane::render {
 
 class ShaderProgram {
  public:
-  ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName,
-                const std::string& fragmentName, const std::vector<std::string>& defines = {});
+  // A compute program whose source is the text itself rather than a resource's name.
+  struct ComputeText {
+    std::string text;
+  };
+
+  ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName, const std::string& fragmentName,
+                const std::vector<std::string>& defines = {});
   // A compute program.
   ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& computeName,
                 const std::vector<std::string>& defines = {});
-  ~ShaderProgram();
-  ShaderProgram(const ShaderProgram&) = delete;
-  ShaderProgram& operator=(const ShaderProgram&) = delete;
+  ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const ComputeText& compute,
+                const std::vector<std::string>& defines = {});
 
-  void use() const { gl_.glUseProgram(program_); }
+  void use() const { gl_.glUseProgram(program_.id()); }
+  [[nodiscard]] GLuint id() const { return program_.id(); }
   void set(const char* name, int value);
   void set(const char* name, unsigned value);
   void set(const char* name, bool value) { set(name, value ? 1 : 0); }
@@ -33,12 +41,12 @@ class ShaderProgram {
   void set(const char* name, const glm::mat4& value);
 
  private:
-  GLuint compile(GLenum stage, const std::string& name, const std::vector<std::string>& defines);
+  GLuint compile(GLenum stage, const std::string& source, const std::string& what);
   void link(const std::vector<GLuint>& shaders, const std::string& what);
   GLint location(const char* name);
 
   QOpenGLFunctions_4_5_Core& gl_;
-  GLuint program_ = 0;
+  GlProgram program_;
   std::unordered_map<std::string, GLint> locations_;
 };
 

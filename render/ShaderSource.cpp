@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ShaderBindings.h"
+
 namespace diaphane::render {
 namespace {
 
@@ -33,11 +35,18 @@ void expand(const std::string& text, std::set<std::string>& included, std::ostri
 }  // namespace
 
 std::string ShaderSource::load(const std::string& name, const std::vector<std::string>& defines) {
+  return fromText(readResource(name), defines);
+}
+
+std::string ShaderSource::fromText(const std::string& text, const std::vector<std::string>& defines) {
   std::ostringstream out;
   out << "#version 450 core\n";
+  for (const ShaderBinding& binding : ShaderBindings::kDefines) {
+    out << "#define " << binding.define << ' ' << binding.point << '\n';
+  }
   for (const std::string& define : defines) out << "#define " << define << '\n';
   std::set<std::string> included;
-  expand(readResource(name), included, out);
+  expand(text, included, out);
   return out.str();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Loads a GLSL program source from the embedded resources (:/shaders), prepends the #version
-// line and the given defines, and expands `#include "name.glsl"` from :/shaders/snippets, each
-// file once (the snippets also carry include guards).
+// GLSL program sources: a file from the embedded resources (:/shaders), or a text, with the
+// #version line, the binding points of ShaderBindings and the given defines prepended, and
+// `#include "name.glsl"` expanded from :/shaders/snippets, each file once (the snippets also
+// carry include guards).
 #include <string>
 #include <vector>
 
@@ -10,8 +11,9 @@ namespace diaphane::render {
 class ShaderSource {
  public:
   // Throws std::runtime_error naming the file when a source or an include is missing.
-  [[nodiscard]] static std::string load(const std::string& name,
-                                        const std::vector<std::string>& defines = {});
+  [[nodiscard]] static std::string load(const std::string& name, const std::vector<std::string>& defines = {});
+  // The same for a source given as text (tests compile snippets this way).
+  [[nodiscard]] static std::string fromText(const std::string& text, const std::vector<std::string>& defines = {});
 };
 
 }  // namespace diaphane::render

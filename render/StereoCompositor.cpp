@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 
+#include "GlStateScope.h"
 #include "HybridRenderer.h"
 #include "OffscreenFramebuffer.h"
+#include "ShaderBindings.h"
 #include "ShaderProgram.h"
 
 namespace diaphane::render {
@@ -32,11 +34,10 @@ FrameStatistics combined(const FrameStatistics& left, const FrameStatistics& rig
 
 }  // namespace
 
-StereoCompositor::StereoCompositor(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
-  gl_.glCreateVertexArrays(1, &emptyVertexArray_);
-}
+StereoCompositor::StereoCompositor(QOpenGLFunctions_4_5_Core& gl)
+    : gl_(gl), emptyVertexArray_(GlVertexArray::create(gl)) {}
 
-StereoCompositor::~StereoCompositor() { gl_.glDeleteVertexArrays(1, &emptyVertexArray_); }
+StereoCompositor::~StereoCompositor() = default;
 
 glm::ivec2 StereoCompositor::eyeSize(StereoMode mode, glm::ivec2 size) {
   if (mode == StereoMode::SideBySide) return {std::max(1, size.x / 2), std::max(1, size.y)};
@@ -69,19 +70,17 @@ void StereoCompositor::renderEye(HybridRenderer& renderer, const VisualState& st
 }
 
 void StereoCompositor::combineAnaglyph(GLuint framebuffer, glm::ivec2 size) {
+  const GlStateScope restoreState(gl_);
   if (!anaglyph_) anaglyph_ = std::make_unique<ShaderProgram>(gl_, "fullscreen.vert", "anaglyph.frag");
   gl_.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   gl_.glViewport(0, 0, size.x, size.y);
   gl_.glDisable(GL_DEPTH_TEST);
   gl_.glDisable(GL_BLEND);
-  gl_.glBindTextureUnit(0, left_->colorTexture());
-  gl_.glBindTextureUnit(1, right_->colorTexture());
+  gl_.glBindTextureUnit(ShaderBindings::kLeftEyeTexture, left_->colorTexture());
+  gl_.glBindTextureUnit(ShaderBindings::kRightEyeTexture, right_->colorTexture());
   anaglyph_->use();
-  gl_.glBindVertexArray(emptyVertexArray_);
+  gl_.glBindVertexArray(emptyVertexArray_.id());
   gl_.glDrawArrays(GL_TRIANGLES, 0, 3);
-  gl_.glBindVertexArray(0);
-  gl_.glBindTextureUnit(0, 0);
-  gl_.glBindTextureUnit(1, 0);
 }
 
 }  // namespace diaphane::render

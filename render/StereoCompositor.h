@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "FrameStatistics.h"
+#include "GlObject.h"
 #include "StereoMode.h"
 #include "model/StereoRig.h"
 #include "model/VisualState.h"
@@ -22,7 +23,7 @@ class ShaderProgram;
 class StereoCompositor {
  public:
   explicit StereoCompositor(QOpenGLFunctions_4_5_Core& gl);
-  ~StereoCompositor();
+  ~StereoCompositor();  // defined where OffscreenFramebuffer is complete
   StereoCompositor(const StereoCompositor&) = delete;
   StereoCompositor& operator=(const StereoCompositor&) = delete;
 
@@ -45,7 +46,7 @@ class StereoCompositor {
   std::unique_ptr<OffscreenFramebuffer> left_;
   std::unique_ptr<OffscreenFramebuffer> right_;
   std::unique_ptr<ShaderProgram> anaglyph_;
-  GLuint emptyVertexArray_ = 0;
+  GlVertexArray emptyVertexArray_;
   FrameStatistics statistics_;
 };
 

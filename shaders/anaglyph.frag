@@ -1,8 +1,8 @@
 // Red-cyan anaglyph of a stereo pair (StereoCompositor): red from the left eye's frame, green
 // and blue from the right eye's, each channel taken unchanged, so that it is exactly that eye's
 // mono frame.
-layout(binding = 0) uniform sampler2D uLeft;
-layout(binding = 1) uniform sampler2D uRight;
+layout(binding = TEXTURE_LEFT_EYE) uniform sampler2D uLeft;
+layout(binding = TEXTURE_RIGHT_EYE) uniform sampler2D uRight;
 out vec4 outColor;
 
 void main() {

@@ -13,10 +13,10 @@ in vec3 vNormal;
 uniform vec4 uColor;  // sRGB colour and opacity of the segment
 uniform bool uClipMeshes;
 uniform uint uCapacity;
-layout(r32ui, binding = 0) uniform uimage2D uHeads;
+layout(r32ui, binding = IMAGE_HEADS) uniform uimage2D uHeads;
 // The node counter is a plain SSBO word with atomicAdd: with an atomic_uint counter the list
 // pass of the demo case took 4x as long on llvmpipe (770 vs 181 ms at 640x360).
-layout(std430, binding = 0) buffer NodeCounter { uint nodeCounter; };
+layout(std430, binding = SSBO_NODE_COUNTER) buffer NodeCounter { uint nodeCounter; };
 
 #ifdef OPAQUE_SURFACES
 layout(location = 0) out uvec2 oSurface;

@@ -1,8 +1,8 @@
 // Depth-complexity mode, second step: colours each pixel's fragment count on the heat scale,
 // against the frame's maximum that the resolve gathered.
 #include "heat.glsl"
-layout(r32ui, binding = 1) uniform readonly uimage2D uCounts;
-layout(std430, binding = 5) buffer ListStatistics {
+layout(r32ui, binding = IMAGE_COUNTS) uniform readonly uimage2D uCounts;
+layout(std430, binding = SSBO_LIST_STATISTICS) buffer ListStatistics {
   uint maxListLength;
   uint nonEmptyPixels;
   uint pixelsPastLayerLimit;

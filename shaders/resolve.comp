@@ -41,16 +41,16 @@ uniform mat4 uPatientToIndex;
 uniform vec3 uDimensions;
 uniform mat4 uViewProjection;  // the paper variant compares depths in clip space
 
-layout(r32ui, binding = 0) uniform uimage2D uHeads;  // written back where a sort moved the head
-layout(r32ui, binding = 1) uniform writeonly uimage2D uCounts;
-layout(std430, binding = 5) buffer ListStatistics {
+layout(r32ui, binding = IMAGE_HEADS) uniform uimage2D uHeads;  // written back where a sort moved the head
+layout(r32ui, binding = IMAGE_COUNTS) uniform writeonly uimage2D uCounts;
+layout(std430, binding = SSBO_LIST_STATISTICS) buffer ListStatistics {
   uint maxListLength;
   uint nonEmptyPixels;
   uint pixelsPastLayerLimit;
 };
 
-layout(rgba8, binding = 2) uniform writeonly image2D uOutput;
-layout(rg32ui, binding = 3) uniform readonly uimage2D uSurfaces;
+layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D uOutput;
+layout(rg32ui, binding = IMAGE_SURFACES) uniform readonly uimage2D uSurfaces;
 uniform ivec2 uSize;
 
 IndexRay toIndexRay(Ray ray) {

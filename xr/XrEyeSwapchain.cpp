@@ -27,15 +27,14 @@ XrEyeSwapchain::XrEyeSwapchain(QOpenGLFunctions_4_5_Core& gl, XrSession session,
   XrFailure::check(xrEnumerateSwapchainImages(swapchain_, count, &count,
                                               reinterpret_cast<XrSwapchainImageBaseHeader*>(images.data())),
                    "xrEnumerateSwapchainImages");
-  framebuffers_.resize(count);
-  gl_.glCreateFramebuffers(static_cast<GLsizei>(count), framebuffers_.data());
-  for (std::uint32_t i = 0; i < count; ++i) {
-    gl_.glNamedFramebufferTexture(framebuffers_[i], GL_COLOR_ATTACHMENT0, images[i].image, 0);
+  for (const XrSwapchainImageOpenGLKHR& image : images) {
+    framebuffers_.push_back(render::GlFramebuffer::create(gl_));
+    gl_.glNamedFramebufferTexture(framebuffers_.back().id(), GL_COLOR_ATTACHMENT0, image.image, 0);
   }
 }
 
 XrEyeSwapchain::~XrEyeSwapchain() {
-  gl_.glDeleteFramebuffers(static_cast<GLsizei>(framebuffers_.size()), framebuffers_.data());
+  framebuffers_.clear();  // before the images they are attached to
   if (swapchain_ != XR_NULL_HANDLE) xrDestroySwapchain(swapchain_);
 }
 
@@ -50,7 +49,7 @@ void XrEyeSwapchain::submit(GLuint source) {
   // waited image is handed back even when its index is wrong, so the swapchain stays usable.
   const bool known = index < framebuffers_.size();
   if (known) {
-    gl_.glBlitNamedFramebuffer(source, framebuffers_[index], 0, 0, size_.x, size_.y, 0, 0, size_.x, size_.y,
+    gl_.glBlitNamedFramebuffer(source, framebuffers_[index].id(), 0, 0, size_.x, size_.y, 0, 0, size_.x, size_.y,
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   const auto release = xrStruct<XrSwapchainImageReleaseInfo>(XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO);

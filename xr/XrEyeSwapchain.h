@@ -8,13 +8,15 @@
 #include <openxr/openxr.h>
 #include <vector>
 
+#include "GlObject.h"
+
 namespace diaphane::xr {
 
 class XrEyeSwapchain {
  public:
   // Throws XrFailure.
   XrEyeSwapchain(QOpenGLFunctions_4_5_Core& gl, XrSession session, std::int64_t format, glm::ivec2 size);
-  ~XrEyeSwapchain();
+  ~XrEyeSwapchain();  // destroys the swapchain; the framebuffers go with their handles
   XrEyeSwapchain(const XrEyeSwapchain&) = delete;
   XrEyeSwapchain& operator=(const XrEyeSwapchain&) = delete;
 
@@ -27,7 +29,7 @@ class XrEyeSwapchain {
   QOpenGLFunctions_4_5_Core& gl_;
   XrSwapchain swapchain_ = XR_NULL_HANDLE;
   glm::ivec2 size_;
-  std::vector<GLuint> framebuffers_;
+  std::vector<render::GlFramebuffer> framebuffers_;
 };
 
 }  // namespace diaphane::xr

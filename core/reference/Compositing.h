@@ -1,6 +1,6 @@
 #pragma once
 // Front-to-back compositing of premultiplied RGBA, as both renderers do it. The GLSL twin is
-// shaders/compositing.glsl; keep the two in step.
+// shaders/snippets/compositing.glsl; keep the two in step.
 #include <cstdint>
 #include <glm/glm.hpp>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Two-sided Blinn-Phong with a headlight, for mesh fragments and (as an option) for the volume's
 // gradient. With the light at the eye the half vector is the view vector, so both terms depend
-// on |n . v| only. The GLSL twin is shaders/shading.glsl.
+// on |n . v| only. The GLSL twin is shaders/snippets/shading.glsl.
 #include <glm/glm.hpp>
 
 namespace diaphane::reference {

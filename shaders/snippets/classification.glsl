@@ -4,8 +4,8 @@
 #ifndef DIAPHANE_CLASSIFICATION_GLSL
 #define DIAPHANE_CLASSIFICATION_GLSL
 
-uniform sampler3D uVolume;      // R32F holding HU
-uniform sampler1D uLut;         // RGBA32F, premultiplied
+layout(binding = TEXTURE_VOLUME) uniform sampler3D uVolume;  // R32F holding HU
+layout(binding = TEXTURE_CLASSIFICATION) uniform sampler1D uLut;  // RGBA32F, premultiplied
 uniform mat4 uPatientToTexture; // patient -> [0, 1]^3 texture coordinates
 uniform vec3 uTexelSize;        // 1 / dimensions
 uniform float uLutFirstHu;
@@ -25,7 +25,8 @@ vec4 classify(float hu) {
   return outside ? vec4(0.0) : value;
 }
 
-// HU per texture unit, in patient space after uGradientToPatient.
+// The HU gradient at a texture coordinate, central differences one texel apart, turned from
+// index space into patient space by uIndexGradientToPatient (HU per mm).
 uniform mat3 uIndexGradientToPatient;
 vec3 patientGradient(vec3 tc) {
   vec3 g = vec3(sampleHu(tc + vec3(uTexelSize.x, 0, 0)) - sampleHu(tc - vec3(uTexelSize.x, 0, 0)),

@@ -8,7 +8,7 @@
 
 uniform bool uSkipEmpty;
 uniform int uBrickSize;
-uniform usampler3D uBricks;
+layout(binding = TEXTURE_BRICKS) uniform usampler3D uBricks;
 
 // The ray in index space (voxel centres at integers); an affine map keeps the parameter t.
 struct IndexRay {

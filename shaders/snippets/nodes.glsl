@@ -22,10 +22,10 @@ uint packColor(vec4 color) {
 // Each pixel's nodes are touched by one invocation at a time (the list pass appends, the resolve
 // may re-link a long list in place), so no memory qualifier is needed.
 
-layout(std430, binding = 1) buffer Nodes0 { uint nodes0[]; };
-layout(std430, binding = 2) buffer Nodes1 { uint nodes1[]; };
-layout(std430, binding = 3) buffer Nodes2 { uint nodes2[]; };
-layout(std430, binding = 4) buffer Nodes3 { uint nodes3[]; };
+layout(std430, binding = SSBO_NODE_CHUNK_0) buffer Nodes0 { uint nodes0[]; };
+layout(std430, binding = SSBO_NODE_CHUNK_1) buffer Nodes1 { uint nodes1[]; };
+layout(std430, binding = SSBO_NODE_CHUNK_2) buffer Nodes2 { uint nodes2[]; };
+layout(std430, binding = SSBO_NODE_CHUNK_3) buffer Nodes3 { uint nodes3[]; };
 uniform uint uNodesPerChunk;
 
 uvec3 loadNode(uint index) {
