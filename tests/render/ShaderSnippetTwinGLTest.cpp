@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "GlObject.h"
+#include "LargestDifference.h"
 #include "OffscreenGlContext.h"
 #include "ShaderProgram.h"
 #include "reference/Compositing.h"
@@ -70,11 +71,6 @@ glm::vec3 randomDirection() {
   glm::dvec3 direction(uniform(-1.0, 1.0), uniform(-1.0, 1.0), uniform(-1.0, 1.0));
   while (glm::length(direction) < 1e-3) direction = glm::dvec3(uniform(-1.0, 1.0), uniform(-1.0, 1.0), 1.0);
   return glm::vec3(glm::normalize(direction));
-}
-
-double largestDifference(const glm::dvec4& a, const glm::dvec4& b) {
-  const glm::dvec4 difference = glm::abs(a - b);
-  return std::max({difference.x, difference.y, difference.z, difference.w});
 }
 
 std::string describe(const glm::dvec4& value) {
@@ -153,7 +149,7 @@ class ShaderSnippetTwinGLTest : public QObject {
       const glm::dvec4 sample(inputs[2 * i]);
       const glm::dvec4 parameters(inputs[2 * i + 1]);
       const glm::dvec4 expected = Compositing::correctOpacity(sample, parameters.x, parameters.y);
-      const double difference = largestDifference(glm::dvec4(outputs[i]), expected);
+      const double difference = test::largestDifference(glm::dvec4(outputs[i]), expected);
       QVERIFY2(difference <= 4.0 * kFloatTolerance,
                qPrintable(QString::fromStdString("correctOpacity" + describe(sample) + ", length " +
                                                  std::to_string(parameters.x) + ": GPU " +
@@ -175,7 +171,7 @@ class ShaderSnippetTwinGLTest : public QObject {
       for (int k = 0; k < kLayers; ++k) {
         Compositing::over(accumulated, glm::dvec4(inputs[c * kLayers + static_cast<std::size_t>(k)]));
         const glm::dvec4 gpu(outputs[c * kLayers + static_cast<std::size_t>(k)]);
-        QVERIFY2(largestDifference(gpu, accumulated) <= kFloatTolerance,
+        QVERIFY2(test::largestDifference(gpu, accumulated) <= kFloatTolerance,
                  qPrintable(QString::fromStdString("over, layer " + std::to_string(k) + ": GPU " + describe(gpu) +
                                                    ", CPU " + describe(accumulated))));
       }
@@ -341,10 +337,10 @@ class ShaderSnippetTwinGLTest : public QObject {
           reference::SurfaceShading::shadeSurface(glm::dvec3(surface), surface.a, normal, toEye);
       const glm::dvec4 expectedSample = reference::SurfaceShading::shadePremultiplied(sample, normal, toEye);
       // pow(cosine, 24) near a grazing angle is the least exact step in float.
-      QVERIFY2(largestDifference(glm::dvec4(outputs[2 * i]), expectedSurface) <= 8.0 * kFloatTolerance,
+      QVERIFY2(test::largestDifference(glm::dvec4(outputs[2 * i]), expectedSurface) <= 8.0 * kFloatTolerance,
                qPrintable(QString::fromStdString("shadeSurface: GPU " + describe(glm::dvec4(outputs[2 * i])) +
                                                  ", CPU " + describe(expectedSurface))));
-      QVERIFY2(largestDifference(glm::dvec4(outputs[2 * i + 1]), expectedSample) <= 8.0 * kFloatTolerance,
+      QVERIFY2(test::largestDifference(glm::dvec4(outputs[2 * i + 1]), expectedSample) <= 8.0 * kFloatTolerance,
                qPrintable(QString::fromStdString("shadePremultiplied: GPU " +
                                                  describe(glm::dvec4(outputs[2 * i + 1])) + ", CPU " +
                                                  describe(expectedSample))));
@@ -369,7 +365,7 @@ class ShaderSnippetTwinGLTest : public QObject {
       const auto count = std::bit_cast<std::uint32_t>(inputs[i].x);
       const auto maximum = std::bit_cast<std::uint32_t>(inputs[i].y);
       const glm::dvec4 expected(reference::HeatColorScale::color(count, maximum), 0.0);
-      QVERIFY2(largestDifference(glm::dvec4(outputs[i]), expected) <= kFloatTolerance,
+      QVERIFY2(test::largestDifference(glm::dvec4(outputs[i]), expected) <= kFloatTolerance,
                qPrintable(QString("heatColor(%1, %2)").arg(count).arg(maximum)));
     }
   }
