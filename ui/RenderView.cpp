@@ -11,7 +11,6 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "CrosshairOverlay.h"
 #include "EditId.h"
@@ -25,6 +24,7 @@ namespace diaphane::ui {
 class HeadsetMirror {};  // never made: a build without OpenXR has no headset session
 }  // namespace diaphane::ui
 #endif
+#include "model/CameraController.h"
 #include "model/Case.h"
 #include "model/StereoRig.h"
 #include "reference/SegmentPicker.h"
@@ -32,7 +32,6 @@ class HeadsetMirror {};  // never made: a build without OpenXR has no headset se
 namespace diaphane::ui {
 namespace {
 
-constexpr double kDegreesPerPixel = 0.4;
 constexpr int kInteractiveDivisor = 2;
 constexpr int kClickTolerancePixels = 3;
 constexpr int kWheelRunMs = 300;
@@ -507,30 +506,6 @@ QImage RenderView::renderImage(QSize size) {
       .convertedTo(QImage::Format_RGB32);
 }
 
-void RenderView::orbit(QPoint delta) {
-  const glm::dvec3 offset = camera_.position - camera_.focalPoint;
-  const glm::dvec3 up = glm::normalize(camera_.viewUp);
-  const glm::dvec3 right = glm::normalize(glm::cross(-offset, up));
-  glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), glm::radians(-delta.x() * kDegreesPerPixel), up);
-  rotation = glm::rotate(rotation, glm::radians(-delta.y() * kDegreesPerPixel), right);
-  camera_.position = camera_.focalPoint + glm::dvec3(rotation * glm::dvec4(offset, 0.0));
-  camera_.viewUp = glm::normalize(glm::dvec3(rotation * glm::dvec4(up, 0.0)));
-}
-
-// Moves the camera and its focal point in the view plane, so that the point under the cursor
-// at the focal distance follows the cursor.
-void RenderView::pan(QPoint delta) {
-  const glm::dvec3 offset = camera_.position - camera_.focalPoint;
-  const double distance = glm::length(offset);
-  const double millimetresPerPixel =
-      2.0 * distance * std::tan(glm::radians(camera_.viewAngleDegrees) / 2.0) / std::max(1, height());
-  const glm::dvec3 up = glm::normalize(camera_.viewUp);
-  const glm::dvec3 right = glm::normalize(glm::cross(-offset, up));
-  const glm::dvec3 shift = (-static_cast<double>(delta.x()) * right + static_cast<double>(delta.y()) * up) * millimetresPerPixel;
-  camera_.position += shift;
-  camera_.focalPoint += shift;
-}
-
 void RenderView::mousePressEvent(QMouseEvent* event) {
   if (case_ == nullptr || headset_) return;  // the head moves the camera
   const bool panning = event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
@@ -548,8 +523,10 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
   if (!dragged_ && (now - pressedAt_).manhattanLength() <= kClickTolerancePixels) return;
   dragged_ = true;
   followsDefault_ = false;  // from now on the view is the user's, not the default framing
-  if (drag_ == Drag::Orbit) orbit(now - *dragFrom_);
-  else pan(now - *dragFrom_);
+  const QPoint delta = now - *dragFrom_;
+  const glm::dvec2 pixels(delta.x(), delta.y());
+  camera_ = drag_ == Drag::Orbit ? CameraController::orbit(camera_, pixels)
+                                 : CameraController::pan(camera_, pixels, height());
   dragFrom_ = now;
   update();
 }
@@ -594,8 +571,7 @@ void RenderView::wheelEvent(QWheelEvent* event) {
   if (!wheelTimer_.isActive()) editSerial_ = EditId::nextEditSerial();
   wheelTimer_.start();
   followsDefault_ = false;
-  const glm::dvec3 offset = camera_.position - camera_.focalPoint;
-  camera_.position = camera_.focalPoint + offset * std::pow(0.9, steps);
+  camera_ = CameraController::zoom(camera_, steps);
   update();
   emit cameraEdited(camera_, tr("Zoom view"), EditId::kCameraZoom, editSerial_);
 }

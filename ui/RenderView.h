@@ -1,8 +1,9 @@
 #pragma once
 // The 3D view: the hybrid renderer in a QOpenGLWidget (OpenGL 4.5 core).
 // - Left drag orbits about the focal point, right or middle drag (or Shift + left) pans, the
-//   wheel zooms. Each drag, and each run of wheel steps, is reported as one camera edit, which
-//   the window makes undoable; undo comes back through showCamera().
+//   wheel zooms; the view passes the pixels and steps to core's CameraController, which does the
+//   maths. Each drag, and each run of wheel steps, is reported as one camera edit, which the
+//   window makes undoable; undo comes back through showCamera().
 // - A left click (no drag) picks the nearest drawn segment under the cursor; a right click on a
 //   segment offers to hide it.
 // - While the user interacts the frame is rendered at half resolution and scaled up, so that the
@@ -142,8 +143,6 @@ class RenderView : public QOpenGLWidget {
   };
 
   void uploadIfNeeded();
-  void orbit(QPoint delta);
-  void pan(QPoint delta);
   void renderScaled(glm::ivec2 fullSize, int divisor);
   void renderFrame(GLuint framebuffer, glm::ivec2 size);
   void paintHeadsetFrame(glm::ivec2 size);
