@@ -111,11 +111,12 @@ void MainWindow::createViews() {
   connect(renderView_, &RenderView::headsetUndoRequested, undoStack_, &QUndoStack::undo);
   connect(renderView_, &RenderView::hideSegmentRequested, this,
           [this](int segment) { setSegmentVisible(segment, false); });
+  const auto pushContinuousEdit = qOverload<const VisualState&, const QString&, int, int>(&MainWindow::pushEdit);
   std::array<QWidget*, 3> slices{};
   for (std::size_t i = 0; i < kOrientations.size(); ++i) {
     SliceView* view = new SliceView(kOrientations[i], this);
     connect(view, &SliceView::crosshairChanged, this, &MainWindow::setCrosshair);
-    connect(view, &SliceView::edited, this, &MainWindow::pushEdit);
+    connect(view, &SliceView::edited, this, pushContinuousEdit);
     connect(view, &SliceView::hovered, this, [this](const QString& text) { readoutLabel_->setText(text); });
     sliceViews_[i] = view;
     slices[i] = view;
@@ -153,17 +154,15 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::connectPanels() {
-  connect(casePanel_, &CasePanel::edited, this, &MainWindow::pushEdit);
+  // The edits of a panel or a view may be continuous (they carry their EditId and serial).
+  const auto pushContinuousEdit = qOverload<const VisualState&, const QString&, int, int>(&MainWindow::pushEdit);
+  connect(casePanel_, &CasePanel::edited, this, pushContinuousEdit);
   connect(casePanel_, &CasePanel::segmentSelected, this, &MainWindow::selectSegment);
-  connect(volumePanel_, &VolumePanel::edited, this, &MainWindow::pushEdit);
-  connect(renderPanel_, &RenderPanel::edited, this, &MainWindow::pushEdit);
+  connect(volumePanel_, &VolumePanel::edited, this, pushContinuousEdit);
+  connect(renderPanel_, &RenderPanel::edited, this, pushContinuousEdit);
   connect(renderPanel_, &RenderPanel::addBookmarkRequested, this, &MainWindow::addBookmark);
   connect(renderPanel_, &RenderPanel::goToBookmarkRequested, this, &MainWindow::goToBookmark);
-  connect(renderPanel_, &RenderPanel::stepChanged, this, [this](double stepMm) {
-    render::RendererSettings settings;
-    settings.stepMm = stepMm;
-    renderView_->setRendererSettings(settings);
-  });
+  connect(renderPanel_, &RenderPanel::stepChanged, this, &MainWindow::setRenderStep);
   connect(renderPanel_, &RenderPanel::stereoChanged, renderView_, &RenderView::setStereo);
   connect(renderPanel_, &RenderPanel::stereoChanged, this, [this](render::StereoMode mode) { showStereoInMenu(mode); });
   renderView_->setStereo(renderPanel_->stereoMode(), renderPanel_->interpupillaryMm());
@@ -383,6 +382,11 @@ void MainWindow::pushEdit(const VisualState& after, const QString& description, 
                                           editId, editSerial));
 }
 
+// A one-off edit (a click, a menu entry): it never merges with another.
+void MainWindow::pushEdit(const VisualState& after, const QString& description) {
+  pushEdit(after, description, EditId::kNone, 0);
+}
+
 void MainWindow::pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial) {
   if (!case_) return;
   VisualState after = case_->visualState;
@@ -395,13 +399,15 @@ void MainWindow::addBookmark() {
   VisualState after = case_->visualState;
   const auto number = static_cast<int>(after.cameraBookmarks.size()) + 1;
   after.cameraBookmarks.push_back({tr("View %1").arg(number).toStdString(), renderView_->camera()});
-  pushEdit(after, tr("Bookmark view"), -1, 0);
+  pushEdit(after, tr("Bookmark view"));
 }
 
 void MainWindow::goToBookmark(int index) {
   if (!case_ || index < 0 || index >= static_cast<int>(case_->visualState.cameraBookmarks.size())) return;
   const CameraBookmark& bookmark = case_->visualState.cameraBookmarks[static_cast<std::size_t>(index)];
-  pushCameraEdit(bookmark.camera, tr("Go to %1").arg(QString::fromStdString(bookmark.name)), -1, 0);
+  VisualState after = case_->visualState;
+  after.camera = bookmark.camera;
+  pushEdit(after, tr("Go to %1").arg(QString::fromStdString(bookmark.name)));
 }
 
 void MainWindow::setSegmentVisible(int segment, bool visible) {
@@ -409,7 +415,7 @@ void MainWindow::setSegmentVisible(int segment, bool visible) {
   VisualState after = case_->visualState;
   after.segments[static_cast<std::size_t>(segment)].visible = visible;
   const QString name = QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
-  pushEdit(after, visible ? tr("Show %1").arg(name) : tr("Hide %1").arg(name), -1, 0);
+  pushEdit(after, visible ? tr("Show %1").arg(name) : tr("Hide %1").arg(name));
 }
 
 void MainWindow::selectSegment(int segment) {
@@ -450,21 +456,24 @@ void MainWindow::applyVisualState(const VisualState& state) {
   else renderView_->update();
 }
 
-// Asks before unsaved changes would be lost; false when the user cancels.
+// Before unsaved changes would be lost, asks whether to save them (`question` says what they are
+// about to be lost to). True to go on: nothing was unsaved, it is saved, or discarded on purpose;
+// false when the user cancels or the save fails.
+bool MainWindow::settleUnsavedChanges(const QString& question) {
+  if (!case_ || undoStack_->isClean()) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), question,
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                            QMessageBox::Save);
+  if (answer == QMessageBox::Save) return save();
+  return answer != QMessageBox::Cancel;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (undoStack_->isClean() || !case_) {
-    autosave_->remove();
-    event->accept();
-    return;
-  }
-  const auto answer = QMessageBox::question(
-      this, tr("Unsaved changes"), tr("The case has changes that are not saved. Save them first?"),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-  if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) {
+  if (!settleUnsavedChanges(tr("The case has changes that are not saved. Save them first?"))) {
     event->ignore();
     return;
   }
-  autosave_->remove();  // saved, or discarded on purpose
+  autosave_->remove();  // nothing left to recover: saved, or discarded on purpose
   event->accept();
 }
 
@@ -571,11 +580,8 @@ bool MainWindow::exportImage(const ExportOptions& options, const QString& path) 
 
 void MainWindow::openPaths(const QStringList& paths, bool quiet) {
   if (task_ != nullptr || paths.isEmpty()) return;
-  if (!quiet && case_ && !undoStack_->isClean()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved changes"), tr("The open case has changes that are not saved. Save them first?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !save())) return;
+  if (!quiet && !settleUnsavedChanges(tr("The open case has changes that are not saved. Save them first?"))) {
+    return;
   }
   quiet_ = quiet;
   lastError_.clear();
@@ -661,11 +667,16 @@ void MainWindow::showCaseInPanels() {
     const glm::dvec3 spacing = case_->volume->spacing();
     renderPanel_->setAutomaticStep(std::min({spacing.x, spacing.y, spacing.z}) / 2.0);
   }
-  render::RendererSettings settings;
-  settings.stepMm = renderPanel_->stepMm();
-  renderView_->setRendererSettings(settings);
+  setRenderStep(renderPanel_->stepMm());
   volumePanel_->showState(case_->visualState);
   renderPanel_->showState(case_->visualState);
+}
+
+// The Render panel sets the step only; the view keeps its other renderer settings.
+void MainWindow::setRenderStep(double stepMm) {
+  render::RendererSettings settings = renderView_->rendererSettings();
+  settings.stepMm = stepMm;
+  renderView_->setRendererSettings(settings);
 }
 
 void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) {
@@ -723,7 +734,7 @@ void MainWindow::finishRecovery(std::shared_ptr<Case> loadedCase) {
   setCase(std::move(loadedCase));
   setCasePath(found->caseFile());
   if (opened) {
-    pushEdit(recovered, tr("Recovered changes"), -1, 0);
+    pushEdit(recovered, tr("Recovered changes"));
   } else {
     undoStack_->resetClean();  // no saved state to go back to, but the work is still unsaved
   }

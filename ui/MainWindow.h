@@ -100,6 +100,7 @@ class MainWindow : public QMainWindow {
   void showCaseInPanels();
   void chooseFiles();
   void chooseDicomFolder();
+  bool settleUnsavedChanges(const QString& question);
   bool save();
   bool saveCaseAs();
   void chooseExport();
@@ -111,7 +112,9 @@ class MainWindow : public QMainWindow {
   void finishRecovery(std::shared_ptr<Case> loadedCase);
   void failRecovery(const Diagnostic& error);
   void showFrameStatistics(const render::FrameStatistics& statistics);
+  void setRenderStep(double stepMm);
   void pushEdit(const VisualState& after, const QString& description, int editId, int editSerial);
+  void pushEdit(const VisualState& after, const QString& description);  // one-off: never merges
   void pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial);
   void addBookmark();
   void goToBookmark(int index);

@@ -1,5 +1,13 @@
-// The window opens the bundled demo case in the background and shows it; a failed load reports
-// the file and the reason and leaves the open case untouched.
+// The window opens the bundled demo case in the background and shows it; the Render panel's step
+// leaves the 3D view's other renderer settings as they are; unsaved changes are asked about before
+// closing or opening another case; a failed load reports the file and the reason and leaves the
+// open case untouched.
+#include <QAbstractButton>
+#include <QApplication>
+#include <QComboBox>
+#include <QMessageBox>
+#include <QTimer>
+#include <QUndoStack>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QLineEdit>
@@ -26,6 +34,20 @@ bool loadQuietly(MainWindow& window, const QStringList& paths) {
   window.openPaths(paths, true);
   if (!finished.wait(120000)) return false;
   return finished.first().first().toBool();
+}
+
+// Answers the next message box with `button` once it shows, and keeps its text in `text`.
+void answerNextQuestion(QMessageBox::StandardButton button, QString* text) {
+  auto* poll = new QTimer;
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, button, text] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (box == nullptr) return;
+    poll->stop();  // deleted later: it must not answer the next box too
+    poll->deleteLater();
+    *text = box->text();
+    box->button(button)->click();
+  });
+  poll->start(10);
 }
 
 }  // namespace
@@ -104,6 +126,57 @@ class MainWindowTest : public QObject {
     QVERIFY2(surfaces.text.contains(QStringLiteral("surfaces 45")) && surfaces.text.contains(QStringLiteral("no fragment lists")),
              qPrintable(surfaces.text));
     QVERIFY(!surfaces.text.contains(QStringLiteral("fragments,")));
+  }
+
+  // The step is the only renderer setting the window sets, when a case is shown and when the
+  // quality changes: the view's other settings stay.
+  void theStepLeavesTheOtherRendererSettings() {
+    MainWindow window;
+    window.show();
+    auto* view = window.findChild<diaphane::ui::RenderView*>(QStringLiteral("renderView"));
+    auto* quality = window.findChild<QComboBox*>(QStringLiteral("renderQuality"));
+    QVERIFY(view != nullptr && quality != nullptr);
+    diaphane::render::RendererSettings own = view->rendererSettings();
+    own.jitter = false;
+    own.jitterSeed = 7;
+    own.nodeBudgetBytes = 64ULL << 20;
+    view->setRendererSettings(own);
+    const auto keepsOwn = [view] {
+      const diaphane::render::RendererSettings& now = view->rendererSettings();
+      return !now.jitter && now.jitterSeed == 7U && now.nodeBudgetBytes == (64ULL << 20);
+    };
+    QVERIFY(loadQuietly(window, {demoCase()}));
+    QVERIFY(keepsOwn());
+    const int before = quality->currentIndex();
+    quality->setCurrentIndex(before == 0 ? 2 : 0);  // Fast or Fine: a step of their own
+    QVERIFY(view->rendererSettings().stepMm > 0.0);
+    QVERIFY(keepsOwn());
+    quality->setCurrentIndex(before);  // the choice is remembered in the settings
+  }
+
+  // Cancel keeps the window and the case with its changes; discard lets the window close.
+  void unsavedChangesAreAskedAbout() {
+    MainWindow window;
+    window.show();
+    QVERIFY(loadQuietly(window, {demoCase()}));
+    auto* view = window.findChild<diaphane::ui::RenderView*>(QStringLiteral("renderView"));
+    QVERIFY(view != nullptr);
+    view->goToStandardView(QStringLiteral("left"), QStringLiteral("Left"));
+    QVERIFY(!window.undoStack()->isClean());
+    QString asked;
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    window.openPaths({demoCase()});
+    QVERIFY2(asked.startsWith(QStringLiteral("The open case has changes")), qPrintable(asked));
+    QVERIFY(!window.isLoading());
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    QVERIFY(!window.close());
+    QVERIFY2(asked.startsWith(QStringLiteral("The case has changes")), qPrintable(asked));
+    QVERIFY(window.isVisible());
+    QVERIFY(!window.undoStack()->isClean());
+    asked.clear();
+    answerNextQuestion(QMessageBox::Discard, &asked);
+    QVERIFY(window.close());
+    QVERIFY(!asked.isEmpty());
   }
 
   void failedLoadKeepsTheOpenCase() {
