@@ -47,14 +47,14 @@ diaphane_add_test_group(render diaphane_rendertestsupport)
 diaphane_add_test_group(stress diaphane_rendertestsupport)
 # The ui tests compare the view with an independent renderer (GlRenderHarness).
 diaphane_add_test_group(ui diaphane_ui diaphane_rendertestsupport)
-# The session AutosaveRecoveryTest kills: a program, not a test (no "Test" suffix, so the glob
+# The session AutosaveRecoveryGLTest kills: a program, not a test (no "Test" suffix, so the glob
 # above leaves it alone).
 add_executable(ui_AutosaveChild ui/AutosaveChild.cpp)
 diaphane_set_warnings(ui_AutosaveChild)
 target_link_libraries(ui_AutosaveChild PRIVATE diaphane_testsupport diaphane_ui)
-target_compile_definitions(ui_AutosaveRecoveryTest PRIVATE
+target_compile_definitions(ui_AutosaveRecoveryGLTest PRIVATE
   DIAPHANE_AUTOSAVE_CHILD="$<TARGET_FILE:ui_AutosaveChild>")
-add_dependencies(ui_AutosaveRecoveryTest ui_AutosaveChild)
+add_dependencies(ui_AutosaveRecoveryGLTest ui_AutosaveChild)
 # Command-line tests run the real executable.
 # (PrivacyLogTest reads the identity in real DICOM files with DCMTK, to look for it in the output.)
 diaphane_add_test_group(app Qt6::Core Qt6::Gui diaphane_core ${DCMTK_LIBRARIES})

@@ -142,7 +142,7 @@ void MainWindow::createDocks() {
   history->setEmptyLabel(tr("Opened"));
   // Every entry is one line of text: with uniform sizes the list measures one row instead of all
   // of them on each edit, which made a long session's edits slow down in proportion to its
-  // history (tests/ui/SoakTest: 10 000 actions took over 5 minutes, quadratically).
+  // history (tests/ui/SoakGLTest: 10 000 actions took over 5 minutes, quadratically).
   history->setUniformItemSizes(true);
   auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this);
   addDockWidget(Qt::LeftDockWidgetArea, historyDock);

@@ -68,7 +68,7 @@ int fail(const char* why) {
 
 int main(int argc, char** argv) {
   QApplication application(argc, argv);
-  // The same names as AutosaveRecoveryTest, so that both use one autosave folder.
+  // The same names as AutosaveRecoveryGLTest, so that both use one autosave folder.
   QApplication::setOrganizationName(QStringLiteral("Diaphane"));
   QApplication::setApplicationName(QStringLiteral("DiaphaneAutosaveTest"));
   const QStringList arguments = QApplication::arguments();

@@ -25,7 +25,7 @@ constexpr int kMostFramesToStart = 10;
 
 }  // namespace
 
-class OpenXrSessionTest : public QObject {
+class OpenXrSessionGLTest : public QObject {
   Q_OBJECT
 
   std::unique_ptr<test::GlRenderHarness> harness_;
@@ -150,5 +150,5 @@ class OpenXrSessionTest : public QObject {
   }
 };
 
-QTEST_MAIN(OpenXrSessionTest)
-#include "OpenXrSessionTest.moc"
+QTEST_MAIN(OpenXrSessionGLTest)
+#include "OpenXrSessionGLTest.moc"

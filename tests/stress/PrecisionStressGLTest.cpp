@@ -82,7 +82,7 @@ double smallest(const glm::dvec3& v) { return std::min({v.x, v.y, v.z}); }
 
 }  // namespace
 
-class PrecisionStressTest : public QObject {
+class PrecisionStressGLTest : public QObject {
   Q_OBJECT
 
   std::unique_ptr<GlRenderHarness> harness_;
@@ -215,5 +215,5 @@ class PrecisionStressTest : public QObject {
   }
 };
 
-QTEST_MAIN(PrecisionStressTest)
-#include "PrecisionStressTest.moc"
+QTEST_MAIN(PrecisionStressGLTest)
+#include "PrecisionStressGLTest.moc"

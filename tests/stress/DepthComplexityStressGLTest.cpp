@@ -45,7 +45,7 @@ bool fragmentCountsAgree(std::uint64_t gpu, std::uint64_t reference) {
 
 }  // namespace
 
-class DepthComplexityStressTest : public QObject {
+class DepthComplexityStressGLTest : public QObject {
   Q_OBJECT
 
   std::unique_ptr<GlRenderHarness> harness_;
@@ -146,5 +146,5 @@ class DepthComplexityStressTest : public QObject {
   }
 };
 
-QTEST_MAIN(DepthComplexityStressTest)
-#include "DepthComplexityStressTest.moc"
+QTEST_MAIN(DepthComplexityStressGLTest)
+#include "DepthComplexityStressGLTest.moc"

@@ -169,7 +169,7 @@ struct Frames {
   int withGlErrors = 0;
 };
 
-class SoakTest : public QObject {
+class SoakGLTest : public QObject {
   Q_OBJECT
 
  private:
@@ -258,7 +258,7 @@ class SoakTest : public QObject {
 int main(int argc, char** argv) {
   if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT")) qputenv("QTEST_FUNCTION_TIMEOUT", "1500000");
   QApplication application(argc, argv);
-  SoakTest test;
+  SoakGLTest test;
   return QTest::qExec(&test, argc, argv);
 }
-#include "SoakTest.moc"
+#include "SoakGLTest.moc"

@@ -86,7 +86,7 @@ const double kShifts[][2] = {{0.0, 0.0}, {0.25, 0.0}, {0.5, 0.5}, {1.0 / 3.0, 2.
 
 }  // namespace
 
-class CoincidentSurfacesStressTest : public QObject {
+class CoincidentSurfacesStressGLTest : public QObject {
   Q_OBJECT
 
   std::unique_ptr<GlRenderHarness> harness_;
@@ -162,5 +162,5 @@ class CoincidentSurfacesStressTest : public QObject {
   }
 };
 
-QTEST_MAIN(CoincidentSurfacesStressTest)
-#include "CoincidentSurfacesStressTest.moc"
+QTEST_MAIN(CoincidentSurfacesStressGLTest)
+#include "CoincidentSurfacesStressGLTest.moc"

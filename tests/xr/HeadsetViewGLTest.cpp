@@ -42,7 +42,7 @@ bool openDemo(MainWindow& window) {
 
 }  // namespace
 
-class HeadsetViewTest : public QObject {
+class HeadsetViewGLTest : public QObject {
   Q_OBJECT
   QTemporaryDir folder_;
   int segmentInTheMiddle_ = -1;
@@ -169,5 +169,5 @@ class HeadsetViewTest : public QObject {
   }
 };
 
-QTEST_MAIN(HeadsetViewTest)
-#include "HeadsetViewTest.moc"
+QTEST_MAIN(HeadsetViewGLTest)
+#include "HeadsetViewGLTest.moc"

@@ -148,7 +148,7 @@ void drag(QSlider* slider, const std::vector<int>& values) {
 
 }  // namespace
 
-class AutosaveRecoveryTest : public QObject {
+class AutosaveRecoveryGLTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
@@ -355,5 +355,5 @@ class AutosaveRecoveryTest : public QObject {
   QTemporaryDir dataHome_;
 };
 
-QTEST_MAIN(AutosaveRecoveryTest)
-#include "AutosaveRecoveryTest.moc"
+QTEST_MAIN(AutosaveRecoveryGLTest)
+#include "AutosaveRecoveryGLTest.moc"

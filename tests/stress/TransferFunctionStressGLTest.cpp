@@ -56,7 +56,7 @@ Camera obliqueCamera() {
 
 }  // namespace
 
-class TransferFunctionStressTest : public QObject {
+class TransferFunctionStressGLTest : public QObject {
   Q_OBJECT
 
   std::unique_ptr<GlRenderHarness> harness_;
@@ -185,5 +185,5 @@ class TransferFunctionStressTest : public QObject {
   }
 };
 
-QTEST_MAIN(TransferFunctionStressTest)
-#include "TransferFunctionStressTest.moc"
+QTEST_MAIN(TransferFunctionStressGLTest)
+#include "TransferFunctionStressGLTest.moc"

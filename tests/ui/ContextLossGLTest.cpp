@@ -36,7 +36,7 @@ std::unique_ptr<QWidget> windowFor(RenderView* view) {
 
 }  // namespace
 
-class ContextLossTest : public QObject {
+class ContextLossGLTest : public QObject {
   Q_OBJECT
 
   Case demo_;
@@ -147,5 +147,5 @@ class ContextLossTest : public QObject {
   }
 };
 
-QTEST_MAIN(ContextLossTest)
-#include "ContextLossTest.moc"
+QTEST_MAIN(ContextLossGLTest)
+#include "ContextLossGLTest.moc"

@@ -41,7 +41,7 @@ void drag(QSlider* slider, const std::vector<int>& values) {
 
 }  // namespace
 
-class UndoTest : public QObject {
+class UndoGLTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
@@ -108,5 +108,5 @@ class UndoTest : public QObject {
   }
 };
 
-QTEST_MAIN(UndoTest)
-#include "UndoTest.moc"
+QTEST_MAIN(UndoGLTest)
+#include "UndoGLTest.moc"

@@ -55,7 +55,7 @@ Mesh quadWithDegenerateTriangles(bool withDegenerate) {
 
 }  // namespace
 
-class GeometryStressTest : public QObject {
+class GeometryStressGLTest : public QObject {
   Q_OBJECT
 
   std::unique_ptr<GlRenderHarness> harness_;
@@ -202,5 +202,5 @@ class GeometryStressTest : public QObject {
   }
 };
 
-QTEST_MAIN(GeometryStressTest)
-#include "GeometryStressTest.moc"
+QTEST_MAIN(GeometryStressGLTest)
+#include "GeometryStressGLTest.moc"

@@ -57,7 +57,7 @@ QAction* stereoAction(ui::MainWindow& window, const QString& text) {
 
 }  // namespace
 
-class StereoViewTest : public QObject {
+class StereoViewGLTest : public QObject {
   Q_OBJECT
 
   Case demo_;
@@ -199,5 +199,5 @@ class StereoViewTest : public QObject {
   }
 };
 
-QTEST_MAIN(StereoViewTest)
-#include "StereoViewTest.moc"
+QTEST_MAIN(StereoViewGLTest)
+#include "StereoViewGLTest.moc"

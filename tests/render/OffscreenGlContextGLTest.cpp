@@ -6,7 +6,7 @@
 
 using diaphane::render::OffscreenGlContext;
 
-class OffscreenGlContextTest : public QObject {
+class OffscreenGlContextGLTest : public QObject {
   Q_OBJECT
  private slots:
   void createsA45CoreContextWithLimits() {
@@ -23,5 +23,5 @@ class OffscreenGlContextTest : public QObject {
   }
 };
 
-QTEST_MAIN(OffscreenGlContextTest)
-#include "OffscreenGlContextTest.moc"
+QTEST_MAIN(OffscreenGlContextGLTest)
+#include "OffscreenGlContextGLTest.moc"

@@ -7,7 +7,7 @@
 
 #include "MainWindow.h"
 
-class TranslationTest : public QObject {
+class TranslationGLTest : public QObject {
   Q_OBJECT
  private slots:
   void menusAreTranslated_data() {
@@ -41,5 +41,5 @@ class TranslationTest : public QObject {
   }
 };
 
-QTEST_MAIN(TranslationTest)
-#include "TranslationTest.moc"
+QTEST_MAIN(TranslationGLTest)
+#include "TranslationGLTest.moc"

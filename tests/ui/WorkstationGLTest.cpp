@@ -98,7 +98,7 @@ QTreeWidgetItem* itemNamed(QTreeWidget* list, const QString& name) {
 
 }  // namespace
 
-class WorkstationTest : public QObject {
+class WorkstationGLTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
@@ -497,5 +497,5 @@ class WorkstationTest : public QObject {
   RenderView* view_ = nullptr;
 };
 
-QTEST_MAIN(WorkstationTest)
-#include "WorkstationTest.moc"
+QTEST_MAIN(WorkstationGLTest)
+#include "WorkstationGLTest.moc"

@@ -52,7 +52,7 @@ void answerNextQuestion(QMessageBox::StandardButton button, QString* text) {
 
 }  // namespace
 
-class MainWindowTest : public QObject {
+class MainWindowGLTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
@@ -192,5 +192,5 @@ class MainWindowTest : public QObject {
   }
 };
 
-QTEST_MAIN(MainWindowTest)
-#include "MainWindowTest.moc"
+QTEST_MAIN(MainWindowGLTest)
+#include "MainWindowGLTest.moc"
