@@ -38,6 +38,23 @@ function(diaphane_add_test_group group)
 endfunction()
 
 diaphane_add_test_group(unit diaphane_core)
+# Diagnostic::of checks parameter names against the code's template when the call site compiles
+# (core/model/Diagnostic.h). The check file must compile as it stands, and must not with each
+# mistake switched on, for the reason the regular expression names.
+set(_diagnostic_check_command ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+  -I${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/unit/DiagnosticCompileCheck.cpp)
+add_test(NAME unit.DiagnosticParameterCheckCompiles COMMAND ${_diagnostic_check_command})
+foreach(_mistake IN ITEMS WRONG_NAME MISSING_VALUE EXTRA_VALUE WRONG_ORDER REASON_CODE)
+  set(_name unit.DiagnosticParameterCheckRefuses_${_mistake})
+  add_test(NAME ${_name} COMMAND ${_diagnostic_check_command} -DDIAPHANE_${_mistake})
+  if(_mistake STREQUAL MISSING_VALUE OR _mistake STREQUAL EXTRA_VALUE)
+    set(_why "no matching (member )?function for call")
+  else()
+    set(_why "diagnosticParameterNameIsNotTheOneThisCodeTakesHere")
+  endif()
+  set_tests_properties(${_name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${_why}")
+endforeach()
+set_tests_properties(unit.DiagnosticParameterCheckCompiles PROPERTIES LABELS unit)
 diaphane_add_test_group(io diaphane_core ${DCMTK_LIBRARIES} ZLIB::ZLIB VTK::IOImage VTK::IOXML)
 # VTK's discrete flying edges is the oracle for our own mesh extraction; tests only.
 diaphane_add_test_group(geometry diaphane_core VTK::FiltersGeneral VTK::FiltersCore

@@ -9,162 +9,162 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="62"/>
+        <location filename="../core/model/Diagnostic.cpp" line="74"/>
         <source>file not found</source>
         <translation>Datei nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="63"/>
+        <location filename="../core/model/Diagnostic.cpp" line="75"/>
         <source>cannot read: {reason}</source>
         <translation>Lesen nicht möglich: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="64"/>
+        <location filename="../core/model/Diagnostic.cpp" line="76"/>
         <source>unknown file format</source>
         <translation>unbekanntes Dateiformat</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="65"/>
-        <source>truncated: {what} needs {expected} bytes, file has {actual}</source>
-        <translation>abgeschnitten: {what} benötigt {expected} Bytes, die Datei hat {actual}</translation>
+        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <source>truncated: {what} needs {expected}, the file has {actual}</source>
+        <translation>abgeschnitten: {what} benötigt {expected}, die Datei hat {actual}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="66"/>
+        <location filename="../core/model/Diagnostic.cpp" line="78"/>
         <source>malformed: {reason}</source>
         <translation>fehlerhaft: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="67"/>
-        <source>{what} needs {bytes} bytes, over the memory budget of {budget}</source>
-        <translation>{what} benötigt {bytes} Bytes, mehr als das Speicherbudget von {budget}</translation>
+        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <source>{what} needs {size}, over the limit of {limit}</source>
+        <translation>{what} benötigt {size}, mehr als die Grenze von {limit}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="68"/>
+        <location filename="../core/model/Diagnostic.cpp" line="80"/>
         <source>size mismatch: {reason}</source>
         <translation>Größe stimmt nicht überein: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="69"/>
+        <location filename="../core/model/Diagnostic.cpp" line="81"/>
         <source>unsupported transfer syntax {uid} ({name})</source>
         <translation>nicht unterstützte Transfersyntax {uid} ({name})</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="70"/>
+        <location filename="../core/model/Diagnostic.cpp" line="82"/>
         <source>unsupported pixel data: {reason}</source>
         <translation>nicht unterstützte Pixeldaten: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="71"/>
+        <location filename="../core/model/Diagnostic.cpp" line="83"/>
         <source>cannot decode pixel data: {reason}</source>
         <translation>Pixeldaten können nicht dekodiert werden: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="72"/>
+        <location filename="../core/model/Diagnostic.cpp" line="84"/>
         <source>decompression stopped: {reason}</source>
         <translation>Dekomprimierung abgebrochen: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="73"/>
+        <location filename="../core/model/Diagnostic.cpp" line="85"/>
         <source>no image series found</source>
         <translation>keine Bildserie gefunden</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="74"/>
+        <location filename="../core/model/Diagnostic.cpp" line="86"/>
         <source>duplicate slice position at {position} mm along the normal</source>
         <translation>doppelte Schichtposition bei {position} mm entlang der Normalen</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="75"/>
+        <location filename="../core/model/Diagnostic.cpp" line="87"/>
         <source>slice spacing varies from {min} to {max} mm; slices are placed at their true positions</source>
         <translation>Schichtabstand schwankt zwischen {min} und {max} mm; die Schichten werden an ihren tatsächlichen Positionen platziert</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="76"/>
+        <location filename="../core/model/Diagnostic.cpp" line="88"/>
         <source>{count} slice(s) appear to be missing near {position} mm</source>
         <translation>vermutlich {count} fehlende Schicht(en) bei {position} mm</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <location filename="../core/model/Diagnostic.cpp" line="89"/>
         <source>gantry tilt of {degrees} degrees; the sheared geometry is kept</source>
         <translation>Gantry-Neigung von {degrees} Grad; die gescherte Geometrie wird beibehalten</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="78"/>
+        <location filename="../core/model/Diagnostic.cpp" line="90"/>
         <source>series split by geometry: {reason}</source>
         <translation>Serie nach Geometrie aufgeteilt: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <location filename="../core/model/Diagnostic.cpp" line="91"/>
         <source>file skipped: {reason}</source>
         <translation>Datei übersprungen: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="80"/>
+        <location filename="../core/model/Diagnostic.cpp" line="92"/>
         <source>{count} voxel value(s) outside the int16 range were clamped</source>
         <translation>{count} Voxelwert(e) außerhalb des int16-Bereichs auf den Bereich begrenzt</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="81"/>
+        <location filename="../core/model/Diagnostic.cpp" line="93"/>
         <source>DICOMDIR unusable, folder scanned instead: {reason}</source>
         <translation>DICOMDIR unbrauchbar, stattdessen wurde der Ordner durchsucht: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="82"/>
+        <location filename="../core/model/Diagnostic.cpp" line="94"/>
         <source>character set: {reason}</source>
         <translation>Zeichensatz: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="83"/>
+        <location filename="../core/model/Diagnostic.cpp" line="95"/>
         <source>{count} series found; using {chosen}</source>
         <translation>{count} Serien gefunden; {chosen} wird verwendet</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="84"/>
+        <location filename="../core/model/Diagnostic.cpp" line="96"/>
         <source>geometry mismatch: {reason}</source>
         <translation>Geometrie stimmt nicht überein: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="85"/>
+        <location filename="../core/model/Diagnostic.cpp" line="97"/>
         <source>mesh has no triangles</source>
         <translation>Netz enthält keine Dreiecke</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="86"/>
+        <location filename="../core/model/Diagnostic.cpp" line="98"/>
         <source>normals were missing and have been computed</source>
         <translation>Normalen fehlten und wurden berechnet</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="87"/>
+        <location filename="../core/model/Diagnostic.cpp" line="99"/>
         <source>coordinates: {reason}</source>
         <translation>Koordinaten: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="88"/>
+        <location filename="../core/model/Diagnostic.cpp" line="100"/>
         <source>units: {reason}</source>
         <translation>Einheiten: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="89"/>
+        <location filename="../core/model/Diagnostic.cpp" line="101"/>
         <source>segment &apos;{name}&apos; is empty</source>
         <translation>Segment „{name}“ ist leer</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="90"/>
+        <location filename="../core/model/Diagnostic.cpp" line="102"/>
         <source>invalid case file: {reason}</source>
         <translation>ungültige Falldatei: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="91"/>
+        <location filename="../core/model/Diagnostic.cpp" line="104"/>
         <source>cannot write: {reason}</source>
         <translation>Schreiben nicht möglich: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="92"/>
+        <location filename="../core/model/Diagnostic.cpp" line="105"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="94"/>
+        <location filename="../core/model/Diagnostic.cpp" line="107"/>
         <source>problem</source>
         <translation>Problem</translation>
     </message>

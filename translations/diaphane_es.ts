@@ -9,162 +9,162 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="62"/>
+        <location filename="../core/model/Diagnostic.cpp" line="74"/>
         <source>file not found</source>
         <translation>archivo no encontrado</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="63"/>
+        <location filename="../core/model/Diagnostic.cpp" line="75"/>
         <source>cannot read: {reason}</source>
         <translation>no se puede leer: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="64"/>
+        <location filename="../core/model/Diagnostic.cpp" line="76"/>
         <source>unknown file format</source>
         <translation>formato de archivo desconocido</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="65"/>
-        <source>truncated: {what} needs {expected} bytes, file has {actual}</source>
-        <translation>truncado: {what} necesita {expected} bytes, el archivo tiene {actual}</translation>
+        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <source>truncated: {what} needs {expected}, the file has {actual}</source>
+        <translation>truncado: {what} necesita {expected}, el archivo tiene {actual}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="66"/>
+        <location filename="../core/model/Diagnostic.cpp" line="78"/>
         <source>malformed: {reason}</source>
         <translation>mal formado: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="67"/>
-        <source>{what} needs {bytes} bytes, over the memory budget of {budget}</source>
-        <translation>{what} necesita {bytes} bytes, por encima del límite de memoria de {budget}</translation>
+        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <source>{what} needs {size}, over the limit of {limit}</source>
+        <translation>{what} necesita {size}, por encima del límite de {limit}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="68"/>
+        <location filename="../core/model/Diagnostic.cpp" line="80"/>
         <source>size mismatch: {reason}</source>
         <translation>tamaño no coincidente: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="69"/>
+        <location filename="../core/model/Diagnostic.cpp" line="81"/>
         <source>unsupported transfer syntax {uid} ({name})</source>
         <translation>sintaxis de transferencia no compatible {uid} ({name})</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="70"/>
+        <location filename="../core/model/Diagnostic.cpp" line="82"/>
         <source>unsupported pixel data: {reason}</source>
         <translation>datos de píxel no compatibles: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="71"/>
+        <location filename="../core/model/Diagnostic.cpp" line="83"/>
         <source>cannot decode pixel data: {reason}</source>
         <translation>no se pueden decodificar los datos de píxel: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="72"/>
+        <location filename="../core/model/Diagnostic.cpp" line="84"/>
         <source>decompression stopped: {reason}</source>
         <translation>descompresión detenida: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="73"/>
+        <location filename="../core/model/Diagnostic.cpp" line="85"/>
         <source>no image series found</source>
         <translation>no se encontró ninguna serie de imágenes</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="74"/>
+        <location filename="../core/model/Diagnostic.cpp" line="86"/>
         <source>duplicate slice position at {position} mm along the normal</source>
         <translation>posición de corte duplicada en {position} mm a lo largo de la normal</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="75"/>
+        <location filename="../core/model/Diagnostic.cpp" line="87"/>
         <source>slice spacing varies from {min} to {max} mm; slices are placed at their true positions</source>
         <translation>el espaciado entre cortes varía de {min} a {max} mm; los cortes se colocan en sus posiciones reales</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="76"/>
+        <location filename="../core/model/Diagnostic.cpp" line="88"/>
         <source>{count} slice(s) appear to be missing near {position} mm</source>
         <translation>posible falta de {count} corte(s) cerca de {position} mm</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <location filename="../core/model/Diagnostic.cpp" line="89"/>
         <source>gantry tilt of {degrees} degrees; the sheared geometry is kept</source>
         <translation>inclinación del gantry de {degrees} grados; se conserva la geometría cizallada</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="78"/>
+        <location filename="../core/model/Diagnostic.cpp" line="90"/>
         <source>series split by geometry: {reason}</source>
         <translation>serie dividida por geometría: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <location filename="../core/model/Diagnostic.cpp" line="91"/>
         <source>file skipped: {reason}</source>
         <translation>archivo omitido: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="80"/>
+        <location filename="../core/model/Diagnostic.cpp" line="92"/>
         <source>{count} voxel value(s) outside the int16 range were clamped</source>
         <translation>{count} valor(es) de vóxel fuera del rango int16 recortado(s)</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="81"/>
+        <location filename="../core/model/Diagnostic.cpp" line="93"/>
         <source>DICOMDIR unusable, folder scanned instead: {reason}</source>
         <translation>DICOMDIR inutilizable, se ha examinado la carpeta en su lugar: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="82"/>
+        <location filename="../core/model/Diagnostic.cpp" line="94"/>
         <source>character set: {reason}</source>
         <translation>juego de caracteres: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="83"/>
+        <location filename="../core/model/Diagnostic.cpp" line="95"/>
         <source>{count} series found; using {chosen}</source>
         <translation>{count} series encontradas; se usa {chosen}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="84"/>
+        <location filename="../core/model/Diagnostic.cpp" line="96"/>
         <source>geometry mismatch: {reason}</source>
         <translation>geometría no coincidente: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="85"/>
+        <location filename="../core/model/Diagnostic.cpp" line="97"/>
         <source>mesh has no triangles</source>
         <translation>la malla no tiene triángulos</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="86"/>
+        <location filename="../core/model/Diagnostic.cpp" line="98"/>
         <source>normals were missing and have been computed</source>
         <translation>faltaban las normales y se han calculado</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="87"/>
+        <location filename="../core/model/Diagnostic.cpp" line="99"/>
         <source>coordinates: {reason}</source>
         <translation>coordenadas: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="88"/>
+        <location filename="../core/model/Diagnostic.cpp" line="100"/>
         <source>units: {reason}</source>
         <translation>unidades: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="89"/>
+        <location filename="../core/model/Diagnostic.cpp" line="101"/>
         <source>segment &apos;{name}&apos; is empty</source>
         <translation>el segmento «{name}» está vacío</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="90"/>
+        <location filename="../core/model/Diagnostic.cpp" line="102"/>
         <source>invalid case file: {reason}</source>
         <translation>archivo de caso no válido: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="91"/>
+        <location filename="../core/model/Diagnostic.cpp" line="104"/>
         <source>cannot write: {reason}</source>
         <translation>no se puede escribir: {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="92"/>
+        <location filename="../core/model/Diagnostic.cpp" line="105"/>
         <source>cancelled</source>
         <translation>cancelado</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="94"/>
+        <location filename="../core/model/Diagnostic.cpp" line="107"/>
         <source>problem</source>
         <translation>problema</translation>
     </message>

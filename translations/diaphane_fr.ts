@@ -9,162 +9,162 @@
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="62"/>
+        <location filename="../core/model/Diagnostic.cpp" line="74"/>
         <source>file not found</source>
         <translation>fichier introuvable</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="63"/>
+        <location filename="../core/model/Diagnostic.cpp" line="75"/>
         <source>cannot read: {reason}</source>
         <translation>lecture impossible : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="64"/>
+        <location filename="../core/model/Diagnostic.cpp" line="76"/>
         <source>unknown file format</source>
         <translation>format de fichier inconnu</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="65"/>
-        <source>truncated: {what} needs {expected} bytes, file has {actual}</source>
-        <translation>tronqué : {what} nécessite {expected} octets, le fichier en contient {actual}</translation>
+        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <source>truncated: {what} needs {expected}, the file has {actual}</source>
+        <translation>tronqué : {what} nécessite {expected}, le fichier contient {actual}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="66"/>
+        <location filename="../core/model/Diagnostic.cpp" line="78"/>
         <source>malformed: {reason}</source>
         <translation>mal formé : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="67"/>
-        <source>{what} needs {bytes} bytes, over the memory budget of {budget}</source>
-        <translation>{what} nécessite {bytes} octets, au-delà du budget mémoire de {budget}</translation>
+        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <source>{what} needs {size}, over the limit of {limit}</source>
+        <translation>{what} nécessite {size}, au-delà de la limite de {limit}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="68"/>
+        <location filename="../core/model/Diagnostic.cpp" line="80"/>
         <source>size mismatch: {reason}</source>
         <translation>taille incohérente : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="69"/>
+        <location filename="../core/model/Diagnostic.cpp" line="81"/>
         <source>unsupported transfer syntax {uid} ({name})</source>
         <translation>syntaxe de transfert non prise en charge {uid} ({name})</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="70"/>
+        <location filename="../core/model/Diagnostic.cpp" line="82"/>
         <source>unsupported pixel data: {reason}</source>
         <translation>données de pixels non prises en charge : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="71"/>
+        <location filename="../core/model/Diagnostic.cpp" line="83"/>
         <source>cannot decode pixel data: {reason}</source>
         <translation>impossible de décoder les données de pixels : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="72"/>
+        <location filename="../core/model/Diagnostic.cpp" line="84"/>
         <source>decompression stopped: {reason}</source>
         <translation>décompression interrompue : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="73"/>
+        <location filename="../core/model/Diagnostic.cpp" line="85"/>
         <source>no image series found</source>
         <translation>aucune série d&apos;images trouvée</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="74"/>
+        <location filename="../core/model/Diagnostic.cpp" line="86"/>
         <source>duplicate slice position at {position} mm along the normal</source>
         <translation>position de coupe en double à {position} mm le long de la normale</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="75"/>
+        <location filename="../core/model/Diagnostic.cpp" line="87"/>
         <source>slice spacing varies from {min} to {max} mm; slices are placed at their true positions</source>
         <translation>l&apos;espacement des coupes varie de {min} à {max} mm ; les coupes sont placées à leur position réelle</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="76"/>
+        <location filename="../core/model/Diagnostic.cpp" line="88"/>
         <source>{count} slice(s) appear to be missing near {position} mm</source>
         <translation>{count} coupe(s) semble(nt) manquer vers {position} mm</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="77"/>
+        <location filename="../core/model/Diagnostic.cpp" line="89"/>
         <source>gantry tilt of {degrees} degrees; the sheared geometry is kept</source>
         <translation>inclinaison du gantry de {degrees} degrés ; la géométrie cisaillée est conservée</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="78"/>
+        <location filename="../core/model/Diagnostic.cpp" line="90"/>
         <source>series split by geometry: {reason}</source>
         <translation>série scindée selon la géométrie : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="79"/>
+        <location filename="../core/model/Diagnostic.cpp" line="91"/>
         <source>file skipped: {reason}</source>
         <translation>fichier ignoré : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="80"/>
+        <location filename="../core/model/Diagnostic.cpp" line="92"/>
         <source>{count} voxel value(s) outside the int16 range were clamped</source>
         <translation>{count} valeur(s) de voxel hors de la plage int16 écrêtée(s)</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="81"/>
+        <location filename="../core/model/Diagnostic.cpp" line="93"/>
         <source>DICOMDIR unusable, folder scanned instead: {reason}</source>
         <translation>DICOMDIR inutilisable, le dossier a été parcouru à la place : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="82"/>
+        <location filename="../core/model/Diagnostic.cpp" line="94"/>
         <source>character set: {reason}</source>
         <translation>jeu de caractères : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="83"/>
+        <location filename="../core/model/Diagnostic.cpp" line="95"/>
         <source>{count} series found; using {chosen}</source>
         <translation>{count} séries trouvées ; utilisation de {chosen}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="84"/>
+        <location filename="../core/model/Diagnostic.cpp" line="96"/>
         <source>geometry mismatch: {reason}</source>
         <translation>géométrie incohérente : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="85"/>
+        <location filename="../core/model/Diagnostic.cpp" line="97"/>
         <source>mesh has no triangles</source>
         <translation>le maillage ne contient aucun triangle</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="86"/>
+        <location filename="../core/model/Diagnostic.cpp" line="98"/>
         <source>normals were missing and have been computed</source>
         <translation>les normales manquaient et ont été calculées</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="87"/>
+        <location filename="../core/model/Diagnostic.cpp" line="99"/>
         <source>coordinates: {reason}</source>
         <translation>coordonnées : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="88"/>
+        <location filename="../core/model/Diagnostic.cpp" line="100"/>
         <source>units: {reason}</source>
         <translation>unités : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="89"/>
+        <location filename="../core/model/Diagnostic.cpp" line="101"/>
         <source>segment &apos;{name}&apos; is empty</source>
         <translation>le segment « {name} » est vide</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="90"/>
+        <location filename="../core/model/Diagnostic.cpp" line="102"/>
         <source>invalid case file: {reason}</source>
         <translation>fichier de cas non valide : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="91"/>
+        <location filename="../core/model/Diagnostic.cpp" line="104"/>
         <source>cannot write: {reason}</source>
         <translation>écriture impossible : {reason}</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="92"/>
+        <location filename="../core/model/Diagnostic.cpp" line="105"/>
         <source>cancelled</source>
         <translation>annulé</translation>
     </message>
     <message>
-        <location filename="../core/model/Diagnostic.cpp" line="94"/>
+        <location filename="../core/model/Diagnostic.cpp" line="107"/>
         <source>problem</source>
         <translation>problème</translation>
     </message>

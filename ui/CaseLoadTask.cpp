@@ -43,13 +43,12 @@ void CaseLoadTask::run() {
   Diagnostics diagnostics;
   try {
     auto result = std::make_shared<Case>(CaseLoader::open(paths, diagnostics, options));
-    if (cancelled_) throw LoadError(DiagnosticCode::Cancelled, paths.front());
+    if (cancelled_) throw LoadError(Diagnostic::of<DiagnosticCode::Cancelled>(paths.front()));
     emit loaded(std::move(result), diagnostics.items());
   } catch (const LoadError& error) {
     emit failed(error.diagnostic());
   } catch (const std::exception& error) {
-    emit failed(Diagnostic{Severity::Error, DiagnosticCode::Malformed, paths.front(),
-                           {{"reason", error.what()}}});
+    emit failed(Diagnostic::of<DiagnosticCode::Malformed>(paths.front(), {"reason", error.what()}));
   }
 }
 

@@ -64,7 +64,7 @@ Camera CameraFile::fromJsonText(const std::string& text, const std::string& file
   try {
     document = json::parse(text);
   } catch (const json::exception& error) {
-    throw LoadError(DiagnosticCode::Malformed, fileForErrors, {{"reason", error.what()}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(fileForErrors, {"reason", error.what()}));
   }
   return fromJson(document, fileForErrors);
 }
@@ -72,11 +72,11 @@ Camera CameraFile::fromJsonText(const std::string& text, const std::string& file
 std::string CameraFile::toJsonText(const Camera& camera) { return toJson(camera).dump(2) + "\n"; }
 
 Camera CameraFile::fromJson(const json& object, const std::string& fileForErrors,
-                            DiagnosticCode code, const std::string& where) {
+                            ReasonCode code, const std::string& where) {
   try {
     return parse(object, where);
   } catch (const jsonfields::FieldError& error) {
-    throw LoadError(code, fileForErrors, {{"reason", error.what()}});
+    throw LoadError(Diagnostic::withReason(code, fileForErrors, error.what()));
   }
 }
 

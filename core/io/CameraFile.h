@@ -28,7 +28,7 @@ class CameraFile {
   // The camera object inside a larger document. `where` is its key path in messages; errors are
   // LoadError(code) naming `fileForErrors`, so the case file reports them as its own.
   static Camera fromJson(const nlohmann::json& object, const std::string& fileForErrors,
-                         DiagnosticCode code = DiagnosticCode::Malformed,
+                         ReasonCode code = DiagnosticCode::Malformed,
                          const std::string& where = "camera");
   static nlohmann::json toJson(const Camera& camera);
 };

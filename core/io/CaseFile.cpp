@@ -26,7 +26,7 @@ constexpr const char* kFormatName = "diaphane-case";
 constexpr std::uint64_t kMaxManifestBytes = 64ULL << 20;  // a manifest is text, never large
 
 [[noreturn]] void invalid(const std::string& file, const std::string& reason) {
-  throw LoadError(DiagnosticCode::CaseFileInvalid, file, {{"reason", reason}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::CaseFileInvalid>(file, {"reason", reason}));
 }
 
 const char* sourceKindName(SegmentSourceKind kind) {

@@ -45,8 +45,8 @@ Segment meshSegment(const std::string& path, Diagnostics& diagnostics) {
 void addVolume(Case& result, const std::string& path, Diagnostics& diagnostics,
                const LoadOptions& options) {
   if (result.volume) {
-    diagnostics.warn(DiagnosticCode::FileSkipped, path,
-                     {{"reason", "a case holds one image, and one is already open"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(path,
+        {"reason", "a case holds one image, and one is already open"}));
     return;
   }
   result.volumeSource = VolumeSource{fs::absolute(path).string(), ""};
@@ -66,13 +66,13 @@ void addInput(Case& result, const std::string& path, Diagnostics& diagnostics,
     }
     case InputKind::MeshFile: result.segments.push_back(meshSegment(path, diagnostics)); return;
     case InputKind::CaseFile:
-      throw LoadError(DiagnosticCode::Malformed, path,
-                      {{"reason", "a case file must be opened on its own"}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
+          {"reason", "a case file must be opened on its own"}));
     case InputKind::Unknown: break;
   }
   std::error_code error;
-  if (!fs::exists(path, error)) throw LoadError(DiagnosticCode::FileNotFound, path);
-  throw LoadError(DiagnosticCode::UnknownFormat, path);
+  if (!fs::exists(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
 }
 
 // Label-map segments of one file share one read of that file.
@@ -97,7 +97,7 @@ void loadSegmentMesh(Segment& segment, std::map<std::string, std::shared_ptr<con
   const auto labels = cachedLabels(cache, source.path, diagnostics);
   segment.mesh = std::make_shared<const Mesh>(SurfaceExtractor::extract(*labels, source.label));
   if (segment.mesh->triangleCount() == 0) {
-    diagnostics.warn(DiagnosticCode::SegmentEmpty, source.path, {{"name", segment.name}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::SegmentEmpty>(source.path, {"name", segment.name}));
   }
 }
 
@@ -111,8 +111,8 @@ Volume CaseLoader::loadVolume(const std::string& path, const std::string& series
     default: break;
   }
   std::error_code error;
-  if (!fs::exists(path, error)) throw LoadError(DiagnosticCode::FileNotFound, path);
-  throw LoadError(DiagnosticCode::UnknownFormat, path);
+  if (!fs::exists(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
 }
 
 void CaseLoader::loadSources(Case& manifest, Diagnostics& diagnostics, const LoadOptions& options) {
@@ -131,7 +131,7 @@ void CaseLoader::loadSources(Case& manifest, Diagnostics& diagnostics, const Loa
 
 Case CaseLoader::open(const std::vector<std::string>& paths, Diagnostics& diagnostics,
                       const LoadOptions& options) {
-  if (paths.empty()) throw LoadError(DiagnosticCode::FileNotFound, "", {});
+  if (paths.empty()) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(""));
   if (paths.size() == 1 && InputClassifier::classify(paths.front()) == InputKind::CaseFile) {
     Case manifest = CaseFile::readManifest(paths.front(), diagnostics);
     loadSources(manifest, diagnostics, options);

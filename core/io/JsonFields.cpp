@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "model/LoadError.h"
+#include "util/ByteSize.h"
 
 namespace diaphane::jsonfields {
 
@@ -72,17 +73,16 @@ json floatToJson(float value) {
 json vector3ToJson(const glm::dvec3& value) { return json::array({value.x, value.y, value.z}); }
 
 std::string readBoundedText(const std::string& path, std::uint64_t maxBytes,
-                            DiagnosticCode tooLargeCode) {
+                            ReasonCode tooLargeCode) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw LoadError(DiagnosticCode::FileNotFound, path);
+  if (!fs::is_regular_file(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   const auto size = fs::file_size(path, error);
-  if (error) throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", error.message()}});
+  if (error) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
   if (size > maxBytes) {
-    throw LoadError(tooLargeCode, path,
-                    {{"reason", "the file is over " + std::to_string(maxBytes) + " bytes"}});
+    throw LoadError(Diagnostic::withReason(tooLargeCode, path, "the file is over " + ByteSize::text(maxBytes)));
   }
   std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", "cannot open"}});
+  if (!stream) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "cannot open"}));
   std::ostringstream contents;
   contents << stream.rdbuf();
   return contents.str();

@@ -47,6 +47,6 @@ void readIfPresent(const json& object, const char* key, const std::string& where
 // The whole file, refused before reading when it is over `maxBytes`: LoadError(FileNotFound),
 // LoadError(FileUnreadable), or LoadError(tooLargeCode) naming the file.
 [[nodiscard]] std::string readBoundedText(const std::string& path, std::uint64_t maxBytes,
-                                          DiagnosticCode tooLargeCode);
+                                          ReasonCode tooLargeCode);
 
 }  // namespace diaphane::jsonfields

@@ -9,7 +9,7 @@ namespace diaphane {
 
 void LoadOptions::report(double fraction, const std::string& file) const {
   if (progress && !progress(std::clamp(fraction, 0.0, 1.0))) {
-    throw LoadError(DiagnosticCode::Cancelled, file);
+    throw LoadError(Diagnostic::of<DiagnosticCode::Cancelled>(file));
   }
 }
 

@@ -1,8 +1,17 @@
 #include "model/Diagnostic.h"
 
+#include <algorithm>
+
 #include "util/TranslateNoop.h"
 
 namespace diaphane {
+
+Diagnostic::Diagnostic(DiagnosticCode madeCode, std::string path, Parameters values)
+    : code(madeCode), file(std::move(path)), params(std::move(values)) {}
+
+Diagnostic Diagnostic::withReason(ReasonCode reasonCode, std::string path, std::string reason) {
+  return Diagnostic(reasonCode.code(), std::move(path), {{"reason", std::move(reason)}});
+}
 
 std::string Diagnostic::param(const std::string& name) const {
   for (const auto& [key, value] : params) {
@@ -57,14 +66,16 @@ const char* severityName(Severity severity) {
   return "error";
 }
 
-const char* messageTemplate(DiagnosticCode code) {
+namespace {
+
+constexpr const char* englishTemplate(DiagnosticCode code) {
   switch (code) {
     case DiagnosticCode::FileNotFound: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "file not found");
     case DiagnosticCode::FileUnreadable: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot read: {reason}");
     case DiagnosticCode::UnknownFormat: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unknown file format");
-    case DiagnosticCode::Truncated: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "truncated: {what} needs {expected} bytes, file has {actual}");
+    case DiagnosticCode::Truncated: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "truncated: {what} needs {expected}, the file has {actual}");
     case DiagnosticCode::Malformed: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "malformed: {reason}");
-    case DiagnosticCode::SizeOverBudget: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{what} needs {bytes} bytes, over the memory budget of {budget}");
+    case DiagnosticCode::SizeOverBudget: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{what} needs {size}, over the limit of {limit}");
     case DiagnosticCode::SizeMismatch: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "size mismatch: {reason}");
     case DiagnosticCode::UnsupportedTransferSyntax: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unsupported transfer syntax {uid} ({name})");
     case DiagnosticCode::UnsupportedPixelData: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unsupported pixel data: {reason}");
@@ -94,6 +105,49 @@ const char* messageTemplate(DiagnosticCode code) {
   return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "problem");
 }
 
+// True when the template's placeholders are the code's parameter names, in their order.
+constexpr bool placeholdersMatch(DiagnosticCode code) {
+  const std::string_view text = englishTemplate(code);
+  const DiagnosticParameterNames expected = parameterNames(code);
+  std::size_t found = 0;
+  for (std::size_t open = text.find('{'); open != std::string_view::npos; open = text.find('{', open + 1)) {
+    const std::size_t close = text.find('}', open);
+    if (close == std::string_view::npos) return false;
+    const std::string_view name = text.substr(open + 1, close - open - 1);
+    bool repeated = false;
+    for (std::size_t k = 0; k < found; ++k) repeated = repeated || expected[k] == name;
+    if (repeated) continue;
+    if (found >= expected.count || expected[found] != name) return false;
+    ++found;
+  }
+  return found == expected.count;
+}
+
+constexpr bool everyTemplateMatches() {
+  for (const DiagnosticCode code : kAllDiagnosticCodes) {
+    if (!placeholdersMatch(code)) return false;
+  }
+  return true;
+}
+
+static_assert(everyTemplateMatches(),
+              "a message template's {placeholders} differ from its code's parameterNames");
+
+}  // namespace
+
+const char* messageTemplate(DiagnosticCode code) { return englishTemplate(code); }
+
+std::vector<std::string> templatePlaceholders(std::string_view text) {
+  std::vector<std::string> names;
+  for (std::size_t open = text.find('{'); open != std::string_view::npos; open = text.find('{', open + 1)) {
+    const std::size_t close = text.find('}', open);
+    if (close == std::string_view::npos) break;
+    std::string name(text.substr(open + 1, close - open - 1));
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(std::move(name));
+  }
+  return names;
+}
+
 std::string fillTemplate(const std::string& text, const Diagnostic& diagnostic) {
   std::string result;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -108,11 +162,15 @@ std::string fillTemplate(const std::string& text, const Diagnostic& diagnostic) 
   return result;
 }
 
+std::string problemText(const Diagnostic& diagnostic) {
+  return fillTemplate(messageTemplate(diagnostic.code), diagnostic);
+}
+
 std::string describe(const Diagnostic& diagnostic) {
   std::string text = severityName(diagnostic.severity);
   text += ": ";
   if (!diagnostic.file.empty()) text += diagnostic.file + ": ";
-  return text + fillTemplate(messageTemplate(diagnostic.code), diagnostic);
+  return text + problemText(diagnostic);
 }
 
 }  // namespace diaphane

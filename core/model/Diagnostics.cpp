@@ -9,9 +9,14 @@ void Diagnostics::add(Diagnostic diagnostic) {
   items_.push_back(std::move(diagnostic));
 }
 
-void Diagnostics::warn(DiagnosticCode code, std::string file,
-                       std::vector<std::pair<std::string, std::string>> params) {
-  add(Diagnostic{Severity::Warning, code, std::move(file), std::move(params)});
+void Diagnostics::warn(Diagnostic diagnostic) {
+  diagnostic.severity = Severity::Warning;
+  add(std::move(diagnostic));
+}
+
+void Diagnostics::inform(Diagnostic diagnostic) {
+  diagnostic.severity = Severity::Info;
+  add(std::move(diagnostic));
 }
 
 void Diagnostics::append(const Diagnostics& other) {

@@ -10,9 +10,11 @@ namespace diaphane {
 
 class Diagnostics {
  public:
+  // Keeps the diagnostic's severity (an error passed on, for one).
   void add(Diagnostic diagnostic);
-  void warn(DiagnosticCode code, std::string file,
-            std::vector<std::pair<std::string, std::string>> params = {});
+  // Adds it as a warning or as information; make it with Diagnostic::of.
+  void warn(Diagnostic diagnostic);
+  void inform(Diagnostic diagnostic);
   void append(const Diagnostics& other);
 
   [[nodiscard]] std::vector<Diagnostic> items() const;

@@ -8,9 +8,8 @@ namespace diaphane {
 
 class LoadError : public std::runtime_error {
  public:
+  // Made with Diagnostic::of, which checks the parameters against the code's template.
   explicit LoadError(Diagnostic diagnostic);
-  LoadError(DiagnosticCode code, std::string file,
-            std::vector<std::pair<std::string, std::string>> params = {});
 
   [[nodiscard]] const Diagnostic& diagnostic() const noexcept { return diagnostic_; }
 

@@ -22,7 +22,7 @@ constexpr std::size_t kRandomCharacters = 6;  // mkstemp's "XXXXXX"
 constexpr int kCreateAttempts = 8;
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw LoadError(DiagnosticCode::WriteFailed, path, {{"reason", reason}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::WriteFailed>(path, {"reason", reason}));
 }
 
 std::string errnoText() { return std::strerror(errno); }

@@ -6,6 +6,7 @@
 #include <atomic>
 
 #include "model/LoadError.h"
+#include "util/ByteSize.h"
 
 namespace diaphane {
 namespace {
@@ -35,9 +36,8 @@ std::uint64_t MemoryBudget::checkedProduct(std::initializer_list<std::uint64_t> 
   std::uint64_t product = 1;
   for (const std::uint64_t factor : factors) {
     if (factor != 0 && product > UINT64_MAX / factor) {
-      throw LoadError(DiagnosticCode::SizeOverBudget, file,
-                      {{"what", what}, {"bytes", "more than 2^64"},
-                       {"budget", std::to_string(limitBytes())}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
+          {"what", what}, {"size", "more than 16 EiB"}, {"limit", ByteSize::text(limitBytes())}));
     }
     product *= factor;
   }
@@ -47,18 +47,16 @@ std::uint64_t MemoryBudget::checkedProduct(std::initializer_list<std::uint64_t> 
 
 void MemoryBudget::require(std::uint64_t bytes, const std::string& file, const std::string& what) {
   if (bytes > limitBytes()) {
-    throw LoadError(DiagnosticCode::SizeOverBudget, file,
-                    {{"what", what}, {"bytes", std::to_string(bytes)},
-                     {"budget", std::to_string(limitBytes())}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
+        {"what", what}, {"size", ByteSize::text(bytes)}, {"limit", ByteSize::text(limitBytes())}));
   }
 }
 
 void MemoryBudget::requireBytesPresent(std::uint64_t needed, std::uint64_t available,
                                        const std::string& file, const std::string& what) {
   if (available < needed) {
-    throw LoadError(DiagnosticCode::Truncated, file,
-                    {{"what", what}, {"expected", std::to_string(needed)},
-                     {"actual", std::to_string(available)}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(file,
+        {"what", what}, {"expected", ByteSize::text(needed)}, {"actual", ByteSize::text(available)}));
   }
 }
 

@@ -213,7 +213,9 @@ class DicomSyntheticSeriesTest : public QObject {
     QVERIFY(matrixClose(volume.indexToPatient(), expectedMatrix(spec, step, glm::dvec3(1, 2, 3))));
     QVERIFY(diagnostics.has(DiagnosticCode::GantryTilt));
     for (const auto& d : diagnostics.items()) {
-      if (d.code == DiagnosticCode::GantryTilt) QVERIFY(std::abs(std::stod(d.param("angle")) - 15.0) < 0.01);
+      if (d.code != DiagnosticCode::GantryTilt) continue;
+      QVERIFY(std::abs(std::stod(d.param("degrees")) - 15.0) < 0.01);
+      QVERIFY2(describe(d).find("gantry tilt of 15 degrees") != std::string::npos, describe(d).c_str());
     }
     // Written in reverse order: slice k of the volume is the file written as slice 4 - k.
     QCOMPARE(volume.at(0, 0, 0), expectedValue(spec, 0, 0, 4));
@@ -251,6 +253,12 @@ class DicomSyntheticSeriesTest : public QObject {
     Diagnostics diagnostics;
     const Volume volume = DicomSeriesReader().read(dir.path().toStdString(), "", diagnostics);
     QVERIFY(diagnostics.has(DiagnosticCode::MissingSlices));
+    for (const auto& d : diagnostics.items()) {
+      if (d.code != DiagnosticCode::MissingSlices) continue;
+      // The first missing slice would lie at z = 6, between the written 4 and 8.
+      QVERIFY2(describe(d).find("1 slice(s) appear to be missing near 6 mm") != std::string::npos,
+               describe(d).c_str());
+    }
     QCOMPARE(volume.dimensions().z, 6);
     QVERIFY(matrixClose(volume.indexToPatient(), expectedMatrix(spec, glm::dvec3(0, 0, 2), glm::dvec3(0.0))));
     // z = 6 is interpolated between written slices 2 and 3 (z = 4 and 8).

@@ -29,6 +29,19 @@ class MemoryBudgetTest : public QObject {
     MemoryBudget::require(1000, "f", "x");
     MemoryBudget::setLimitBytes(saved);
   }
+  // "pixel data needs 429483622500000 bytes" said nothing to a person: sizes read in units.
+  void refusalSaysTheSizesInUnits() {
+    const auto saved = MemoryBudget::limitBytes();
+    MemoryBudget::setLimitBytes(16ULL << 30U);
+    try {
+      MemoryBudget::require(429483622500000ULL, "huge.dcm", "pixel data");
+      QFAIL("no error");
+    } catch (const LoadError& error) {
+      QCOMPARE(std::string(error.what()),
+               std::string("error: huge.dcm: pixel data needs 390.6 TiB, over the limit of 16 GiB"));
+    }
+    MemoryBudget::setLimitBytes(saved);
+  }
   void truncatedBodyIsRefused() {
     QVERIFY_THROWS_EXCEPTION(LoadError, MemoryBudget::requireBytesPresent(10, 9, "f", "pixels"));
     MemoryBudget::requireBytesPresent(10, 10, "f", "pixels");

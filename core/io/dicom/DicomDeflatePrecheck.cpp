@@ -13,6 +13,7 @@
 #include "io/volume/FileBytes.h"
 #include "io/volume/GzipInflater.h"
 #include "model/LoadError.h"
+#include "util/ByteSize.h"
 #include "util/MemoryBudget.h"
 
 namespace diaphane {
@@ -245,7 +246,7 @@ class DeflatedDatasetWalker {
     const std::size_t got = inflater_.read(tag, 4);
     position_ += got;
     if (got == 0) return false;
-    if (got != 4) truncated("element tag");
+    if (got != 4) truncated("element tag", 4, got);
     return true;
   }
 
@@ -266,11 +267,12 @@ class DeflatedDatasetWalker {
     MemoryBudget::require(bytes, path_, "inflated DICOM dataset");
   }
 
-  [[noreturn]] void truncated(const std::string& what) const {
-    throw LoadError(DiagnosticCode::Truncated, path_, {{"what", what}});
+  [[noreturn]] void truncated(const std::string& what, std::uint64_t expected, std::uint64_t actual) const {
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path_,
+        {"what", what}, {"expected", ByteSize::text(expected)}, {"actual", ByteSize::text(actual)}));
   }
   [[noreturn]] void malformed(const std::string& reason) const {
-    throw LoadError(DiagnosticCode::Malformed, path_, {{"reason", reason}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path_, {"reason", reason}));
   }
 
   GzipInflater& inflater_;
@@ -295,7 +297,9 @@ void DicomDeflatePrecheck::check(const std::string& path) {
   }
   if (!isDeflated(meta.transferSyntaxUid)) return;
   if (meta.datasetOffset > fileSize) {
-    throw LoadError(DiagnosticCode::Truncated, path, {{"what", "file meta information"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
+        {"what", "file meta information"}, {"expected", ByteSize::text(meta.datasetOffset)},
+        {"actual", ByteSize::text(fileSize)}));
   }
   const std::vector<unsigned char> compressed =
       FileBytes::read(path, meta.datasetOffset, fileSize - meta.datasetOffset, "deflated dataset");

@@ -43,14 +43,15 @@ DicomScanResult DicomFileScanner::scan(const std::string& path, Diagnostics& dia
   DicomScanResult result;
   std::error_code error;
   if (!fs::exists(path, error)) {
-    result.singleFileError = LoadError(DiagnosticCode::FileNotFound, path);
+    result.singleFileError = LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
     return result;
   }
   std::vector<std::string> files;
   const bool single = !fs::is_directory(path, error);
   if (single && isDicomdir(path)) {
     // We do not trust DICOMDIR records (often stale or partial): scan the folder it indexes.
-    diagnostics.warn(DiagnosticCode::DicomdirFallback, path);
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::DicomdirFallback>(path,
+        {"reason", "its records are often stale or partial"}));
     files = filesUnder(fs::path(path).parent_path().string());
   } else {
     files = single ? std::vector<std::string>{path} : filesUnder(path);
@@ -63,8 +64,9 @@ DicomScanResult DicomFileScanner::scan(const std::string& path, Diagnostics& dia
         try {
           DicomHeaderResult header = DicomHeaderReader::read(files[index], diagnostics);
           if (header.kind == DicomFileKind::NotImage) {
-            diagnostics.warn(DiagnosticCode::FileSkipped, files[index],
-                             {{"reason", "not an image"}, {"sopClass", header.sopClassUid}});
+            diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(files[index],
+                {"reason", header.sopClassUid.empty() ? std::string("not an image")
+                                                      : "not an image (SOP class " + header.sopClassUid + ")"}));
           }
           perFile[index] = std::move(header.frames);
         } catch (const LoadError& loadError) {
@@ -78,11 +80,13 @@ DicomScanResult DicomFileScanner::scan(const std::string& path, Diagnostics& dia
   for (std::size_t index = 0; index < files.size(); ++index) {
     if (errors[index]) {
       ++result.skipped;
-      const Diagnostic& cause = errors[index]->diagnostic();
-      if (single && files.size() == 1) result.singleFileError = errors[index];
-      // Unknown formats in a folder are README files and the like: skipped, still said.
-      diagnostics.warn(DiagnosticCode::FileSkipped, files[index],
-                       {{"reason", codeName(cause.code)}, {"detail", describe(cause)}});
+      if (single && files.size() == 1) {
+        result.singleFileError = errors[index];  // the caller's error: no warning besides it
+      } else {
+        // Unknown formats in a folder are README files and the like: skipped, still said.
+        diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(files[index],
+            {"reason", problemText(errors[index]->diagnostic())}));
+      }
     }
     for (auto& frame : perFile[index]) result.frames.push_back(std::move(frame));
   }

@@ -15,6 +15,7 @@
 #include "io/dicom/DicomFileProbe.h"
 #include "io/dicom/DicomTransferSyntax.h"
 #include "model/LoadError.h"
+#include "util/ByteSize.h"
 #include "util/MemoryBudget.h"
 
 namespace diaphane {
@@ -75,11 +76,12 @@ Diagnostic loadFailure(const std::string& path, const OFCondition& condition) {
                          condition == EC_PrematureSequDelimitationItem ||
                          reason.find("remaining") != std::string::npos ||
                          reason.find("ength") != std::string::npos;
-  return Diagnostic{Severity::Error, truncated ? DiagnosticCode::Truncated
-                                               : DiagnosticCode::Malformed,
-                    path,
-                    {{"reason", reason}, {"what", "DICOM dataset"}, {"expected", "more"},
-                     {"actual", "end of file"}}};
+  if (!truncated) return Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", reason});
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  return Diagnostic::of<DiagnosticCode::Truncated>(path,
+      {"what", "DICOM dataset"}, {"expected", "more data"},
+      {"actual", error ? std::string("less") : ByteSize::text(size)});
 }
 
 DicomModalityLut modalityLut(DcmItem& dataset) {
@@ -113,18 +115,18 @@ void checkGeometry(DicomFrameHeader& frame) {
                             std::isfinite(frame.pixelSpacing.y) && frame.pixelSpacing.x > 0.0 &&
                             frame.pixelSpacing.y > 0.0;
   if (!spacingValid) {
-    throw LoadError(DiagnosticCode::Malformed, path, {{"reason", "PixelSpacing not positive"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "PixelSpacing not positive"}));
   }
   if (!finite(frame.rowCosine) || !finite(frame.columnCosine) || !finite(frame.position) ||
       glm::length(frame.normal()) < 1e-3) {
-    throw LoadError(DiagnosticCode::Malformed, path,
-                    {{"reason", "ImageOrientationPatient or ImagePositionPatient invalid"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
+        {"reason", "ImageOrientationPatient or ImagePositionPatient invalid"}));
   }
   frame.rowCosine = glm::normalize(frame.rowCosine);
   frame.columnCosine = glm::normalize(frame.columnCosine);
   if (!std::isfinite(frame.sliceSpacingHint)) frame.sliceSpacingHint = 0.0;
   if (!std::isfinite(frame.rescaleSlope) || !std::isfinite(frame.rescaleIntercept)) {
-    throw LoadError(DiagnosticCode::Malformed, path, {{"reason", "rescale not finite"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "rescale not finite"}));
   }
 }
 
@@ -134,9 +136,9 @@ void DicomHeaderReader::load(DcmFileFormat& fileFormat, const std::string& path)
   DicomCodecRegistry::ensureReady();
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
-    throw LoadError(DiagnosticCode::FileNotFound, path);
+    throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   }
-  if (!DicomFileProbe::mayBeDicom(path)) throw LoadError(DiagnosticCode::UnknownFormat, path);
+  if (!DicomFileProbe::mayBeDicom(path)) throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
   DicomDeflatePrecheck::check(path);
   const OFCondition condition = fileFormat.loadFile(path.c_str(), EXS_Unknown, EGL_noChange,
                                                     DCM_MaxReadLength, ERM_autoDetect);
@@ -175,9 +177,9 @@ std::shared_ptr<DicomFileHeader> DicomHeaderReader::fileHeader(DcmFileFormat& fi
   }
   const DicomDecoderKind decoder = DicomTransferSyntax::decoderFor(header->transferSyntaxUid);
   if (decoder == DicomDecoderKind::Unsupported) {
-    throw LoadError(DiagnosticCode::UnsupportedTransferSyntax, path,
-                    {{"uid", header->transferSyntaxUid},
-                     {"name", DicomTransferSyntax::nameOf(header->transferSyntaxUid)}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedTransferSyntax>(path,
+        {"uid", header->transferSyntaxUid},
+        {"name", DicomTransferSyntax::nameOf(header->transferSyntaxUid)}));
   }
   checkPixelFormat(dataset, *header);
   checkPixelSizes(dataset, *header, decoder != DicomDecoderKind::Native);
@@ -199,8 +201,8 @@ std::shared_ptr<DicomFileHeader> DicomHeaderReader::fileHeader(DcmFileFormat& fi
   info.transferSyntax = header->transferSyntaxUid;
   info.sourceFormat = "DICOM";
   if (text.lossy()) {
-    diagnostics.warn(DiagnosticCode::CharacterSetConverted, path,
-                     {{"charset", text.declared()}, {"reason", "not convertible to UTF-8"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::CharacterSetConverted>(path,
+        {"reason", "text in '" + text.declared() + "' is not convertible to UTF-8"}));
   }
   header->sopClassUid = stringOf(dataset, DCM_SOPClassUID);
   header->modalityLut = modalityLut(dataset);
@@ -212,9 +214,9 @@ void DicomHeaderReader::checkPixelFormat(DcmItem& dataset, DicomFileHeader& head
   const long samples = integerOf(dataset, DCM_SamplesPerPixel, 1);
   const std::string photometric = stringOf(dataset, DCM_PhotometricInterpretation);
   if (samples != 1 || (!photometric.empty() && photometric.rfind("MONOCHROME", 0) != 0)) {
-    throw LoadError(DiagnosticCode::UnsupportedPixelData, path,
-                    {{"reason", "colour images are not volumes"},
-                     {"photometric", photometric}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+        {"reason", photometric.empty() ? std::string("colour images are not volumes")
+                                       : "colour images (" + photometric + ") are not volumes"}));
   }
   header.rows = static_cast<int>(integerOf(dataset, DCM_Rows, 0));
   header.columns = static_cast<int>(integerOf(dataset, DCM_Columns, 0));
@@ -224,19 +226,19 @@ void DicomHeaderReader::checkPixelFormat(DcmItem& dataset, DicomFileHeader& head
   header.pixelRepresentation = static_cast<int>(integerOf(dataset, DCM_PixelRepresentation, 0));
   const long frames = integerOf(dataset, DCM_NumberOfFrames, 1);
   if (header.rows <= 0 || header.columns <= 0 || frames <= 0 || frames > 0x7fffffffL) {
-    throw LoadError(DiagnosticCode::Malformed, path,
-                    {{"reason", "rows, columns or number of frames missing or not positive"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
+        {"reason", "rows, columns or number of frames missing or not positive"}));
   }
   header.numberOfFrames = static_cast<int>(frames);
   const int allocated = header.bitsAllocated;
   if (allocated != 8 && allocated != 16 && allocated != 32) {
-    throw LoadError(DiagnosticCode::UnsupportedPixelData, path,
-                    {{"reason", "BitsAllocated " + std::to_string(allocated)}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+        {"reason", "BitsAllocated " + std::to_string(allocated)}));
   }
   if (header.bitsStored < 1 || header.bitsStored > allocated || header.highBit >= allocated ||
       header.highBit + 1 < header.bitsStored) {
-    throw LoadError(DiagnosticCode::Malformed, path,
-                    {{"reason", "inconsistent BitsStored/HighBit"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
+        {"reason", "inconsistent BitsStored/HighBit"}));
   }
 }
 
@@ -252,7 +254,7 @@ void DicomHeaderReader::checkPixelSizes(DcmItem& dataset, const DicomFileHeader&
   (void)MemoryBudget::checkedProduct({rows, columns, frames, 2}, header.path, "volume");
   DcmElement* element = nullptr;
   if (dataset.findAndGetElement(DCM_PixelData, element).bad() || element == nullptr) {
-    throw LoadError(DiagnosticCode::Malformed, header.path, {{"reason", "no pixel data"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(header.path, {"reason", "no pixel data"}));
   }
   std::error_code error;
   const std::uint64_t fileSize = std::filesystem::file_size(header.path, error);

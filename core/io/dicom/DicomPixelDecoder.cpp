@@ -24,7 +24,7 @@ namespace {
 using Fragment = std::span<const std::uint8_t>;
 
 [[noreturn]] void decodeFailed(const std::string& file, const std::string& reason) {
-  throw LoadError(DiagnosticCode::DecodeFailed, file, {{"reason", reason}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(file, {"reason", reason}));
 }
 
 std::size_t pixelsPerFrame(const DicomFileHeader& file) {
@@ -141,9 +141,9 @@ std::uint64_t DicomPixelDecoder::decode(const DicomFileHeader& file,
     case DicomDecoderKind::Unsupported:
       break;
   }
-  throw LoadError(DiagnosticCode::UnsupportedTransferSyntax, file.path,
-                  {{"uid", file.transferSyntaxUid},
-                   {"name", DicomTransferSyntax::nameOf(file.transferSyntaxUid)}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedTransferSyntax>(file.path,
+      {"uid", file.transferSyntaxUid},
+      {"name", DicomTransferSyntax::nameOf(file.transferSyntaxUid)}));
 }
 
 std::uint64_t DicomPixelDecoder::decodeUncompressed(DcmDataset& dataset,

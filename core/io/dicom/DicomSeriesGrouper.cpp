@@ -85,9 +85,9 @@ std::vector<DicomSeries> DicomSeriesGrouper::group(std::vector<DicomFrameHeader>
       ordered.push_back(std::move(series));
     }
     if (splits.size() > 1) {
-      diagnostics.warn(DiagnosticCode::SeriesSplit, ordered.back().frames.front().file->path,
-                       {{"series", UidLabel::of(uid.second)}, {"parts", std::to_string(splits.size())},
-                        {"reason", "orientation, matrix or pixel spacing changes"}});
+      diagnostics.warn(Diagnostic::of<DiagnosticCode::SeriesSplit>(ordered.back().frames.front().file->path,
+          {"reason", "series " + UidLabel::of(uid.second) + " in " + std::to_string(splits.size()) +
+                         " parts, as orientation, matrix or pixel spacing changes"}));
     }
   }
   return ordered;

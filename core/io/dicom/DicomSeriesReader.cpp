@@ -30,8 +30,7 @@ std::vector<DicomSeries> findSeries(const LoadOptions& options, const std::strin
   DicomScanResult scanned = DicomFileScanner(options).scan(path, diagnostics);
   if (scanned.frames.empty()) {
     if (scanned.singleFileError) throw *scanned.singleFileError;
-    throw LoadError(DiagnosticCode::NoImageSeries, path,
-                    {{"skipped", std::to_string(scanned.skipped)}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::NoImageSeries>(path));
   }
   return DicomSeriesGrouper::group(std::move(scanned.frames), diagnostics);
 }
@@ -42,15 +41,15 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
     const auto found = std::find_if(series.begin(), series.end(),
                                     [&](const DicomSeries& s) { return s.entry.key == key; });
     if (found == series.end()) {
-      throw LoadError(DiagnosticCode::NoImageSeries, path, {{"series", UidLabel::of(key)}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::NoImageSeries>(path));
     }
     return *found;
   }
   const auto largest = std::max_element(series.begin(), series.end(),
       [](const DicomSeries& a, const DicomSeries& b) { return a.frames.size() < b.frames.size(); });
   if (series.size() > 1) {
-    diagnostics.warn(DiagnosticCode::MultipleSeries, path,
-                     {{"count", std::to_string(series.size())}, {"chosen", UidLabel::of(largest->entry.key)}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::MultipleSeries>(path,
+        {"count", std::to_string(series.size())}, {"chosen", UidLabel::of(largest->entry.key)}));
   }
   return *largest;
 }
@@ -58,9 +57,9 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
 void requireBefore(std::chrono::steady_clock::time_point deadline, std::chrono::milliseconds limit,
                    const std::string& file) {
   if (std::chrono::steady_clock::now() < deadline) return;
-  throw LoadError(DiagnosticCode::DecompressionLimit, file,
-                  {{"reason", "decoding the series took longer than " +
-                                  std::to_string(limit.count()) + " ms"}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::DecompressionLimit>(file,
+      {"reason", "decoding the series took longer than " +
+                     std::to_string(limit.count()) + " ms"}));
 }
 
 VolumeInfo volumeInfo(const DicomSeries& series, const DicomFrameHeader& first) {
@@ -126,8 +125,8 @@ Volume DicomSeriesReader::read(const std::string& path, const std::string& serie
                         path);
       });
   if (clamped > 0) {
-    diagnostics.warn(DiagnosticCode::ValuesClamped, first.file->path,
-                     {{"count", std::to_string(clamped.load())}, {"range", "int16"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::ValuesClamped>(first.file->path,
+        {"count", std::to_string(clamped.load())}));
   }
   std::vector<std::int16_t> voxels =
       geometry.resampled() ? DicomSliceResampler::resample(sorted, sliceSize,

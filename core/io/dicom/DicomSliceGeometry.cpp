@@ -21,17 +21,44 @@ std::string number(double value) {
   return text;
 }
 
+// A whole count that may be absurd (a hostile gap): digits while they are readable.
+std::string wholeCount(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, value < 1e12 ? "%.0f" : "%.3g", value);
+  return text;
+}
+
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t middle = values.size() / 2;
   return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
+// Gaps that are a whole multiple of the typical one hold slices that are not there: how many,
+// and where along the normal the first would be.
+struct MissingSlices {
+  int count = 0;
+  double position = 0.0;
+};
+
+MissingSlices findMissingSlices(const std::vector<double>& distances, double typical) {
+  MissingSlices missing;
+  for (std::size_t k = 1; k < distances.size(); ++k) {
+    const double gap = distances[k] - distances[k - 1];
+    const double multiple = std::round(gap / typical);
+    if (gap >= 1.5 * typical && std::abs(gap - multiple * typical) <= kSpacingTolerance * multiple) {
+      if (missing.count == 0) missing.position = distances[k - 1] + typical;
+      missing.count += static_cast<int>(multiple) - 1;
+    }
+  }
+  return missing;
+}
+
 }  // namespace
 
 DicomSliceGeometry::DicomSliceGeometry(const std::vector<DicomFrameHeader>& frames,
                                        Diagnostics& diagnostics) {
-  if (frames.empty()) throw LoadError(DiagnosticCode::NoImageSeries, "");
+  if (frames.empty()) throw LoadError(Diagnostic::of<DiagnosticCode::NoImageSeries>(""));
   sortAlongNormal(frames);
   checkDuplicates(frames);
   const std::string& file = frames[order_.front()].file->path;
@@ -58,12 +85,9 @@ void DicomSliceGeometry::sortAlongNormal(const std::vector<DicomFrameHeader>& fr
 void DicomSliceGeometry::checkDuplicates(const std::vector<DicomFrameHeader>& frames) const {
   for (std::size_t k = 1; k < order_.size(); ++k) {
     if (distances_[k] - distances_[k - 1] < kDuplicateTolerance) {
-      const DicomFrameHeader& first = frames[order_[k - 1]];
       const DicomFrameHeader& second = frames[order_[k]];
-      throw LoadError(DiagnosticCode::DuplicateSlicePosition, second.file->path,
-                      {{"other", first.file->path},
-                       {"frame", std::to_string(second.frame)},
-                       {"position", number(distances_[k])}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::DuplicateSlicePosition>(second.file->path,
+          {"position", number(distances_[k])}));
     }
   }
 }
@@ -84,17 +108,10 @@ double DicomSliceGeometry::planSpacing(const std::string& file, Diagnostics& dia
     for (std::size_t k = 0; k < count; ++k) output_.push_back(DicomOutputSlice{k, k, 0.0});
     return length / static_cast<double>(count - 1);
   }
-  const double typical = median(gaps);
-  int missing = 0;
-  for (const double gap : gaps) {
-    const double multiple = std::round(gap / typical);
-    if (gap >= 1.5 * typical && std::abs(gap - multiple * typical) <= kSpacingTolerance * multiple) {
-      missing += static_cast<int>(multiple) - 1;
-    }
-  }
-  if (missing > 0) {
-    diagnostics.warn(DiagnosticCode::MissingSlices, file,
-                     {{"count", std::to_string(missing)}, {"spacing", number(typical)}});
+  const MissingSlices missing = findMissingSlices(distances_, median(gaps));
+  if (missing.count > 0) {
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::MissingSlices>(file,
+        {"count", std::to_string(missing.count)}, {"position", number(missing.position)}));
   }
   // The Volume holds a regular grid only. Rather than pretend the slices are evenly spaced
   // (which misplaces anatomy), resample along the normal at the smallest gap, so no slice loses
@@ -102,17 +119,14 @@ double DicomSliceGeometry::planSpacing(const std::string& file, Diagnostics& dia
   // exactly on the first and last slice.
   constexpr double kMaxResampledSlices = 100000.0;  // far beyond any scanner; stops hostile gaps
   if (length / *minGap > kMaxResampledSlices) {
-    throw LoadError(DiagnosticCode::SizeOverBudget, file,
-                    {{"what", "resampled slices"}, {"bytes", number(length / *minGap)},
-                     {"budget", number(kMaxResampledSlices)}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
+        {"what", "resampling the uneven slices"}, {"size", wholeCount(length / *minGap) + " slices"},
+        {"limit", wholeCount(kMaxResampledSlices) + " slices"}));
   }
   const auto slices = static_cast<std::size_t>(std::llround(length / *minGap)) + 1;
   const double step = length / static_cast<double>(slices - 1);
-  diagnostics.warn(DiagnosticCode::UnevenSliceSpacing, file,
-                   {{"min", number(*minGap)}, {"max", number(*maxGap)},
-                    {"resampledSpacing", number(step)},
-                    {"method", "resampled along the slice normal onto a regular grid, linear "
-                               "interpolation between neighbouring slices"}});
+  diagnostics.warn(Diagnostic::of<DiagnosticCode::UnevenSliceSpacing>(file,
+      {"min", number(*minGap)}, {"max", number(*maxGap)}));
   planResampling(step);
   resampled_ = true;
   return step;
@@ -152,8 +166,8 @@ void DicomSliceGeometry::buildMatrix(const std::vector<DicomFrameHeader>& frames
     const double angle = glm::degrees(std::acos(std::clamp(
         glm::dot(glm::normalize(direction), normal), -1.0, 1.0)));
     if (angle > kTiltThresholdDegrees) {
-      diagnostics.warn(DiagnosticCode::GantryTilt, first.file->path,
-                       {{"angle", number(angle)}});
+      diagnostics.warn(Diagnostic::of<DiagnosticCode::GantryTilt>(first.file->path,
+          {"degrees", number(angle)}));
     }
   } else {
     step = first.sliceSpacingHint > 0.0 ? first.sliceSpacingHint : 1.0;

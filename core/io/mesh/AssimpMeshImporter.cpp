@@ -55,7 +55,7 @@ Mesh AssimpMeshImporter::import(const std::string& path) {
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw LoadError(DiagnosticCode::Malformed, path, {{"reason", importer.GetErrorString()}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", importer.GetErrorString()}));
   }
   MergeState state;
   visit(*scene, *scene->mRootNode, glm::dmat4(1.0), state);

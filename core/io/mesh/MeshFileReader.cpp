@@ -47,10 +47,13 @@ const glm::dmat4 kGltfToLps = glm::dmat4(glm::dvec4(1000.0, 0.0, 0.0, 0.0), glm:
 
 void checkFile(const std::string& path) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw LoadError(DiagnosticCode::FileNotFound, path);
+  if (!fs::is_regular_file(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   const auto size = fs::file_size(path, error);
-  if (error) throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", error.message()}});
-  if (size == 0) throw LoadError(DiagnosticCode::Truncated, path, {{"what", "mesh"}});
+  if (error) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
+  if (size == 0) {
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
+        {"what", "mesh"}, {"expected", "at least one triangle"}, {"actual", "0 bytes"}));
+  }
   // A reader holds at most a few times the file in memory (text formats expand less than that).
   MemoryBudget::require(static_cast<std::uint64_t>(size) * 4U, path, "mesh");
 }
@@ -80,29 +83,32 @@ MeshSpace MeshFileReader::declaredSpace(const std::string& path) {
 
 Mesh MeshFileReader::read(const std::string& path, Diagnostics& diagnostics, const MeshReadOptions& options) {
   const MeshFormat format = MeshFormatDetector::fromPath(path);
-  if (format == MeshFormat::Unknown) throw LoadError(DiagnosticCode::UnknownFormat, path);
+  if (format == MeshFormat::Unknown) throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
   checkFile(path);
   MeshFilePrecheck::check(path, format);
   const bool assimp = format == MeshFormat::Obj || format == MeshFormat::Gltf;
   Mesh mesh = assimp ? AssimpMeshImporter::import(path) : VtkMeshImporter::import(path, format, diagnostics);
-  if (mesh.triangleCount() == 0) throw LoadError(DiagnosticCode::MeshEmpty, path);
+  if (mesh.triangleCount() == 0) throw LoadError(Diagnostic::of<DiagnosticCode::MeshEmpty>(path));
   for (const std::uint32_t index : mesh.indices) {
-    if (index >= mesh.positions.size()) throw LoadError(DiagnosticCode::Malformed, path, {{"reason", "vertex index out of range"}});
+    if (index >= mesh.positions.size()) {
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "vertex index out of range"}));
+    }
   }
   if (format == MeshFormat::Gltf) {
     mesh.transform(kGltfToLps);
-    diagnostics.add({Severity::Info, DiagnosticCode::MeshUnits, path, {{"reason", "glTF metres converted to millimetres"}}});
-    diagnostics.add({Severity::Info, DiagnosticCode::MeshCoordinateSystem, path,
-                     {{"reason", "glTF +Y up, +Z forward mapped to superior, anterior (LPS x = x, y = -z, z = y)"}}});
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshUnits>(path,
+        {"reason", "glTF metres converted to millimetres"}));
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshCoordinateSystem>(path,
+        {"reason", "glTF +Y up, +Z forward mapped to superior, anterior (LPS x = x, y = -z, z = y)"}));
   }
   const MeshSpace space = resolveSpace(path, format, options);
   if (space == MeshSpace::Ras) {
     mesh.transform(kRasToLps);
-    diagnostics.add({Severity::Info, DiagnosticCode::MeshCoordinateSystem, path, {{"reason", "RAS converted to LPS"}}});
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshCoordinateSystem>(path, {"reason", "RAS converted to LPS"}));
   }
   if (mesh.normals.size() != mesh.positions.size()) {
     mesh.computeNormals();
-    diagnostics.add({Severity::Info, DiagnosticCode::MeshNormalsComputed, path, {}});
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshNormalsComputed>(path));
   }
   return mesh;
 }

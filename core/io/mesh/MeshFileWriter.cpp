@@ -54,7 +54,7 @@ void MeshFileWriter::writeVtp(const Mesh& mesh, const std::string& path) {
   writer->SetCompressorTypeToZLib();
   writer->WriteToOutputStringOn();
   if (writer->Write() != 1) {
-    throw LoadError(DiagnosticCode::WriteFailed, path, {{"reason", "VTK could not encode the mesh"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::WriteFailed>(path, {"reason", "VTK could not encode the mesh"}));
   }
   AtomicFileWriter::write(path, writer->GetOutputString());
 }

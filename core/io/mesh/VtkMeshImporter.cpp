@@ -91,7 +91,7 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, MeshFormat for
       reader->SetFileName(path.c_str());
       return reader;
     }
-    default: throw LoadError(DiagnosticCode::UnknownFormat, path);
+    default: throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
   }
 }
 
@@ -144,16 +144,18 @@ Mesh VtkMeshImporter::import(const std::string& path, MeshFormat format, Diagnos
   triangles->PassVertsOff();
   triangles->Update();
   if (errors->failed || reader->GetErrorCode() != 0) {
-    throw LoadError(DiagnosticCode::Malformed, path, {{"reason", shortReason(errors->message)}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->message)}));
   }
   vtkPolyData* output = triangles->GetOutput();
-  if (output == nullptr) throw LoadError(DiagnosticCode::Malformed, path, {{"reason", "no poly data"}});
+  if (output == nullptr) throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "no poly data"}));
   Mesh mesh = toMesh(*output);
   // Reader warnings mean a mismatch between declared and present data (e.g. a truncated file):
   // fatal when nothing usable came out, else reported with what was read.
   if (errors->warned) {
-    if (mesh.triangleCount() == 0) throw LoadError(DiagnosticCode::Malformed, path, {{"reason", shortReason(errors->warning)}});
-    diagnostics.add({Severity::Warning, DiagnosticCode::Malformed, path, {{"reason", shortReason(errors->warning)}}});
+    if (mesh.triangleCount() == 0) {
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->warning)}));
+    }
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->warning)}));
   }
   return mesh;
 }

@@ -107,7 +107,7 @@ void runJobs(std::size_t count, const LoadOptions& options, const std::string& f
 }
 
 void reportEmpty(Diagnostics& diagnostics, const std::string& file, const std::string& name) {
-  diagnostics.add(Diagnostic{Severity::Info, DiagnosticCode::SegmentEmpty, file, {{"name", name}}});
+  diagnostics.inform(Diagnostic::of<DiagnosticCode::SegmentEmpty>(file, {"name", name}));
 }
 
 Segment makeSegment(const LabelDescription& description, SegmentSourceKind kind, const std::string& path,
@@ -126,7 +126,7 @@ Segment makeSegment(const LabelDescription& description, SegmentSourceKind kind,
 std::vector<Segment> readMaskFolder(const std::string& folder, Diagnostics& diagnostics, const LoadOptions& options,
                                     const SurfaceOptions& surface) {
   const std::vector<std::string> files = maskFiles(folder);
-  if (files.empty()) throw LoadError(DiagnosticCode::UnknownFormat, folder, {{"reason", "no mask files"}});
+  if (files.empty()) throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(folder));
   std::vector<std::optional<Segment>> results(files.size());
   LoadOptions single;  // each mask is read on one worker; the workers already use every core
   single.threads = 1;
@@ -183,7 +183,7 @@ std::map<int, std::string> sidecarNames(const std::string& path, Diagnostics& di
       if (value.is_string()) names[std::stoi(key)] = value.get<std::string>();
     }
   } catch (const std::exception& error) {
-    diagnostics.warn(DiagnosticCode::Malformed, sidecar.string(), {{"reason", error.what()}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(sidecar.string(), {"reason", error.what()}));
     names.clear();
   }
   return names;
@@ -241,7 +241,7 @@ std::vector<Segment> readLabelMap(const std::string& path, Diagnostics& diagnost
 std::vector<Segment> SegmentationReader::read(const std::string& path, Diagnostics& diagnostics,
                                               const LoadOptions& options, const SurfaceOptions& surface) {
   std::error_code error;
-  if (!fs::exists(path, error)) throw LoadError(DiagnosticCode::FileNotFound, path);
+  if (!fs::exists(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   if (fs::is_directory(path, error)) return readMaskFolder(path, diagnostics, options, surface);
   return readLabelMap(path, diagnostics, options, surface);
 }

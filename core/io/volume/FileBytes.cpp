@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "model/LoadError.h"
+#include "util/ByteSize.h"
 #include "util/MemoryBudget.h"
 
 namespace diaphane {
@@ -15,13 +16,13 @@ std::uint64_t FileBytes::size(const std::string& path) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (error || !std::filesystem::exists(status)) {
-    throw LoadError(DiagnosticCode::FileNotFound, path);
+    throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   }
   if (!std::filesystem::is_regular_file(status)) {
-    throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", "not a regular file"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "not a regular file"}));
   }
   const auto bytes = std::filesystem::file_size(path, error);
-  if (error) throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", error.message()}});
+  if (error) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
   return bytes;
 }
 
@@ -32,15 +33,15 @@ std::vector<unsigned char> FileBytes::read(const std::string& path, std::uint64_
   const std::uint64_t available = offset <= total ? total - offset : 0;
   MemoryBudget::requireBytesPresent(count, available, path, what);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(DiagnosticCode::FileUnreadable, path, {{"reason", "cannot open"}});
+  if (!in) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "cannot open"}));
   std::vector<unsigned char> bytes(static_cast<std::size_t>(count));
   in.seekg(static_cast<std::streamoff>(offset));
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): byte buffer for istream
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
   if (static_cast<std::uint64_t>(in.gcount()) != count) {
-    throw LoadError(DiagnosticCode::Truncated, path,
-                    {{"what", what}, {"expected", std::to_string(count)},
-                     {"actual", std::to_string(in.gcount())}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
+        {"what", what}, {"expected", ByteSize::text(count)},
+        {"actual", ByteSize::text(static_cast<std::uint64_t>(in.gcount()))}));
   }
   return bytes;
 }

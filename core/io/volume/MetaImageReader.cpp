@@ -28,7 +28,7 @@ using text::trim;
 constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
 
 [[noreturn]] void malformed(const std::string& file, const std::string& reason) {
-  throw LoadError(DiagnosticCode::Malformed, file, {{"reason", reason}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", reason}));
 }
 
 struct MetaHeader {
@@ -98,8 +98,8 @@ ScalarType parseType(const std::string& raw, const std::string& file) {
       {"MET_FLOAT", ScalarType::Float32},     {"MET_DOUBLE", ScalarType::Float64}};
   const auto it = types.find(raw);
   if (it == types.end()) {
-    throw LoadError(DiagnosticCode::UnsupportedPixelData, file,
-                    {{"reason", "MetaImage ElementType '" + raw + "' is not supported"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
+        {"reason", "MetaImage ElementType '" + raw + "' is not supported"}));
   }
   return it->second;
 }
@@ -126,9 +126,9 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
   for (const double d : dimSize) {
     if (d < 1 || d != std::floor(d)) malformed(path, "DimSize entries must be positive integers");
     if (d > std::numeric_limits<int>::max()) {
-      throw LoadError(DiagnosticCode::SizeOverBudget, path,
-                      {{"what", "axis length"}, {"bytes", std::to_string(d)},
-                       {"budget", std::to_string(std::numeric_limits<int>::max())}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(path,
+          {"what", "an axis"}, {"size", std::to_string(d) + " voxels"},
+          {"limit", std::to_string(std::numeric_limits<int>::max()) + " voxels"}));
     }
     sizes.push_back(static_cast<std::uint64_t>(d));
   }
@@ -142,9 +142,9 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
     channels = static_cast<std::uint64_t>(c[0]);
   }
   if (channels > 1 || (ndims == 4 && sizes[3] > 1)) {
-    diagnostics.warn(DiagnosticCode::UnsupportedPixelData, path,
-                     {{"reason", "multi-channel or 4D image; only the first channel and volume "
-                                 "are read"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+        {"reason", "multi-channel or 4D image; only the first channel and volume "
+                   "are read"}));
   }
 
   // Geometry.
@@ -214,8 +214,8 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
   if (lower(dataFile) != "local") {
     if (dataFile.rfind("LIST", 0) == 0 || dataFile.find(' ') != std::string::npos ||
         dataFile.find('%') != std::string::npos) {
-      throw LoadError(DiagnosticCode::UnsupportedPixelData, path,
-                      {{"reason", "MetaImage data file lists and patterns are not supported"}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+          {"reason", "MetaImage data file lists and patterns are not supported"}));
     }
     dataPath = dataFile[0] == '/' ? dataFile : FileBytes::directoryOf(path) + dataFile;
     dataOffset = 0;

@@ -30,7 +30,7 @@ using text::trim;
 constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
 
 [[noreturn]] void malformed(const std::string& file, const std::string& reason) {
-  throw LoadError(DiagnosticCode::Malformed, file, {{"reason", reason}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", reason}));
 }
 
 ScalarType parseType(const std::string& raw, const std::string& file) {
@@ -59,8 +59,8 @@ ScalarType parseType(const std::string& raw, const std::string& file) {
       {"float", ScalarType::Float32}, {"double", ScalarType::Float64}};
   const auto it = types.find(t);
   if (it == types.end()) {
-    throw LoadError(DiagnosticCode::UnsupportedPixelData, file,
-                    {{"reason", "NRRD type '" + raw + "' is not supported"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
+        {"reason", "NRRD type '" + raw + "' is not supported"}));
   }
   return it->second;
 }
@@ -106,8 +106,8 @@ glm::dvec3 spaceToLps(const std::string& rawSpace, bool& anatomical, const std::
     anatomical = false;
     return {1, 1, 1};
   }
-  throw LoadError(DiagnosticCode::UnsupportedPixelData, file,
-                  {{"reason", "NRRD space '" + rawSpace + "' is not supported"}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
+      {"reason", "NRRD space '" + rawSpace + "' is not supported"}));
 }
 
 // Completes the columns of an image with fewer than three spatial axes.
@@ -153,8 +153,8 @@ Layout layoutOf(const NrrdHeader& h, const std::string& file, Diagnostics& diagn
   if (h.has("space") || h.has("space dimension")) {
     toLps = spaceToLps(h.field("space"), anatomical, file);
     if (h.has("space dimension") && h.field("space dimension") != "3") {
-      throw LoadError(DiagnosticCode::UnsupportedPixelData, file,
-                      {{"reason", "only 3D NRRD spaces are supported"}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
+          {"reason", "only 3D NRRD spaces are supported"}));
     }
   }
   if (h.has("space directions")) {
@@ -194,13 +194,13 @@ Layout layoutOf(const NrrdHeader& h, const std::string& file, Diagnostics& diagn
       if (spatialIndex < 3) v[static_cast<int>(spatialIndex)] = std::abs(spacing);
       columns[a] = v;
     }
-    diagnostics.warn(DiagnosticCode::GeometryMismatch, file,
-                     {{"reason", "no space directions; orientation unknown, spacings used"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
+        {"reason", "no space directions; orientation unknown, spacings used"}));
   }
   if (oriented && !anatomical) {
-    diagnostics.warn(DiagnosticCode::GeometryMismatch, file,
-                     {{"reason", "space '" + h.field("space") +
-                                     "' is not anatomical; taken as LPS"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
+        {"reason", "space '" + h.field("space") +
+                       "' is not anatomical; taken as LPS"}));
   }
 
   std::vector<std::uint64_t> strides(axisCount);
@@ -219,18 +219,18 @@ Layout layoutOf(const NrrdHeader& h, const std::string& file, Diagnostics& diagn
   layout.totalElements = stride;
   if (layout.spatialAxes.empty()) malformed(file, "no spatial axis");
   if (extra) {
-    diagnostics.warn(DiagnosticCode::UnsupportedPixelData, file,
-                     {{"reason", "image has non-spatial axes (components, layers or time); only "
-                                 "their first element is read"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
+        {"reason", "image has non-spatial axes (components, layers or time); only "
+                   "their first element is read"}));
   }
 
   std::array<glm::dvec3, 3> cols{glm::dvec3(0), glm::dvec3(0), glm::dvec3(0)};
   for (std::size_t s = 0; s < layout.spatialAxes.size(); ++s) {
     const auto a = static_cast<std::size_t>(layout.spatialAxes[s]);
     if (layout.sizes[a] > std::numeric_limits<int>::max()) {
-      throw LoadError(DiagnosticCode::SizeOverBudget, file,
-                      {{"what", "axis length"}, {"bytes", std::to_string(layout.sizes[a])},
-                       {"budget", std::to_string(std::numeric_limits<int>::max())}});
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
+          {"what", "an axis"}, {"size", std::to_string(layout.sizes[a]) + " voxels"},
+          {"limit", std::to_string(std::numeric_limits<int>::max()) + " voxels"}));
     }
     layout.dims[static_cast<int>(s)] = static_cast<int>(layout.sizes[a]);
     layout.strides[s] = strides[a];
@@ -258,8 +258,8 @@ std::string dataFilePath(const NrrdHeader& h, const std::string& headerPath, boo
   detached = !name.empty();
   if (!detached) return headerPath;
   if (name.rfind("LIST", 0) == 0 || NrrdHeader::words(name).size() > 1) {
-    throw LoadError(DiagnosticCode::UnsupportedPixelData, headerPath,
-                    {{"reason", "NRRD data file lists and patterns are not supported"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(headerPath,
+        {"reason", "NRRD data file lists and patterns are not supported"}));
   }
   if (name[0] == '/') return name;
   return FileBytes::directoryOf(headerPath) + name;
@@ -279,9 +279,9 @@ std::uint64_t skipLines(const std::string& path, std::uint64_t offset, std::int6
     }
     position += chunk;
   }
-  throw LoadError(DiagnosticCode::Truncated, path,
-                  {{"what", "line skip"}, {"expected", std::to_string(lines)},
-                   {"actual", std::to_string(seen)}});
+  throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
+      {"what", "line skip"}, {"expected", std::to_string(lines) + " lines"},
+      {"actual", std::to_string(seen) + " lines"}));
 }
 
 std::vector<unsigned char> parseAscii(const std::vector<unsigned char>& text,
@@ -307,9 +307,9 @@ std::vector<unsigned char> parseAscii(const std::vector<unsigned char>& text,
     ++n;
   }
   if (n < count) {
-    throw LoadError(DiagnosticCode::Truncated, file,
-                    {{"what", "ascii voxel data"}, {"expected", std::to_string(count) + " values"},
-                     {"actual", std::to_string(n) + " values"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(file,
+        {"what", "ascii voxel data"}, {"expected", std::to_string(count) + " values"},
+        {"actual", std::to_string(n) + " values"}));
   }
   return out;
 }
@@ -394,8 +394,8 @@ Volume NrrdReader::read(const std::string& path, Diagnostics& diagnostics,
     dataType = ScalarType::Float64;
     dataSwap = false;
   } else {
-    throw LoadError(DiagnosticCode::UnsupportedPixelData, path,
-                    {{"reason", "NRRD encoding '" + encoding + "' is not supported"}});
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+        {"reason", "NRRD encoding '" + encoding + "' is not supported"}));
   }
   options.report(0.7, path);
 
@@ -444,9 +444,9 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
     label.value = value.empty() ? index + 1 : intOr(value, -1);
     const int layerIndex = layer.empty() ? (value.empty() ? index : 0) : intOr(layer, -1);
     if (label.value < 0) {
-      diagnostics.warn(DiagnosticCode::Malformed, path,
-                       {{"reason", "Segment" + std::to_string(index) + "_LabelValue '" + value +
-                                       "' is not a label value"}});
+      diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(path,
+          {"reason", "Segment" + std::to_string(index) + "_LabelValue '" + value +
+                         "' is not a label value"}));
       continue;
     }
     const auto rgb = NrrdHeader::words(get("Color"));
@@ -485,9 +485,9 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
     result.push_back(std::move(label));
   }
   if (skippedLayers > 0) {
-    diagnostics.warn(DiagnosticCode::UnsupportedPixelData, path,
-                     {{"reason", std::to_string(skippedLayers) +
-                                     " segment(s) on layers other than 0 were left out"}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+        {"reason", std::to_string(skippedLayers) +
+                       " segment(s) on layers other than 0 were left out"}));
   }
   return result;
 }

@@ -80,7 +80,7 @@ Volume VolumeFileReader::read(const std::string& path, Diagnostics& diagnostics,
     case Format::Vti: return VtiReader::read(path, diagnostics, options);
     case Format::Unknown: break;
   }
-  throw LoadError(DiagnosticCode::UnknownFormat, path);
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
 }
 
 bool VolumeFileReader::canRead(const std::string& path) {

@@ -118,7 +118,7 @@ std::vector<std::int16_t> VoxelConverter::toInt16(const unsigned char* bytes,
 void VoxelConverter::reportClamped(std::uint64_t clamped, const std::string& file,
                                    Diagnostics& diagnostics) {
   if (clamped > 0) {
-    diagnostics.warn(DiagnosticCode::ValuesClamped, file, {{"count", std::to_string(clamped)}});
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::ValuesClamped>(file, {"count", std::to_string(clamped)}));
   }
 }
 
