@@ -154,6 +154,11 @@
         <translation>ungültige Falldatei: {reason}</translation>
     </message>
     <message>
+        <location filename="../core/model/Diagnostic.cpp" line="103"/>
+        <source>the folder holds {count} case files ({files}); open one of them</source>
+        <translation>der Ordner enthält {count} Falldateien ({files}); öffnen Sie eine davon</translation>
+    </message>
+    <message>
         <location filename="../core/model/Diagnostic.cpp" line="104"/>
         <source>cannot write: {reason}</source>
         <translation>Schreiben nicht möglich: {reason}</translation>

@@ -154,6 +154,11 @@
         <translation>archivo de caso no válido: {reason}</translation>
     </message>
     <message>
+        <location filename="../core/model/Diagnostic.cpp" line="103"/>
+        <source>the folder holds {count} case files ({files}); open one of them</source>
+        <translation>la carpeta contiene {count} archivos de caso ({files}); abra uno de ellos</translation>
+    </message>
+    <message>
         <location filename="../core/model/Diagnostic.cpp" line="104"/>
         <source>cannot write: {reason}</source>
         <translation>no se puede escribir: {reason}</translation>

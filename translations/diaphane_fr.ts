@@ -154,6 +154,11 @@
         <translation>fichier de cas non valide : {reason}</translation>
     </message>
     <message>
+        <location filename="../core/model/Diagnostic.cpp" line="103"/>
+        <source>the folder holds {count} case files ({files}); open one of them</source>
+        <translation>le dossier contient {count} fichiers de cas ({files}) ; ouvrez-en un</translation>
+    </message>
+    <message>
         <location filename="../core/model/Diagnostic.cpp" line="104"/>
         <source>cannot write: {reason}</source>
         <translation>écriture impossible : {reason}</translation>

@@ -133,7 +133,7 @@ Case CaseLoader::open(const std::vector<std::string>& paths, Diagnostics& diagno
                       const LoadOptions& options) {
   if (paths.empty()) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(""));
   if (paths.size() == 1 && InputClassifier::classify(paths.front()) == InputKind::CaseFile) {
-    Case manifest = CaseFile::readManifest(paths.front(), diagnostics);
+    Case manifest = CaseFile::readManifest(InputClassifier::caseFileFor(paths.front()), diagnostics);
     loadSources(manifest, diagnostics, options);
     return manifest;
   }

@@ -51,6 +51,7 @@ const char* codeName(DiagnosticCode code) {
     case DiagnosticCode::MeshUnits: return "mesh-units";
     case DiagnosticCode::SegmentEmpty: return "segment-empty";
     case DiagnosticCode::CaseFileInvalid: return "case-file-invalid";
+    case DiagnosticCode::CaseFolderAmbiguous: return "case-folder-ambiguous";
     case DiagnosticCode::WriteFailed: return "write-failed";
     case DiagnosticCode::Cancelled: return "cancelled";
   }
@@ -99,6 +100,7 @@ constexpr const char* englishTemplate(DiagnosticCode code) {
     case DiagnosticCode::MeshUnits: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "units: {reason}");
     case DiagnosticCode::SegmentEmpty: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "segment '{name}' is empty");
     case DiagnosticCode::CaseFileInvalid: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "invalid case file: {reason}");
+    case DiagnosticCode::CaseFolderAmbiguous: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "the folder holds {count} case files ({files}); open one of them");
     case DiagnosticCode::WriteFailed: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot write: {reason}");
     case DiagnosticCode::Cancelled: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cancelled");
   }

@@ -47,6 +47,7 @@ enum class DiagnosticCode {
   MeshUnits,
   SegmentEmpty,
   CaseFileInvalid,
+  CaseFolderAmbiguous,
   WriteFailed,
   Cancelled,
 };
@@ -65,7 +66,7 @@ inline constexpr std::array kAllDiagnosticCodes{
     DiagnosticCode::GeometryMismatch, DiagnosticCode::MeshEmpty,
     DiagnosticCode::MeshNormalsComputed, DiagnosticCode::MeshCoordinateSystem,
     DiagnosticCode::MeshUnits, DiagnosticCode::SegmentEmpty, DiagnosticCode::CaseFileInvalid,
-    DiagnosticCode::WriteFailed, DiagnosticCode::Cancelled};
+    DiagnosticCode::CaseFolderAmbiguous, DiagnosticCode::WriteFailed, DiagnosticCode::Cancelled};
 static_assert(kAllDiagnosticCodes.size() == static_cast<std::size_t>(DiagnosticCode::Cancelled) + 1,
               "kAllDiagnosticCodes must list every DiagnosticCode");
 
@@ -113,6 +114,7 @@ struct DiagnosticParameterNames {
     case DiagnosticCode::ValuesClamped: return Names{{"count"}, 1};
     case DiagnosticCode::MultipleSeries: return Names{{"count", "chosen"}, 2};
     case DiagnosticCode::SegmentEmpty: return Names{{"name"}, 1};
+    case DiagnosticCode::CaseFolderAmbiguous: return Names{{"count", "files"}, 2};
   }
   return none;
 }
