@@ -5,6 +5,7 @@
 #include <QLocale>
 #include <QTimer>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,7 +23,7 @@ namespace {
 
 constexpr const char* kUsage =
     "Usage:\n"
-    "  diaphane [PATH...] [--screenshot FILE.png] [--verbose]\n"
+    "  diaphane [PATH...] [--screenshot FILE.png] [--layout 3d|2x2|1+3] [--verbose]\n"
     "                                               open the GUI (the demo case without PATH)\n"
     "  diaphane info [--json] PATH...               describe series, volumes, meshes, cases\n"
     "  diaphane make-case OUT.diaphane.json [--name NAME] INPUT...\n"
@@ -31,13 +32,33 @@ constexpr const char* kUsage =
     "           [--mode meshes|hybrid|volume|mip|depth-complexity]\n"
     "           [--camera anterior|posterior|left|right|superior|inferior|CAMERA.json]\n"
     "           [--stats STATS.json]                render headless with the GL renderer\n"
-    "  diaphane --version\n";
+    "  diaphane --version\n"
+    "  diaphane --help\n";
 
 bool isCommand(int argc, char** argv, const char* name) {
   return argc > 1 && std::string(argv[1]) == name;
 }
 
 bool wantsHelp(const std::string& argument) { return argument == "--help" || argument == "-h"; }
+
+// A first argument that is neither an option nor an existing path is a mistyped command (or a
+// path that is not there): the window would open on nothing, or abort without a display.
+bool isNeitherCommandNorPath(int argc, char** argv) {
+  if (argc < 2) return false;
+  const std::string first = argv[1];
+  if (first.empty() || first.front() == '-') return false;
+  std::error_code error;
+  return !std::filesystem::exists(first, error);
+}
+
+int refuseUnknownFirstArgument(const char* argument) {
+  std::fprintf(stderr,
+               "diaphane: '%s' is neither a command (info, make-case, render) nor an existing "
+               "file or folder\n",
+               argument);
+  std::fputs(kUsage, stderr);
+  return 2;
+}
 
 int runInfoCommand(int argc, char** argv) {
   std::vector<std::string> paths;
@@ -175,6 +196,11 @@ int run(int argc, char** argv) {
     std::printf("diaphane %s\n", DIAPHANE_VERSION);
     return 0;
   }
+  if (argc > 1 && wantsHelp(argv[1])) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (isNeitherCommandNorPath(argc, argv)) return refuseUnknownFirstArgument(argv[1]);
   return runGui(argc, argv);
 }
 

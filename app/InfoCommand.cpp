@@ -1,10 +1,14 @@
 #include "InfoCommand.h"
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
+#include "geometry/MeshVolume.h"
 #include "io/CaseFile.h"
 #include "io/CaseLoader.h"
 #include "io/InputClassifier.h"
@@ -43,14 +47,20 @@ json describeVolume(const Volume& volume) {
               {"valueUnit", volume.info.valueUnit}};
 }
 
+// A number, or null when it is not finite: JSON has no NaN, and no figure comes from one.
+json finiteOrNull(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
 json describeMesh(const Mesh& mesh) {
   const Bounds box = mesh.bounds();
+  const MeshVolume volume = MeshVolume::of(mesh);
   return json{{"triangles", mesh.triangleCount()},
               {"vertices", mesh.positions.size()},
-              {"boundsMin", {box.min.x, box.min.y, box.min.z}},
-              {"boundsMax", {box.max.x, box.max.y, box.max.z}},
-              {"volumeMm3", mesh.signedVolume()},
-              {"areaMm2", mesh.surfaceArea()}};
+              {"boundsMin", {finiteOrNull(box.min.x), finiteOrNull(box.min.y), finiteOrNull(box.min.z)}},
+              {"boundsMax", {finiteOrNull(box.max.x), finiteOrNull(box.max.y), finiteOrNull(box.max.z)}},
+              {"volumeMm3", volume.measured() ? json(volume.cubicMillimetres()) : json(nullptr)},
+              {"volumeStatus", volume.statusName()},
+              {"inwardFacing", volume.inwardFacing()},
+              {"areaMm2", finiteOrNull(mesh.surfaceArea())}};
 }
 
 json describeSegments(const std::vector<Segment>& segments) {
@@ -64,10 +74,28 @@ json describeSegments(const std::vector<Segment>& segments) {
   return list;
 }
 
+// The scan's warnings; throws the scan's error when it found no series at all.
+std::vector<DicomSeriesEntry> scanDicom(const DicomSeriesReader& reader, const std::string& path,
+                                        Diagnostics& diagnostics) {
+  Diagnostics scanned;
+  std::vector<DicomSeriesEntry> entries = reader.scan(path, scanned);
+  std::optional<Diagnostic> error;
+  for (const Diagnostic& item : scanned.items()) {
+    if (item.severity == Severity::Error && !error) {
+      error = item;
+    } else {
+      diagnostics.add(item);
+    }
+  }
+  if (entries.empty()) throw LoadError(error ? *error : Diagnostic::of<DiagnosticCode::NoImageSeries>(path));
+  if (error) diagnostics.add(*error);
+  return entries;
+}
+
 json describeDicom(const std::string& path, Diagnostics& diagnostics) {
   const DicomSeriesReader reader;
   json series = json::array();
-  for (const DicomSeriesEntry& entry : reader.scan(path, diagnostics)) {
+  for (const DicomSeriesEntry& entry : scanDicom(reader, path, diagnostics)) {
     json item = describeVolume(reader.read(path, entry.key, diagnostics));
     item["key"] = entry.key;
     series.push_back(std::move(item));
@@ -88,7 +116,9 @@ json describePath(const std::string& path, Diagnostics& diagnostics) {
       result["segments"] = describeSegments(SegmentationReader::read(path, diagnostics));
       break;
     case InputKind::CaseFile: {
-      const Case loaded = CaseLoader::open({path}, diagnostics);
+      const std::string caseFile = InputClassifier::caseFileFor(path);
+      if (caseFile != path) result["caseFile"] = caseFile;
+      const Case loaded = CaseLoader::open({caseFile}, diagnostics);
       result["name"] = loaded.name;
       if (loaded.volume) result["series"] = json::array({describeVolume(*loaded.volume)});
       result["segments"] = describeSegments(loaded.segments);
@@ -139,15 +169,30 @@ void printVolumeText(const json& volume) {
             << volume["valueUnit"].get<std::string>() << "\n";
 }
 
+// "12345 mm3", or why there is no figure; never a number made from NaN or a cast that overflowed.
+std::string volumeText(const json& mesh) {
+  const std::string status = mesh["volumeStatus"].get<std::string>();
+  if (status == "open-surface") return "unknown (open surface)";
+  if (status == "empty") return "none (no triangles)";
+  if (status == "folded") return "unknown (the surface folds over itself)";
+  if (status != "measured" || !mesh["volumeMm3"].is_number()) return "unknown (coordinates not finite)";
+  const double mm3 = mesh["volumeMm3"].get<double>();
+  std::array<char, 64> text{};
+  std::snprintf(text.data(), text.size(), mm3 < 1e12 ? "%.0f mm3" : "%.3g mm3", mm3);
+  return std::string(text.data()) + (mesh["inwardFacing"].get<bool>() ? " (triangles face inward)" : "");
+}
+
 void printText(const json& result) {
   std::cout << result["path"].get<std::string>() << ": " << result["kind"].get<std::string>() << "\n";
+  if (result.contains("caseFile")) std::cout << "  case file: " << result["caseFile"].get<std::string>() << "\n";
   for (const json& volume : result.value("series", json::array())) printVolumeText(volume);
   if (result.contains("mesh")) {
     std::cout << "  triangles: " << result["mesh"]["triangles"] << "\n";
+    std::cout << "  volume: " << volumeText(result["mesh"]) << "\n";
   }
   for (const json& segment : result.value("segments", json::array())) {
     std::cout << "  segment " << segment["name"].get<std::string>() << ": " << segment["triangles"]
-              << " triangles, " << static_cast<long long>(segment["volumeMm3"].get<double>()) << " mm3\n";
+              << " triangles, volume " << volumeText(segment) << "\n";
   }
   for (const json& warning : result.value("warnings", json::array())) {
     std::cout << "  " << warning["message"].get<std::string>() << "\n";
@@ -175,7 +220,11 @@ int runInfo(const std::vector<std::string>& paths, bool asJson) {
     result["warnings"] = diagnosticsToJson(diagnostics);
     if (!asJson) {
       if (result.contains("error")) {
+        // The warnings say what was skipped on the way to the error.
         std::cerr << result["error"].get<std::string>() << "\n";
+        for (const json& warning : result["warnings"]) {
+          std::cerr << "  " << warning["message"].get<std::string>() << "\n";
+        }
       } else {
         printText(result);
       }

@@ -136,14 +136,36 @@ void reportGpuLimits(const render::HybridRenderer& renderer) {
   }
 }
 
+// Volume and MIP modes draw the volume alone: without one the image would only be black.
+bool hasWhatTheModeShows(RenderMode mode, const Case& shownCase) {
+  const bool volumeAlone = mode == RenderMode::VolumeOnly || mode == RenderMode::MaximumIntensity;
+  return !volumeAlone || shownCase.volume != nullptr;
+}
+
+void reportNothingToShow(const RenderRequest& request, RenderMode mode) {
+  std::fprintf(stderr,
+               "diaphane render: %s: %s %s needs a volume, and none is loaded; use --mode meshes, "
+               "or give a case or data with an image\n",
+               request.input.c_str(), request.mode ? "--mode" : "the case's render mode", renderModeName(mode));
+}
+
 int renderCase(const RenderRequest& request) {
   Diagnostics diagnostics;
   Case shownCase = CaseLoader::open({request.input}, diagnostics);
   shownCase.syncAppearances();
   VisualState state = shownCase.visualState;
   if (request.mode) state.renderMode = *request.mode;
+  if (!hasWhatTheModeShows(state.renderMode, shownCase)) {
+    reportNothingToShow(request, state.renderMode);
+    return 1;
+  }
   const Camera camera = chooseCamera(request, shownCase);
 
+  // Only the GL context needs Qt: errors above come without a display.
+  int argc = 1;
+  char name[] = "diaphane";
+  char* argv[] = {name, nullptr};
+  const QGuiApplication application(argc, argv);
   render::OffscreenGlContext context;
   if (!context.isValid()) {
     std::fprintf(stderr, "diaphane render: %s\n", context.error().c_str());
@@ -191,12 +213,7 @@ int renderCase(const RenderRequest& request) {
 
 int runRender(const std::vector<std::string>& arguments) {
   try {
-    const RenderRequest request = parseArguments(arguments);
-    int argc = 1;
-    char name[] = "diaphane";
-    char* argv[] = {name, nullptr};
-    const QGuiApplication application(argc, argv);
-    return renderCase(request);
+    return renderCase(parseArguments(arguments));
   } catch (const UsageError& error) {
     std::fprintf(stderr, "diaphane render: %s\n", error.what());
     return 2;

@@ -1,13 +1,23 @@
 // `diaphane --version`, `diaphane info` on the demo case (text and JSON) and on bad input:
-// exit code 0 for success, 1 for an input error with a message naming the file, never a crash.
+// exit code 0 for success, 1 for an input error with a message naming the file, 2 for a usage
+// error, never a crash. What a new user met first: the demo folder read as a mask folder, a
+// refused DICOM file that exited 0, a volume printed from NaN, a mistyped command that opened
+// the window (and aborted without a display).
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcuid.h>
+
 #include <QFile>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <vector>
 
 #include "TestData.h"
 
@@ -20,8 +30,19 @@ struct Run {
   QString err;
 };
 
-Run runDiaphane(const QStringList& arguments) {
+// Without a display: a command that opened a window would abort at once instead of waiting.
+QProcessEnvironment withoutDisplay() {
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  environment.remove(QStringLiteral("DISPLAY"));
+  environment.remove(QStringLiteral("WAYLAND_DISPLAY"));
+  environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("xcb"));
+  return environment;
+}
+
+Run runDiaphane(const QStringList& arguments,
+                const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
   QProcess process;
+  process.setProcessEnvironment(environment);
   process.start(QStringLiteral(DIAPHANE_EXECUTABLE), arguments);
   Run run;
   if (!process.waitForFinished(180000)) return run;
@@ -34,6 +55,66 @@ Run runDiaphane(const QStringList& arguments) {
 
 QString demoCase() {
   return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"));
+}
+
+QString demoFolder() { return QString::fromStdString(diaphane::test::repoPath("data/demo")); }
+
+void writeText(const QString& path, const QByteArray& text) {
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write(text);
+}
+
+// A unit cube as OBJ: `inward` flips every triangle, `open` leaves the top face out.
+QByteArray cubeObj(bool inward, bool open) {
+  QByteArray text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  const int faces[12][3] = {{1, 3, 2}, {1, 4, 3}, {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6},
+                            {3, 4, 8}, {3, 8, 7}, {4, 1, 5}, {4, 5, 8}, {5, 6, 7}, {5, 7, 8}};
+  for (int f = 0; f < (open ? 10 : 12); ++f) {
+    const int* v = faces[f];
+    text += "f " + QByteArray::number(v[0]) + " " + QByteArray::number(inward ? v[2] : v[1]) + " " +
+            QByteArray::number(inward ? v[1] : v[2]) + "\n";
+  }
+  return text;
+}
+
+// One CT file declaring 50 000 frames of 65535 x 65535: 390.6 TiB of pixel data, refused.
+void writeAbsurdDicom(const QString& path) {
+  DcmFileFormat file;
+  DcmDataset& ds = *file.getDataset();
+  ds.putAndInsertString(DCM_SOPClassUID, UID_CTImageStorage);
+  ds.putAndInsertString(DCM_SOPInstanceUID, "1.2.826.0.1.3680043.10.1003.1");
+  ds.putAndInsertString(DCM_SeriesInstanceUID, "1.2.826.0.1.3680043.10.1003.2");
+  ds.putAndInsertString(DCM_Modality, "CT");
+  ds.putAndInsertUint16(DCM_Rows, 65535);
+  ds.putAndInsertUint16(DCM_Columns, 65535);
+  ds.putAndInsertString(DCM_NumberOfFrames, "50000");
+  ds.putAndInsertUint16(DCM_SamplesPerPixel, 1);
+  ds.putAndInsertString(DCM_PhotometricInterpretation, "MONOCHROME2");
+  ds.putAndInsertUint16(DCM_BitsAllocated, 16);
+  ds.putAndInsertUint16(DCM_BitsStored, 16);
+  ds.putAndInsertUint16(DCM_HighBit, 15);
+  ds.putAndInsertUint16(DCM_PixelRepresentation, 1);
+  std::vector<Uint16> body(1024, 7);
+  ds.putAndInsertUint16Array(DCM_PixelData, body.data(), static_cast<unsigned long>(body.size()));
+  QVERIFY(file.saveFile(path.toStdString().c_str(), EXS_LittleEndianExplicit).good());
+}
+
+bool mentionsAnImpossibleFigure(const QString& text) {
+  static const QRegularExpression notANumber(QStringLiteral("\\b-?nan\\b|\\binf\\b"),
+                                             QRegularExpression::CaseInsensitiveOption);
+  return text.contains(QStringLiteral("-9223372036854775808")) || text.contains(notANumber) ||
+         text.contains(QStringLiteral("volume -"));
+}
+
+// The share of pixels that differ from the top-left one: 0 for a blank image.
+double shareUnlikeTheCorner(const QImage& image) {
+  const QRgb corner = image.pixel(0, 0);
+  qint64 unlike = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) unlike += image.pixel(x, y) != corner ? 1 : 0;
+  }
+  return static_cast<double>(unlike) / (static_cast<double>(image.width()) * image.height());
 }
 
 }  // namespace
@@ -92,6 +173,116 @@ class CommandLineTest : public QObject {
     QCOMPARE(runDiaphane({QStringLiteral("info")}).exitCode, 2);
   }
 
+  // `diaphane mesure CASE` opened the window, and aborted (exit 134) without a display.
+  void mistypedCommandIsAUsageErrorListingTheCommands() {
+    for (const QString& first : {QStringLiteral("mesure"), QStringLiteral("no-such-case.diaphane.json")}) {
+      const Run run = runDiaphane({first, demoCase()}, withoutDisplay());
+      QCOMPARE(run.status, QProcess::NormalExit);
+      QCOMPARE(run.exitCode, 2);
+      QVERIFY2(run.err.contains(QStringLiteral("'") + first + QStringLiteral("' is neither a command")),
+               qPrintable(run.err));
+      for (const QString& command : {QStringLiteral("info"), QStringLiteral("make-case"), QStringLiteral("render")}) {
+        QVERIFY2(run.err.contains(QStringLiteral("diaphane ") + command), qPrintable(run.err));
+      }
+    }
+  }
+
+  void helpNeedsNoDisplay() {
+    const Run run = runDiaphane({QStringLiteral("--help")}, withoutDisplay());
+    QCOMPARE(run.status, QProcess::NormalExit);
+    QCOMPARE(run.exitCode, 0);
+    QVERIFY(run.out.contains(QStringLiteral("diaphane info")));
+  }
+
+  // The demo folder holds its case file, its CT and its meshes: it once read as a mask folder,
+  // one segment "Ct" with a volume of -9223372036854775808 mm3.
+  void infoOnTheDemoFolderOpensItsCase() {
+    const Run run = runDiaphane({QStringLiteral("info"), demoFolder()});
+    QCOMPARE(run.status, QProcess::NormalExit);
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY2(run.out.contains(demoFolder() + QStringLiteral(": case")), qPrintable(run.out));
+    QVERIFY2(run.out.contains(QStringLiteral("case file: ") + demoCase()), qPrintable(run.out));
+    QVERIFY(run.out.contains(QStringLiteral("segment Liver")));
+    QVERIFY2(!run.out.contains(QStringLiteral("segment Ct")), qPrintable(run.out));
+    QVERIFY2(!mentionsAnImpossibleFigure(run.out), qPrintable(run.out));
+  }
+
+  void infoOnAFolderWithTwoCasesNamesThem() {
+    QTemporaryDir dir;
+    writeText(dir.filePath(QStringLiteral("a.diaphane.json")), R"({"format": "diaphane-case", "version": 1})");
+    writeText(dir.filePath(QStringLiteral("b.diaphane.json")), R"({"format": "diaphane-case", "version": 1})");
+    const Run run = runDiaphane({QStringLiteral("info"), dir.path()});
+    QCOMPARE(run.status, QProcess::NormalExit);
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(run.err.contains(dir.path()), qPrintable(run.err));
+    QVERIFY2(run.err.contains(QStringLiteral("2 case files (a.diaphane.json, b.diaphane.json)")), qPrintable(run.err));
+  }
+
+  // A single refused file exited 0, said "file skipped: size-over-budget", and gave the size in
+  // bytes (429483622500000).
+  void infoOnARefusedDicomFileExitsWithOne() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("absurd.dcm"));
+    writeAbsurdDicom(path);
+    for (const bool json : {false, true}) {
+      QStringList arguments{QStringLiteral("info"), path};
+      if (json) arguments.insert(1, QStringLiteral("--json"));
+      const Run run = runDiaphane(arguments);
+      QCOMPARE(run.status, QProcess::NormalExit);
+      QCOMPARE(run.exitCode, 1);
+      const QString said = run.out + run.err;
+      QVERIFY2(said.contains(QStringLiteral("absurd.dcm")), qPrintable(said));
+      QVERIFY2(said.contains(QStringLiteral("390.6 TiB")), qPrintable(said));
+      QVERIFY2(!said.contains(QStringLiteral("429483622500000")), qPrintable(said));
+      QVERIFY2(!said.contains(QStringLiteral("file skipped")), qPrintable(said));
+      QVERIFY2(!said.contains(QStringLiteral(": size-over-budget")), qPrintable(said));
+    }
+  }
+
+  // No figure from NaN or an overflowing cast, and never a negative volume.
+  void infoGivesMeshVolumesAPersonCanTrust() {
+    QTemporaryDir dir;
+    const QString inward = dir.filePath(QStringLiteral("inward.obj"));
+    const QString open = dir.filePath(QStringLiteral("open.obj"));
+    writeText(inward, cubeObj(true, false));
+    writeText(open, cubeObj(false, true));
+    Run run = runDiaphane({QStringLiteral("info"), inward, open});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QVERIFY2(run.out.contains(QStringLiteral("volume: 1 mm3 (triangles face inward)")), qPrintable(run.out));
+    QVERIFY2(run.out.contains(QStringLiteral("volume: unknown (open surface)")), qPrintable(run.out));
+    QVERIFY2(!mentionsAnImpossibleFigure(run.out), qPrintable(run.out));
+    run = runDiaphane({QStringLiteral("info"), QStringLiteral("--json"), inward, open});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonArray all = QJsonDocument::fromJson(run.out.toUtf8()).array();
+    QCOMPARE(all.size(), 2);
+    const QJsonObject closed = all.at(0).toObject().value(QStringLiteral("mesh")).toObject();
+    QCOMPARE(closed.value(QStringLiteral("volumeMm3")).toDouble(), 1.0);
+    QCOMPARE(closed.value(QStringLiteral("inwardFacing")).toBool(), true);
+    const QJsonObject surface = all.at(1).toObject().value(QStringLiteral("mesh")).toObject();
+    QVERIFY(surface.value(QStringLiteral("volumeMm3")).isNull());
+    QCOMPARE(surface.value(QStringLiteral("volumeStatus")).toString(), QStringLiteral("open-surface"));
+  }
+
+  // Volume and MIP modes with no volume wrote a black image and exited 0. Refused before any GL
+  // context is made, so this needs no display.
+  void renderingTheVolumeWithoutOneIsAnError() {
+    QTemporaryDir dir;
+    const QString mesh = dir.filePath(QStringLiteral("cube.obj"));
+    writeText(mesh, cubeObj(false, false));
+    const QString image = dir.filePath(QStringLiteral("x.png"));
+    for (const QString& mode : {QStringLiteral("volume"), QStringLiteral("mip")}) {
+      const Run run = runDiaphane({QStringLiteral("render"), mesh, QStringLiteral("--mode"), mode,
+                                   QStringLiteral("--out"), image},
+                                  withoutDisplay());
+      QCOMPARE(run.status, QProcess::NormalExit);
+      QCOMPARE(run.exitCode, 1);
+      QVERIFY2(run.err.contains(QStringLiteral("cube.obj")), qPrintable(run.err));
+      QVERIFY2(run.err.contains(QStringLiteral("--mode ") + mode + QStringLiteral(" needs a volume")),
+               qPrintable(run.err));
+      QVERIFY(!QFile::exists(image));
+    }
+  }
+
   // `diaphane render` writes the PNG at the asked size and the statistics JSON (needs GL: the
   // test runs under xvfb-run with QT_QPA_PLATFORM=xcb, as every GL test here).
   void rendersTheDemoCaseHeadless() {
@@ -126,6 +317,21 @@ class CommandLineTest : public QObject {
       QCOMPARE(json.value(QStringLiteral("listsReused")).toBool(true), false);
       QCOMPARE(json.value(QStringLiteral("localSortCapacity")).toInt(), 64);
     }
+  }
+
+  // The demo folder once rendered as a mask folder without a volume: a black image, exit 0.
+  void rendersTheDemoFolderVolume() {
+    QTemporaryDir dir;
+    const QString image = dir.filePath(QStringLiteral("volume.png"));
+    const Run run = runDiaphane({QStringLiteral("render"), demoFolder(), QStringLiteral("--mode"),
+                                 QStringLiteral("volume"), QStringLiteral("--size"), QStringLiteral("64x36"),
+                                 QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--out"), image});
+    if (run.err.contains(QStringLiteral("OpenGL context")) || run.err.contains(QStringLiteral("OpenGL 4.5")))
+      QSKIP(qPrintable(run.err));
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QImage rendered(image);
+    QCOMPARE(rendered.size(), QSize(64, 36));
+    QVERIFY2(shareUnlikeTheCorner(rendered) > 0.05, "the volume image is blank");
   }
 
   void renderRefusesBadOptions() {
