@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "DemoCase.h"
+#include "DemoCaseLocation.h"
 #include "InfoCommand.h"
-#include "Language.h"
-#include "MainWindow.h"
+#include "ui/Language.h"
+#include "ui/MainWindow.h"
 #include "MakeCaseCommand.h"
 #include "RenderCommand.h"
-#include "RenderView.h"
+#include "ui/RenderView.h"
 
 namespace diaphane::app {
 namespace {

@@ -10,9 +10,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "HybridRenderer.h"
-#include "OffscreenFramebuffer.h"
-#include "OffscreenGlContext.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/OffscreenGlContext.h"
 #include "io/CameraFile.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostic.h"

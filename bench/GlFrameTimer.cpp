@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "OffscreenFramebuffer.h"
+#include "render/OffscreenFramebuffer.h"
 #include "reference/ImageDifference.h"
 
 namespace diaphane::bench {

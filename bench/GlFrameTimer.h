@@ -9,11 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "FrameStatistics.h"
-#include "GlLimits.h"
-#include "HybridRenderer.h"
-#include "OffscreenGlContext.h"
-#include "RendererSettings.h"
+#include "render/FrameStatistics.h"
+#include "render/GlLimits.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenGlContext.h"
+#include "render/RendererSettings.h"
 #include "TimingSummary.h"
 #include "model/Camera.h"
 #include "model/Case.h"

@@ -44,14 +44,14 @@
 #include <thread>
 #include <vector>
 
-#include "FrameStatistics.h"
+#include "render/FrameStatistics.h"
 #include "BenchCommandLine.h"
 #include "GlFrameTimer.h"
-#include "HybridRenderer.h"
+#include "render/HybridRenderer.h"
 #include "OccupancyScaling.h"
-#include "OffscreenFramebuffer.h"
-#include "OffscreenGlContext.h"
-#include "RendererSettings.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/OffscreenGlContext.h"
+#include "render/RendererSettings.h"
 #include "io/CaseLoader.h"
 #include "model/Camera.h"
 #include "model/Diagnostic.h"

@@ -1,9 +1,9 @@
-#include "ClassificationTable.h"
+#include "render/ClassificationTable.h"
 
 #include <algorithm>
 
-#include "GpuScene.h"
-#include "ShaderProgram.h"
+#include "render/GpuScene.h"
+#include "render/ShaderProgram.h"
 #include "reference/ClassificationLut.h"
 
 namespace diaphane::render {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 #include "model/VisualState.h"
 
 namespace diaphane::render {

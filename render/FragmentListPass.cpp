@@ -1,15 +1,15 @@
-#include "FragmentListPass.h"
+#include "render/FragmentListPass.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "FrameTargets.h"
-#include "GpuMemoryCheck.h"
-#include "GpuScene.h"
-#include "PassTimestamps.h"
-#include "RenderFrame.h"
-#include "ShaderBindings.h"
+#include "render/FrameTargets.h"
+#include "render/GpuMemoryCheck.h"
+#include "render/GpuScene.h"
+#include "render/PassTimestamps.h"
+#include "render/RenderFrame.h"
+#include "render/ShaderBindings.h"
 
 namespace diaphane::render {
 namespace {

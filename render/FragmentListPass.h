@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "FrameStatistics.h"
-#include "NodeBuffer.h"
-#include "ShaderProgram.h"
+#include "render/FrameStatistics.h"
+#include "render/NodeBuffer.h"
+#include "render/ShaderProgram.h"
 
 namespace diaphane::render {
 

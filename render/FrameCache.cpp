@@ -1,4 +1,4 @@
-#include "FrameCache.h"
+#include "render/FrameCache.h"
 
 namespace diaphane::render {
 

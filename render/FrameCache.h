@@ -4,7 +4,7 @@
 #include <glm/glm.hpp>
 #include <optional>
 
-#include "RendererSettings.h"
+#include "render/RendererSettings.h"
 #include "model/VisualState.h"
 
 namespace diaphane::render {

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "GpuAllocationFailure.h"
+#include "render/GpuAllocationFailure.h"
 
 namespace diaphane::render {
 

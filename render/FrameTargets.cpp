@@ -1,6 +1,6 @@
-#include "FrameTargets.h"
+#include "render/FrameTargets.h"
 
-#include "GpuMemoryCheck.h"
+#include "render/GpuMemoryCheck.h"
 
 namespace diaphane::render {
 

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 
 namespace diaphane::render {
 

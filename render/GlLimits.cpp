@@ -1,4 +1,4 @@
-#include "GlLimits.h"
+#include "render/GlLimits.h"
 
 namespace diaphane::render {
 namespace {

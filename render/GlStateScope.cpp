@@ -1,4 +1,4 @@
-#include "GlStateScope.h"
+#include "render/GlStateScope.h"
 
 namespace diaphane::render {
 

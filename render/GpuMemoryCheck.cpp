@@ -1,4 +1,4 @@
-#include "GpuMemoryCheck.h"
+#include "render/GpuMemoryCheck.h"
 
 namespace diaphane::render {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "GpuAllocationFailure.h"
+#include "render/GpuAllocationFailure.h"
 
 namespace diaphane::render {
 

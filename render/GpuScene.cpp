@@ -1,4 +1,4 @@
-#include "GpuScene.h"
+#include "render/GpuScene.h"
 
 #include <algorithm>
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "GlObject.h"
-#include "GpuMemoryCheck.h"
-#include "VolumeResampling.h"
-#include "VolumeTextureLimits.h"
+#include "render/GlObject.h"
+#include "render/GpuMemoryCheck.h"
+#include "render/VolumeResampling.h"
+#include "render/VolumeTextureLimits.h"
 #include "model/Case.h"
 #include "reference/BrickValueRange.h"
 #include "reference/ClassificationLut.h"

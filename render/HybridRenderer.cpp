@@ -1,4 +1,4 @@
-#include "HybridRenderer.h"
+#include "render/HybridRenderer.h"
 
 #include <QOpenGLContext>
 #include <QOpenGLVersionFunctionsFactory>
@@ -6,18 +6,18 @@
 #include <array>
 #include <stdexcept>
 
-#include "ClassificationTable.h"
-#include "FragmentListPass.h"
-#include "FrameCache.h"
-#include "FrameTargets.h"
-#include "GlStateScope.h"
-#include "GpuMemoryCheck.h"
-#include "GpuScene.h"
-#include "ListCache.h"
-#include "OpaqueSurfacePass.h"
-#include "PassTimestamps.h"
-#include "RenderFrame.h"
-#include "ResolvePass.h"
+#include "render/ClassificationTable.h"
+#include "render/FragmentListPass.h"
+#include "render/FrameCache.h"
+#include "render/FrameTargets.h"
+#include "render/GlStateScope.h"
+#include "render/GpuMemoryCheck.h"
+#include "render/GpuScene.h"
+#include "render/ListCache.h"
+#include "render/OpaqueSurfacePass.h"
+#include "render/PassTimestamps.h"
+#include "render/RenderFrame.h"
+#include "render/ResolvePass.h"
 
 namespace diaphane::render {
 namespace {

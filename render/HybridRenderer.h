@@ -26,12 +26,12 @@
 #include <string>
 #include <vector>
 
-#include "FrameStatistics.h"
-#include "GlLimits.h"
-#include "GpuAllocationFailure.h"
-#include "RendererSettings.h"
-#include "VolumeResampling.h"
-#include "VolumeTextureLimits.h"
+#include "render/FrameStatistics.h"
+#include "render/GlLimits.h"
+#include "render/GpuAllocationFailure.h"
+#include "render/RendererSettings.h"
+#include "render/VolumeResampling.h"
+#include "render/VolumeTextureLimits.h"
 #include "model/Case.h"
 
 namespace diaphane::render {

@@ -1,6 +1,6 @@
-#include "ListCache.h"
+#include "render/ListCache.h"
 
-#include "RenderFrame.h"
+#include "render/RenderFrame.h"
 
 namespace diaphane::render {
 

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "FrameStatistics.h"
-#include "RendererSettings.h"
+#include "render/FrameStatistics.h"
+#include "render/RendererSettings.h"
 #include "model/RegionOfInterest.h"
 
 namespace diaphane::render {

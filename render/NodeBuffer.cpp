@@ -1,4 +1,4 @@
-#include "NodeBuffer.h"
+#include "render/NodeBuffer.h"
 
 #include <algorithm>
 

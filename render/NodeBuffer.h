@@ -10,8 +10,8 @@
 #include <array>
 #include <cstdint>
 
-#include "GlObject.h"
-#include "ShaderBindings.h"
+#include "render/GlObject.h"
+#include "render/ShaderBindings.h"
 
 namespace diaphane::render {
 

@@ -1,4 +1,4 @@
-#include "OffscreenFramebuffer.h"
+#include "render/OffscreenFramebuffer.h"
 
 #include <algorithm>
 

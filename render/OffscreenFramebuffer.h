@@ -6,7 +6,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 
 namespace diaphane::render {
 

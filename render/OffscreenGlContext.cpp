@@ -1,4 +1,4 @@
-#include "OffscreenGlContext.h"
+#include "render/OffscreenGlContext.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 #include <QOpenGLVersionFunctionsFactory>

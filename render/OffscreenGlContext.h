@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "GlLimits.h"
+#include "render/GlLimits.h"
 
 namespace diaphane::render {
 

@@ -1,11 +1,11 @@
-#include "OpaqueSurfacePass.h"
+#include "render/OpaqueSurfacePass.h"
 
 #include <array>
 
-#include "FrameTargets.h"
-#include "GpuScene.h"
-#include "PassTimestamps.h"
-#include "RenderFrame.h"
+#include "render/FrameTargets.h"
+#include "render/GpuScene.h"
+#include "render/PassTimestamps.h"
+#include "render/RenderFrame.h"
 
 namespace diaphane::render {
 

@@ -5,7 +5,7 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <vector>
 
-#include "ShaderProgram.h"
+#include "render/ShaderProgram.h"
 
 namespace diaphane::render {
 

@@ -1,4 +1,4 @@
-#include "PassTimestamps.h"
+#include "render/PassTimestamps.h"
 
 namespace diaphane::render {
 

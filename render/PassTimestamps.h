@@ -5,7 +5,7 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <array>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 
 namespace diaphane::render {
 

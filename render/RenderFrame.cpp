@@ -1,6 +1,6 @@
-#include "RenderFrame.h"
+#include "render/RenderFrame.h"
 
-#include "ShaderProgram.h"
+#include "render/ShaderProgram.h"
 
 namespace diaphane::render {
 

@@ -1,16 +1,16 @@
-#include "ResolvePass.h"
+#include "render/ResolvePass.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
 
-#include "ClassificationTable.h"
-#include "FrameTargets.h"
-#include "GpuScene.h"
-#include "NodeBuffer.h"
-#include "PassTimestamps.h"
-#include "RenderFrame.h"
-#include "ShaderBindings.h"
+#include "render/ClassificationTable.h"
+#include "render/FrameTargets.h"
+#include "render/GpuScene.h"
+#include "render/NodeBuffer.h"
+#include "render/PassTimestamps.h"
+#include "render/RenderFrame.h"
+#include "render/ShaderBindings.h"
 
 namespace diaphane::render {
 namespace {

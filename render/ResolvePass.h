@@ -11,8 +11,8 @@
 #include <map>
 #include <memory>
 
-#include "GlObject.h"
-#include "ShaderProgram.h"
+#include "render/GlObject.h"
+#include "render/ShaderProgram.h"
 #include "model/VisualState.h"
 
 namespace diaphane::render {

@@ -1,9 +1,9 @@
-#include "ShaderProgram.h"
+#include "render/ShaderProgram.h"
 
 #include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
 
-#include "ShaderSource.h"
+#include "render/ShaderSource.h"
 
 namespace diaphane::render {
 

@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 
 namespace diaphane::render {
 

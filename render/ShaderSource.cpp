@@ -1,4 +1,4 @@
-#include "ShaderSource.h"
+#include "render/ShaderSource.h"
 
 #include <QFile>
 #include <regex>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ShaderBindings.h"
+#include "render/ShaderBindings.h"
 
 namespace diaphane::render {
 namespace {

@@ -1,13 +1,13 @@
-#include "StereoCompositor.h"
+#include "render/StereoCompositor.h"
 
 #include <algorithm>
 #include <array>
 
-#include "GlStateScope.h"
-#include "HybridRenderer.h"
-#include "OffscreenFramebuffer.h"
-#include "ShaderBindings.h"
-#include "ShaderProgram.h"
+#include "render/GlStateScope.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/ShaderBindings.h"
+#include "render/ShaderProgram.h"
 
 namespace diaphane::render {
 namespace {

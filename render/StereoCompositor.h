@@ -8,9 +8,9 @@
 #include <glm/glm.hpp>
 #include <memory>
 
-#include "FrameStatistics.h"
-#include "GlObject.h"
-#include "StereoMode.h"
+#include "render/FrameStatistics.h"
+#include "render/GlObject.h"
+#include "render/StereoMode.h"
 #include "model/StereoRig.h"
 #include "model/VisualState.h"
 

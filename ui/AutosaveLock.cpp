@@ -1,4 +1,4 @@
-#include "AutosaveLock.h"
+#include "ui/AutosaveLock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -6,7 +6,7 @@ if(NOT DIAPHANE_WITH_OPENXR)
 endif()
 add_library(diaphane_ui STATIC ${DIAPHANE_UI_SOURCES})
 set_target_properties(diaphane_ui PROPERTIES AUTOMOC ON)
-target_include_directories(diaphane_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(diaphane_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 diaphane_set_warnings(diaphane_ui)
 target_link_libraries(diaphane_ui PUBLIC diaphane_render diaphane_core Qt6::Widgets
   Qt6::OpenGLWidgets)

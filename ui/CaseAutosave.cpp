@@ -1,4 +1,4 @@
-#include "CaseAutosave.h"
+#include "ui/CaseAutosave.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -8,7 +8,7 @@
 #include <QUndoStack>
 #include <nlohmann/json.hpp>
 
-#include "DiagnosticText.h"
+#include "ui/DiagnosticText.h"
 #include "io/CaseFile.h"
 #include "model/Case.h"
 #include "model/LoadError.h"

@@ -17,7 +17,7 @@
 #include <QTimer>
 #include <functional>
 
-#include "AutosaveLock.h"
+#include "ui/AutosaveLock.h"
 #include "model/VisualState.h"
 
 class QUndoStack;

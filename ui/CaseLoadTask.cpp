@@ -1,4 +1,4 @@
-#include "CaseLoadTask.h"
+#include "ui/CaseLoadTask.h"
 
 #include <QThread>
 

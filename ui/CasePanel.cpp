@@ -1,4 +1,4 @@
-#include "CasePanel.h"
+#include "ui/CasePanel.h"
 
 #include <QColorDialog>
 #include <QHBoxLayout>
@@ -14,7 +14,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "EditId.h"
+#include "ui/EditId.h"
 #include "model/Case.h"
 
 namespace diaphane::ui {

@@ -1,4 +1,4 @@
-#include "CrosshairOverlay.h"
+#include "ui/CrosshairOverlay.h"
 
 #include <QPainter>
 

@@ -1,4 +1,4 @@
-#include "DiagnosticText.h"
+#include "ui/DiagnosticText.h"
 
 #include <QCoreApplication>
 

@@ -1,4 +1,4 @@
-#include "ExportAnnotation.h"
+#include "ui/ExportAnnotation.h"
 
 #include <QCoreApplication>
 #include <QPainter>

@@ -4,7 +4,7 @@
 // they stay legible on any image.
 #include <QImage>
 
-#include "ExportOptions.h"
+#include "ui/ExportOptions.h"
 
 namespace diaphane {
 class Case;

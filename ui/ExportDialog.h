@@ -2,7 +2,7 @@
 // Asks which view to export, at what size, and with which captions.
 #include <QDialog>
 
-#include "ExportOptions.h"
+#include "ui/ExportOptions.h"
 
 class QCheckBox;
 class QComboBox;

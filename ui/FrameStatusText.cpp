@@ -1,6 +1,6 @@
-#include "FrameStatusText.h"
+#include "ui/FrameStatusText.h"
 
-#include "NodeBuffer.h"
+#include "render/NodeBuffer.h"
 
 namespace diaphane::ui {
 namespace {

@@ -5,7 +5,7 @@
 #include <QCoreApplication>
 #include <QString>
 
-#include "FrameStatistics.h"
+#include "render/FrameStatistics.h"
 
 namespace diaphane::ui {
 

@@ -1,12 +1,12 @@
-#include "HeadsetMirror.h"
+#include "ui/HeadsetMirror.h"
 
 #include <QElapsedTimer>
 #include <algorithm>
 #include <array>
 
-#include "HybridRenderer.h"
-#include "OffscreenFramebuffer.h"
-#include "OpenXrSession.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "xr/OpenXrSession.h"
 #include "model/Case.h"
 #include "reference/SegmentPicker.h"
 

@@ -22,9 +22,9 @@
 #include <memory>
 #include <optional>
 
-#include "FrameStatistics.h"
+#include "render/FrameStatistics.h"
 #include "model/Camera.h"
-#include "RendererSettings.h"
+#include "render/RendererSettings.h"
 #include "model/FrameBudget.h"
 #include "model/HeadsetScene.h"
 #include "model/RoiHandGesture.h"

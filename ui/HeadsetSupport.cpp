@@ -1,7 +1,7 @@
-#include "HeadsetSupport.h"
+#include "ui/HeadsetSupport.h"
 
 #ifdef DIAPHANE_WITH_OPENXR
-#include "OpenXrRuntimeProbe.h"
+#include "xr/OpenXrRuntimeProbe.h"
 #endif
 
 namespace diaphane::ui {

@@ -16,9 +16,9 @@
 #include <array>
 #include <memory>
 
-#include "ExportOptions.h"
-#include "FrameStatistics.h"
-#include "StereoMode.h"
+#include "ui/ExportOptions.h"
+#include "render/FrameStatistics.h"
+#include "render/StereoMode.h"
 #include "model/Case.h"
 #include "model/Diagnostic.h"
 

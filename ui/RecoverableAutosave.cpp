@@ -1,4 +1,4 @@
-#include "RecoverableAutosave.h"
+#include "ui/RecoverableAutosave.h"
 
 #include <QDir>
 #include <QFile>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "CaseAutosave.h"
-#include "DiagnosticText.h"
+#include "ui/CaseAutosave.h"
+#include "ui/DiagnosticText.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"
 #include "model/LoadError.h"

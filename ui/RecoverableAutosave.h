@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "AutosaveLock.h"
+#include "ui/AutosaveLock.h"
 #include "model/VisualState.h"
 
 namespace diaphane::ui {

@@ -1,11 +1,11 @@
-#include "RecoveryPrompt.h"
+#include "ui/RecoveryPrompt.h"
 
 #include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 
-#include "RecoverableAutosave.h"
+#include "ui/RecoverableAutosave.h"
 
 namespace diaphane::ui {
 

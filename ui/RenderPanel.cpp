@@ -1,4 +1,4 @@
-#include "RenderPanel.h"
+#include "ui/RenderPanel.h"
 
 #include <QCheckBox>
 #include <QColorDialog>
@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <array>
 
-#include "EditId.h"
+#include "ui/EditId.h"
 #include "model/StereoRig.h"
 
 namespace diaphane::ui {

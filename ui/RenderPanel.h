@@ -7,7 +7,7 @@
 // the workstation's settings, not case state.
 #include <QWidget>
 
-#include "StereoMode.h"
+#include "render/StereoMode.h"
 #include "model/VisualState.h"
 
 class QCheckBox;

@@ -1,4 +1,4 @@
-#include "RenderView.h"
+#include "ui/RenderView.h"
 
 #include <QCoreApplication>
 #include <QMenu>
@@ -12,13 +12,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "CrosshairOverlay.h"
-#include "EditId.h"
-#include "HybridRenderer.h"
-#include "OffscreenFramebuffer.h"
-#include "StereoCompositor.h"
+#include "ui/CrosshairOverlay.h"
+#include "ui/EditId.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/StereoCompositor.h"
 #ifdef DIAPHANE_WITH_OPENXR
-#include "HeadsetMirror.h"
+#include "ui/HeadsetMirror.h"
 #else
 namespace diaphane::ui {
 class HeadsetMirror {};  // never made: a build without OpenXR has no headset session

@@ -31,9 +31,9 @@
 #include <optional>
 #include <vector>
 
-#include "FrameStatistics.h"
-#include "RendererSettings.h"
-#include "StereoMode.h"
+#include "render/FrameStatistics.h"
+#include "render/RendererSettings.h"
+#include "render/StereoMode.h"
 #include "model/Camera.h"
 #include "model/RegionOfInterest.h"
 

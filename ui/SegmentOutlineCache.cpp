@@ -1,4 +1,4 @@
-#include "SegmentOutlineCache.h"
+#include "ui/SegmentOutlineCache.h"
 
 #include "geometry/MeshPlaneSection.h"
 #include "model/Case.h"

@@ -1,4 +1,4 @@
-#include "SliceView.h"
+#include "ui/SliceView.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "EditId.h"
+#include "ui/EditId.h"
 #include "geometry/SliceReformatter.h"
 #include "model/Case.h"
 

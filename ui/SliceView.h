@@ -16,7 +16,7 @@
 #include <memory>
 #include <optional>
 
-#include "SegmentOutlineCache.h"
+#include "ui/SegmentOutlineCache.h"
 #include "geometry/PlaneRect.h"
 #include "geometry/RoiSliceGeometry.h"
 #include "geometry/SliceImage.h"

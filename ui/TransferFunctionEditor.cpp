@@ -1,4 +1,4 @@
-#include "TransferFunctionEditor.h"
+#include "ui/TransferFunctionEditor.h"
 
 #include <QColorDialog>
 #include <QKeyEvent>
@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "EditId.h"
+#include "ui/EditId.h"
 
 namespace diaphane::ui {
 namespace {

@@ -1,4 +1,4 @@
-#include "ViewGrid.h"
+#include "ui/ViewGrid.h"
 
 #include <QGridLayout>
 

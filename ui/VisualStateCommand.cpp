@@ -1,4 +1,4 @@
-#include "VisualStateCommand.h"
+#include "ui/VisualStateCommand.h"
 
 #include <utility>
 

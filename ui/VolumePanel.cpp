@@ -1,4 +1,4 @@
-#include "VolumePanel.h"
+#include "ui/VolumePanel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -18,8 +18,8 @@
 #include <array>
 #include <cmath>
 
-#include "EditId.h"
-#include "TransferFunctionEditor.h"
+#include "ui/EditId.h"
+#include "ui/TransferFunctionEditor.h"
 #include "model/Case.h"
 #include "model/ValueHistogram.h"
 #include "model/Volume.h"

@@ -1,4 +1,4 @@
-#include "GlxGraphicsBinding.h"
+#include "xr/GlxGraphicsBinding.h"
 
 // The platform headers must come before openxr_platform.h, with the platform macros set.
 #include <GL/glx.h>
@@ -8,7 +8,7 @@
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform.h>
 
-#include "XrStruct.h"
+#include "xr/XrStruct.h"
 
 namespace diaphane::xr {
 

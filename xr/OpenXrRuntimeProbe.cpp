@@ -1,4 +1,4 @@
-#include "OpenXrRuntimeProbe.h"
+#include "xr/OpenXrRuntimeProbe.h"
 
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform_defines.h>
@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "XrResultText.h"
+#include "xr/XrResultText.h"
 
-#include "XrStruct.h"
+#include "xr/XrStruct.h"
 
 namespace diaphane::xr {
 namespace {

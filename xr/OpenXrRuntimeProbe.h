@@ -5,7 +5,7 @@
 // The Khronos loader prints its errors to stderr; a missing runtime is the usual case on a
 // desktop, so the loader is kept quiet (XR_LOADER_DEBUG=none) unless verbose logging is on
 // (DIAPHANE_VERBOSE=1, or `diaphane --verbose`) or the user set XR_LOADER_DEBUG themselves.
-#include "XrAvailability.h"
+#include "xr/XrAvailability.h"
 
 namespace diaphane::xr {
 

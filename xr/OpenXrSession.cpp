@@ -1,4 +1,4 @@
-#include "OpenXrSession.h"
+#include "xr/OpenXrSession.h"
 
 #define XR_USE_GRAPHICS_API_OPENGL
 #include <openxr/openxr_platform.h>
@@ -7,15 +7,15 @@
 #include <cstring>
 #include <vector>
 
-#include "GlxGraphicsBinding.h"
-#include "OffscreenFramebuffer.h"
-#include "OpenXrRuntimeProbe.h"
-#include "XrControllerInput.h"
-#include "XrEyeSwapchain.h"
-#include "XrFailure.h"
-#include "XrPoseConversion.h"
+#include "xr/GlxGraphicsBinding.h"
+#include "render/OffscreenFramebuffer.h"
+#include "xr/OpenXrRuntimeProbe.h"
+#include "xr/XrControllerInput.h"
+#include "xr/XrEyeSwapchain.h"
+#include "xr/XrFailure.h"
+#include "xr/XrPoseConversion.h"
 
-#include "XrStruct.h"
+#include "xr/XrStruct.h"
 
 namespace diaphane::xr {
 namespace {

@@ -19,7 +19,7 @@
 #include <openxr/openxr.h>
 #include <string>
 
-#include "HeadsetFrame.h"
+#include "xr/HeadsetFrame.h"
 
 namespace diaphane::render {
 class OffscreenFramebuffer;

@@ -1,12 +1,12 @@
-#include "XrControllerInput.h"
+#include "xr/XrControllerInput.h"
 
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "XrFailure.h"
-#include "XrPoseConversion.h"
-#include "XrStruct.h"
+#include "xr/XrFailure.h"
+#include "xr/XrPoseConversion.h"
+#include "xr/XrStruct.h"
 
 namespace diaphane::xr {
 namespace {

@@ -1,11 +1,11 @@
-#include "XrEyeSwapchain.h"
+#include "xr/XrEyeSwapchain.h"
 
 #define XR_USE_GRAPHICS_API_OPENGL
 #include <openxr/openxr_platform.h>
 
-#include "XrFailure.h"
+#include "xr/XrFailure.h"
 
-#include "XrStruct.h"
+#include "xr/XrStruct.h"
 
 namespace diaphane::xr {
 

@@ -8,7 +8,7 @@
 #include <openxr/openxr.h>
 #include <vector>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 
 namespace diaphane::xr {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "XrResultText.h"
+#include "xr/XrResultText.h"
 
 namespace diaphane::xr {
 

@@ -1,4 +1,4 @@
-#include "XrResultText.h"
+#include "xr/XrResultText.h"
 
 #include <openxr/openxr_reflection.h>
 

@@ -11,7 +11,7 @@
 #include <QtTest>
 
 #include "GlRenderHarness.h"
-#include "GpuMemoryCheck.h"
+#include "render/GpuMemoryCheck.h"
 #include "SyntheticScenes.h"
 #include "geometry/VolumeDownsampler.h"
 

@@ -2,7 +2,7 @@
 #include <QGuiApplication>
 #include <QtTest>
 
-#include "OffscreenGlContext.h"
+#include "render/OffscreenGlContext.h"
 
 using diaphane::render::OffscreenGlContext;
 

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 #include "LargestDifference.h"
-#include "OffscreenGlContext.h"
-#include "ShaderProgram.h"
+#include "render/OffscreenGlContext.h"
+#include "render/ShaderProgram.h"
 #include "reference/Compositing.h"
 #include "reference/HeatColorScale.h"
 #include "reference/RayClipper.h"

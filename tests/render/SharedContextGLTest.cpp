@@ -7,12 +7,12 @@
 #include <memory>
 #include <vector>
 
-#include "GlObject.h"
+#include "render/GlObject.h"
 #include "GlRenderHarness.h"
-#include "HybridRenderer.h"
-#include "OffscreenFramebuffer.h"
-#include "OffscreenGlContext.h"
-#include "StereoCompositor.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/OffscreenGlContext.h"
+#include "render/StereoCompositor.h"
 #include "SyntheticScenes.h"
 #include "model/StereoRig.h"
 

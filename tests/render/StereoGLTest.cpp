@@ -7,7 +7,7 @@
 
 #include "DemoCase.h"
 #include "GlRenderHarness.h"
-#include "StereoCompositor.h"
+#include "render/StereoCompositor.h"
 
 using namespace diaphane;
 

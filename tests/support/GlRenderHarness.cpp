@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "HybridRenderer.h"
-#include "OffscreenFramebuffer.h"
-#include "StereoCompositor.h"
-#include "OffscreenGlContext.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/StereoCompositor.h"
+#include "render/OffscreenGlContext.h"
 #include "reference/ReferenceRenderer.h"
 
 namespace diaphane::test {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "FrameStatistics.h"
-#include "RendererSettings.h"
-#include "StereoMode.h"
+#include "render/FrameStatistics.h"
+#include "render/RendererSettings.h"
+#include "render/StereoMode.h"
 #include "model/Camera.h"
 #include "model/StereoRig.h"
 #include "model/Case.h"

@@ -2,7 +2,7 @@
 // says that Diaphane is not for diagnostic use.
 #include <QtTest>
 
-#include "AboutBox.h"
+#include "ui/AboutBox.h"
 #include "util/LibraryVersions.h"
 
 class AboutBoxTest : public QObject {

@@ -15,9 +15,9 @@
 #include <QUndoStack>
 #include <cstdio>
 
-#include "CaseAutosave.h"
-#include "MainWindow.h"
-#include "RenderView.h"
+#include "ui/CaseAutosave.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 

@@ -21,8 +21,8 @@
 #include <fstream>
 #include <map>
 
-#include "CaseAutosave.h"
-#include "MainWindow.h"
+#include "ui/CaseAutosave.h"
+#include "ui/MainWindow.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"

@@ -6,7 +6,7 @@
 #include <QtTest>
 #include <memory>
 
-#include "CaseLoadTask.h"
+#include "ui/CaseLoadTask.h"
 #include "TestData.h"
 #include "model/Case.h"
 

@@ -10,7 +10,7 @@
 #include <QVBoxLayout>
 #include <QtTest>
 
-#include "RenderView.h"
+#include "ui/RenderView.h"
 #include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseLoader.h"

@@ -7,8 +7,8 @@
 #include <QtTest>
 #include <memory>
 
-#include "ExportAnnotation.h"
-#include "ExportOptions.h"
+#include "ui/ExportAnnotation.h"
+#include "ui/ExportOptions.h"
 #include "model/Case.h"
 #include "model/Volume.h"
 

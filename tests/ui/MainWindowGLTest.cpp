@@ -15,10 +15,10 @@
 #include <QtTest>
 #include <fstream>
 
-#include "FrameStatusText.h"
-#include "MainWindow.h"
-#include "RenderView.h"
-#include "SliceView.h"
+#include "ui/FrameStatusText.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
+#include "ui/SliceView.h"
 #include "TestData.h"
 
 using diaphane::ui::MainWindow;

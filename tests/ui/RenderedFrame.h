@@ -4,7 +4,7 @@
 #include <QImage>
 #include <QSignalSpy>
 
-#include "RenderView.h"
+#include "ui/RenderView.h"
 
 namespace diaphane::test {
 

@@ -11,8 +11,8 @@
 #include <memory>
 #include <numbers>
 
-#include "EditId.h"
-#include "SliceView.h"
+#include "ui/EditId.h"
+#include "ui/SliceView.h"
 #include "model/Case.h"
 
 using diaphane::ui::SliceView;

@@ -21,8 +21,8 @@
 #include <malloc.h>
 #include <random>
 
-#include "MainWindow.h"
-#include "RenderView.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
 #include "TestData.h"
 
 #if defined(__SANITIZE_ADDRESS__)

@@ -16,10 +16,10 @@
 #include <QVBoxLayout>
 #include <QtTest>
 
-#include "CrosshairOverlay.h"
-#include "MainWindow.h"
-#include "RenderPanel.h"
-#include "RenderView.h"
+#include "ui/CrosshairOverlay.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderPanel.h"
+#include "ui/RenderView.h"
 #include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseLoader.h"

@@ -5,7 +5,7 @@
 #include <QTranslator>
 #include <QtTest>
 
-#include "MainWindow.h"
+#include "ui/MainWindow.h"
 
 class TranslationGLTest : public QObject {
   Q_OBJECT

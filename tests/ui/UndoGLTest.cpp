@@ -9,8 +9,8 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "MainWindow.h"
-#include "RenderView.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"

@@ -14,10 +14,10 @@
 #include <cmath>
 #include <memory>
 
-#include "EditId.h"
-#include "TransferFunctionEditor.h"
-#include "VisualStateCommand.h"
-#include "VolumePanel.h"
+#include "ui/EditId.h"
+#include "ui/TransferFunctionEditor.h"
+#include "ui/VisualStateCommand.h"
+#include "ui/VolumePanel.h"
 #include "model/Case.h"
 #include "model/Volume.h"
 

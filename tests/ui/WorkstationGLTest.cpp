@@ -18,13 +18,13 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "CrosshairOverlay.h"
+#include "ui/CrosshairOverlay.h"
 #include "GlRenderHarness.h"
-#include "ExportOptions.h"
-#include "MainWindow.h"
-#include "RecentFiles.h"
-#include "RenderView.h"
-#include "SliceView.h"
+#include "ui/ExportOptions.h"
+#include "ui/MainWindow.h"
+#include "ui/RecentFiles.h"
+#include "ui/RenderView.h"
+#include "ui/SliceView.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"

@@ -15,8 +15,8 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "MainWindow.h"
-#include "RenderView.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
 #include "TestData.h"
 #include "XrTestRuntime.h"
 #include "model/FrameBudget.h"

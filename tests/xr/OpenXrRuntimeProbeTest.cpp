@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <unistd.h>
 
-#include "OpenXrRuntimeProbe.h"
+#include "xr/OpenXrRuntimeProbe.h"
 #include "XrTestRuntime.h"
 
 using namespace diaphane;

@@ -11,9 +11,9 @@
 
 #include "DemoCase.h"
 #include "GlRenderHarness.h"
-#include "OffscreenFramebuffer.h"
-#include "OpenXrSession.h"
-#include "XrFailure.h"
+#include "render/OffscreenFramebuffer.h"
+#include "xr/OpenXrSession.h"
+#include "xr/XrFailure.h"
 #include "XrTestRuntime.h"
 #include "model/HeadsetScene.h"
 

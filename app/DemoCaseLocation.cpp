@@ -1,4 +1,4 @@
-#include "DemoCase.h"
+#include "DemoCaseLocation.h"
 
 #include <filesystem>
 
