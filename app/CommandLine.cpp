@@ -5,6 +5,7 @@
 #include <QLocale>
 #include <QTimer>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -132,7 +133,29 @@ void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
   });
 }
 
+// Qt aborts (exit 134) when its platform cannot reach a display; say so first, and how to get
+// images without a window. Platforms other than X11 and Wayland are left to Qt.
+bool displayMissing() {
+  const auto value = [](const char* name) {
+    const char* text = std::getenv(name);
+    return std::string(text != nullptr ? text : "");
+  };
+  const std::string platform = value("QT_QPA_PLATFORM");
+  if (platform.empty()) return value("DISPLAY").empty() && value("WAYLAND_DISPLAY").empty();
+  if (platform == "xcb") return value("DISPLAY").empty();
+  if (platform.rfind("wayland", 0) == 0) return value("WAYLAND_DISPLAY").empty();
+  return false;
+}
+
+int refuseWithoutDisplay() {
+  std::fputs("diaphane: no display to open the window on (neither DISPLAY nor WAYLAND_DISPLAY is set); "
+             "'diaphane render' draws images without a window\n",
+             stderr);
+  return 1;
+}
+
 int runGui(int argc, char** argv) {
+  if (displayMissing()) return refuseWithoutDisplay();
   QApplication application(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("Diaphane"));
   QApplication::setApplicationName(QStringLiteral("Diaphane"));

@@ -187,6 +187,15 @@ class CommandLineTest : public QObject {
     }
   }
 
+  // The window without a display: a clear error instead of Qt's abort (exit 134).
+  void theWindowWithoutADisplayIsAClearError() {
+    const Run run = runDiaphane({demoCase()}, withoutDisplay());
+    QCOMPARE(run.status, QProcess::NormalExit);
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(run.err.contains(QStringLiteral("no display")), qPrintable(run.err));
+    QVERIFY2(run.err.contains(QStringLiteral("diaphane render")), qPrintable(run.err));
+  }
+
   void helpNeedsNoDisplay() {
     const Run run = runDiaphane({QStringLiteral("--help")}, withoutDisplay());
     QCOMPARE(run.status, QProcess::NormalExit);
