@@ -39,6 +39,7 @@
 #include "ui/VisualStateCommand.h"
 #include "ui/VolumePanel.h"
 #include "io/CaseFile.h"
+#include "io/InputClassifier.h"
 #include "model/LoadError.h"
 
 namespace diaphane::ui {
@@ -49,7 +50,14 @@ constexpr std::array<SliceOrientation, 3> kOrientations{SliceOrientation::Axial,
 
 constexpr int kFrameLabelWidth = 720;
 
-bool isCaseFile(const QString& path) { return path.endsWith(QStringLiteral(".diaphane.json")); }
+// The case file a lone opened path stands for: itself, or the one case file of a folder; empty
+// when it is no case (or a folder with several, which the load reports).
+QString caseFileOf(const QStringList& paths) {
+  if (paths.size() != 1 || InputClassifier::classify(paths.first().toStdString()) != InputKind::CaseFile) return {};
+  const std::vector<std::string> inFolder = InputClassifier::caseFilesIn(paths.first().toStdString());
+  if (inFolder.empty()) return paths.first();
+  return inFolder.size() == 1 ? QString::fromStdString(inFolder.front()) : QString();
+}
 
 QDockWidget* makeDock(const QString& title, const QString& name, QWidget* content, QMainWindow* window) {
   auto* dock = new QDockWidget(title, window);
@@ -609,7 +617,7 @@ void MainWindow::onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnost
     return;
   }
   setCase(std::move(loadedCase));
-  setCasePath(pendingPaths_.size() == 1 && isCaseFile(pendingPaths_.first()) ? pendingPaths_.first() : QString());
+  setCasePath(caseFileOf(pendingPaths_));
   recentFiles_->add(pendingPaths_);
   for (const Diagnostic& warning : warnings) std::fprintf(stderr, "%s\n", describe(warning).c_str());
   statusBar()->showMessage(warnings.empty() ? tr("Case loaded")

@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QSignalSpy>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QLineEdit>
 #include <QTreeWidget>
@@ -77,6 +78,16 @@ class MainWindowGLTest : public QObject {
     auto* slices = window.findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewAxial"));
     QVERIFY(slices != nullptr);
     QCOMPARE(slices->sliceCount(), shown->volume->dimensions().z);
+  }
+
+  // A folder holding one case file opens that case, and saving goes back to that file rather
+  // than asking where to save.
+  void aCaseFolderSavesToItsCaseFile() {
+    MainWindow window;
+    window.show();
+    const QString folder = QString::fromStdString(diaphane::test::repoPath("data/demo"));
+    QVERIFY(loadQuietly(window, {folder}));
+    QCOMPARE(QFileInfo(window.caseFilePath()).canonicalFilePath(), QFileInfo(demoCase()).canonicalFilePath());
   }
 
   void theThreeDViewRendersTheCase() {
