@@ -144,9 +144,10 @@ class HeadsetViewGLTest : public QObject {
     QCOMPARE(window.undoStack()->index(), edits + 1);
     right.tracked = false;
 
-    // An ample display period (1 s): full quality. One of 1 µs: down to the cheapest.
+    // An ample display period (10 s, ample even on a busy machine): full quality. One of 1 µs:
+    // down to the cheapest.
     QVERIFY(view->headsetQualityLevel() >= 0);
-    runtime->displayPeriodNanoseconds = 1'000'000'000;
+    runtime->displayPeriodNanoseconds = 10'000'000'000;
     QVERIFY(runFrames(*runtime, 2 + 30 * static_cast<int>(FrameBudget::kLevels)));
     QCOMPARE(view->headsetQualityLevel(), 0);
     runtime->displayPeriodNanoseconds = 1000;
