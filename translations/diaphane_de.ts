@@ -527,386 +527,385 @@ Die Datei wurde nach %2 verschoben.</translation>
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="371"/>
+        <location filename="../ui/MainWindow.cpp" line="383"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
+        <location filename="../ui/MainWindow.cpp" line="139"/>
         <source>Case</source>
         <translation>Fall</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="87"/>
+        <location filename="../ui/MainWindow.cpp" line="95"/>
         <source>No case open</source>
         <translation>Kein Fall geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="155"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="141"/>
+        <location filename="../ui/MainWindow.cpp" line="150"/>
         <source>Opened</source>
         <translation>Geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
-        <location filename="../ui/MainWindow.cpp" line="571"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Unsaved changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Der Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
-        <location filename="../ui/MainWindow.cpp" line="347"/>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="359"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="194"/>
         <source>&amp;Open files...</source>
         <translation>Dateien ö&amp;ffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>&amp;DICOM-Ordner öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
         <source>Save case &amp;as...</source>
         <translation>Fall speichern &amp;unter...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="197"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="81"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="133"/>
+        <location filename="../ui/MainWindow.cpp" line="142"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="137"/>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
         <source>Render</source>
         <translation>Darstellung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="178"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>&amp;Save case</source>
         <translation>Fall &amp;speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="202"/>
         <source>&amp;Export image...</source>
         <translation>Bild &amp;exportieren...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>3D only</source>
         <translation>Nur 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>3D with three slices</source>
         <translation>3D mit drei Schichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="221"/>
         <source>Standard &amp;views</source>
         <translation>Standard&amp;ansichten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="215"/>
-        <location filename="../ui/MainWindow.cpp" line="225"/>
+        <location filename="../ui/MainWindow.cpp" line="222"/>
+        <location filename="../ui/MainWindow.cpp" line="232"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="223"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="217"/>
+        <location filename="../ui/MainWindow.cpp" line="224"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
+        <location filename="../ui/MainWindow.cpp" line="225"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="220"/>
+        <location filename="../ui/MainWindow.cpp" line="227"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="224"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>&amp;Reset 3D view</source>
         <translation>3D-Ansicht &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="230"/>
+        <location filename="../ui/MainWindow.cpp" line="237"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="233"/>
+        <location filename="../ui/MainWindow.cpp" line="240"/>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="256"/>
         <source>&amp;Stereo</source>
         <translation>S&amp;tereo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="254"/>
+        <location filename="../ui/MainWindow.cpp" line="261"/>
         <source>&amp;Off</source>
         <translation>&amp;Aus</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="255"/>
+        <location filename="../ui/MainWindow.cpp" line="262"/>
         <source>&amp;Side by side</source>
         <translation>&amp;Nebeneinander</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="263"/>
         <source>&amp;Anaglyph (red-cyan)</source>
         <translation>&amp;Anaglyphe (Rot-Cyan)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="278"/>
         <source>&amp;Headset (OpenXR)</source>
         <translation>&amp;Headset (OpenXR)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="284"/>
+        <location filename="../ui/MainWindow.cpp" line="296"/>
         <source>Shows the case in the headset and mirrors it here</source>
         <translation>Zeigt den Fall im Headset und spiegelt ihn hier</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Headset session started</source>
         <translation>Headset-Sitzung gestartet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="299"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>Headset</source>
         <translation>Headset</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Headset session ended</source>
         <translation>Headset-Sitzung beendet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Headset session ended: %1</source>
         <translation>Headset-Sitzung beendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>Move ROI (headset)</source>
         <translation>ROI verschieben (Headset)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="322"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="323"/>
+        <location filename="../ui/MainWindow.cpp" line="335"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Über Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="392"/>
+        <location filename="../ui/MainWindow.cpp" line="409"/>
         <source>View %1</source>
         <translation>Ansicht %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="393"/>
+        <location filename="../ui/MainWindow.cpp" line="410"/>
         <source>Bookmark view</source>
         <translation>Ansicht merken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="418"/>
         <source>Go to %1</source>
         <translation>Zu %1 wechseln</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="407"/>
+        <location filename="../ui/MainWindow.cpp" line="426"/>
         <source>Show %1</source>
         <translation>%1 einblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="407"/>
+        <location filename="../ui/MainWindow.cpp" line="426"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="419"/>
+        <location filename="../ui/MainWindow.cpp" line="438"/>
         <source>No segment under the cursor</source>
         <translation>Kein Segment unter dem Mauszeiger</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="444"/>
         <source>Picked %1</source>
         <translation>%1 ausgewählt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="481"/>
+        <location filename="../ui/MainWindow.cpp" line="503"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Fall, Volumen, Netze oder Segmentierung öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="482"/>
+        <location filename="../ui/MainWindow.cpp" line="504"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Unterstützte Dateien (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="488"/>
+        <location filename="../ui/MainWindow.cpp" line="510"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="502"/>
+        <location filename="../ui/MainWindow.cpp" line="524"/>
         <source>Save case</source>
         <translation>Fall speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="525"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Diaphane-Fall (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="521"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="721"/>
+        <location filename="../ui/MainWindow.cpp" line="745"/>
         <source>Recovered changes</source>
         <translation>Wiederhergestellte Änderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="728"/>
+        <location filename="../ui/MainWindow.cpp" line="752"/>
         <source>Recovered the unsaved changes</source>
         <translation>Die nicht gespeicherten Änderungen wurden wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="496"/>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="528"/>
         <source>Cannot save the case</source>
         <translation>Der Fall kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="531"/>
+        <location filename="../ui/MainWindow.cpp" line="553"/>
         <source>Export image</source>
         <translation>Bild exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="531"/>
+        <location filename="../ui/MainWindow.cpp" line="553"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="533"/>
+        <location filename="../ui/MainWindow.cpp" line="555"/>
         <source>Cannot export the image</source>
         <translation>Das Bild kann nicht exportiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="556"/>
+        <location filename="../ui/MainWindow.cpp" line="578"/>
         <source>The 3D view cannot render: %1</source>
         <translation>Die 3D-Ansicht kann nicht dargestellt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="560"/>
+        <location filename="../ui/MainWindow.cpp" line="582"/>
         <source>Cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="563"/>
+        <location filename="../ui/MainWindow.cpp" line="585"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="571"/>
+        <location filename="../ui/MainWindow.cpp" line="591"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Der geöffnete Fall hat ungespeicherte Änderungen. Zuerst speichern?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="582"/>
+        <location filename="../ui/MainWindow.cpp" line="601"/>
         <source>Loading %1...</source>
         <translation>%1 wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="583"/>
+        <location filename="../ui/MainWindow.cpp" line="602"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="589"/>
+        <location filename="../ui/MainWindow.cpp" line="608"/>
         <source>Loading...</source>
         <translation>Wird geladen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="623"/>
         <source>Case loaded</source>
         <translation>Fall geladen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="605"/>
+        <location filename="../ui/MainWindow.cpp" line="624"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Fall mit %n Warnung geladen</numerusform>
@@ -914,22 +913,22 @@ Die Datei wurde nach %2 verschoben.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="614"/>
+        <location filename="../ui/MainWindow.cpp" line="633"/>
         <source>Loading cancelled</source>
         <translation>Laden abgebrochen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="615"/>
+        <location filename="../ui/MainWindow.cpp" line="634"/>
         <source>Loading failed</source>
         <translation>Laden fehlgeschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="619"/>
+        <location filename="../ui/MainWindow.cpp" line="638"/>
         <source>Cannot open</source>
         <translation>Öffnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="370"/>
+        <location filename="../ui/MainWindow.cpp" line="382"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -1140,87 +1139,92 @@ Die Datei wurde nach %2 verschoben.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="99"/>
+        <location filename="../ui/RenderView.cpp" line="93"/>
+        <source>The 3D view&apos;s OpenGL context was replaced; the headset session ended.</source>
+        <translation>Der OpenGL-Kontext der 3D-Ansicht wurde ersetzt; die Headset-Sitzung wurde beendet.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="103"/>
         <source>The headset session ended because another case was opened.</source>
         <translation>Die Headset-Sitzung wurde beendet, weil ein anderer Fall geöffnet wurde.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="155"/>
+        <location filename="../ui/RenderView.cpp" line="160"/>
         <source>View from %1</source>
         <translation>Standardansicht: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="185"/>
+        <location filename="../ui/RenderView.cpp" line="190"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="210"/>
+        <location filename="../ui/RenderView.cpp" line="215"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Das Volumen kann nicht angezeigt werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="242"/>
+        <location filename="../ui/RenderView.cpp" line="247"/>
         <source>Open a case first.</source>
         <translation>Öffnen Sie zuerst einen Fall.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="248"/>
+        <location filename="../ui/RenderView.cpp" line="253"/>
         <source>The headset session cannot start: %1</source>
         <translation>Die Headset-Sitzung kann nicht starten: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="306"/>
+        <location filename="../ui/RenderView.cpp" line="321"/>
         <source>Headset view</source>
         <translation>Headset-Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="311"/>
+        <location filename="../ui/RenderView.cpp" line="328"/>
         <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
         <translation>Diese Version von Diaphane hat keine OpenXR-Unterstützung (gebaut mit DIAPHANE_WITH_OPENXR aus).</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="334"/>
+        <location filename="../ui/RenderView.cpp" line="360"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>Der Grafiktreiber hat die GPU zurückgesetzt; die 3D-Ansicht wurde neu aufgebaut.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="336"/>
+        <location filename="../ui/RenderView.cpp" line="362"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>Das Volumen (%1 × %2 × %3) ist größer, als die GPU aufnehmen kann; es wird auf %4 × %5 × %6 umgetastet angezeigt.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="344"/>
+        <location filename="../ui/RenderView.cpp" line="370"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>Der GPU-Speicher reichte nicht für die Volumentextur (%1 MiB): das Volumen wird nicht angezeigt.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="347"/>
+        <location filename="../ui/RenderView.cpp" line="373"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>Der GPU-Speicher reichte nicht für die Fragmentlisten (%1 MiB): es passen weniger transparente Schichten hinein.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="350"/>
+        <location filename="../ui/RenderView.cpp" line="376"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>Der GPU-Speicher reichte nicht für die Bildpuffer (%1 MiB): die 3D-Ansicht kann in dieser Größe nicht gezeichnet werden.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="539"/>
+        <location filename="../ui/RenderView.cpp" line="543"/>
         <source>Rotate view</source>
         <translation>Ansicht drehen</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="539"/>
+        <location filename="../ui/RenderView.cpp" line="543"/>
         <source>Pan view</source>
         <translation>Ansicht verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="557"/>
+        <location filename="../ui/RenderView.cpp" line="561"/>
         <source>Hide %1</source>
         <translation>%1 ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="573"/>
+        <location filename="../ui/RenderView.cpp" line="576"/>
         <source>Zoom view</source>
         <translation>Ansicht zoomen</translation>
     </message>

@@ -527,386 +527,385 @@ El archivo se movió a %2.</translation>
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="371"/>
+        <location filename="../ui/MainWindow.cpp" line="383"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
+        <location filename="../ui/MainWindow.cpp" line="139"/>
         <source>Case</source>
         <translation>Caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="87"/>
+        <location filename="../ui/MainWindow.cpp" line="95"/>
         <source>No case open</source>
         <translation>Ningún caso abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="155"/>
         <source>History</source>
         <translation>Historial</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="141"/>
+        <location filename="../ui/MainWindow.cpp" line="150"/>
         <source>Opened</source>
         <translation>Abierto</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
-        <location filename="../ui/MainWindow.cpp" line="571"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>El caso tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
-        <location filename="../ui/MainWindow.cpp" line="347"/>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="359"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="194"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Abrir archivos...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Abrir carpeta &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
         <source>Save case &amp;as...</source>
         <translation>Guardar caso &amp;como...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="197"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="81"/>
         <source>Autosave failed: %1</source>
         <translation>Error del guardado automático: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="133"/>
+        <location filename="../ui/MainWindow.cpp" line="142"/>
         <source>Volume</source>
         <translation>Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="137"/>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
         <source>Render</source>
         <translation>Renderizado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="178"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
         <source>Open &amp;recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>&amp;Save case</source>
         <translation>&amp;Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="202"/>
         <source>&amp;Export image...</source>
         <translation>&amp;Exportar imagen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>3D only</source>
         <translation>Solo 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>3D with three slices</source>
         <translation>3D con tres cortes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="221"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vistas estándar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="215"/>
-        <location filename="../ui/MainWindow.cpp" line="225"/>
+        <location filename="../ui/MainWindow.cpp" line="222"/>
+        <location filename="../ui/MainWindow.cpp" line="232"/>
         <source>Anterior</source>
         <translation>Anterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="223"/>
         <source>Posterior</source>
         <translation>Posterior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="217"/>
+        <location filename="../ui/MainWindow.cpp" line="224"/>
         <source>Left</source>
         <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
+        <location filename="../ui/MainWindow.cpp" line="225"/>
         <source>Right</source>
         <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>Superior</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="220"/>
+        <location filename="../ui/MainWindow.cpp" line="227"/>
         <source>Inferior</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="224"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Restablecer vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="230"/>
+        <location filename="../ui/MainWindow.cpp" line="237"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="233"/>
+        <location filename="../ui/MainWindow.cpp" line="240"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="256"/>
         <source>&amp;Stereo</source>
         <translation>&amp;Estéreo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="254"/>
+        <location filename="../ui/MainWindow.cpp" line="261"/>
         <source>&amp;Off</source>
         <translation>&amp;Desactivado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="255"/>
+        <location filename="../ui/MainWindow.cpp" line="262"/>
         <source>&amp;Side by side</source>
         <translation>&amp;Lado a lado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="263"/>
         <source>&amp;Anaglyph (red-cyan)</source>
         <translation>&amp;Anaglifo (rojo-cian)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="278"/>
         <source>&amp;Headset (OpenXR)</source>
         <translation>Vis&amp;or (OpenXR)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="284"/>
+        <location filename="../ui/MainWindow.cpp" line="296"/>
         <source>Shows the case in the headset and mirrors it here</source>
         <translation>Muestra el caso en el visor y lo refleja aquí</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Headset session started</source>
         <translation>Sesión del visor iniciada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="299"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>Headset</source>
         <translation>Visor</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Headset session ended</source>
         <translation>Sesión del visor terminada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Headset session ended: %1</source>
         <translation>Sesión del visor terminada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>Move ROI (headset)</source>
         <translation>Mover la ROI (visor)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="322"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>&amp;Help</source>
         <translation>Ay&amp;uda</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="323"/>
+        <location filename="../ui/MainWindow.cpp" line="335"/>
         <source>&amp;About Diaphane</source>
         <translation>&amp;Acerca de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="392"/>
+        <location filename="../ui/MainWindow.cpp" line="409"/>
         <source>View %1</source>
         <translation>Vista %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="393"/>
+        <location filename="../ui/MainWindow.cpp" line="410"/>
         <source>Bookmark view</source>
         <translation>Marcar vista</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="418"/>
         <source>Go to %1</source>
         <translation>Ir a %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="407"/>
+        <location filename="../ui/MainWindow.cpp" line="426"/>
         <source>Show %1</source>
         <translation>Mostrar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="407"/>
+        <location filename="../ui/MainWindow.cpp" line="426"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="419"/>
+        <location filename="../ui/MainWindow.cpp" line="438"/>
         <source>No segment under the cursor</source>
         <translation>Ningún segmento bajo el cursor</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="444"/>
         <source>Picked %1</source>
         <translation>Seleccionado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="481"/>
+        <location filename="../ui/MainWindow.cpp" line="503"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Abrir caso, volumen, mallas o segmentación</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="482"/>
+        <location filename="../ui/MainWindow.cpp" line="504"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Archivos compatibles (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="488"/>
+        <location filename="../ui/MainWindow.cpp" line="510"/>
         <source>Open DICOM folder</source>
         <translation>Abrir carpeta DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="502"/>
+        <location filename="../ui/MainWindow.cpp" line="524"/>
         <source>Save case</source>
         <translation>Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="525"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Caso de Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="521"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="721"/>
+        <location filename="../ui/MainWindow.cpp" line="745"/>
         <source>Recovered changes</source>
         <translation>Cambios recuperados</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="728"/>
+        <location filename="../ui/MainWindow.cpp" line="752"/>
         <source>Recovered the unsaved changes</source>
         <translation>Se han recuperado los cambios no guardados</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="496"/>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="528"/>
         <source>Cannot save the case</source>
         <translation>No se puede guardar el caso</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="531"/>
+        <location filename="../ui/MainWindow.cpp" line="553"/>
         <source>Export image</source>
         <translation>Exportar imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="531"/>
+        <location filename="../ui/MainWindow.cpp" line="553"/>
         <source>PNG image (*.png)</source>
         <translation>Imagen PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="533"/>
+        <location filename="../ui/MainWindow.cpp" line="555"/>
         <source>Cannot export the image</source>
         <translation>No se puede exportar la imagen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="556"/>
+        <location filename="../ui/MainWindow.cpp" line="578"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vista 3D no puede renderizar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="560"/>
+        <location filename="../ui/MainWindow.cpp" line="582"/>
         <source>Cannot write %1</source>
         <translation>No se puede escribir %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="563"/>
+        <location filename="../ui/MainWindow.cpp" line="585"/>
         <source>Exported %1</source>
         <translation>Exportado %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="571"/>
+        <location filename="../ui/MainWindow.cpp" line="591"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>El caso abierto tiene cambios sin guardar. ¿Guardarlos primero?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="582"/>
+        <location filename="../ui/MainWindow.cpp" line="601"/>
         <source>Loading %1...</source>
         <translation>Cargando %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="583"/>
+        <location filename="../ui/MainWindow.cpp" line="602"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="589"/>
+        <location filename="../ui/MainWindow.cpp" line="608"/>
         <source>Loading...</source>
         <translation>Cargando...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="623"/>
         <source>Case loaded</source>
         <translation>Caso cargado</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="605"/>
+        <location filename="../ui/MainWindow.cpp" line="624"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Caso cargado con %n advertencia</numerusform>
@@ -914,22 +913,22 @@ El archivo se movió a %2.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="614"/>
+        <location filename="../ui/MainWindow.cpp" line="633"/>
         <source>Loading cancelled</source>
         <translation>Carga cancelada</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="615"/>
+        <location filename="../ui/MainWindow.cpp" line="634"/>
         <source>Loading failed</source>
         <translation>La carga ha fallado</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="619"/>
+        <location filename="../ui/MainWindow.cpp" line="638"/>
         <source>Cannot open</source>
         <translation>No se puede abrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="370"/>
+        <location filename="../ui/MainWindow.cpp" line="382"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -1140,87 +1139,92 @@ El archivo se movió a %2.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="99"/>
+        <location filename="../ui/RenderView.cpp" line="93"/>
+        <source>The 3D view&apos;s OpenGL context was replaced; the headset session ended.</source>
+        <translation>Se ha sustituido el contexto OpenGL de la vista 3D; la sesión del visor ha terminado.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="103"/>
         <source>The headset session ended because another case was opened.</source>
         <translation>La sesión del visor terminó porque se abrió otro caso.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="155"/>
+        <location filename="../ui/RenderView.cpp" line="160"/>
         <source>View from %1</source>
         <translation>Vista estándar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="185"/>
+        <location filename="../ui/RenderView.cpp" line="190"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vista 3D necesita OpenGL 4.5: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="210"/>
+        <location filename="../ui/RenderView.cpp" line="215"/>
         <source>The volume cannot be shown: %1</source>
         <translation>No se puede mostrar el volumen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="242"/>
+        <location filename="../ui/RenderView.cpp" line="247"/>
         <source>Open a case first.</source>
         <translation>Abra primero un caso.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="248"/>
+        <location filename="../ui/RenderView.cpp" line="253"/>
         <source>The headset session cannot start: %1</source>
         <translation>La sesión del visor no puede iniciarse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="306"/>
+        <location filename="../ui/RenderView.cpp" line="321"/>
         <source>Headset view</source>
         <translation>Vista del visor</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="311"/>
+        <location filename="../ui/RenderView.cpp" line="328"/>
         <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
         <translation>Esta versión de Diaphane no admite OpenXR (compilada con DIAPHANE_WITH_OPENXR desactivado).</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="334"/>
+        <location filename="../ui/RenderView.cpp" line="360"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>El controlador gráfico reinició la GPU; la vista 3D se ha reconstruido.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="336"/>
+        <location filename="../ui/RenderView.cpp" line="362"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>El volumen (%1 × %2 × %3) es mayor de lo que la GPU puede contener; se muestra remuestreado a %4 × %5 × %6.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="344"/>
+        <location filename="../ui/RenderView.cpp" line="370"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>La GPU se quedó sin memoria para la textura del volumen (%1 MiB): el volumen no se muestra.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="347"/>
+        <location filename="../ui/RenderView.cpp" line="373"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>La GPU se quedó sin memoria para las listas de fragmentos (%1 MiB): caben menos capas transparentes.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="350"/>
+        <location filename="../ui/RenderView.cpp" line="376"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>La GPU se quedó sin memoria para los búferes de imagen (%1 MiB): la vista 3D no se puede dibujar a este tamaño.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="539"/>
+        <location filename="../ui/RenderView.cpp" line="543"/>
         <source>Rotate view</source>
         <translation>Girar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="539"/>
+        <location filename="../ui/RenderView.cpp" line="543"/>
         <source>Pan view</source>
         <translation>Desplazar la vista</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="557"/>
+        <location filename="../ui/RenderView.cpp" line="561"/>
         <source>Hide %1</source>
         <translation>Ocultar %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="573"/>
+        <location filename="../ui/RenderView.cpp" line="576"/>
         <source>Zoom view</source>
         <translation>Hacer zoom en la vista</translation>
     </message>

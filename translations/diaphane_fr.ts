@@ -527,386 +527,385 @@ Le fichier a été déplacé vers %2.</translation>
 <context>
     <name>diaphane::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="371"/>
+        <location filename="../ui/MainWindow.cpp" line="383"/>
         <source>Diaphane</source>
         <translation>Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="130"/>
+        <location filename="../ui/MainWindow.cpp" line="139"/>
         <source>Case</source>
         <translation>Cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="87"/>
+        <location filename="../ui/MainWindow.cpp" line="95"/>
         <source>No case open</source>
         <translation>Aucun cas ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="155"/>
         <source>History</source>
         <translation>Historique</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="141"/>
+        <location filename="../ui/MainWindow.cpp" line="150"/>
         <source>Opened</source>
         <translation>Ouvert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
-        <location filename="../ui/MainWindow.cpp" line="571"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Unsaved changes</source>
         <translation>Modifications non enregistrées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="456"/>
+        <location filename="../ui/MainWindow.cpp" line="480"/>
         <source>The case has changes that are not saved. Save them first?</source>
         <translation>Le cas a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="186"/>
-        <location filename="../ui/MainWindow.cpp" line="347"/>
+        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="359"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="187"/>
+        <location filename="../ui/MainWindow.cpp" line="194"/>
         <source>&amp;Open files...</source>
         <translation>&amp;Ouvrir des fichiers...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="188"/>
+        <location filename="../ui/MainWindow.cpp" line="195"/>
         <source>Open &amp;DICOM folder...</source>
         <translation>Ouvrir un dossier &amp;DICOM...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="201"/>
         <source>Save case &amp;as...</source>
         <translation>Enregistrer le cas &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="197"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="174"/>
+        <location filename="../ui/MainWindow.cpp" line="181"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="81"/>
         <source>Autosave failed: %1</source>
         <translation>Échec de l&apos;enregistrement automatique : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="133"/>
+        <location filename="../ui/MainWindow.cpp" line="142"/>
         <source>Volume</source>
         <translation>Volume</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="137"/>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
         <source>Render</source>
         <translation>Rendu</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="182"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="178"/>
+        <location filename="../ui/MainWindow.cpp" line="185"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="189"/>
+        <location filename="../ui/MainWindow.cpp" line="196"/>
         <source>Open &amp;recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="200"/>
         <source>&amp;Save case</source>
         <translation>&amp;Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="195"/>
+        <location filename="../ui/MainWindow.cpp" line="202"/>
         <source>&amp;Export image...</source>
         <translation>E&amp;xporter l&apos;image...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>3D only</source>
         <translation>3D uniquement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>2 × 2</source>
         <translation>2 × 2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="204"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>3D with three slices</source>
         <translation>3D avec trois coupes</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="214"/>
+        <location filename="../ui/MainWindow.cpp" line="221"/>
         <source>Standard &amp;views</source>
         <translation>&amp;Vues standard</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="215"/>
-        <location filename="../ui/MainWindow.cpp" line="225"/>
+        <location filename="../ui/MainWindow.cpp" line="222"/>
+        <location filename="../ui/MainWindow.cpp" line="232"/>
         <source>Anterior</source>
         <translation>Antérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="216"/>
+        <location filename="../ui/MainWindow.cpp" line="223"/>
         <source>Posterior</source>
         <translation>Postérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="217"/>
+        <location filename="../ui/MainWindow.cpp" line="224"/>
         <source>Left</source>
         <translation>Gauche</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="218"/>
+        <location filename="../ui/MainWindow.cpp" line="225"/>
         <source>Right</source>
         <translation>Droite</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="219"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>Superior</source>
         <translation>Supérieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="220"/>
+        <location filename="../ui/MainWindow.cpp" line="227"/>
         <source>Inferior</source>
         <translation>Inférieure</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="224"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>&amp;Reset 3D view</source>
         <translation>&amp;Réinitialiser la vue 3D</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="230"/>
+        <location filename="../ui/MainWindow.cpp" line="237"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="233"/>
+        <location filename="../ui/MainWindow.cpp" line="240"/>
         <source>System language</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="256"/>
         <source>&amp;Stereo</source>
         <translation>&amp;Stéréo</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="254"/>
+        <location filename="../ui/MainWindow.cpp" line="261"/>
         <source>&amp;Off</source>
         <translation>&amp;Désactivée</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="255"/>
+        <location filename="../ui/MainWindow.cpp" line="262"/>
         <source>&amp;Side by side</source>
         <translation>&amp;Côte à côte</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="263"/>
         <source>&amp;Anaglyph (red-cyan)</source>
         <translation>&amp;Anaglyphe (rouge-cyan)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="278"/>
         <source>&amp;Headset (OpenXR)</source>
         <translation>&amp;Casque (OpenXR)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="284"/>
+        <location filename="../ui/MainWindow.cpp" line="296"/>
         <source>Shows the case in the headset and mirrors it here</source>
         <translation>Affiche le cas dans le casque et le reflète ici</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Headset session started</source>
         <translation>Session du casque démarrée</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="299"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>Headset</source>
         <translation>Casque</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Headset session ended</source>
         <translation>Session du casque terminée</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Headset session ended: %1</source>
         <translation>Session du casque terminée : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>Move ROI (headset)</source>
         <translation>Déplacer la ROI (casque)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="322"/>
+        <location filename="../ui/MainWindow.cpp" line="334"/>
         <source>&amp;Help</source>
         <translation>Ai&amp;de</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="323"/>
+        <location filename="../ui/MainWindow.cpp" line="335"/>
         <source>&amp;About Diaphane</source>
         <translation>À &amp;propos de Diaphane</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="392"/>
+        <location filename="../ui/MainWindow.cpp" line="409"/>
         <source>View %1</source>
         <translation>Vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="393"/>
+        <location filename="../ui/MainWindow.cpp" line="410"/>
         <source>Bookmark view</source>
         <translation>Mémoriser la vue</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="399"/>
+        <location filename="../ui/MainWindow.cpp" line="418"/>
         <source>Go to %1</source>
         <translation>Aller à %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="407"/>
+        <location filename="../ui/MainWindow.cpp" line="426"/>
         <source>Show %1</source>
         <translation>Afficher %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="407"/>
+        <location filename="../ui/MainWindow.cpp" line="426"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="419"/>
+        <location filename="../ui/MainWindow.cpp" line="438"/>
         <source>No segment under the cursor</source>
         <translation>Aucun segment sous le curseur</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="425"/>
+        <location filename="../ui/MainWindow.cpp" line="444"/>
         <source>Picked %1</source>
         <translation>Sélectionné : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="481"/>
+        <location filename="../ui/MainWindow.cpp" line="503"/>
         <source>Open case, volume, meshes or segmentation</source>
         <translation>Ouvrir un cas, un volume, des maillages ou une segmentation</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="482"/>
+        <location filename="../ui/MainWindow.cpp" line="504"/>
         <source>Supported files (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;All files (*)</source>
         <translation>Fichiers pris en charge (*.json *.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.dcm *.stl *.ply *.vtk *.vtp *.obj *.gltf *.glb);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="488"/>
+        <location filename="../ui/MainWindow.cpp" line="510"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="502"/>
+        <location filename="../ui/MainWindow.cpp" line="524"/>
         <source>Save case</source>
         <translation>Enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="525"/>
         <source>Diaphane case (*.diaphane.json)</source>
         <translation>Cas Diaphane (*.diaphane.json)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="521"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>Saved %1</source>
         <translation>Enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="721"/>
+        <location filename="../ui/MainWindow.cpp" line="745"/>
         <source>Recovered changes</source>
         <translation>Modifications récupérées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="728"/>
+        <location filename="../ui/MainWindow.cpp" line="752"/>
         <source>Recovered the unsaved changes</source>
         <translation>Les modifications non enregistrées ont été récupérées</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="496"/>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="528"/>
         <source>Cannot save the case</source>
         <translation>Impossible d&apos;enregistrer le cas</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="531"/>
+        <location filename="../ui/MainWindow.cpp" line="553"/>
         <source>Export image</source>
         <translation>Exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="531"/>
+        <location filename="../ui/MainWindow.cpp" line="553"/>
         <source>PNG image (*.png)</source>
         <translation>Image PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="533"/>
+        <location filename="../ui/MainWindow.cpp" line="555"/>
         <source>Cannot export the image</source>
         <translation>Impossible d&apos;exporter l&apos;image</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="556"/>
+        <location filename="../ui/MainWindow.cpp" line="578"/>
         <source>The 3D view cannot render: %1</source>
         <translation>La vue 3D ne peut pas effectuer le rendu : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="560"/>
+        <location filename="../ui/MainWindow.cpp" line="582"/>
         <source>Cannot write %1</source>
         <translation>Impossible d&apos;écrire %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="563"/>
+        <location filename="../ui/MainWindow.cpp" line="585"/>
         <source>Exported %1</source>
         <translation>Exporté : %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="571"/>
+        <location filename="../ui/MainWindow.cpp" line="591"/>
         <source>The open case has changes that are not saved. Save them first?</source>
         <translation>Le cas ouvert a des modifications non enregistrées. Les enregistrer d’abord ?</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="582"/>
+        <location filename="../ui/MainWindow.cpp" line="601"/>
         <source>Loading %1...</source>
         <translation>Chargement de %1...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="583"/>
+        <location filename="../ui/MainWindow.cpp" line="602"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="589"/>
+        <location filename="../ui/MainWindow.cpp" line="608"/>
         <source>Loading...</source>
         <translation>Chargement...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="623"/>
         <source>Case loaded</source>
         <translation>Cas chargé</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="605"/>
+        <location filename="../ui/MainWindow.cpp" line="624"/>
         <source>Case loaded with %n warning(s)</source>
         <translation>
             <numerusform>Cas chargé avec %n avertissement</numerusform>
@@ -914,22 +913,22 @@ Le fichier a été déplacé vers %2.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="614"/>
+        <location filename="../ui/MainWindow.cpp" line="633"/>
         <source>Loading cancelled</source>
         <translation>Chargement annulé</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="615"/>
+        <location filename="../ui/MainWindow.cpp" line="634"/>
         <source>Loading failed</source>
         <translation>Échec du chargement</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="619"/>
+        <location filename="../ui/MainWindow.cpp" line="638"/>
         <source>Cannot open</source>
         <translation>Impossible d&apos;ouvrir</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="370"/>
+        <location filename="../ui/MainWindow.cpp" line="382"/>
         <source>%1[*] - Diaphane</source>
         <translation>%1[*] - Diaphane</translation>
     </message>
@@ -1140,87 +1139,92 @@ Le fichier a été déplacé vers %2.</translation>
 <context>
     <name>diaphane::ui::RenderView</name>
     <message>
-        <location filename="../ui/RenderView.cpp" line="99"/>
+        <location filename="../ui/RenderView.cpp" line="93"/>
+        <source>The 3D view&apos;s OpenGL context was replaced; the headset session ended.</source>
+        <translation>Le contexte OpenGL de la vue 3D a été remplacé ; la session du casque est terminée.</translation>
+    </message>
+    <message>
+        <location filename="../ui/RenderView.cpp" line="103"/>
         <source>The headset session ended because another case was opened.</source>
         <translation>La session du casque s&apos;est terminée car un autre cas a été ouvert.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="155"/>
+        <location filename="../ui/RenderView.cpp" line="160"/>
         <source>View from %1</source>
         <translation>Vue standard : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="185"/>
+        <location filename="../ui/RenderView.cpp" line="190"/>
         <source>The 3D view needs OpenGL 4.5: %1</source>
         <translation>La vue 3D nécessite OpenGL 4.5 : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="210"/>
+        <location filename="../ui/RenderView.cpp" line="215"/>
         <source>The volume cannot be shown: %1</source>
         <translation>Le volume ne peut pas être affiché : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="242"/>
+        <location filename="../ui/RenderView.cpp" line="247"/>
         <source>Open a case first.</source>
         <translation>Ouvrez d&apos;abord un cas.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="248"/>
+        <location filename="../ui/RenderView.cpp" line="253"/>
         <source>The headset session cannot start: %1</source>
         <translation>La session du casque ne peut pas démarrer : %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="306"/>
+        <location filename="../ui/RenderView.cpp" line="321"/>
         <source>Headset view</source>
         <translation>Vue du casque</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="311"/>
+        <location filename="../ui/RenderView.cpp" line="328"/>
         <source>This build of Diaphane has no OpenXR support (built with DIAPHANE_WITH_OPENXR off).</source>
         <translation>Cette version de Diaphane n&apos;a pas de prise en charge d&apos;OpenXR (compilée avec DIAPHANE_WITH_OPENXR désactivé).</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="334"/>
+        <location filename="../ui/RenderView.cpp" line="360"/>
         <source>The graphics driver reset the GPU; the 3D view was rebuilt.</source>
         <translation>Le pilote graphique a réinitialisé le GPU ; la vue 3D a été reconstruite.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="336"/>
+        <location filename="../ui/RenderView.cpp" line="362"/>
         <source>The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.</source>
         <translation>Le volume (%1 × %2 × %3) dépasse ce que le GPU peut contenir ; il est affiché rééchantillonné en %4 × %5 × %6.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="344"/>
+        <location filename="../ui/RenderView.cpp" line="370"/>
         <source>The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.</source>
         <translation>Mémoire GPU insuffisante pour la texture du volume (%1 Mio) : le volume n&apos;est pas affiché.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="347"/>
+        <location filename="../ui/RenderView.cpp" line="373"/>
         <source>The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.</source>
         <translation>Mémoire GPU insuffisante pour les listes de fragments (%1 Mio) : moins de couches transparentes tiennent.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="350"/>
+        <location filename="../ui/RenderView.cpp" line="376"/>
         <source>The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.</source>
         <translation>Mémoire GPU insuffisante pour les tampons d&apos;image (%1 Mio) : la vue 3D ne peut pas être dessinée à cette taille.</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="539"/>
+        <location filename="../ui/RenderView.cpp" line="543"/>
         <source>Rotate view</source>
         <translation>Faire pivoter la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="539"/>
+        <location filename="../ui/RenderView.cpp" line="543"/>
         <source>Pan view</source>
         <translation>Déplacer la vue</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="557"/>
+        <location filename="../ui/RenderView.cpp" line="561"/>
         <source>Hide %1</source>
         <translation>Masquer %1</translation>
     </message>
     <message>
-        <location filename="../ui/RenderView.cpp" line="573"/>
+        <location filename="../ui/RenderView.cpp" line="576"/>
         <source>Zoom view</source>
         <translation>Zoomer la vue</translation>
     </message>
