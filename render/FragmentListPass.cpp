@@ -143,7 +143,7 @@ void FragmentListPass::drawDepthPrePass(const PassContext& pass, const std::vect
 
 void FragmentListPass::appendFragments(const PassContext& pass, const std::vector<std::size_t>& drawn) {
   // Cleared as a colour attachment: llvmpipe orders such a clear with the draws that follow,
-  // which it did not always do for glClearTexImage (lists of later draws were lost in some tiles).
+  // which it does not always do for glClearTexImage (later draws' lists are lost in some tiles).
   const GLuint endOfList[4] = {kEndOfList, kEndOfList, kEndOfList, kEndOfList};
   gl_.glClearNamedFramebufferuiv(pass.targets.headsFramebuffer(), GL_COLOR, 0, endOfList);
   nodes_->resetCounter();

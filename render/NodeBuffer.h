@@ -1,6 +1,6 @@
 #pragma once
 // The node storage of the fragment lists (12 bytes a node) and the counter (one SSBO word,
-// incremented with atomicAdd; llvmpipe's atomic_uint counters were 4x slower) that hands out
+// incremented with atomicAdd; llvmpipe's atomic_uint counters are 4x slower) that hands out
 // nodes. One SSBO binding may hold at most GL_MAX_SHADER_STORAGE_BLOCK_SIZE bytes, so the
 // storage is split over up to kMaxChunks buffers (from ShaderBindings::kFirstNodeChunkBuffer on;
 // see shaders/snippets/nodes.glsl).

@@ -1,7 +1,7 @@
 #pragma once
 // GL timestamp queries around the passes of a frame, read back once the frame is done.
-// Timestamps rather than GL_TIME_ELAPSED: llvmpipe returned nonsense for an elapsed-time query
-// around the first work of a context.
+// Timestamps rather than GL_TIME_ELAPSED: llvmpipe's elapsed-time query is wrong around the
+// first work of a context.
 #include <QOpenGLFunctions_4_5_Core>
 #include <array>
 

@@ -14,8 +14,8 @@ uniform vec4 uColor;  // sRGB colour and opacity of the segment
 uniform bool uClipMeshes;
 uniform uint uCapacity;
 layout(r32ui, binding = IMAGE_HEADS) uniform uimage2D uHeads;
-// The node counter is a plain SSBO word with atomicAdd: with an atomic_uint counter the list
-// pass of the demo case took 4x as long on llvmpipe (770 vs 181 ms at 640x360).
+// The node counter is a plain SSBO word with atomicAdd: llvmpipe's atomic_uint counters make
+// the list pass 4x slower.
 layout(std430, binding = SSBO_NODE_COUNTER) buffer NodeCounter { uint nodeCounter; };
 
 #ifdef OPAQUE_SURFACES

@@ -4,12 +4,10 @@
 // transparent are left out in whole steps (snippets/emptyspace.glsl); fragments inside them are
 // still composited at their depth.
 //
-// A compute shader writing an RGBA8 image that the renderer blits to the target: written as a
-// fragment shader, the same code gave wrong images on llvmpipe (Mesa 22.3) in whole 4x2 pixel
-// groups where the list pass had drawn two triangles (the second walk of a list stopped after one
-// node; the lists themselves were right). The compute path compiles it correctly, and the render
-// tests would catch a relapse (GL vs CPU reference, max 2 LSB). The sampling rules are in docs/rendering.md and are
-// shared with the CPU reference, core/reference/ReferenceRenderer.cpp.
+// A compute shader writing an RGBA8 image that the renderer blits to the target, because
+// llvmpipe (Mesa 22.3) miscompiles the same code as a fragment shader (a list's second walk
+// stops after one node in some 4x2 pixel groups). The sampling rules are in docs/rendering.md
+// and are shared with the CPU reference, core/reference/ReferenceRenderer.cpp.
 #include "compositing.glsl"
 #include "ray.glsl"
 #include "roi.glsl"

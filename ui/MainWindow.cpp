@@ -149,8 +149,7 @@ void MainWindow::createDocks() {
   history->setObjectName(QStringLiteral("history"));
   history->setEmptyLabel(tr("Opened"));
   // Every entry is one line of text: with uniform sizes the list measures one row instead of all
-  // of them on each edit, which made a long session's edits slow down in proportion to its
-  // history (tests/ui/SoakGLTest: 10 000 actions took over 5 minutes, quadratically).
+  // of them on each edit, so an edit costs the same however long the history is.
   history->setUniformItemSizes(true);
   auto* historyDock = makeDock(tr("History"), QStringLiteral("historyDock"), history, this);
   addDockWidget(Qt::LeftDockWidgetArea, historyDock);

@@ -81,7 +81,7 @@ RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
 
 RenderView::~RenderView() {
   // ~QOpenGLWidget destroys the context after this destructor has run: its aboutToBeDestroyed
-  // must not reach releaseGl on a RenderView that is already gone (UBSan found the call).
+  // must not reach releaseGl on a RenderView that is already gone.
   if (context() != nullptr) disconnect(context(), nullptr, this, nullptr);
   releaseGl();
 }

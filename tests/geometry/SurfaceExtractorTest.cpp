@@ -219,7 +219,7 @@ class SurfaceExtractorTest : public QObject {
   // (a guard against a complexity blow-up; the speed itself is measured in bench/).
   void manyLabelsOnALargeGridAreFast() {
 #if defined(__SANITIZE_ADDRESS__)
-    // ASan and UBSan at -O1: 71 s in a fresh-clone CI run with the other core busy.
+    // ASan and UBSan at -O1, with the other core busy, are several times slower.
     constexpr double kSecondsAllowed = 240.0;
 #else
     constexpr double kSecondsAllowed = 30.0;

@@ -260,8 +260,8 @@ class DicomHostileTest : public QObject {
     QVERIFY(failure.milliseconds < 1000);
   }
 
-  // DCMTK cannot check lengths in a deflated dataset against the bytes left, and allocated what
-  // a header declared (found by fuzz_dicom); our walk of the inflated dataset refuses it.
+  // DCMTK cannot check lengths in a deflated dataset against the bytes left, and allocates what
+  // a header declares; our walk of the inflated dataset refuses it.
   void deflatedFileLoads() {
     QTemporaryDir dir;
     const QString path = dir.filePath("deflated.dcm");

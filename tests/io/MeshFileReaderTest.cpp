@@ -261,7 +261,7 @@ class MeshFileReaderTest : public QObject {
     const std::size_t firstFace = text.find("\n4 ") + 1;
     writeFile(path("count-word.ply"), std::string(text).replace(firstFace, 2, "4+0 "));
     verifyBox(MeshFileReader::read(path("count-word.ply"), diagnostics), kMin, kMax);
-    // VTK would read a missing fourth index through a null word (found by fuzz_mesh_ply).
+    // VTK would read a missing fourth index through a null word.
     const std::size_t lineEnd = text.find('\n', firstFace);
     writeFile(path("short-face.ply"), std::string(text).replace(firstFace, lineEnd - firstFace, "4+0 0 1"));
     verifyLoadErrorNamesFile(path("short-face.ply"), DiagnosticCode::Malformed);

@@ -1,7 +1,7 @@
 #pragma once
 // DCMTK cannot hold an element's declared length against the bytes left in a deflated dataset
 // (their number is unknown until the stream ends), so it allocates whatever a header declares:
-// a 12 KB file made it allocate 4 GB (found by fuzz_dicom). Before DCMTK reads a file in a
+// a 12 KB file can make it allocate 4 GB. Before DCMTK reads a file in a
 // deflated transfer syntax, this inflates the dataset once, bounded by the memory budget and a
 // time limit, and walks its element headers (into sequences, items and encapsulated fragments):
 // a value longer than the bytes after it is refused as LoadError(Truncated), a dataset larger

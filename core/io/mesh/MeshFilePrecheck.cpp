@@ -19,8 +19,8 @@ namespace {
 // VTK 9.1's STL reader takes a file as text when its first 256 bytes look like text to
 // vtksys::SystemTools::DetectFileType (a few percent of other bytes allowed; form feeds are not
 // text to it). Requiring every one of them to be printable, a tab or a line end keeps each file
-// on the side VTK reads it as: a "solid" file with binary bytes goes through the binary size check (a huge triangle count read from such
-// a file made VTK allocate and fill gigabytes; found by fuzz_mesh_stl).
+// on the side VTK reads it as: a "solid" file with binary bytes goes through the binary size
+// check (VTK would allocate and fill gigabytes for a huge triangle count read from it).
 bool textHead(const char* head, std::size_t size) {
   return std::all_of(head, head + size, [](char c) {
     const auto byte = static_cast<unsigned char>(c);

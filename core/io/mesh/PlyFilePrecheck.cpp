@@ -61,7 +61,7 @@ struct PlyHeader {
 // The words VTK's get_words makes of a line: everything from "vertex_index" on becomes
 // "vertex_indices" (the reader's one accepted spelling), and only spaces, tabs and carriage
 // returns separate words. Any other split would let this walk count other words than VTK reads
-// (a word like "3+0" is one word to VTK and two numbers to a stream; found by fuzz_mesh_ply).
+// (a word like "3+0" is one word to VTK and two numbers to a stream).
 std::vector<std::string> vtkWords(std::string line) {
   const std::size_t renamed = line.find("vertex_index");
   if (renamed != std::string::npos) line = line.substr(0, renamed) + "vertex_indices";
@@ -122,14 +122,12 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
       ended = !stream.eof();  // the body starts after this line's newline
       break;
     }
-    // VTK's header parser gives up, leaking what it built, on any other line (found by
-    // fuzz_mesh_ply under LeakSanitizer).
+    // VTK's header parser gives up, leaking what it built, on any other line.
     if (keyword != "format" && keyword != "element" && keyword != "property" && keyword != "comment" &&
         keyword != "obj_info") {
       MeshPrecheckFailure::malformed(path, "unknown PLY header line '" + keyword + "'");
     }
-    // VTK leaks what it parsed when a format line has other than three words or comes twice
-    // (found by fuzz_mesh_ply under LeakSanitizer).
+    // VTK leaks what it parsed when a format line has other than three words or comes twice.
     if (keyword == "format") {
       if (!format.empty() || words.size() != 3) {
         MeshPrecheckFailure::malformed(path, "PLY header needs exactly one 'format TYPE VERSION' line");
@@ -179,7 +177,7 @@ const PlyElement& vertexElement(const PlyHeader& header, const std::string& path
     if (!found) MeshPrecheckFailure::malformed(path, std::string("PLY vertex has no ") + axis);
   }
   // VTK 9.1 writes through a pointer it never set for a list property of the vertex element
-  // (SEGV in ascii_get_element; found by fuzz_mesh_ply in CI).
+  // (a crash in ascii_get_element).
   const bool list = std::any_of(vertex->properties.begin(), vertex->properties.end(),
                                 [](const PlyProperty& p) { return p.list; });
   if (list) MeshPrecheckFailure::malformed(path, "PLY vertex element has a list property");
@@ -187,8 +185,7 @@ const PlyElement& vertexElement(const PlyHeader& header, const std::string& path
 }
 
 // VTK 9.1 reads faces through a "vertex_indices" list and frees memory it never allocated when a
-// face element lacks one, when there is no face element, or when an element has no properties
-// (double and invalid frees found by fuzz_mesh_ply).
+// face element lacks one, when there is no face element, or when an element has no properties.
 void requireFaceIndexList(const PlyHeader& header, const std::string& path) {
   const bool faces = std::any_of(header.elements.begin(), header.elements.end(),
                                  [](const PlyElement& e) { return e.name == "face"; });
@@ -204,7 +201,7 @@ void requireFaceIndexList(const PlyHeader& header, const std::string& path) {
 
 // VTK 9.1 reads the vertex and face elements only, each from wherever the file is when it gets
 // to it: another element before them would be read as their data (a face naming vertex
-// 50331648 of 1; found by fuzz_mesh_ply), and a second vertex or face element would replace
+// 50331648 of 1), and a second vertex or face element would replace
 // the first. So: one of each, and any other element after both.
 void requireVtkElementLayout(const PlyHeader& header, const std::string& path) {
   int vertices = 0;
@@ -259,12 +256,10 @@ class PlyBodyWalker {
     if (position_ >= bytes_.size()) MeshPrecheckFailure::malformed(path_, "PLY body ends before its " + element.name + " elements");
     const std::size_t end = bytes_.find('\n', position_);
     // VTK ends its scan of a word only at a space, which the newline becomes: in a last line
-    // without one it reads on past the string into an earlier line's bytes (double free; found
-    // by fuzz_mesh_ply).
+    // without one it reads on past the string into an earlier line's bytes (a double free).
     if (end == std::string::npos) MeshPrecheckFailure::malformed(path_, "PLY ASCII line does not end with a newline");
     if (end - position_ >= kVtkLineLimit) MeshPrecheckFailure::malformed(path_, "PLY line longer than VTK reads");
-    // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word;
-    // found by fuzz_mesh_ply).
+    // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word).
     if (bytes_.find('\0', position_) < end) MeshPrecheckFailure::malformed(path_, "PLY ASCII line holds a NUL byte");
     const std::vector<std::string> words = vtkWords(bytes_.substr(position_, end - position_));
     position_ = end + 1;

@@ -1,6 +1,6 @@
 #pragma once
 // Walks a PLY file before VTK 9.1's PLY reader sees it, because that reader trusts the file
-// (each rule below stopped a crash, leak or out-of-bounds read found by fuzz_mesh_ply; see
+// (each rule below stops a crash, leak or out-of-bounds read of that reader; see
 // docs/fuzzing.md). Lines are split into words and numbers read as VTK does, so that both count
 // the same words. The header must be complete, its lines plain text and only format, element,
 // property, comment or obj_info lines; it must have known property types, every element at least

@@ -31,7 +31,7 @@ bool sectionKeyword(const std::string& word) {
 
 // What `stream >> value` reads whole: [+-]digits for integers; [+-]digits[.digits][e[+-]digits]
 // (or .digits) for floating point, no nan or inf. VTK 9.1's legacy reader dereferences a null
-// array after a failed POINTS read (found by fuzz_mesh_vtk), so every ASCII value must read.
+// array after a failed POINTS read, so every ASCII value must read.
 bool plainNumber(const std::string& word, bool integer) {
   std::size_t i = 0;
   const auto digits = [&word, &i] {

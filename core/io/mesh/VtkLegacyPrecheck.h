@@ -1,7 +1,7 @@
 #pragma once
 // Walks a legacy VTK poly data file (.vtk) before VTK 9.1's reader sees it, because that reader
 // trusts the cell arrays: a binary POLYGONS section whose point counts run past the declared size
-// is read out of bounds (found by fuzz_mesh_vtk), and so are point ids beyond the points. The
+// is read out of bounds, and so are point ids beyond the points. The
 // walk follows the reader: the version line, ASCII or BINARY, DATASET POLYDATA, then FIELD,
 // POINTS and the cell sections (VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS; the count-prefixed
 // format before version 5, OFFSETS and CONNECTIVITY from 5) up to the first POINT_DATA or
