@@ -13,10 +13,10 @@
 
 #include "DemoCaseLocation.h"
 #include "InfoCommand.h"
-#include "ui/Language.h"
-#include "ui/MainWindow.h"
 #include "MakeCaseCommand.h"
 #include "RenderCommand.h"
+#include "ui/Language.h"
+#include "ui/MainWindow.h"
 #include "ui/RenderView.h"
 
 namespace diaphane::app {
@@ -125,10 +125,11 @@ void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
       return;
     }
     auto connection = std::make_shared<QMetaObject::Connection>();
-    *connection = QObject::connect(view, &ui::RenderView::frameRendered, &window, [connection, save] {
-      QObject::disconnect(*connection);
-      save(true);
-    });
+    *connection =
+        QObject::connect(view, &ui::RenderView::frameRendered, &window, [connection, save] {
+          QObject::disconnect(*connection);
+          save(true);
+        });
     view->update();
   });
 }
@@ -148,9 +149,10 @@ bool displayMissing() {
 }
 
 int refuseWithoutDisplay() {
-  std::fputs("diaphane: no display to open the window on (neither DISPLAY nor WAYLAND_DISPLAY is set); "
-             "'diaphane render' draws images without a window\n",
-             stderr);
+  std::fputs(
+      "diaphane: no display to open the window on (neither DISPLAY nor WAYLAND_DISPLAY is set); "
+      "'diaphane render' draws images without a window\n",
+      stderr);
   return 1;
 }
 
@@ -166,19 +168,21 @@ int runGui(int argc, char** argv) {
   parser.setApplicationDescription(QStringLiteral("Diaphane clinical workstation"));
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                      QStringLiteral("Save a PNG of the window once loaded, then quit."),
-                                      QStringLiteral("file"));
+  const QCommandLineOption screenshot(
+      QStringLiteral("screenshot"),
+      QStringLiteral("Save a PNG of the window once loaded, then quit."), QStringLiteral("file"));
   parser.addOption(screenshot);
-  const QCommandLineOption layout(QStringLiteral("layout"),
-                                  QStringLiteral("Arrange the views: 3d, 2x2 or 1+3 (the default)."),
-                                  QStringLiteral("layout"));
+  const QCommandLineOption layout(
+      QStringLiteral("layout"), QStringLiteral("Arrange the views: 3d, 2x2 or 1+3 (the default)."),
+      QStringLiteral("layout"));
   parser.addOption(layout);
-  const QCommandLineOption verbose(QStringLiteral("verbose"),
-                                   QStringLiteral("Let libraries log to the terminal (the OpenXR loader among them)."));
+  const QCommandLineOption verbose(
+      QStringLiteral("verbose"),
+      QStringLiteral("Let libraries log to the terminal (the OpenXR loader among them)."));
   parser.addOption(verbose);
-  parser.addPositionalArgument(QStringLiteral("paths"),
-                               QStringLiteral("Case file, DICOM folder, volume, meshes or segmentation"));
+  parser.addPositionalArgument(
+      QStringLiteral("paths"),
+      QStringLiteral("Case file, DICOM folder, volume, meshes or segmentation"));
   parser.process(application);
   // Read by the code that quiets noisy libraries (xr::OpenXrRuntimeProbe), before the window
   // makes its first check.
@@ -194,7 +198,8 @@ int runGui(int argc, char** argv) {
     const QStringList layouts{QStringLiteral("3d"), QStringLiteral("2x2"), QStringLiteral("1+3")};
     const auto index = layouts.indexOf(parser.value(layout));
     if (index < 0) {
-      std::fprintf(stderr, "unknown layout '%s': use 3d, 2x2 or 1+3\n", qPrintable(parser.value(layout)));
+      std::fprintf(stderr, "unknown layout '%s': use 3d, 2x2 or 1+3\n",
+                   qPrintable(parser.value(layout)));
       return 2;
     }
     window.setViewLayout(static_cast<int>(index));
@@ -214,7 +219,8 @@ int runGui(int argc, char** argv) {
 int run(int argc, char** argv) {
   if (isCommand(argc, argv, "info")) return runInfoCommand(argc, argv);
   if (isCommand(argc, argv, "make-case")) return runMakeCaseCommand(argc, argv);
-  if (isCommand(argc, argv, "render")) return runRender(std::vector<std::string>(argv + 2, argv + argc));
+  if (isCommand(argc, argv, "render"))
+    return runRender(std::vector<std::string>(argv + 2, argv + argc));
   if (isCommand(argc, argv, "--version")) {
     std::printf("diaphane %s\n", DIAPHANE_VERSION);
     return 0;

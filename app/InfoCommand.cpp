@@ -53,14 +53,15 @@ json finiteOrNull(double value) { return std::isfinite(value) ? json(value) : js
 json describeMesh(const Mesh& mesh) {
   const Bounds box = mesh.bounds();
   const MeshVolume volume = MeshVolume::of(mesh);
-  return json{{"triangles", mesh.triangleCount()},
-              {"vertices", mesh.positions.size()},
-              {"boundsMin", {finiteOrNull(box.min.x), finiteOrNull(box.min.y), finiteOrNull(box.min.z)}},
-              {"boundsMax", {finiteOrNull(box.max.x), finiteOrNull(box.max.y), finiteOrNull(box.max.z)}},
-              {"volumeMm3", volume.measured() ? json(volume.cubicMillimetres()) : json(nullptr)},
-              {"volumeStatus", volume.statusName()},
-              {"inwardFacing", volume.inwardFacing()},
-              {"areaMm2", finiteOrNull(mesh.surfaceArea())}};
+  return json{
+      {"triangles", mesh.triangleCount()},
+      {"vertices", mesh.positions.size()},
+      {"boundsMin", {finiteOrNull(box.min.x), finiteOrNull(box.min.y), finiteOrNull(box.min.z)}},
+      {"boundsMax", {finiteOrNull(box.max.x), finiteOrNull(box.max.y), finiteOrNull(box.max.z)}},
+      {"volumeMm3", volume.measured() ? json(volume.cubicMillimetres()) : json(nullptr)},
+      {"volumeStatus", volume.statusName()},
+      {"inwardFacing", volume.inwardFacing()},
+      {"areaMm2", finiteOrNull(mesh.surfaceArea())}};
 }
 
 json describeSegments(const std::vector<Segment>& segments) {
@@ -87,7 +88,8 @@ std::vector<DicomSeriesEntry> scanDicom(const DicomSeriesReader& reader, const s
       diagnostics.add(item);
     }
   }
-  if (entries.empty()) throw LoadError(error ? *error : Diagnostic::of<DiagnosticCode::NoImageSeries>(path));
+  if (entries.empty())
+    throw LoadError(error ? *error : Diagnostic::of<DiagnosticCode::NoImageSeries>(path));
   if (error) diagnostics.add(*error);
   return entries;
 }
@@ -111,7 +113,9 @@ json describePath(const std::string& path, Diagnostics& diagnostics) {
     case InputKind::VolumeFile:
       result["series"] = json::array({describeVolume(VolumeFileReader::read(path, diagnostics))});
       break;
-    case InputKind::MeshFile: result["mesh"] = describeMesh(MeshFileReader::read(path, diagnostics)); break;
+    case InputKind::MeshFile:
+      result["mesh"] = describeMesh(MeshFileReader::read(path, diagnostics));
+      break;
     case InputKind::Segmentation:
       result["segments"] = describeSegments(SegmentationReader::read(path, diagnostics));
       break;
@@ -132,8 +136,10 @@ json describePath(const std::string& path, Diagnostics& diagnostics) {
 json diagnosticsToJson(const Diagnostics& diagnostics) {
   json list = json::array();
   for (const Diagnostic& d : diagnostics.items()) {
-    list.push_back({{"severity", severityName(d.severity)}, {"code", codeName(d.code)},
-                    {"file", d.file}, {"message", describe(d)}});
+    list.push_back({{"severity", severityName(d.severity)},
+                    {"code", codeName(d.code)},
+                    {"file", d.file},
+                    {"message", describe(d)}});
   }
   return list;
 }
@@ -153,7 +159,9 @@ void printVolumeText(const json& volume) {
   const std::string key = volume.value("key", std::string());
   std::cout << (key.empty() ? std::string("  image") : "  series " + UidLabel::of(key)) << " ("
             << volume["format"].get<std::string>()
-            << (volume["modality"].get<std::string>().empty() ? "" : ", " + volume["modality"].get<std::string>())
+            << (volume["modality"].get<std::string>().empty()
+                    ? ""
+                    : ", " + volume["modality"].get<std::string>())
             << ")\n";
   std::cout << "    dimensions: " << formatVector(volume["dimensions"], 0) << "\n";
   std::cout << "    spacing mm: " << formatVector(volume["spacing"], 4) << "\n";
@@ -165,8 +173,8 @@ void printVolumeText(const json& volume) {
     for (const json& value : row) line << " " << value.get<double>();
     std::cout << "     " << line.str() << "\n";
   }
-  std::cout << "    value range: " << volume["valueRange"][0] << " .. " << volume["valueRange"][1] << " "
-            << volume["valueUnit"].get<std::string>() << "\n";
+  std::cout << "    value range: " << volume["valueRange"][0] << " .. " << volume["valueRange"][1]
+            << " " << volume["valueUnit"].get<std::string>() << "\n";
 }
 
 // "12345 mm3", or why there is no figure; never a number made from NaN or a cast that overflowed.
@@ -175,16 +183,20 @@ std::string volumeText(const json& mesh) {
   if (status == "open-surface") return "unknown (open surface)";
   if (status == "empty") return "none (no triangles)";
   if (status == "folded") return "unknown (the surface folds over itself)";
-  if (status != "measured" || !mesh["volumeMm3"].is_number()) return "unknown (coordinates not finite)";
+  if (status != "measured" || !mesh["volumeMm3"].is_number())
+    return "unknown (coordinates not finite)";
   const double mm3 = mesh["volumeMm3"].get<double>();
   std::array<char, 64> text{};
   std::snprintf(text.data(), text.size(), mm3 < 1e12 ? "%.0f mm3" : "%.3g mm3", mm3);
-  return std::string(text.data()) + (mesh["inwardFacing"].get<bool>() ? " (triangles face inward)" : "");
+  return std::string(text.data()) +
+         (mesh["inwardFacing"].get<bool>() ? " (triangles face inward)" : "");
 }
 
 void printText(const json& result) {
-  std::cout << result["path"].get<std::string>() << ": " << result["kind"].get<std::string>() << "\n";
-  if (result.contains("caseFile")) std::cout << "  case file: " << result["caseFile"].get<std::string>() << "\n";
+  std::cout << result["path"].get<std::string>() << ": " << result["kind"].get<std::string>()
+            << "\n";
+  if (result.contains("caseFile"))
+    std::cout << "  case file: " << result["caseFile"].get<std::string>() << "\n";
   for (const json& volume : result.value("series", json::array())) printVolumeText(volume);
   if (result.contains("mesh")) {
     std::cout << "  triangles: " << result["mesh"]["triangles"] << "\n";

@@ -10,13 +10,13 @@
 #include <optional>
 #include <stdexcept>
 
-#include "render/HybridRenderer.h"
-#include "render/OffscreenFramebuffer.h"
-#include "render/OffscreenGlContext.h"
 #include "io/CameraFile.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostic.h"
 #include "model/LoadError.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/OffscreenGlContext.h"
 #include "util/AtomicFileWriter.h"
 #include "util/ImageSize.h"
 
@@ -61,11 +61,16 @@ RenderRequest parseArguments(const std::vector<std::string>& arguments) {
       if (i + 1 >= arguments.size()) throw UsageError(argument + " needs a value");
       return arguments[++i];
     };
-    if (argument == "--out") request.output = value();
-    else if (argument == "--size") request.size = parseSize(value());
-    else if (argument == "--step") request.stepMm = parseStep(value());
-    else if (argument == "--camera") request.camera = value();
-    else if (argument == "--stats") request.statsPath = value();
+    if (argument == "--out")
+      request.output = value();
+    else if (argument == "--size")
+      request.size = parseSize(value());
+    else if (argument == "--step")
+      request.stepMm = parseStep(value());
+    else if (argument == "--camera")
+      request.camera = value();
+    else if (argument == "--stats")
+      request.statsPath = value();
     else if (argument == "--mode") {
       RenderMode mode{};
       if (!parseRenderMode(value(), mode)) {
@@ -91,8 +96,10 @@ Camera chooseCamera(const RenderRequest& request, const Case& shownCase) {
   if (!request.camera.empty()) {
     if (const auto named = Camera::named(request.camera, bounds, aspect)) return *named;
     if (std::filesystem::exists(request.camera)) return CameraFile::read(request.camera);
-    throw UsageError("--camera takes anterior, posterior, left, right, superior, inferior or a "
-                     "camera JSON file; '" + request.camera + "' is neither");
+    throw UsageError(
+        "--camera takes anterior, posterior, left, right, superior, inferior or a "
+        "camera JSON file; '" +
+        request.camera + "' is neither");
   }
   if (shownCase.visualState.camera) return *shownCase.visualState.camera;
   return *Camera::named("anterior", bounds, aspect);
@@ -103,20 +110,34 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
   nlohmann::json omitted = nlohmann::json::array();
   for (const std::size_t segment : s.omittedSegments) omitted.push_back(segment);
   const nlohmann::json document{
-      {"width", request.size.x}, {"height", request.size.y}, {"stepMm", stepMm},
-      {"fragments", s.fragments}, {"fragmentsNeeded", s.fragmentsNeeded},
-      {"maxListLength", s.maxListLength}, {"meanListLength", s.meanListLength},
-      {"nodeCapacity", s.nodeCapacity}, {"nodeBytes", s.nodeBytes}, {"nodeChunks", s.nodeChunks},
-      {"textureBytes", s.textureBytes}, {"meshBytes", s.meshBytes},
-      {"depthPassMs", s.depthPassMs}, {"listPassMs", s.listPassMs},
-      {"resolvePassMs", s.resolvePassMs}, {"totalGpuMs", s.totalGpuMs},
-      {"attempts", s.attempts}, {"fallbackActive", s.fallbackActive},
+      {"width", request.size.x},
+      {"height", request.size.y},
+      {"stepMm", stepMm},
+      {"fragments", s.fragments},
+      {"fragmentsNeeded", s.fragmentsNeeded},
+      {"maxListLength", s.maxListLength},
+      {"meanListLength", s.meanListLength},
+      {"nodeCapacity", s.nodeCapacity},
+      {"nodeBytes", s.nodeBytes},
+      {"nodeChunks", s.nodeChunks},
+      {"textureBytes", s.textureBytes},
+      {"meshBytes", s.meshBytes},
+      {"depthPassMs", s.depthPassMs},
+      {"listPassMs", s.listPassMs},
+      {"resolvePassMs", s.resolvePassMs},
+      {"totalGpuMs", s.totalGpuMs},
+      {"attempts", s.attempts},
+      {"fallbackActive", s.fallbackActive},
       {"pixelsPastLayerLimit", s.pixelsPastLayerLimit},
-      {"omittedSegments", omitted}, {"glErrors", s.glErrors},
-      {"volumeMarched", s.volumeMarched}, {"segmentsDrawn", s.segmentsDrawn},
+      {"omittedSegments", omitted},
+      {"glErrors", s.glErrors},
+      {"volumeMarched", s.volumeMarched},
+      {"segmentsDrawn", s.segmentsDrawn},
       {"sampledBrickFraction", s.sampledBrickFraction},
-      {"listsReused", s.listsReused}, {"opaqueSurfacesOnly", s.opaqueSurfacesOnly},
-      {"localSortCapacity", s.localSortCapacity}, {"volumeResampled", s.volumeResampled},
+      {"listsReused", s.listsReused},
+      {"opaqueSurfacesOnly", s.opaqueSurfacesOnly},
+      {"localSortCapacity", s.localSortCapacity},
+      {"volumeResampled", s.volumeResampled},
       {"gpuMemoryFailure", s.gpuMemoryFailure ? gpuResourceName(s.gpuMemoryFailure->resource) : ""},
       {"frameSkipped", s.frameSkipped},
       {"glRenderer", limits.renderer}};
@@ -126,13 +147,16 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
 // What the GPU's limits changed in the image, said the way the 3D view's label says it.
 void reportGpuLimits(const render::HybridRenderer& renderer) {
   if (const auto& resampling = renderer.volumeResampling()) {
-    std::fprintf(stderr, "diaphane render: the volume (%d x %d x %d) exceeds the GPU's limits; shown resampled to %d x %d x %d\n",
-                 resampling->original.x, resampling->original.y, resampling->original.z, resampling->shown.x,
-                 resampling->shown.y, resampling->shown.z);
+    std::fprintf(stderr,
+                 "diaphane render: the volume (%d x %d x %d) exceeds the GPU's limits; shown "
+                 "resampled to %d x %d x %d\n",
+                 resampling->original.x, resampling->original.y, resampling->original.z,
+                 resampling->shown.x, resampling->shown.y, resampling->shown.z);
   }
   if (const auto& failure = renderer.gpuMemoryFailure()) {
     std::fprintf(stderr, "diaphane render: the GPU ran out of memory (%s, %.0f MiB)\n",
-                 gpuResourceName(failure->resource), static_cast<double>(failure->bytes) / 1048576.0);
+                 gpuResourceName(failure->resource),
+                 static_cast<double>(failure->bytes) / 1048576.0);
   }
 }
 
@@ -146,7 +170,8 @@ void reportNothingToShow(const RenderRequest& request, RenderMode mode) {
   std::fprintf(stderr,
                "diaphane render: %s: %s %s needs a volume, and none is loaded; use --mode meshes, "
                "or give a case or data with an image\n",
-               request.input.c_str(), request.mode ? "--mode" : "the case's render mode", renderModeName(mode));
+               request.input.c_str(), request.mode ? "--mode" : "the case's render mode",
+               renderModeName(mode));
 }
 
 int renderCase(const RenderRequest& request) {
@@ -173,14 +198,16 @@ int renderCase(const RenderRequest& request) {
   }
   render::HybridRenderer renderer;
   if (!renderer.setCase(shownCase)) {
-    std::fprintf(stderr, "diaphane render: %s: %s\n", request.input.c_str(), renderer.sceneError().c_str());
+    std::fprintf(stderr, "diaphane render: %s: %s\n", request.input.c_str(),
+                 renderer.sceneError().c_str());
     return 1;
   }
   render::RendererSettings settings;
   settings.stepMm = request.stepMm;
   renderer.setSettings(settings);
   render::OffscreenFramebuffer target(
-      *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context.context()), request.size);
+      *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context.context()),
+      request.size);
   const double aspect = static_cast<double>(request.size.x) / request.size.y;
   renderer.render(state, camera.view(), camera.projection(aspect, shownCase.sceneBounds()),
                   target.id(), request.size);
@@ -193,11 +220,13 @@ int renderCase(const RenderRequest& request) {
   }
   const render::FrameStatistics& statistics = renderer.statistics();
   if (!request.statsPath.empty()) {
-    AtomicFileWriter::write(request.statsPath,
-                            statisticsJson(statistics, request, renderer.stepMm(), renderer.limits()));
+    AtomicFileWriter::write(
+        request.statsPath,
+        statisticsJson(statistics, request, renderer.stepMm(), renderer.limits()));
   }
   if (statistics.fallbackActive) {
-    std::fprintf(stderr, "diaphane render: the node budget was too small; %zu segment(s) left out\n",
+    std::fprintf(stderr,
+                 "diaphane render: the node budget was too small; %zu segment(s) left out\n",
                  statistics.omittedSegments.size());
   }
   reportGpuLimits(renderer);

@@ -15,7 +15,8 @@ int parseCount(const std::string& text, int lowest, int highest) {
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);
   if (end == text.c_str() || *end != '\0' || value < lowest || value > highest) {
-    throw UsageError("a count is a whole number from " + std::to_string(lowest) + " to " + std::to_string(highest));
+    throw UsageError("a count is a whole number from " + std::to_string(lowest) + " to " +
+                     std::to_string(highest));
   }
   return static_cast<int>(value);
 }
@@ -26,7 +27,8 @@ glm::ivec2 parseSize(const std::string& text) {
   return *size;
 }
 
-void forEachArgument(int argc, char** argv, const std::function<void(const std::string&, const OptionValue&)>& handle) {
+void forEachArgument(int argc, char** argv,
+                     const std::function<void(const std::string&, const OptionValue&)>& handle) {
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
     handle(argument, [&]() -> std::string {

@@ -14,7 +14,8 @@ namespace diaphane::bench {
 using OptionValue = std::function<std::string()>;
 // Calls handle(argument, value) for each command-line argument after the program's name; value()
 // takes the next argument as the option's value, or throws UsageError when there is none.
-void forEachArgument(int argc, char** argv, const std::function<void(const std::string&, const OptionValue&)>& handle);
+void forEachArgument(int argc, char** argv,
+                     const std::function<void(const std::string&, const OptionValue&)>& handle);
 // The CPU's model name and its hardware threads.
 [[nodiscard]] std::string cpuDescription();
 // Runs `body`: a UsageError exits 2, a load error or any other exception exits 1, each printed

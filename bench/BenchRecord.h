@@ -11,10 +11,10 @@ struct BenchRecord {
   int width = 0;
   int height = 0;
   double stepMm = 0.0;
-  int samples = 0;          // steps across the volume box's diagonal
-  double medianMs = 0.0;    // wall time per frame over the camera path
-  double gpuMs = -1.0;      // the GL timer's total per frame; < 0 where the method has none
-  double rmseLsb = 0.0;     // against the fine CPU reference
+  int samples = 0;        // steps across the volume box's diagonal
+  double medianMs = 0.0;  // wall time per frame over the camera path
+  double gpuMs = -1.0;    // the GL timer's total per frame; < 0 where the method has none
+  double rmseLsb = 0.0;   // against the fine CPU reference
   double psnrDb = 0.0;
   int maxLsb = 0;
   int p999Lsb = 0;

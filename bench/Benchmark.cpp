@@ -13,7 +13,8 @@
 // Usage: diaphane-bench [--quick] [--out DIR] [--scenes a,b,...] [--sizes WxH,...]
 //                       [--samples N,...] [--frames N] [--warmup N] [--reference-pixels N]
 //                       [--no-vtk] [--case PATH] [--shared-data DIR]
-// Needs X for GL: QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1920x1080x24" build/bench/diaphane-bench
+// Needs X for GL: QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1920x1080x24"
+// build/bench/diaphane-bench
 #include <QDateTime>
 #include <QDir>
 #include <QGuiApplication>
@@ -39,8 +40,8 @@
 #include "SceneLibrary.h"
 #include "VtkPeerRenderer.h"
 #include "model/Diagnostic.h"
-#include "reference/ReferenceRenderer.h"
 #include "model/LoadError.h"
+#include "reference/ReferenceRenderer.h"
 
 using namespace diaphane;
 using namespace diaphane::bench;
@@ -75,17 +76,20 @@ int positive(const std::string& text) { return parseCount(text, 1, 1 << 24); }
 // --quick: two scenes, one size, three steps, in a few minutes on a 2-core llvmpipe machine.
 void applyDefaults(Options& options) {
   if (options.scenes.empty()) {
-    options.scenes = options.quick ? std::vector<std::string>{"demo", "analytic-nested-spheres"}
-                                   : std::vector<std::string>{"demo", "philips-nested", "paper-case-1", "paper-case-2",
-                                                              "analytic-nested-spheres", "analytic-crossing-bars",
-                                                              "analytic-slab"};
+    options.scenes = options.quick
+                         ? std::vector<std::string>{"demo", "analytic-nested-spheres"}
+                         : std::vector<std::string>{
+                               "demo",         "philips-nested",          "paper-case-1",
+                               "paper-case-2", "analytic-nested-spheres", "analytic-crossing-bars",
+                               "analytic-slab"};
   }
   if (options.sizes.empty()) {
     options.sizes = options.quick ? std::vector<glm::ivec2>{{320, 180}}
                                   : std::vector<glm::ivec2>{{320, 180}, {640, 360}, {1280, 720}};
   }
   if (options.samples.empty()) {
-    options.samples = options.quick ? std::vector<int>{64, 256, 1024} : std::vector<int>{64, 128, 256, 512, 1024, 2048};
+    options.samples = options.quick ? std::vector<int>{64, 256, 1024}
+                                    : std::vector<int>{64, 128, 256, 512, 1024, 2048};
   }
   if (options.frames == 0) options.frames = options.quick ? 5 : 10;
   if (options.warmup == 0) options.warmup = options.quick ? 2 : 3;
@@ -95,22 +99,33 @@ void applyDefaults(Options& options) {
 Options parseOptions(int argc, char** argv) {
   Options options;
   forEachArgument(argc, argv, [&](const std::string& argument, const OptionValue& value) {
-    if (argument == "--quick") options.quick = true;
-    else if (argument == "--no-vtk") options.vtk = false;
-    else if (argument == "--out") options.out = value();
-    else if (argument == "--scenes") options.scenes = splitList(value());
+    if (argument == "--quick")
+      options.quick = true;
+    else if (argument == "--no-vtk")
+      options.vtk = false;
+    else if (argument == "--out")
+      options.out = value();
+    else if (argument == "--scenes")
+      options.scenes = splitList(value());
     else if (argument == "--sizes") {
       for (const std::string& size : splitList(value())) {
         options.sizes.push_back(parseSize(size));
       }
     } else if (argument == "--samples") {
-      for (const std::string& count : splitList(value())) options.samples.push_back(positive(count));
-    } else if (argument == "--frames") options.frames = positive(value());
-    else if (argument == "--warmup") options.warmup = positive(value());
-    else if (argument == "--reference-pixels") options.referencePixels = static_cast<std::size_t>(positive(value()));
-    else if (argument == "--case") options.casePath = value();
-    else if (argument == "--shared-data") options.sharedData = value();
-    else throw UsageError("unknown option " + argument);
+      for (const std::string& count : splitList(value()))
+        options.samples.push_back(positive(count));
+    } else if (argument == "--frames")
+      options.frames = positive(value());
+    else if (argument == "--warmup")
+      options.warmup = positive(value());
+    else if (argument == "--reference-pixels")
+      options.referencePixels = static_cast<std::size_t>(positive(value()));
+    else if (argument == "--case")
+      options.casePath = value();
+    else if (argument == "--shared-data")
+      options.sharedData = value();
+    else
+      throw UsageError("unknown option " + argument);
   });
   applyDefaults(options);
   return options;
@@ -133,8 +148,10 @@ std::vector<Camera> orbitPath(const Camera& start) {
   std::vector<Camera> path;
   for (const double degrees : {0.0, 5.0, 10.0, -5.0, -10.0}) {
     Camera camera = start;
-    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(start.viewUp));
-    camera.position = start.focalPoint + glm::dvec3(turn * glm::dvec4(start.position - start.focalPoint, 0.0));
+    const glm::dmat4 turn =
+        glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(start.viewUp));
+    camera.position =
+        start.focalPoint + glm::dvec3(turn * glm::dvec4(start.position - start.focalPoint, 0.0));
     path.push_back(camera);
   }
   return path;
@@ -145,8 +162,9 @@ double diagonalMm(const Case& sceneCase) {
   return glm::length(box.max - box.min);
 }
 
-BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::ivec2 size, double stepMm, int samples,
-                     const reference::ImageDifference& error, std::size_t referencePixels) {
+BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::ivec2 size,
+                     double stepMm, int samples, const reference::ImageDifference& error,
+                     std::size_t referencePixels) {
   BenchRecord record;
   record.scene = scene.name;
   record.method = method;
@@ -164,8 +182,9 @@ BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::iv
 }
 
 // Ours and the paper's variant, all steps interleaved frame by frame (one renderer each).
-void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& options, glm::ivec2 size,
-                 const std::vector<Camera>& path, const ReferenceSample& reference, std::vector<BenchRecord>& records) {
+void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& options,
+                 glm::ivec2 size, const std::vector<Camera>& path, const ReferenceSample& reference,
+                 std::vector<BenchRecord>& records) {
   std::vector<Configuration> configurations;
   const double diagonal = diagonalMm(*scene.sceneCase);
   for (const bool paper : {false, true}) {
@@ -180,12 +199,14 @@ void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& op
       configurations.push_back(configuration);
     }
   }
-  const std::vector<TimedRun> runs = timer.time(configurations, size, path, options.warmup, options.frames);
+  const std::vector<TimedRun> runs =
+      timer.time(configurations, size, path, options.warmup, options.frames);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const int samples = options.samples[i % options.samples.size()];
-    BenchRecord record = recordOf(scene, configurations[i].settings.paperVariant ? "paper" : "diaphane", size,
-                                  configurations[i].settings.stepMm, samples, reference.errorOf(runs[i].image),
-                                  reference.pixelCount());
+    BenchRecord record =
+        recordOf(scene, configurations[i].settings.paperVariant ? "paper" : "diaphane", size,
+                 configurations[i].settings.stepMm, samples, reference.errorOf(runs[i].image),
+                 reference.pixelCount());
     record.medianMs = runs[i].wall.median;
     record.gpuMs = runs[i].gpuTotal.median;
     record.nodeBytes = runs[i].last.nodeBytes;
@@ -195,8 +216,9 @@ void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& op
 }
 
 // VTK's depth peeling: each step timed over the same path (its wall time includes the read back).
-void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size, const std::vector<Camera>& path,
-                const ReferenceSample& reference, std::vector<BenchRecord>& records) {
+void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size,
+                const std::vector<Camera>& path, const ReferenceSample& reference,
+                std::vector<BenchRecord>& records) {
   const double diagonal = diagonalMm(*scene.sceneCase);
   for (const int peels : {4, 20}) {
     VtkPeerRenderer peer(*scene.sceneCase, peels);
@@ -205,7 +227,8 @@ void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size
       std::vector<double> times;
       for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
         const PeerFrame rendered =
-            peer.render(scene.sceneCase->visualState, path[static_cast<std::size_t>(frame) % path.size()], size, step);
+            peer.render(scene.sceneCase->visualState,
+                        path[static_cast<std::size_t>(frame) % path.size()], size, step);
         if (frame >= options.warmup) times.push_back(rendered.wallMs);
       }
       // The error is measured on the path's first camera, as for ours.
@@ -219,16 +242,17 @@ void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size
 }
 
 // Returns the GL implementation that ran it.
-std::string measureScene(const BenchScene& scene, const Options& options, std::vector<BenchRecord>& records) {
+std::string measureScene(const BenchScene& scene, const Options& options,
+                         std::vector<BenchRecord>& records) {
   std::fprintf(stderr, "scene %s: %s\n", scene.name.c_str(), scene.description.c_str());
   GlFrameTimer timer(*scene.sceneCase);
   const reference::ReferenceRenderer fine(*scene.sceneCase);  // one BVH for every size
   const std::vector<Camera> path = orbitPath(scene.camera);
   for (const glm::ivec2 size : options.sizes) {
-    const ReferenceSample reference(fine, *scene.sceneCase, scene.sceneCase->visualState, path.front(), size,
-                                    options.referencePixels);
-    std::fprintf(stderr, "  %dx%d: reference on %zu pixels in %.1f s\n", size.x, size.y, reference.pixelCount(),
-                 reference.milliseconds() / 1000.0);
+    const ReferenceSample reference(fine, *scene.sceneCase, scene.sceneCase->visualState,
+                                    path.front(), size, options.referencePixels);
+    std::fprintf(stderr, "  %dx%d: reference on %zu pixels in %.1f s\n", size.x, size.y,
+                 reference.pixelCount(), reference.milliseconds() / 1000.0);
     measureOurs(timer, scene, options, size, path, reference, records);
     if (options.vtk) measureVtk(scene, options, size, path, reference, records);
   }
@@ -252,8 +276,9 @@ int run(const Options& options) {
   QDir().mkpath(QString::fromStdString(options.out + "/plots"));
   bool written = ResultWriter::writeJson(options.out + "/results.json", machine, records) &&
                  ResultWriter::writeCsv(options.out + "/results.csv", records);
-  const std::string table = "# diaphane-bench\n\n- GL: " + machine.gl + "\n- CPU: " + machine.cpu + "\n- date: " +
-                            machine.date + "\n" + GoalSummary::markdown(records) + ResultWriter::markdown(records);
+  const std::string table = "# diaphane-bench\n\n- GL: " + machine.gl + "\n- CPU: " + machine.cpu +
+                            "\n- date: " + machine.date + "\n" + GoalSummary::markdown(records) +
+                            ResultWriter::markdown(records);
   std::ofstream(options.out + "/results.md") << table;
   std::printf("%s", table.c_str());
   for (const std::string& name : options.scenes) {

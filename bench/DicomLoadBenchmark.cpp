@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   const QStringList args = app.arguments();
   QString shared = qEnvironmentVariable("DIAPHANE_SHARED_DATA", DIAPHANE_SHARED_DATA_DEFAULT);
-  const QString folder = args.size() > 1
-      ? args[1] : QDir(shared).filePath("philips-head-phantom-ct/series");
+  const QString folder =
+      args.size() > 1 ? args[1] : QDir(shared).filePath("philips-head-phantom-ct/series");
   const int repetitions = args.size() > 2 ? std::max(1, args[2].toInt()) : 7;
   const QString dcm2niix = QStandardPaths::findExecutable("dcm2niix");
   if (dcm2niix.isEmpty()) {

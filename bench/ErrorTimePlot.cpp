@@ -52,7 +52,8 @@ void drawAxes(QPainter& painter, const Axis& time, const Axis& error) {
   }
   painter.setPen(Qt::black);
   painter.drawRect(kPlot);
-  painter.drawText(QPointF(kPlot.center().x() - 60.0, kPlot.bottom() + 40.0), QStringLiteral("frame time (ms, log)"));
+  painter.drawText(QPointF(kPlot.center().x() - 60.0, kPlot.bottom() + 40.0),
+                   QStringLiteral("frame time (ms, log)"));
   painter.save();
   painter.translate(22.0, kPlot.center().y() + 60.0);
   painter.rotate(-90.0);
@@ -62,7 +63,8 @@ void drawAxes(QPainter& painter, const Axis& time, const Axis& error) {
 
 }  // namespace
 
-bool ErrorTimePlot::write(const std::string& path, const std::string& scene, const std::vector<BenchRecord>& records) {
+bool ErrorTimePlot::write(const std::string& path, const std::string& scene,
+                          const std::vector<BenchRecord>& records) {
   std::map<std::string, std::vector<const BenchRecord*>> curves;  // method @ size
   double fastest = 1e300, slowest = 0.0, best = 1e300, worst = 0.0;
   for (const BenchRecord& r : records) {
@@ -82,25 +84,32 @@ bool ErrorTimePlot::write(const std::string& path, const std::string& scene, con
   const Axis time = axisOver(fastest, slowest);
   const Axis error = axisOver(best, worst);
   drawAxes(painter, time, error);
-  painter.drawText(QPointF(kPlot.left(), 24.0), QString::fromStdString("Error against time: " + scene));
+  painter.drawText(QPointF(kPlot.left(), 24.0),
+                   QString::fromStdString("Error against time: " + scene));
   double legendY = kPlot.top() + 10.0;
   for (auto& [label, points] : curves) {
-    std::sort(points.begin(), points.end(), [](const BenchRecord* a, const BenchRecord* b) { return a->stepMm > b->stepMm; });
+    std::sort(points.begin(), points.end(),
+              [](const BenchRecord* a, const BenchRecord* b) { return a->stepMm > b->stepMm; });
     const QColor color = methodColor(points.front()->method);
     QPainterPath line;
     for (const BenchRecord* r : points) {
       const QPointF at(time.at(r->medianMs, kPlot.left(), kPlot.right()),
                        error.at(std::max(r->rmseLsb, 0.01), kPlot.bottom(), kPlot.top()));
-      if (line.elementCount() == 0) line.moveTo(at);
-      else line.lineTo(at);
+      if (line.elementCount() == 0)
+        line.moveTo(at);
+      else
+        line.lineTo(at);
       painter.setBrush(color);
       painter.setPen(Qt::NoPen);
       painter.drawEllipse(at, 3.5, 3.5);
     }
     painter.setBrush(Qt::NoBrush);
-    painter.setPen(QPen(color, points.front()->width >= 1280 ? 2.5 : points.front()->width >= 640 ? 1.8 : 1.2));
+    painter.setPen(QPen(color, points.front()->width >= 1280  ? 2.5
+                               : points.front()->width >= 640 ? 1.8
+                                                              : 1.2));
     painter.drawPath(line);
-    painter.drawLine(QPointF(kPlot.right() + 16.0, legendY), QPointF(kPlot.right() + 40.0, legendY));
+    painter.drawLine(QPointF(kPlot.right() + 16.0, legendY),
+                     QPointF(kPlot.right() + 40.0, legendY));
     painter.setPen(Qt::black);
     painter.drawText(QPointF(kPlot.right() + 46.0, legendY + 4.0), QString::fromStdString(label));
     legendY += 18.0;

@@ -12,7 +12,8 @@ class ErrorTimePlot {
  public:
   // Plots the records of `scene`; false when there is nothing to plot or the file cannot be
   // written.
-  static bool write(const std::string& path, const std::string& scene, const std::vector<BenchRecord>& records);
+  static bool write(const std::string& path, const std::string& scene,
+                    const std::vector<BenchRecord>& records);
 };
 
 }  // namespace diaphane::bench

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "render/OffscreenFramebuffer.h"
 #include "reference/ImageDifference.h"
+#include "render/OffscreenFramebuffer.h"
 
 namespace diaphane::bench {
 namespace {
@@ -58,9 +58,11 @@ std::vector<TimedRun> GlFrameTimer::time(const std::vector<Configuration>& confi
                                          glm::ivec2 size, const std::vector<Camera>& path,
                                          int warmup, int frames) {
   // Another GL user in the process (VTK's window) may have made its own context current.
-  if (!context_.makeCurrent()) throw std::runtime_error("cannot make the benchmark's GL context current");
+  if (!context_.makeCurrent())
+    throw std::runtime_error("cannot make the benchmark's GL context current");
   std::vector<Track> tracks(configurations.size());
-  for (Track& track : tracks) track.target = std::make_unique<render::OffscreenFramebuffer>(*gl_, size);
+  for (Track& track : tracks)
+    track.target = std::make_unique<render::OffscreenFramebuffer>(*gl_, size);
   for (int frame = 0; frame < warmup + frames; ++frame) {
     const Camera& camera = path[static_cast<std::size_t>(frame) % path.size()];
     const bool firstCamera = static_cast<std::size_t>(frame) % path.size() == 0;
@@ -69,14 +71,17 @@ std::vector<TimedRun> GlFrameTimer::time(const std::vector<Configuration>& confi
       chosen.setSettings(configurations[i].settings);
       gl_->glFinish();
       const Clock::time_point start = Clock::now();
-      chosen.render(configurations[i].state, camera.view(), projection(camera, size), tracks[i].target->id(), size);
+      chosen.render(configurations[i].state, camera.view(), projection(camera, size),
+                    tracks[i].target->id(), size);
       gl_->glFinish();
       const double elapsed = millisecondsSince(start);
       tracks[i].run.glErrors += chosen.statistics().glErrors;
       if (frame < warmup) continue;
       record(tracks[i], elapsed, chosen.statistics());
-      // Read outside the timed span: the first camera's first timed frame, for the determinism check.
-      if (firstCamera && tracks[i].firstImage.empty()) tracks[i].firstImage = tracks[i].target->readRgba8TopDown();
+      // Read outside the timed span: the first camera's first timed frame, for the determinism
+      // check.
+      if (firstCamera && tracks[i].firstImage.empty())
+        tracks[i].firstImage = tracks[i].target->readRgba8TopDown();
     }
   }
   // The image the error is measured on: the first camera, after the timed frames (whatever the
@@ -84,7 +89,8 @@ std::vector<TimedRun> GlFrameTimer::time(const std::vector<Configuration>& confi
   for (std::size_t i = 0; i < configurations.size(); ++i) {
     render::HybridRenderer& chosen = renderer(configurations[i].renderer);
     chosen.setSettings(configurations[i].settings);
-    chosen.render(configurations[i].state, path.front().view(), projection(path.front(), size), tracks[i].target->id(), size);
+    chosen.render(configurations[i].state, path.front().view(), projection(path.front(), size),
+                  tracks[i].target->id(), size);
     tracks[i].run.image = tracks[i].target->readRgba8TopDown();
   }
   std::vector<TimedRun> runs;
@@ -96,7 +102,8 @@ std::vector<TimedRun> GlFrameTimer::time(const std::vector<Configuration>& confi
     run.resolve = TimingSummary::of(track.resolve);
     run.gpuTotal = TimingSummary::of(track.total);
     if (!track.firstImage.empty()) {
-      run.frameToFrameMaxAbs = reference::ImageDifference::between(track.firstImage, run.image).maxAbs;
+      run.frameToFrameMaxAbs =
+          reference::ImageDifference::between(track.firstImage, run.image).maxAbs;
     }
     runs.push_back(std::move(run));
   }

@@ -9,14 +9,14 @@
 #include <memory>
 #include <vector>
 
+#include "TimingSummary.h"
+#include "model/Camera.h"
+#include "model/Case.h"
 #include "render/FrameStatistics.h"
 #include "render/GlLimits.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenGlContext.h"
 #include "render/RendererSettings.h"
-#include "TimingSummary.h"
-#include "model/Camera.h"
-#include "model/Case.h"
 
 namespace diaphane::bench {
 
@@ -26,7 +26,7 @@ struct TimedRun {
   TimingSummary depth;
   TimingSummary list;
   TimingSummary resolve;
-  TimingSummary gpuTotal;  // the GL timestamps of FrameStatistics
+  TimingSummary gpuTotal;        // the GL timestamps of FrameStatistics
   render::FrameStatistics last;  // of the last timed frame
   int maxAttempts = 0;
   unsigned glErrors = 0;

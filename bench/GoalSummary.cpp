@@ -17,7 +17,8 @@ std::vector<const BenchRecord*> ofMethod(const Group& group, const std::string& 
   for (const BenchRecord* r : group) {
     if (r->method == method) chosen.push_back(r);
   }
-  std::sort(chosen.begin(), chosen.end(), [](const BenchRecord* a, const BenchRecord* b) { return a->medianMs < b->medianMs; });
+  std::sort(chosen.begin(), chosen.end(),
+            [](const BenchRecord* a, const BenchRecord* b) { return a->medianMs < b->medianMs; });
   return chosen;
 }
 
@@ -34,7 +35,9 @@ std::string speedAgainst(const Group& group, const std::string& peer) {
   double highest = 0.0;
   int unmatched = 0;
   for (const BenchRecord* theirs : ofMethod(group, peer)) {
-    const auto match = std::find_if(ours.begin(), ours.end(), [&](const BenchRecord* r) { return r->rmseLsb <= theirs->rmseLsb; });
+    const auto match = std::find_if(ours.begin(), ours.end(), [&](const BenchRecord* r) {
+      return r->rmseLsb <= theirs->rmseLsb;
+    });
     if (match == ours.end()) {
       ++unmatched;
       continue;
@@ -54,7 +57,9 @@ std::optional<double> paperPsnrAt(const std::vector<const BenchRecord*>& paper, 
   for (std::size_t i = 1; i < paper.size(); ++i) {
     const BenchRecord* a = paper[i - 1];
     const BenchRecord* b = paper[i];
-    if (ms < a->medianMs || ms > b->medianMs || !std::isfinite(a->psnrDb) || !std::isfinite(b->psnrDb)) continue;
+    if (ms < a->medianMs || ms > b->medianMs || !std::isfinite(a->psnrDb) ||
+        !std::isfinite(b->psnrDb))
+      continue;
     const double span = std::log(b->medianMs) - std::log(a->medianMs);
     const double t = span > 0.0 ? (std::log(ms) - std::log(a->medianMs)) / span : 0.0;
     return a->psnrDb + t * (b->psnrDb - a->psnrDb);
@@ -100,15 +105,19 @@ std::string GoalSummary::markdown(const std::vector<BenchRecord>& records) {
     groups[key].push_back(&r);
   }
   std::string text =
-      "\n## Goals\n\nSpeed-up: VTK's time over our fastest time at no more RMSE, over VTK's points (min – max). "
-      "Gain over the paper: our PSNR minus the paper variant's at our frame time. Order: slope of log RMSE "
-      "against log step (ours).\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at equal time | order |\n"
+      "\n## Goals\n\nSpeed-up: VTK's time over our fastest time at no more RMSE, over VTK's points "
+      "(min – max). "
+      "Gain over the paper: our PSNR minus the paper variant's at our frame time. Order: slope of "
+      "log RMSE "
+      "against log step (ours).\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at "
+      "equal time | order |\n"
       "|---|---|---|---|---|---|\n";
   for (const auto& key : order_) {
     const Group& group = groups[key];
-    text += "| " + std::get<0>(key) + " | " + std::to_string(std::get<1>(key)) + "×" + std::to_string(std::get<2>(key)) +
-            " | " + speedAgainst(group, "vtk-ddp-4") + " | " + speedAgainst(group, "vtk-ddp-20") + " | " +
-            gainOverPaper(group) + " | " + order(group) + " |\n";
+    text += "| " + std::get<0>(key) + " | " + std::to_string(std::get<1>(key)) + "×" +
+            std::to_string(std::get<2>(key)) + " | " + speedAgainst(group, "vtk-ddp-4") + " | " +
+            speedAgainst(group, "vtk-ddp-20") + " | " + gainOverPaper(group) + " | " +
+            order(group) + " |\n";
   }
   return text;
 }

@@ -51,7 +51,8 @@ VisualState ballState(double radiusMm) {
 
 double occupiedFraction(const Volume& volume, double radiusMm) {
   std::size_t visible = 0;
-  for (const std::int16_t value : volume.voxels()) visible += value <= kHuPerMm * radiusMm ? 1U : 0U;
+  for (const std::int16_t value : volume.voxels())
+    visible += value <= kHuPerMm * radiusMm ? 1U : 0U;
   return static_cast<double>(visible) / static_cast<double>(volume.voxelCount());
 }
 
@@ -73,23 +74,29 @@ void OccupancyScaling::run() const {
       configurations.push_back(configuration);
     }
   }
-  const Camera camera = *Camera::named("anterior", scene.sceneBounds(), static_cast<double>(size_.x) / size_.y);
+  const Camera camera =
+      *Camera::named("anterior", scene.sceneBounds(), static_cast<double>(size_.x) / size_.y);
   const std::vector<TimedRun> runs = timer.time(configurations, size_, {camera}, warmup_, frames_);
-  std::printf("\n## Frame time against the occupied part of the volume, %d x %d\n\n", size_.x, size_.y);
-  std::printf("Volume only, a %d^3 volume at 1 mm (%d^3 mm box), HU = %g x the distance from its centre, "
-              "a faint transfer function visible below the radius x %g HU; default step %.3g mm; %d warm-up + %d "
-              "timed frames, all rows interleaved. Median [min-max] wall ms.\n\n",
-              kSide, kSide, kHuPerMm, kHuPerMm, timer.defaultStepMm(), warmup_, frames_);
-  std::printf("| visible ball radius mm | occupied voxels | bricks sampled | skipping | every brick | skipping / every |\n");
+  std::printf("\n## Frame time against the occupied part of the volume, %d x %d\n\n", size_.x,
+              size_.y);
+  std::printf(
+      "Volume only, a %d^3 volume at 1 mm (%d^3 mm box), HU = %g x the distance from its centre, "
+      "a faint transfer function visible below the radius x %g HU; default step %.3g mm; %d "
+      "warm-up + %d "
+      "timed frames, all rows interleaved. Median [min-max] wall ms.\n\n",
+      kSide, kSide, kHuPerMm, kHuPerMm, timer.defaultStepMm(), warmup_, frames_);
+  std::printf(
+      "| visible ball radius mm | occupied voxels | bricks sampled | skipping | every brick | "
+      "skipping / every |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i + 1 < runs.size(); i += 2) {
     const double radius = kRadiiMm[i / 2];
     const TimingSummary& skipping = runs[i].wall;
     const TimingSummary& every = runs[i + 1].wall;
     std::printf("| %g | %.1f %% | %.1f %% | %.1f [%.1f-%.1f] | %.1f [%.1f-%.1f] | %.2f |\n", radius,
-                100.0 * occupiedFraction(*scene.volume, radius), 100.0 * runs[i].last.sampledBrickFraction,
-                skipping.median, skipping.min, skipping.max, every.median, every.min, every.max,
-                skipping.median / every.median);
+                100.0 * occupiedFraction(*scene.volume, radius),
+                100.0 * runs[i].last.sampledBrickFraction, skipping.median, skipping.min,
+                skipping.max, every.median, every.min, every.max, skipping.median / every.median);
   }
   const bool identical = [&] {
     for (std::size_t i = 0; i + 1 < runs.size(); i += 2) {
@@ -97,7 +104,8 @@ void OccupancyScaling::run() const {
     }
     return true;
   }();
-  std::printf("\nImages with and without skipping: %s.\n", identical ? "bit-identical in every row" : "DIFFERENT");
+  std::printf("\nImages with and without skipping: %s.\n",
+              identical ? "bit-identical in every row" : "DIFFERENT");
 }
 
 }  // namespace diaphane::bench

@@ -11,7 +11,8 @@ namespace diaphane::bench {
 
 class OccupancyScaling {
  public:
-  OccupancyScaling(glm::ivec2 size, int warmup, int frames) : size_(size), warmup_(warmup), frames_(frames) {}
+  OccupancyScaling(glm::ivec2 size, int warmup, int frames)
+      : size_(size), warmup_(warmup), frames_(frames) {}
   void run() const;
 
  private:

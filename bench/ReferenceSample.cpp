@@ -23,32 +23,37 @@ std::vector<glm::ivec2> choosePixels(glm::ivec2 size, std::size_t maxPixels) {
   std::vector<glm::ivec2> pixels;
   pixels.reserve(order.size());
   for (const std::size_t i : order) {
-    pixels.emplace_back(static_cast<int>(i % static_cast<std::size_t>(size.x)), static_cast<int>(i / static_cast<std::size_t>(size.x)));
+    pixels.emplace_back(static_cast<int>(i % static_cast<std::size_t>(size.x)),
+                        static_cast<int>(i / static_cast<std::size_t>(size.x)));
   }
   return pixels;
 }
 
 }  // namespace
 
-ReferenceSample::ReferenceSample(const reference::ReferenceRenderer& renderer, const Case& sceneCase,
-                                 const VisualState& state, const Camera& camera, glm::ivec2 size,
-                                 std::size_t maxPixels)
+ReferenceSample::ReferenceSample(const reference::ReferenceRenderer& renderer,
+                                 const Case& sceneCase, const VisualState& state,
+                                 const Camera& camera, glm::ivec2 size, std::size_t maxPixels)
     : size_(size), pixels_(choosePixels(size, maxPixels)) {
   reference::ReferenceSettings fine;
   fine.stepMm = reference::ReferenceRenderer::fineStepMm(sceneCase.volume.get());
   stepMm_ = fine.stepMm;
-  const glm::dmat4 projection = camera.projection(static_cast<double>(size.x) / size.y, sceneCase.sceneBounds());
+  const glm::dmat4 projection =
+      camera.projection(static_cast<double>(size.x) / size.y, sceneCase.sceneBounds());
   const Clock::time_point start = Clock::now();
-  const std::vector<glm::dvec3> colors = renderer.renderPixels(state, camera.view(), projection, size, fine, pixels_);
+  const std::vector<glm::dvec3> colors =
+      renderer.renderPixels(state, camera.view(), projection, size, fine, pixels_);
   milliseconds_ = millisecondsSince(start);
   expected_.reserve(colors.size() * 4);
   for (const glm::dvec3& color : colors) {
-    for (int channel = 0; channel < 3; ++channel) expected_.push_back(reference::Compositing::toByte(color[channel]));
+    for (int channel = 0; channel < 3; ++channel)
+      expected_.push_back(reference::Compositing::toByte(color[channel]));
     expected_.push_back(255);
   }
 }
 
-reference::ImageDifference ReferenceSample::errorOf(const std::vector<std::uint8_t>& rgbaTopDown) const {
+reference::ImageDifference ReferenceSample::errorOf(
+    const std::vector<std::uint8_t>& rgbaTopDown) const {
   std::vector<std::uint8_t> measured;
   measured.reserve(expected_.size());
   for (const glm::ivec2& pixel : pixels_) {

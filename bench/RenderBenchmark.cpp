@@ -27,31 +27,26 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <QOpenGLVersionFunctionsFactory>
 #include <algorithm>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <memory>
 #include <optional>
-#include <stdexcept>
-#include <iomanip>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "render/FrameStatistics.h"
 #include "BenchCommandLine.h"
 #include "GlFrameTimer.h"
-#include "render/HybridRenderer.h"
 #include "OccupancyScaling.h"
-#include "render/OffscreenFramebuffer.h"
-#include "render/OffscreenGlContext.h"
-#include "render/RendererSettings.h"
 #include "io/CaseLoader.h"
 #include "model/Camera.h"
 #include "model/Diagnostic.h"
@@ -59,6 +54,11 @@
 #include "model/LoadError.h"
 #include "reference/ImageDifference.h"
 #include "reference/ReferenceRenderer.h"
+#include "render/FrameStatistics.h"
+#include "render/HybridRenderer.h"
+#include "render/OffscreenFramebuffer.h"
+#include "render/OffscreenGlContext.h"
+#include "render/RendererSettings.h"
 
 using namespace diaphane;
 
@@ -92,20 +92,33 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
-  bench::forEachArgument(argc, argv, [&](const std::string& argument, const bench::OptionValue& value) {
-    if (argument == "--case") options.casePath = value();
-    else if (argument == "--size") options.size = bench::parseSize(value());
-    else if (argument == "--error-size") options.errorSize = bench::parseSize(value());
-    else if (argument == "--frames") options.frames = bench::parseCount(value(), 1, 10000);
-    else if (argument == "--warmup") options.warmup = bench::parseCount(value(), 0, 10000);
-    else if (argument == "--csv") options.csvPath = value();
-    else if (argument == "--images") options.imageFolder = value();
-    else if (argument == "--diagonal-band") options.diagonalBand = bench::parseCount(value(), 0, 10000);
-    else if (argument == "--no-timing") options.timing = false;
-    else if (argument == "--no-error") options.error = false;
-    else if (argument == "--no-occupancy") options.occupancy = false;
-    else throw bench::UsageError("unknown option " + argument);
-  });
+  bench::forEachArgument(argc, argv,
+                         [&](const std::string& argument, const bench::OptionValue& value) {
+                           if (argument == "--case")
+                             options.casePath = value();
+                           else if (argument == "--size")
+                             options.size = bench::parseSize(value());
+                           else if (argument == "--error-size")
+                             options.errorSize = bench::parseSize(value());
+                           else if (argument == "--frames")
+                             options.frames = bench::parseCount(value(), 1, 10000);
+                           else if (argument == "--warmup")
+                             options.warmup = bench::parseCount(value(), 0, 10000);
+                           else if (argument == "--csv")
+                             options.csvPath = value();
+                           else if (argument == "--images")
+                             options.imageFolder = value();
+                           else if (argument == "--diagonal-band")
+                             options.diagonalBand = bench::parseCount(value(), 0, 10000);
+                           else if (argument == "--no-timing")
+                             options.timing = false;
+                           else if (argument == "--no-error")
+                             options.error = false;
+                           else if (argument == "--no-occupancy")
+                             options.occupancy = false;
+                           else
+                             throw bench::UsageError("unknown option " + argument);
+                         });
   return options;
 }
 
@@ -155,8 +168,11 @@ class CsvWriter {
   void difference(const reference::ImageDifference& d,
                   const std::optional<reference::ImageDifference>& offDiagonal) {
     if (lines_.empty()) return;
-    lines_.back().error = {num(d.rmse), std::to_string(d.maxAbs), std::to_string(d.percentile999),
-                           std::isinf(d.psnr) ? "inf" : num(d.psnr), num(d.fractionOver1),
+    lines_.back().error = {num(d.rmse),
+                           std::to_string(d.maxAbs),
+                           std::to_string(d.percentile999),
+                           std::isinf(d.psnr) ? "inf" : num(d.psnr),
+                           num(d.fractionOver1),
                            num(d.fractionPixelsWithin1)};
     if (offDiagonal) {
       lines_.back().error.push_back(num(offDiagonal->rmse));
@@ -170,8 +186,14 @@ class CsvWriter {
     line.section = "reference";
     line.row = row;
     line.variant = "cpu";
-    line.fields = {num(stepMm), "", std::to_string(size.x), std::to_string(size.y), "1",
-                   num(milliseconds), num(milliseconds), num(milliseconds)};
+    line.fields = {num(stepMm),
+                   "",
+                   std::to_string(size.x),
+                   std::to_string(size.y),
+                   "1",
+                   num(milliseconds),
+                   num(milliseconds),
+                   num(milliseconds)};
     lines_.push_back(line);
   }
 
@@ -279,12 +301,14 @@ void keepDifference(const Options& options, const std::string& name, glm::ivec2 
   keepImage(options, name, size, difference);
 }
 
-Camera anteriorCamera(const Case& shownCase) { return *Camera::named("anterior", shownCase.sceneBounds()); }
+Camera anteriorCamera(const Case& shownCase) {
+  return *Camera::named("anterior", shownCase.sceneBounds());
+}
 
 struct ModeRow {
   const char* name;
   RenderMode mode;
-  float opacity;  // every segment's opacity; < 0: the case's own
+  float opacity;       // every segment's opacity; < 0: the case's own
   bool reuse = false;  // RendererSettings::reuseUnchangedFrames: the same inputs every frame
   bool transparentVolume = false;  // a transfer function at opacity 0 everywhere
   bool skipTransparentVolume = true;
@@ -313,12 +337,15 @@ RegionOfInterest liverRoi(const Case& shownCase) {
   return roi;
 }
 
-void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
+void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
+                 CsvWriter& csv) {
   const ModeRow rows[] = {
       {"meshes", RenderMode::MeshesOnly, -1.0F},
       {"hybrid", RenderMode::Hybrid, -1.0F},
       {"hybrid, opaque (1.0)", RenderMode::Hybrid, 1.0F},
-      {.name = "hybrid, opaque (1.0), through the lists", .mode = RenderMode::Hybrid, .opacity = 1.0F,
+      {.name = "hybrid, opaque (1.0), through the lists",
+       .mode = RenderMode::Hybrid,
+       .opacity = 1.0F,
        .skipListsForOpaque = false},
       {"hybrid, translucent (0.4)", RenderMode::Hybrid, kTranslucentOpacity},
       {"volume", RenderMode::VolumeOnly, -1.0F},
@@ -327,34 +354,66 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
       {"hybrid, unchanged inputs (frame reused)", RenderMode::Hybrid, -1.0F, true},
       {"hybrid, transparent TF, marched", RenderMode::Hybrid, -1.0F, false, true, false},
       {"hybrid, transparent TF, not marched", RenderMode::Hybrid, -1.0F, false, true, true},
-      {"hybrid, liver ROI clipping meshes, all drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, false},
-      {"hybrid, liver ROI clipping meshes, outside not drawn", RenderMode::Hybrid, -1.0F, false, false, true, true, true},
-      {.name = "hybrid, every brick sampled", .mode = RenderMode::Hybrid, .opacity = -1.0F, .skipEmptyBricks = false},
-      {.name = "volume, every brick sampled", .mode = RenderMode::VolumeOnly, .opacity = -1.0F, .skipEmptyBricks = false},
+      {"hybrid, liver ROI clipping meshes, all drawn", RenderMode::Hybrid, -1.0F, false, false,
+       true, true, false},
+      {"hybrid, liver ROI clipping meshes, outside not drawn", RenderMode::Hybrid, -1.0F, false,
+       false, true, true, true},
+      {.name = "hybrid, every brick sampled",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
+       .skipEmptyBricks = false},
+      {.name = "volume, every brick sampled",
+       .mode = RenderMode::VolumeOnly,
+       .opacity = -1.0F,
+       .skipEmptyBricks = false},
       // What a window, transfer-function or colour drag costs: the camera and meshes stay, so
       // the lists are kept and only the resolve runs.
-      {.name = "hybrid, lists kept (camera and meshes unchanged)", .mode = RenderMode::Hybrid, .opacity = -1.0F,
+      {.name = "hybrid, lists kept (camera and meshes unchanged)",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
        .reuseLists = true},
-      {.name = "hybrid, no early stop", .mode = RenderMode::Hybrid, .opacity = -1.0F, .earlyStop = false},
+      {.name = "hybrid, no early stop",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
+       .earlyStop = false},
       // The local sort's size, fixed (the rows above choose it from the last frame's lists).
-      {.name = "hybrid, local sort 16", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 16},
-      {.name = "hybrid, local sort 32", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 32},
-      {.name = "hybrid, local sort 64", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 64},
-      {.name = "hybrid, local sort 128", .mode = RenderMode::Hybrid, .opacity = -1.0F, .localSort = 128},
-      {.name = "hybrid, translucent (0.4), local sort 16", .mode = RenderMode::Hybrid, .opacity = kTranslucentOpacity,
+      {.name = "hybrid, local sort 16",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
        .localSort = 16},
-      {.name = "hybrid, translucent (0.4), local sort 64", .mode = RenderMode::Hybrid, .opacity = kTranslucentOpacity,
+      {.name = "hybrid, local sort 32",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
+       .localSort = 32},
+      {.name = "hybrid, local sort 64",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
+       .localSort = 64},
+      {.name = "hybrid, local sort 128",
+       .mode = RenderMode::Hybrid,
+       .opacity = -1.0F,
+       .localSort = 128},
+      {.name = "hybrid, translucent (0.4), local sort 16",
+       .mode = RenderMode::Hybrid,
+       .opacity = kTranslucentOpacity,
+       .localSort = 16},
+      {.name = "hybrid, translucent (0.4), local sort 64",
+       .mode = RenderMode::Hybrid,
+       .opacity = kTranslucentOpacity,
        .localSort = 64},
   };
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
               options.frames);
-  std::printf("Rows without an opacity use the case's segment opacities. "
-              "Median [min–max] in ms. The modes are rendered in turn, one frame each per round "
-              "(one renderer each). Wall: glFinish, render(), glFinish. GPU passes: the GL timer "
-              "queries of FrameStatistics.\n\n");
-  std::printf("| mode | wall | vs hybrid | depth pre-pass | list pass | resolve | GPU total | "
-              "fragments | max list | mean list | attempts | frame-to-frame max LSB | bricks sampled | local sort |\n");
+  std::printf(
+      "Rows without an opacity use the case's segment opacities. "
+      "Median [min–max] in ms. The modes are rendered in turn, one frame each per round "
+      "(one renderer each). Wall: glFinish, render(), glFinish. GPU passes: the GL timer "
+      "queries of FrameStatistics.\n\n");
+  std::printf(
+      "| mode | wall | vs hybrid | depth pre-pass | list pass | resolve | GPU total | "
+      "fragments | max list | mean list | attempts | frame-to-frame max LSB | bricks sampled | "
+      "local sort |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Configuration> configurations;
   for (const ModeRow& row : rows) {
@@ -375,13 +434,14 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
     configuration.settings.skipEmptyBricks = row.skipEmptyBricks;
     if (row.liverRoi) configuration.state.roi = liverRoi(shownCase);
     if (row.transparentVolume) {
-      for (TransferFunctionPoint& point : configuration.state.transferFunction.points) point.rgba.a = 0.0F;
+      for (TransferFunctionPoint& point : configuration.state.transferFunction.points)
+        point.rgba.a = 0.0F;
     }
     configurations.push_back(std::move(configuration));
   }
   const double step = bench.defaultStepMm();
-  const std::vector<TimedRun> runs =
-      bench.time(configurations, options.size, {anteriorCamera(shownCase)}, options.warmup, options.frames);
+  const std::vector<TimedRun> runs = bench.time(
+      configurations, options.size, {anteriorCamera(shownCase)}, options.warmup, options.frames);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     csv.timing("frame", rows[i].name, "corrected", step, 0.5, options.size, options.frames,
                runs[i]);
@@ -390,14 +450,13 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
   const double hybridMedian = runs[1].wall.median;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const TimedRun& run = runs[i];
-    std::printf("| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d | %.1f %% | %d |\n",
-                rows[i].name,
-                msRange(run.wall).c_str(), run.wall.median / hybridMedian,
-                msRange(run.depth).c_str(), msRange(run.list).c_str(),
-                msRange(run.resolve).c_str(), msRange(run.gpuTotal).c_str(),
-                static_cast<unsigned long long>(run.last.fragments), run.last.maxListLength,
-                run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs,
-                100.0 * run.last.sampledBrickFraction, run.last.localSortCapacity);
+    std::printf(
+        "| %s | %s | %.2f | %s | %s | %s | %s | %llu | %u | %.2f | %d | %d | %.1f %% | %d |\n",
+        rows[i].name, msRange(run.wall).c_str(), run.wall.median / hybridMedian,
+        msRange(run.depth).c_str(), msRange(run.list).c_str(), msRange(run.resolve).c_str(),
+        msRange(run.gpuTotal).c_str(), static_cast<unsigned long long>(run.last.fragments),
+        run.last.maxListLength, run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs,
+        100.0 * run.last.sampledBrickFraction, run.last.localSortCapacity);
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].glErrors > 0) {
@@ -410,7 +469,8 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
   }
 }
 
-void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options, CsvWriter& csv) {
+void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
+                CsvWriter& csv) {
   const Volume* volume = shownCase.volume.get();
   const glm::dvec3 spacing = volume->spacing();
   const double smallest = std::min({spacing.x, spacing.y, spacing.z});
@@ -453,7 +513,8 @@ void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options
       configurations.push_back(std::move(configuration));
     }
   }
-  std::vector<TimedRun> runs = bench.time(configurations, size, {camera}, options.warmup, options.frames);
+  std::vector<TimedRun> runs =
+      bench.time(configurations, size, {camera}, options.warmup, options.frames);
   std::vector<Measured> corrected;
   std::vector<Measured> paper;
   for (std::size_t i = 0; i < configurations.size(); ++i) {
@@ -470,28 +531,32 @@ void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options
     csv.difference(measured.difference, measured.offDiagonal);
     keepImage(options, std::string("error-") + variant + "-" + std::to_string(factor), size,
               measured.run.image);
-    keepDifference(options, std::string("difference-fine-") + variant + "-" +
-                   std::to_string(factor), size, measured.run.image, fineImage);
+    keepDifference(options,
+                   std::string("difference-fine-") + variant + "-" + std::to_string(factor), size,
+                   measured.run.image, fineImage);
     (paperVariant ? paper : corrected).push_back(std::move(measured));
   }
 
   std::printf("\n## Run time against error, hybrid translucent (0.4), %d x %d, jitter on\n\n",
               size.x, size.y);
-  std::printf("Error of the 8-bit image against the CPU fine reference (step %.4g mm = 1/8 of the "
-              "smallest spacing %.3g mm, no jitter, unquantised fragments; %.1f s on the CPU), in "
-              "LSB: RMSE / max / p99.9. Frame time: median [min–max] ms of %d frames after %d "
-              "warm-up, the eight configurations rendered in turn.\n\n",
-              fine.stepMm, smallest, fineMs / 1000.0, options.frames, options.warmup);
+  std::printf(
+      "Error of the 8-bit image against the CPU fine reference (step %.4g mm = 1/8 of the "
+      "smallest spacing %.3g mm, no jitter, unquantised fragments; %.1f s on the CPU), in "
+      "LSB: RMSE / max / p99.9. Frame time: median [min–max] ms of %d frames after %d "
+      "warm-up, the eight configurations rendered in turn.\n\n",
+      fine.stepMm, smallest, fineMs / 1000.0, options.frames, options.warmup);
   const bool band = options.diagonalBand > 0.0;
   if (band) {
-    std::printf("Off the diagonal: the same without the pixels within %g px of the viewport's "
-                "bottom-left to top-right diagonal.\n\n",
-                options.diagonalBand);
+    std::printf(
+        "Off the diagonal: the same without the pixels within %g px of the viewport's "
+        "bottom-left to top-right diagonal.\n\n",
+        options.diagonalBand);
   }
-  std::printf("| step mm | × spacing | corrected ms | paper ms | paper/corrected time | "
-              "corrected RMSE / max / p99.9 | paper RMSE / max / p99.9 | "
-              "paper/corrected RMSE |%s\n",
-              band ? " off the diagonal: corrected | paper | paper/corrected RMSE |" : "");
+  std::printf(
+      "| step mm | × spacing | corrected ms | paper ms | paper/corrected time | "
+      "corrected RMSE / max / p99.9 | paper RMSE / max / p99.9 | "
+      "paper/corrected RMSE |%s\n",
+      band ? " off the diagonal: corrected | paper | paper/corrected RMSE |" : "");
   std::printf("|---|---|---|---|---|---|---|---|%s\n", band ? "---|---|---|" : "");
   for (std::size_t i = 0; i < std::size(kStepFactors); ++i) {
     const Measured& c = corrected[i];
@@ -511,14 +576,17 @@ void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options
 
   // The implementation error: the same sampling on both sides, so only the implementation
   // (float vs double, the early stop, the GPU's arithmetic) differs.
-  std::printf("\n## Implementation error, corrected renderer vs the reference at the GPU's "
-              "sampling, %d x %d\n\n",
-              size.x, size.y);
-  std::printf("Same step, jitter on with the same seed, RGBA8 fragment colours "
-              "(quantizeFragments). The default step is half the smallest spacing.\n\n");
-  std::printf("| step mm | × spacing | RMSE | max | p99.9 | values > 1 LSB | "
-              "pixels within 1 LSB | reference s |%s\n",
-              band ? " off the diagonal: RMSE / max / p99.9 | values > 1 LSB |" : "");
+  std::printf(
+      "\n## Implementation error, corrected renderer vs the reference at the GPU's "
+      "sampling, %d x %d\n\n",
+      size.x, size.y);
+  std::printf(
+      "Same step, jitter on with the same seed, RGBA8 fragment colours "
+      "(quantizeFragments). The default step is half the smallest spacing.\n\n");
+  std::printf(
+      "| step mm | × spacing | RMSE | max | p99.9 | values > 1 LSB | "
+      "pixels within 1 LSB | reference s |%s\n",
+      band ? " off the diagonal: RMSE / max / p99.9 | values > 1 LSB |" : "");
   std::printf("|---|---|---|---|---|---|---|---|%s\n", band ? "---|---|" : "");
   for (std::size_t i = 0; i < std::size(kStepFactors); ++i) {
     const double defaultStep = reference::ReferenceRenderer::defaultStepMm(volume);
@@ -544,9 +612,9 @@ void printError(bench::GlFrameTimer& bench, const Case& shownCase, const Options
     keepDifference(options, "difference-matched-" + std::to_string(kStepFactors[i]), size,
                    run.image, matchedImage);
     std::printf("| %.3g%s | %.2g | %s | %d | %d | %.3f %% | %.3f %% | %.1f |", matched.stepMm,
-                isDefault ? " (default)" : "", kStepFactors[i], fixed(d.rmse, 3).c_str(),
-                d.maxAbs, d.percentile999, 100.0 * d.fractionOver1,
-                100.0 * d.fractionPixelsWithin1, matchedMs / 1000.0);
+                isDefault ? " (default)" : "", kStepFactors[i], fixed(d.rmse, 3).c_str(), d.maxAbs,
+                d.percentile999, 100.0 * d.fractionOver1, 100.0 * d.fractionPixelsWithin1,
+                matchedMs / 1000.0);
     if (dOff) {
       std::printf(" %s / %d / %d | %.3f %% |", fixed(dOff->rmse, 3).c_str(), dOff->maxAbs,
                   dOff->percentile999, 100.0 * dOff->fractionOver1);
@@ -569,7 +637,8 @@ int run(const Options& options) {
               limits.version.c_str());
   std::printf("- CPU: %s\n", bench::cpuDescription().c_str());
   // The file name only: the output goes into docs, which name no paths of the machine.
-  std::printf("- case: %s (%s)", shownCase.name.c_str(), std::filesystem::path(options.casePath).filename().c_str());
+  std::printf("- case: %s (%s)", shownCase.name.c_str(),
+              std::filesystem::path(options.casePath).filename().c_str());
   if (shownCase.volume) {
     const glm::ivec3 d = shownCase.volume->dimensions();
     const glm::dvec3 s = shownCase.volume->spacing();
@@ -585,11 +654,15 @@ int run(const Options& options) {
   CsvWriter csv;
   if (options.timing) printTiming(bench, shownCase, options, csv);
   if (options.error) {
-    if (shownCase.volume) printError(bench, shownCase, options, csv);
-    else std::printf("\n(no volume: no error measurement)\n");
+    if (shownCase.volume)
+      printError(bench, shownCase, options, csv);
+    else
+      std::printf("\n(no volume: no error measurement)\n");
   }
   // Each frame of its full-volume rows takes about 2 s on llvmpipe: a shorter run.
-  if (options.occupancy) bench::OccupancyScaling(options.size, std::min(options.warmup, 1), std::min(options.frames, 5)).run();
+  if (options.occupancy)
+    bench::OccupancyScaling(options.size, std::min(options.warmup, 1), std::min(options.frames, 5))
+        .run();
   if (!options.csvPath.empty() && !csv.write(options.csvPath)) {
     std::fprintf(stderr, "diaphane-bench-render: cannot write %s\n", options.csvPath.c_str());
     return 1;

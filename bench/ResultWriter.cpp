@@ -10,7 +10,9 @@ namespace diaphane::bench {
 namespace {
 
 // JSON has no infinity: identical images (infinite PSNR) are written as null.
-nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+nlohmann::json finiteOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
 
 std::string number(double value, int decimals) {
   if (!std::isfinite(value)) return value > 0 ? "inf" : "–";
@@ -25,18 +27,26 @@ bool ResultWriter::writeJson(const std::string& path, const MachineInfo& machine
                              const std::vector<BenchRecord>& records) {
   nlohmann::json points = nlohmann::json::array();
   for (const BenchRecord& r : records) {
-    points.push_back({{"scene", r.scene},           {"method", r.method},
-                      {"width", r.width},           {"height", r.height},
-                      {"step_mm", r.stepMm},        {"samples", r.samples},
-                      {"median_ms", r.medianMs},    {"gpu_ms", r.gpuMs >= 0.0 ? nlohmann::json(r.gpuMs) : nlohmann::json()},
-                      {"rmse_lsb", r.rmseLsb},      {"psnr_db", finiteOrNull(r.psnrDb)},
-                      {"max_lsb", r.maxLsb},        {"p999_lsb", r.p999Lsb},
+    points.push_back({{"scene", r.scene},
+                      {"method", r.method},
+                      {"width", r.width},
+                      {"height", r.height},
+                      {"step_mm", r.stepMm},
+                      {"samples", r.samples},
+                      {"median_ms", r.medianMs},
+                      {"gpu_ms", r.gpuMs >= 0.0 ? nlohmann::json(r.gpuMs) : nlohmann::json()},
+                      {"rmse_lsb", r.rmseLsb},
+                      {"psnr_db", finiteOrNull(r.psnrDb)},
+                      {"max_lsb", r.maxLsb},
+                      {"p999_lsb", r.p999Lsb},
                       {"over_1_lsb_percent", r.over1Percent},
-                      {"node_bytes", r.nodeBytes},  {"texture_bytes", r.textureBytes},
+                      {"node_bytes", r.nodeBytes},
+                      {"texture_bytes", r.textureBytes},
                       {"reference_pixels", r.referencePixels}});
   }
-  const nlohmann::json document{{"machine", {{"gl", machine.gl}, {"cpu", machine.cpu}, {"date", machine.date}}},
-                                {"results", points}};
+  const nlohmann::json document{
+      {"machine", {{"gl", machine.gl}, {"cpu", machine.cpu}, {"date", machine.date}}},
+      {"results", points}};
   std::ofstream out(path);
   out << document.dump(2) << '\n';
   return static_cast<bool>(out);
@@ -44,13 +54,15 @@ bool ResultWriter::writeJson(const std::string& path, const MachineInfo& machine
 
 bool ResultWriter::writeCsv(const std::string& path, const std::vector<BenchRecord>& records) {
   std::ofstream out(path);
-  out << "scene,method,width,height,step_mm,samples,median_ms,gpu_ms,rmse_lsb,psnr_db,max_lsb,p999_lsb,"
+  out << "scene,method,width,height,step_mm,samples,median_ms,gpu_ms,rmse_lsb,psnr_db,max_lsb,p999_"
+         "lsb,"
          "over_1_lsb_percent,node_bytes,texture_bytes,reference_pixels\n";
   for (const BenchRecord& r : records) {
-    out << r.scene << ',' << r.method << ',' << r.width << ',' << r.height << ',' << r.stepMm << ',' << r.samples
-        << ',' << r.medianMs << ',' << (r.gpuMs >= 0.0 ? std::to_string(r.gpuMs) : "") << ',' << r.rmseLsb << ','
-        << (std::isfinite(r.psnrDb) ? std::to_string(r.psnrDb) : "inf") << ',' << r.maxLsb << ',' << r.p999Lsb
-        << ',' << r.over1Percent << ',' << r.nodeBytes << ',' << r.textureBytes << ',' << r.referencePixels << '\n';
+    out << r.scene << ',' << r.method << ',' << r.width << ',' << r.height << ',' << r.stepMm << ','
+        << r.samples << ',' << r.medianMs << ',' << (r.gpuMs >= 0.0 ? std::to_string(r.gpuMs) : "")
+        << ',' << r.rmseLsb << ',' << (std::isfinite(r.psnrDb) ? std::to_string(r.psnrDb) : "inf")
+        << ',' << r.maxLsb << ',' << r.p999Lsb << ',' << r.over1Percent << ',' << r.nodeBytes << ','
+        << r.textureBytes << ',' << r.referencePixels << '\n';
   }
   return static_cast<bool>(out);
 }
@@ -64,15 +76,19 @@ std::string ResultWriter::markdown(const std::vector<BenchRecord>& records) {
   }
   std::string text;
   for (const std::string& scene : order) {
-    text += "\n### " + scene + "\n\n| method | size | samples | step mm | median ms | GPU ms | RMSE | PSNR dB | max | "
-            "p99.9 | > 1 LSB | node MiB | reference px |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    text += "\n### " + scene +
+            "\n\n| method | size | samples | step mm | median ms | GPU ms | RMSE | PSNR dB | max | "
+            "p99.9 | > 1 LSB | node MiB | reference px "
+            "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRecord* r : byScene[scene]) {
-      text += "| " + r->method + " | " + std::to_string(r->width) + "×" + std::to_string(r->height) + " | " +
-              std::to_string(r->samples) + " | " + number(r->stepMm, 3) + " | " + number(r->medianMs, 1) + " | " +
-              (r->gpuMs >= 0.0 ? number(r->gpuMs, 1) : "–") + " | " + number(r->rmseLsb, 2) + " | " +
-              number(r->psnrDb, 1) + " | " + std::to_string(r->maxLsb) + " | " + std::to_string(r->p999Lsb) + " | " +
-              number(r->over1Percent, 2) + " % | " + number(static_cast<double>(r->nodeBytes) / (1 << 20), 1) +
-              " | " + std::to_string(r->referencePixels) + " |\n";
+      text += "| " + r->method + " | " + std::to_string(r->width) + "×" +
+              std::to_string(r->height) + " | " + std::to_string(r->samples) + " | " +
+              number(r->stepMm, 3) + " | " + number(r->medianMs, 1) + " | " +
+              (r->gpuMs >= 0.0 ? number(r->gpuMs, 1) : "–") + " | " + number(r->rmseLsb, 2) +
+              " | " + number(r->psnrDb, 1) + " | " + std::to_string(r->maxLsb) + " | " +
+              std::to_string(r->p999Lsb) + " | " + number(r->over1Percent, 2) + " % | " +
+              number(static_cast<double>(r->nodeBytes) / (1 << 20), 1) + " | " +
+              std::to_string(r->referencePixels) + " |\n";
     }
   }
   return text;

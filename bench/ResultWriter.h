@@ -16,7 +16,8 @@ struct MachineInfo {
 
 class ResultWriter {
  public:
-  static bool writeJson(const std::string& path, const MachineInfo& machine, const std::vector<BenchRecord>& records);
+  static bool writeJson(const std::string& path, const MachineInfo& machine,
+                        const std::vector<BenchRecord>& records);
   static bool writeCsv(const std::string& path, const std::vector<BenchRecord>& records);
   static std::string markdown(const std::vector<BenchRecord>& records);
 };

@@ -7,7 +7,8 @@
 // frame by frame), and the ImageDifference against the reference, in LSB.
 // Usage: diaphane-bench-vtk-check [--case PATH] [--size WxH] [--frames N] [--warmup N]
 //                                 [--images DIR]
-// Needs X for VTK's GLX context: QT_QPA_PLATFORM=xcb xvfb-run -a build/bench/diaphane-bench-vtk-check
+// Needs X for VTK's GLX context: QT_QPA_PLATFORM=xcb xvfb-run -a
+// build/bench/diaphane-bench-vtk-check
 #include <QDir>
 #include <QImage>
 #include <algorithm>
@@ -47,21 +48,22 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
-  bench::forEachArgument(argc, argv, [&](const std::string& argument, const bench::OptionValue& value) {
-    if (argument == "--case") {
-      options.casePath = value();
-    } else if (argument == "--size") {
-      options.size = bench::parseSize(value());
-    } else if (argument == "--frames") {
-      options.frames = bench::parseCount(value(), 1);
-    } else if (argument == "--warmup") {
-      options.warmup = bench::parseCount(value(), 0);
-    } else if (argument == "--images") {
-      options.imageFolder = value();
-    } else {
-      throw bench::UsageError("unknown option " + argument);
-    }
-  });
+  bench::forEachArgument(argc, argv,
+                         [&](const std::string& argument, const bench::OptionValue& value) {
+                           if (argument == "--case") {
+                             options.casePath = value();
+                           } else if (argument == "--size") {
+                             options.size = bench::parseSize(value());
+                           } else if (argument == "--frames") {
+                             options.frames = bench::parseCount(value(), 1);
+                           } else if (argument == "--warmup") {
+                             options.warmup = bench::parseCount(value(), 0);
+                           } else if (argument == "--images") {
+                             options.imageFolder = value();
+                           } else {
+                             throw bench::UsageError("unknown option " + argument);
+                           }
+                         });
   return options;
 }
 
@@ -120,7 +122,8 @@ void checkMode(const Options& options, const Case& shownCase, const Camera& came
           .render(state, camera.view(), camera.projection(aspect, shownCase.sceneBounds()), size,
                   fine)
           .toRgba8TopDown();
-  const double referenceMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  const double referenceMs =
+      std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   keepImage(options, std::string(row.name) + "-reference", size, fineImage);
   printRow(row.name, "CPU fine reference (1 frame)", referenceMs, reference::ImageDifference{});
 
@@ -136,8 +139,8 @@ void checkMode(const Options& options, const Case& shownCase, const Camera& came
   for (std::size_t i = 0; i < peers.size(); ++i) {
     const std::string name = "vtk-" + std::to_string(peers[i]->peels()) + "-peels";
     const auto difference = reference::ImageDifference::between(last[i].rgba8TopDown, fineImage);
-    printRow(row.name, "VTK, " + std::to_string(peers[i]->peels()) + " peels",
-             median(times[i]), difference);
+    printRow(row.name, "VTK, " + std::to_string(peers[i]->peels()) + " peels", median(times[i]),
+             difference);
     keepImage(options, std::string(row.name) + "-" + name, size, last[i].rgba8TopDown);
     keepImage(options, std::string(row.name) + "-difference-" + name, size,
               amplifiedDifference(last[i].rgba8TopDown, fineImage));
@@ -154,14 +157,15 @@ int run(const Options& options) {
 
   std::printf("# diaphane-bench-vtk-check\n\n");
   std::printf("- case: %s (%s), %zu segments; camera: anterior; %d x %d\n", shownCase.name.c_str(),
-              options.casePath.c_str(), shownCase.segments.size(), options.size.x,
-              options.size.y);
-  std::printf("- VTK: vtkGPUVolumeRayCastMapper, dual depth peeling with volumes, step %.4g mm "
-              "(half the smallest spacing), jitter on; median wall ms of %d frames after %d "
-              "warm-up (Render() to read-back), the peers interleaved\n",
-              step, options.frames, options.warmup);
-  std::printf("- error against the CPU fine reference (1/8 of the smallest spacing, no jitter), "
-              "in LSB: RMSE, max, p99.9, share of channel values over 1 LSB\n\n");
+              options.casePath.c_str(), shownCase.segments.size(), options.size.x, options.size.y);
+  std::printf(
+      "- VTK: vtkGPUVolumeRayCastMapper, dual depth peeling with volumes, step %.4g mm "
+      "(half the smallest spacing), jitter on; median wall ms of %d frames after %d "
+      "warm-up (Render() to read-back), the peers interleaved\n",
+      step, options.frames, options.warmup);
+  std::printf(
+      "- error against the CPU fine reference (1/8 of the smallest spacing, no jitter), "
+      "in LSB: RMSE, max, p99.9, share of channel values over 1 LSB\n\n");
   std::printf("| mode | method | ms | RMSE | max | p99.9 | > 1 LSB |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
 
@@ -182,5 +186,6 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return diaphane::bench::guardedMain("diaphane-bench-vtk-check", [&] { return run(parseOptions(argc, argv)); });
+  return diaphane::bench::guardedMain("diaphane-bench-vtk-check",
+                                      [&] { return run(parseOptions(argc, argv)); });
 }

@@ -78,7 +78,8 @@ Ptr<vtkImageData> paddedImage(const Volume& volume) {
   // columns of D need not be orthogonal (gantry tilt), which the GPU mapper takes as it is.
   double direction[9];
   for (int row = 0; row < 3; ++row) {
-    for (int column = 0; column < 3; ++column) direction[3 * row + column] = m[column][row] / spacing[column];
+    for (int column = 0; column < 3; ++column)
+      direction[3 * row + column] = m[column][row] / spacing[column];
   }
   image->SetDirectionMatrix(direction);
   auto scalars = Ptr<vtkShortArray>::New();
@@ -122,7 +123,8 @@ Ptr<vtkPlaneCollection> boxPlanes(const glm::dmat4& toBox, const glm::dvec3& low
 }
 
 Ptr<vtkPlaneCollection> volumeBoxPlanes(const Volume& volume) {
-  return boxPlanes(volume.patientToIndex(), glm::dvec3(-0.5), glm::dvec3(volume.dimensions()) - 0.5);
+  return boxPlanes(volume.patientToIndex(), glm::dvec3(-0.5),
+                   glm::dvec3(volume.dimensions()) - 0.5);
 }
 
 Ptr<vtkPlaneCollection> roiPlanes(const RegionOfInterest& roi) {
@@ -194,8 +196,7 @@ class VtkPeerRenderer::Scene {
     for (const Segment& segment : shownCase.segments) addSegment(segment);
   }
 
-  PeerFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size,
-                   double stepMm) {
+  PeerFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size, double stepMm) {
     if (state.renderMode == RenderMode::DepthComplexity) {
       throw std::invalid_argument("the VTK peer has no depth-complexity mode");
     }
@@ -330,8 +331,10 @@ class VtkPeerRenderer::Scene {
       opacity_->AddPoint(above, 0.0);
     }
     property_->SetScalarOpacityUnitDistance(lut.unitDistanceMm());
-    if (mip) mapper_->SetBlendModeToMaximumIntensity();
-    else mapper_->SetBlendModeToComposite();
+    if (mip)
+      mapper_->SetBlendModeToMaximumIntensity();
+    else
+      mapper_->SetBlendModeToComposite();
     applyVolumeShading(state.gradientShading && !mip);
   }
 

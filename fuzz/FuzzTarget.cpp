@@ -21,7 +21,8 @@ class PrivateFolder {
     std::string pattern = (fs::temp_directory_path() / "diaphane-fuzz-XXXXXX").string();
     std::vector<char> buffer(pattern.begin(), pattern.end());
     buffer.push_back('\0');
-    if (mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("fuzz: cannot create a temporary folder");
+    if (mkdtemp(buffer.data()) == nullptr)
+      throw std::runtime_error("fuzz: cannot create a temporary folder");
     path_ = buffer.data();
   }
   ~PrivateFolder() {
@@ -54,7 +55,9 @@ std::string FuzzTarget::writeInput(const std::uint8_t* data, std::size_t size,
   return path;
 }
 
-std::string FuzzTarget::siblingPath(const std::string& name) { return (privateFolder() / name).string(); }
+std::string FuzzTarget::siblingPath(const std::string& name) {
+  return (privateFolder() / name).string();
+}
 
 LoadOptions FuzzTarget::loadOptions() {
   LoadOptions options;

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 
+#include "reference/ClassificationLut.h"
 #include "render/GpuScene.h"
 #include "render/ShaderProgram.h"
-#include "reference/ClassificationLut.h"
 
 namespace diaphane::render {
 namespace {
 
-bool isMaximumIntensity(const VisualState& state) { return state.renderMode == RenderMode::MaximumIntensity; }
+bool isMaximumIntensity(const VisualState& state) {
+  return state.renderMode == RenderMode::MaximumIntensity;
+}
 
 // The table depends on these parts of the state only.
 bool sameClassification(const VisualState& a, const VisualState& b) {
@@ -31,14 +33,15 @@ void ClassificationTable::update(const VisualState& state, GpuScene& scene) {
   const reference::ClassificationLut table(
       state, purpose, std::min(maxTextureSize, reference::ClassificationLut::kDefaultMaxEntries));
   const int entries = table.entryCount();
-  texture_ = GlTexture::create(gl_, GL_TEXTURE_1D);  // immutable storage: a new size needs a new texture
+  texture_ =
+      GlTexture::create(gl_, GL_TEXTURE_1D);  // immutable storage: a new size needs a new texture
   gl_.glTextureStorage1D(texture_.id(), 1, GL_RGBA32F, entries);
   gl_.glTextureSubImage1D(texture_.id(), 0, 0, entries, GL_RGBA, GL_FLOAT, table.entries().data());
   bytes_ = static_cast<std::uint64_t>(entries) * 16U;
   transparent_ = table.transparentEverywhere();
   scene.classifyBricks(table);
-  uniforms_ = Uniforms{static_cast<float>(table.firstHu()), static_cast<float>(table.spacingHu()), entries,
-                       table.purpose() == reference::LutPurpose::MaximumIntensity,
+  uniforms_ = Uniforms{static_cast<float>(table.firstHu()), static_cast<float>(table.spacingHu()),
+                       entries, table.purpose() == reference::LutPurpose::MaximumIntensity,
                        static_cast<float>(table.unitDistanceMm())};
   builtFrom_ = state;
 }

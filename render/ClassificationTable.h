@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "render/GlObject.h"
 #include "model/VisualState.h"
+#include "render/GlObject.h"
 
 namespace diaphane::render {
 

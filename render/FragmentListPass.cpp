@@ -28,7 +28,8 @@ std::uint64_t withHeadroom(std::uint64_t nodes) {
 // The documented order in which segments are left out: the most transparent first, then the one
 // with the most fragments, then the one drawn last in the case; so the same scene always loses
 // the same segments, whatever the draw order.
-std::vector<std::size_t> leaveOutOrder(const VisualState& state, const std::vector<std::size_t>& drawn,
+std::vector<std::size_t> leaveOutOrder(const VisualState& state,
+                                       const std::vector<std::size_t>& drawn,
                                        const std::vector<std::uint64_t>& counts) {
   std::vector<std::size_t> order(drawn.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -60,7 +61,8 @@ void FragmentListPass::forgetCase() {
 }
 
 std::uint64_t FragmentListPass::budgetNodes() const {
-  const std::uint64_t budget = std::min(budgetBytes_ / NodeBuffer::kNodeBytes, nodes_->addressableNodes());
+  const std::uint64_t budget =
+      std::min(budgetBytes_ / NodeBuffer::kNodeBytes, nodes_->addressableNodes());
   return refusedNodeLimit_ ? std::min(budget, *refusedNodeLimit_) : budget;
 }
 
@@ -74,11 +76,14 @@ void FragmentListPass::resize(std::uint64_t nodes) {
   }
 }
 
-void FragmentListPass::build(const RenderFrame& frame, std::vector<std::size_t> drawn, const GpuScene& scene,
-                             const FrameTargets& targets, PassTimestamps& timestamps, FrameStatistics& statistics) {
+void FragmentListPass::build(const RenderFrame& frame, std::vector<std::size_t> drawn,
+                             const GpuScene& scene, const FrameTargets& targets,
+                             PassTimestamps& timestamps, FrameStatistics& statistics) {
   const PassContext pass{frame, scene, targets, timestamps};
-  const std::uint64_t pixels = static_cast<std::uint64_t>(frame.size.x) * static_cast<std::uint64_t>(frame.size.y);
-  const std::uint64_t wanted = std::min(budgetNodes(), std::max(pixels, withHeadroom(previousFragments_)));
+  const std::uint64_t pixels =
+      static_cast<std::uint64_t>(frame.size.x) * static_cast<std::uint64_t>(frame.size.y);
+  const std::uint64_t wanted =
+      std::min(budgetNodes(), std::max(pixels, withHeadroom(previousFragments_)));
   if (nodes_->capacity() < wanted || nodes_->capacity() > 4 * wanted) resize(wanted);
   for (;;) {
     runPass(pass, drawn, frame.depthPrePass);
@@ -104,7 +109,8 @@ void FragmentListPass::build(const RenderFrame& frame, std::vector<std::size_t> 
   statistics.nodeChunks = nodes_->chunkCount();
 }
 
-void FragmentListPass::runPass(const PassContext& pass, const std::vector<std::size_t>& drawn, bool depthPrePass) {
+void FragmentListPass::runPass(const PassContext& pass, const std::vector<std::size_t>& drawn,
+                               bool depthPrePass) {
   gl_.glBindFramebuffer(GL_FRAMEBUFFER, pass.targets.depthFramebuffer());
   gl_.glViewport(0, 0, pass.frame.size.x, pass.frame.size.y);
   gl_.glDisable(GL_CULL_FACE);  // two-sided: every crossing counts
@@ -124,7 +130,8 @@ void FragmentListPass::runPass(const PassContext& pass, const std::vector<std::s
   gl_.glDisable(GL_DEPTH_TEST);
 }
 
-void FragmentListPass::drawDepthPrePass(const PassContext& pass, const std::vector<std::size_t>& drawn) {
+void FragmentListPass::drawDepthPrePass(const PassContext& pass,
+                                        const std::vector<std::size_t>& drawn) {
   pass.frame.applyTo(depthProgram_);
   depthProgram_.use();
   gl_.glDepthFunc(GL_LESS);
@@ -141,18 +148,20 @@ void FragmentListPass::drawDepthPrePass(const PassContext& pass, const std::vect
   gl_.glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void FragmentListPass::appendFragments(const PassContext& pass, const std::vector<std::size_t>& drawn) {
+void FragmentListPass::appendFragments(const PassContext& pass,
+                                       const std::vector<std::size_t>& drawn) {
   // Cleared as a colour attachment: llvmpipe orders such a clear with the draws that follow,
   // which it does not always do for glClearTexImage (later draws' lists are lost in some tiles).
   const GLuint endOfList[4] = {kEndOfList, kEndOfList, kEndOfList, kEndOfList};
   gl_.glClearNamedFramebufferuiv(pass.targets.headsFramebuffer(), GL_COLOR, 0, endOfList);
   nodes_->resetCounter();
   nodes_->bind();
-  gl_.glBindImageTexture(ShaderBindings::kHeadsImage, pass.targets.heads(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  gl_.glBindImageTexture(ShaderBindings::kHeadsImage, pass.targets.heads(), 0, GL_FALSE, 0,
+                         GL_READ_WRITE, GL_R32UI);
   pass.frame.applyTo(fragmentsProgram_);
   fragmentsProgram_.use();
-  fragmentsProgram_.set("uCapacity",
-                        static_cast<unsigned>(std::min<std::uint64_t>(nodes_->capacity(), kEndOfList - 1)));
+  fragmentsProgram_.set("uCapacity", static_cast<unsigned>(std::min<std::uint64_t>(
+                                         nodes_->capacity(), kEndOfList - 1)));
   fragmentsProgram_.set("uNodesPerChunk", static_cast<unsigned>(nodes_->nodesPerChunk()));
   gl_.glDepthFunc(GL_LEQUAL);  // an opaque surface passes against its own pre-pass depth
   gl_.glDepthMask(GL_FALSE);
@@ -163,8 +172,8 @@ void FragmentListPass::appendFragments(const PassContext& pass, const std::vecto
   }
 }
 
-std::vector<std::uint64_t> FragmentListPass::countPerSegment(const PassContext& pass,
-                                                             const std::vector<std::size_t>& drawn) {
+std::vector<std::uint64_t> FragmentListPass::countPerSegment(
+    const PassContext& pass, const std::vector<std::size_t>& drawn) {
   // Counting only (capacity 0), without the pre-pass: an upper bound that holds whichever
   // segments are later left out.
   const std::uint64_t capacity = nodes_->capacity();
@@ -180,7 +189,8 @@ std::vector<std::uint64_t> FragmentListPass::countPerSegment(const PassContext& 
 
 std::vector<std::size_t> FragmentListPass::leaveOutUntilFits(const PassContext& pass,
                                                              const std::vector<std::size_t>& drawn,
-                                                             std::uint64_t budget, FrameStatistics& statistics) {
+                                                             std::uint64_t budget,
+                                                             FrameStatistics& statistics) {
   const std::vector<std::uint64_t> counts = countPerSegment(pass, drawn);
   std::uint64_t total = std::accumulate(counts.begin(), counts.end(), std::uint64_t{0});
   std::vector<bool> omitted(drawn.size(), false);
@@ -191,8 +201,10 @@ std::vector<std::size_t> FragmentListPass::leaveOutUntilFits(const PassContext& 
   }
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < drawn.size(); ++i) {
-    if (omitted[i]) statistics.omittedSegments.push_back(drawn[i]);
-    else kept.push_back(drawn[i]);
+    if (omitted[i])
+      statistics.omittedSegments.push_back(drawn[i]);
+    else
+      kept.push_back(drawn[i]);
   }
   std::sort(statistics.omittedSegments.begin(), statistics.omittedSegments.end());
   statistics.fallbackActive = true;

@@ -55,8 +55,10 @@ class FragmentListPass {
   void appendFragments(const PassContext& pass, const std::vector<std::size_t>& drawn);
   [[nodiscard]] std::vector<std::uint64_t> countPerSegment(const PassContext& pass,
                                                            const std::vector<std::size_t>& drawn);
-  [[nodiscard]] std::vector<std::size_t> leaveOutUntilFits(const PassContext& pass, const std::vector<std::size_t>& drawn,
-                                                           std::uint64_t budget, FrameStatistics& statistics);
+  [[nodiscard]] std::vector<std::size_t> leaveOutUntilFits(const PassContext& pass,
+                                                           const std::vector<std::size_t>& drawn,
+                                                           std::uint64_t budget,
+                                                           FrameStatistics& statistics);
   void resize(std::uint64_t nodes);
   [[nodiscard]] std::uint64_t budgetNodes() const;
 

@@ -4,18 +4,19 @@
 #include <glm/glm.hpp>
 #include <optional>
 
-#include "render/RendererSettings.h"
 #include "model/VisualState.h"
+#include "render/RendererSettings.h"
 
 namespace diaphane::render {
 
 class FrameCache {
  public:
-  [[nodiscard]] bool matches(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
-                             glm::ivec2 size, const RendererSettings& settings) const;
+  [[nodiscard]] bool matches(const VisualState& state, const glm::dmat4& view,
+                             const glm::dmat4& projection, glm::ivec2 size,
+                             const RendererSettings& settings) const;
   // Called once a frame has completed; its result stays in the frame targets.
-  void remember(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection, glm::ivec2 size,
-                const RendererSettings& settings);
+  void remember(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                glm::ivec2 size, const RendererSettings& settings);
   void forget() { last_.reset(); }
 
  private:

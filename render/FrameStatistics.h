@@ -9,20 +9,20 @@
 namespace diaphane::render {
 
 struct FrameStatistics {
-  std::uint64_t fragments = 0;        // nodes stored in the final attempt
-  std::uint32_t maxListLength = 0;    // also the top of the depth-complexity legend
-  double meanListLength = 0.0;        // over pixels with at least one fragment
+  std::uint64_t fragments = 0;      // nodes stored in the final attempt
+  std::uint32_t maxListLength = 0;  // also the top of the depth-complexity legend
+  double meanListLength = 0.0;      // over pixels with at least one fragment
   std::uint64_t nodeCapacity = 0;
   std::uint64_t nodeBytes = 0;
-  int nodeChunks = 0;                 // SSBO bindings in use
-  std::uint64_t textureBytes = 0;     // volume, classification table, heads, counts, depth
+  int nodeChunks = 0;              // SSBO bindings in use
+  std::uint64_t textureBytes = 0;  // volume, classification table, heads, counts, depth
   std::uint64_t meshBytes = 0;
   double depthPassMs = 0.0;
   double listPassMs = 0.0;
   double resolvePassMs = 0.0;
   double totalGpuMs = 0.0;
-  int attempts = 0;                   // list passes run; > 1 when the buffer grew
-  bool fallbackActive = false;        // the node budget was too small: segments left out
+  int attempts = 0;             // list passes run; > 1 when the buffer grew
+  bool fallbackActive = false;  // the node budget was too small: segments left out
   // Pixels with more than 4096 fragments, which llvmpipe's loop limit may cut short.
   std::uint32_t pixelsPastLayerLimit = 0;
   std::vector<std::size_t> omittedSegments;

@@ -4,7 +4,8 @@
 
 namespace diaphane::render {
 
-FrameTargets::FrameTargets(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory) : gl_(gl), memory_(memory) {}
+FrameTargets::FrameTargets(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory)
+    : gl_(gl), memory_(memory) {}
 
 GlTexture FrameTargets::texture(GLenum format, glm::ivec2 size) {
   GlTexture texture = GlTexture::create(gl_, GL_TEXTURE_2D);
@@ -14,8 +15,10 @@ GlTexture FrameTargets::texture(GLenum format, glm::ivec2 size) {
 
 GlFramebuffer FrameTargets::framebuffer(GLuint color, GLuint depth) {
   GlFramebuffer framebuffer = GlFramebuffer::create(gl_);
-  if (color != 0) gl_.glNamedFramebufferTexture(framebuffer.id(), GL_COLOR_ATTACHMENT0, color, 0);
-  else gl_.glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
+  if (color != 0)
+    gl_.glNamedFramebufferTexture(framebuffer.id(), GL_COLOR_ATTACHMENT0, color, 0);
+  else
+    gl_.glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
   if (depth != 0) gl_.glNamedFramebufferTexture(framebuffer.id(), GL_DEPTH_ATTACHMENT, depth, 0);
   return framebuffer;
 }
@@ -28,7 +31,8 @@ bool FrameTargets::ensure(glm::ivec2 size) {
   depth_ = texture(GL_DEPTH_COMPONENT32F, size);
   resolved_ = texture(GL_RGBA8, size);
   surfaces_ = texture(GL_RG32UI, size);
-  const std::uint64_t bytes = kBytesPerPixel * static_cast<std::uint64_t>(size.x) * static_cast<std::uint64_t>(size.y);
+  const std::uint64_t bytes =
+      kBytesPerPixel * static_cast<std::uint64_t>(size.x) * static_cast<std::uint64_t>(size.y);
   if (!memory_.succeeded(GpuResource::FrameTargets, bytes)) {
     release();
     return false;

@@ -59,8 +59,10 @@ void GlStateScope::saveBindings() {
 }
 
 void GlStateScope::setEnabled(GLenum capability, GLboolean enabled) {
-  if (enabled == GL_TRUE) gl_.glEnable(capability);
-  else gl_.glDisable(capability);
+  if (enabled == GL_TRUE)
+    gl_.glEnable(capability);
+  else
+    gl_.glDisable(capability);
 }
 
 void GlStateScope::restoreFixedFunction() {
@@ -84,15 +86,17 @@ void GlStateScope::restoreBindings() {
   gl_.glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(readFramebuffer_));
   for (GLuint unit = 0; unit < kImageUnits; ++unit) {
     const ImageUnit& image = images_[unit];
-    gl_.glBindImageTexture(unit, static_cast<GLuint>(image.texture), image.level, image.layered, image.layer,
-                           static_cast<GLenum>(image.access), static_cast<GLenum>(image.format));
+    gl_.glBindImageTexture(unit, static_cast<GLuint>(image.texture), image.level, image.layered,
+                           image.layer, static_cast<GLenum>(image.access),
+                           static_cast<GLenum>(image.format));
   }
   for (GLuint index = 0; index < kStorageBindings; ++index) {
     const StorageBinding& binding = storage_[index];
     // A whole-buffer binding reports offset and size 0; glBindBufferRange refuses a size of 0.
     if (binding.size > 0) {
       gl_.glBindBufferRange(GL_SHADER_STORAGE_BUFFER, index, static_cast<GLuint>(binding.buffer),
-                            static_cast<GLintptr>(binding.offset), static_cast<GLsizeiptr>(binding.size));
+                            static_cast<GLintptr>(binding.offset),
+                            static_cast<GLsizeiptr>(binding.size));
     } else {
       gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, static_cast<GLuint>(binding.buffer));
     }

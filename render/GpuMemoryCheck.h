@@ -24,7 +24,9 @@ class GpuMemoryCheck {
   // Drains the error queue without an allocation to blame: errors before the caller's work.
   void discardPendingErrors();
 
-  [[nodiscard]] const std::optional<GpuAllocationFailure>& latestFailure() const { return latestFailure_; }
+  [[nodiscard]] const std::optional<GpuAllocationFailure>& latestFailure() const {
+    return latestFailure_;
+  }
   void forgetFailure() { latestFailure_.reset(); }
   // The errors other than GL_OUT_OF_MEMORY read since the last call.
   [[nodiscard]] unsigned takeOtherErrors();

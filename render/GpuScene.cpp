@@ -13,7 +13,8 @@ std::string mebibytes(std::uint64_t bytes) { return std::to_string((bytes + kMiB
 
 }  // namespace
 
-GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory) : gl_(gl), memory_(memory) {}
+GpuScene::GpuScene(QOpenGLFunctions_4_5_Core& gl, GpuMemoryCheck& memory)
+    : gl_(gl), memory_(memory) {}
 
 void GpuScene::releaseVolume() {
   volumeTexture_.reset();
@@ -57,7 +58,8 @@ void GpuScene::uploadVolume(const Volume& volume, VolumeTextureLimits limits) {
   } else if (createVolumeTexture(volume)) {
     return;
   }
-  const std::uint64_t bytes = static_cast<std::uint64_t>(fitting.x) * static_cast<std::uint64_t>(fitting.y) *
+  const std::uint64_t bytes = static_cast<std::uint64_t>(fitting.x) *
+                              static_cast<std::uint64_t>(fitting.y) *
                               static_cast<std::uint64_t>(fitting.z) * sizeof(float);
   error_ = "the GPU ran out of memory for the volume texture (" + mebibytes(bytes) + " MiB)";
   resampling_.reset();
@@ -81,7 +83,8 @@ bool GpuScene::createVolumeTexture(const Volume& volume) {
   uploadSlabs(volume);
   gl_.glTextureParameteri(volumeTexture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl_.glTextureParameteri(volumeTexture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (const GLenum wrap : {GLenum{GL_TEXTURE_WRAP_S}, GLenum{GL_TEXTURE_WRAP_T}, GLenum{GL_TEXTURE_WRAP_R}}) {
+  for (const GLenum wrap :
+       {GLenum{GL_TEXTURE_WRAP_S}, GLenum{GL_TEXTURE_WRAP_T}, GLenum{GL_TEXTURE_WRAP_R}}) {
     gl_.glTextureParameteri(volumeTexture_.id(), wrap, GL_CLAMP_TO_EDGE);
   }
   textureBytes_ = volume.voxelCount() * sizeof(float);
@@ -111,8 +114,10 @@ void GpuScene::classifyBricks(const reference::ClassificationLut& table) {
   if (!brickRanges_) return;
   const std::vector<std::uint8_t> flags = brickRanges_->contributing(table);
   uploadBrickFlags(flags);
-  const auto contributing = static_cast<double>(std::count(flags.begin(), flags.end(), std::uint8_t{1}));
-  contributingBrickFraction_ = flags.empty() ? 1.0 : contributing / static_cast<double>(flags.size());
+  const auto contributing =
+      static_cast<double>(std::count(flags.begin(), flags.end(), std::uint8_t{1}));
+  contributingBrickFraction_ =
+      flags.empty() ? 1.0 : contributing / static_cast<double>(flags.size());
 }
 
 void GpuScene::uploadBrickFlags(const std::vector<std::uint8_t>& flags) {
@@ -120,8 +125,8 @@ void GpuScene::uploadBrickFlags(const std::vector<std::uint8_t>& flags) {
   GLint alignment = 4;
   gl_.glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
   gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // one byte a brick: rows are not 4-byte aligned
-  gl_.glTextureSubImage3D(brickTexture_.id(), 0, 0, 0, 0, bricks.x, bricks.y, bricks.z, GL_RED_INTEGER,
-                          GL_UNSIGNED_BYTE, flags.data());
+  gl_.glTextureSubImage3D(brickTexture_.id(), 0, 0, 0, 0, bricks.x, bricks.y, bricks.z,
+                          GL_RED_INTEGER, GL_UNSIGNED_BYTE, flags.data());
   gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
 }
 
@@ -129,15 +134,20 @@ void GpuScene::uploadSlabs(const Volume& volume) {
   // Converted to float a few slices at a time, so the upload never holds a float copy of
   // the whole volume. GL would normalise GL_SHORT data on the way into a float format.
   const glm::ivec3 size = volume.dimensions();
-  const std::size_t sliceVoxels = static_cast<std::size_t>(size.x) * static_cast<std::size_t>(size.y);
-  const int slicesPerSlab = std::max(1, static_cast<int>(kUploadSlabVoxels / std::max<std::size_t>(sliceVoxels, 1)));
+  const std::size_t sliceVoxels =
+      static_cast<std::size_t>(size.x) * static_cast<std::size_t>(size.y);
+  const int slicesPerSlab =
+      std::max(1, static_cast<int>(kUploadSlabVoxels / std::max<std::size_t>(sliceVoxels, 1)));
   std::vector<float> slab;
   for (int firstSlice = 0; firstSlice < size.z; firstSlice += slicesPerSlab) {
     const int slices = std::min(slicesPerSlab, size.z - firstSlice);
-    const auto begin = volume.voxels().begin() + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(firstSlice));
-    slab.assign(begin, begin + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(slices)));
-    gl_.glTextureSubImage3D(volumeTexture_.id(), 0, 0, 0, firstSlice, size.x, size.y, slices, GL_RED, GL_FLOAT,
-                            slab.data());
+    const auto begin =
+        volume.voxels().begin() +
+        static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(firstSlice));
+    slab.assign(
+        begin, begin + static_cast<std::ptrdiff_t>(sliceVoxels * static_cast<std::size_t>(slices)));
+    gl_.glTextureSubImage3D(volumeTexture_.id(), 0, 0, 0, firstSlice, size.x, size.y, slices,
+                            GL_RED, GL_FLOAT, slab.data());
   }
 }
 
@@ -165,11 +175,16 @@ void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
   vertexBuffer_ = GlBuffer::create(gl_);
   indexBuffer_ = GlBuffer::create(gl_);
   // Never a zero-sized store: a case may have no meshes.
-  gl_.glNamedBufferData(vertexBuffer_.id(), static_cast<GLsizei>(std::max<std::size_t>(vertices.size(), 6) * sizeof(float)),
-                        vertices.empty() ? nullptr : vertices.data(), GL_STATIC_DRAW);
-  gl_.glNamedBufferData(indexBuffer_.id(), static_cast<GLsizei>(std::max<std::size_t>(indices.size(), 3) * sizeof(std::uint32_t)),
-                        indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
-  gl_.glVertexArrayVertexBuffer(vertexArray_.id(), 0, vertexBuffer_.id(), 0, static_cast<GLsizei>(6 * sizeof(float)));
+  gl_.glNamedBufferData(
+      vertexBuffer_.id(),
+      static_cast<GLsizei>(std::max<std::size_t>(vertices.size(), 6) * sizeof(float)),
+      vertices.empty() ? nullptr : vertices.data(), GL_STATIC_DRAW);
+  gl_.glNamedBufferData(
+      indexBuffer_.id(),
+      static_cast<GLsizei>(std::max<std::size_t>(indices.size(), 3) * sizeof(std::uint32_t)),
+      indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
+  gl_.glVertexArrayVertexBuffer(vertexArray_.id(), 0, vertexBuffer_.id(), 0,
+                                static_cast<GLsizei>(6 * sizeof(float)));
   gl_.glVertexArrayElementBuffer(vertexArray_.id(), indexBuffer_.id());
   for (GLuint attribute = 0; attribute < 2; ++attribute) {
     gl_.glEnableVertexArrayAttrib(vertexArray_.id(), attribute);
@@ -183,7 +198,8 @@ void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
 void GpuScene::draw(std::size_t segment) const {
   const SegmentRange& range = segments_[segment];
   gl_.glDrawElementsBaseVertex(GL_TRIANGLES, range.indexCount, GL_UNSIGNED_INT,
-                               reinterpret_cast<const void*>(range.firstIndexByte), range.baseVertex);
+                               reinterpret_cast<const void*>(range.firstIndexByte),
+                               range.baseVertex);
 }
 
 }  // namespace diaphane::render

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "model/Case.h"
+#include "reference/BrickValueRange.h"
+#include "reference/ClassificationLut.h"
 #include "render/GlObject.h"
 #include "render/GpuMemoryCheck.h"
 #include "render/VolumeResampling.h"
 #include "render/VolumeTextureLimits.h"
-#include "model/Case.h"
-#include "reference/BrickValueRange.h"
-#include "reference/ClassificationLut.h"
 
 namespace diaphane::render {
 

@@ -67,7 +67,7 @@ bool HybridRenderer::setCase(const Case& shownCase) {
   lists_->forgetCase();
   memory_->discardPendingErrors();  // not the upload's
   const bool ok = scene_->upload(shownCase, volumeLimits());
-  frameCache_->forget();  // a new case: nothing kept applies
+  frameCache_->forget();      // a new case: nothing kept applies
   classification_->forget();  // its bricks need classifying
   listCache_->forget();
   return ok;
@@ -75,7 +75,9 @@ bool HybridRenderer::setCase(const Case& shownCase) {
 
 const std::string& HybridRenderer::sceneError() const { return scene_->error(); }
 
-const std::optional<VolumeResampling>& HybridRenderer::volumeResampling() const { return scene_->resampling(); }
+const std::optional<VolumeResampling>& HybridRenderer::volumeResampling() const {
+  return scene_->resampling();
+}
 
 const std::optional<GpuAllocationFailure>& HybridRenderer::gpuMemoryFailure() const {
   return memory_->latestFailure();
@@ -105,7 +107,8 @@ void HybridRenderer::setSettings(const RendererSettings& settings) {
     lists_->setChunkBytes(nodeChunkBytes());
     listCache_->forget();  // a new node buffer holds no lists
   }
-  if (volumeLimitsChanged && case_ != nullptr) (void)setCase(*case_);  // the error stays in sceneError()
+  if (volumeLimitsChanged && case_ != nullptr)
+    (void)setCase(*case_);  // the error stays in sceneError()
 }
 
 double HybridRenderer::stepMm() const {
@@ -114,10 +117,11 @@ double HybridRenderer::stepMm() const {
   return 0.5 * std::min({spacing.x, spacing.y, spacing.z});
 }
 
-void HybridRenderer::render(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
-                            GLuint framebuffer, glm::ivec2 size) {
+void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
+                            const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {
   const GlStateScope restoreState(*gl_);
-  if (settings_.reuseUnchangedFrames && frameCache_->matches(state, view, projection, size, settings_)) {
+  if (settings_.reuseUnchangedFrames &&
+      frameCache_->matches(state, view, projection, size, settings_)) {
     presentKeptFrame(state, framebuffer, size);
     return;
   }
@@ -129,7 +133,8 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view, co
   }
   classification_->update(state, *scene_);
   const glm::dmat4 viewProjection = projection * view;
-  const RenderFrame frame{state, size, glm::mat4(viewProjection), glm::mat4(glm::inverse(viewProjection)),
+  const RenderFrame frame{state, size, glm::mat4(viewProjection),
+                          glm::mat4(glm::inverse(viewProjection)),
                           state.renderMode != RenderMode::DepthComplexity};
   renderPasses(frame, framebuffer);
   endFrame();
@@ -138,12 +143,14 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view, co
 
 // Nothing the frame depends on changed: the kept result (and, for the heat map, the kept
 // counts) give the same pixels without running a pass.
-void HybridRenderer::presentKeptFrame(const VisualState& state, GLuint framebuffer, glm::ivec2 size) {
+void HybridRenderer::presentKeptFrame(const VisualState& state, GLuint framebuffer,
+                                      glm::ivec2 size) {
   discardEarlierErrors();
   resolve_->present(state, *targets_, framebuffer, size);
   // The figures stay those of the kept frame; no pass ran.
   statistics_.reusedPreviousFrame = true;
-  statistics_.depthPassMs = statistics_.listPassMs = statistics_.resolvePassMs = statistics_.totalGpuMs = 0.0;
+  statistics_.depthPassMs = statistics_.listPassMs = statistics_.resolvePassMs =
+      statistics_.totalGpuMs = 0.0;
   statistics_.attempts = 0;
   statistics_.volumeMarched = false;
   endFrame();
@@ -152,7 +159,8 @@ void HybridRenderer::presentKeptFrame(const VisualState& state, GLuint framebuff
 // What a frame shows when it cannot be rendered: the background alone.
 void HybridRenderer::skipFrame(const VisualState& state, GLuint framebuffer) {
   listCache_->forget();  // their heads are gone with the targets
-  const std::array<GLfloat, 4> background{state.background.r, state.background.g, state.background.b, 1.0F};
+  const std::array<GLfloat, 4> background{state.background.r, state.background.g,
+                                          state.background.b, 1.0F};
   gl_->glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, background.data());
   statistics_.frameSkipped = true;
   endFrame();
@@ -179,14 +187,17 @@ bool HybridRenderer::provideLists(const RenderFrame& frame, const std::vector<st
   return true;
 }
 
-void HybridRenderer::resolve(const RenderFrame& frame, GLuint framebuffer, bool useLists, bool opaqueSurfaces) {
+void HybridRenderer::resolve(const RenderFrame& frame, GLuint framebuffer, bool useLists,
+                             bool opaqueSurfaces) {
   ResolvePass::Inputs inputs;
-  inputs.variant = {settings_.paperVariant, settings_.localSortCapacity > 0 ? settings_.localSortCapacity
-                                                                            : ResolvePass::kDefaultLocalSort};
+  inputs.variant = {settings_.paperVariant, settings_.localSortCapacity > 0
+                                                ? settings_.localSortCapacity
+                                                : ResolvePass::kDefaultLocalSort};
   inputs.useLists = useLists;
   inputs.opaqueSurfaces = opaqueSurfaces;
-  inputs.marchVolume = scene_->hasVolume() && usesVolume(frame.state.renderMode) &&
-                       !(settings_.skipTransparentVolume && classification_->transparentEverywhere());
+  inputs.marchVolume =
+      scene_->hasVolume() && usesVolume(frame.state.renderMode) &&
+      !(settings_.skipTransparentVolume && classification_->transparentEverywhere());
   // Maximum intensity reads every sample; its table never marks a brick empty anyway.
   inputs.skipEmptyBricks = inputs.marchVolume && settings_.skipEmptyBricks &&
                            frame.state.renderMode != RenderMode::MaximumIntensity;
@@ -196,8 +207,10 @@ void HybridRenderer::resolve(const RenderFrame& frame, GLuint framebuffer, bool 
   inputs.earlyStop = settings_.earlyStop;
   statistics_.localSortCapacity = inputs.variant.localSortCapacity;
   statistics_.volumeMarched = inputs.marchVolume;
-  statistics_.sampledBrickFraction = inputs.skipEmptyBricks ? scene_->contributingBrickFraction() : 1.0;
-  resolve_->run(frame, inputs, *scene_, *classification_, lists_->nodes(), *targets_, framebuffer, *timestamps_);
+  statistics_.sampledBrickFraction =
+      inputs.skipEmptyBricks ? scene_->contributingBrickFraction() : 1.0;
+  resolve_->run(frame, inputs, *scene_, *classification_, lists_->nodes(), *targets_, framebuffer,
+                *timestamps_);
 }
 
 std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state) const {
@@ -222,10 +235,12 @@ std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state)
 
 // Every drawn segment opaque (and a mode with the pre-pass): the nearest fragment per pixel is
 // all the resolve needs, and the depth test finds it without a list.
-bool HybridRenderer::drawsOpaqueSurfacesOnly(const RenderFrame& frame, const std::vector<std::size_t>& drawn) const {
+bool HybridRenderer::drawsOpaqueSurfacesOnly(const RenderFrame& frame,
+                                             const std::vector<std::size_t>& drawn) const {
   if (!settings_.skipListsForOpaqueMeshes || !frame.depthPrePass || drawn.empty()) return false;
-  return std::all_of(drawn.begin(), drawn.end(),
-                     [&](std::size_t segment) { return frame.state.segments[segment].opacity >= 1.0F; });
+  return std::all_of(drawn.begin(), drawn.end(), [&](std::size_t segment) {
+    return frame.state.segments[segment].opacity >= 1.0F;
+  });
 }
 
 void HybridRenderer::beginFrame() {
@@ -244,16 +259,22 @@ void HybridRenderer::collectPassStatistics(bool meshPassRan, glm::ivec2 size) {
   statistics_.maxListLength = figures.maxListLength;
   statistics_.pixelsPastLayerLimit = figures.pixelsPastLayerLimit;
   statistics_.meanListLength =
-      figures.nonEmptyPixels > 0 ? static_cast<double>(statistics_.fragments) / figures.nonEmptyPixels : 0.0;
+      figures.nonEmptyPixels > 0
+          ? static_cast<double>(statistics_.fragments) / figures.nonEmptyPixels
+          : 0.0;
   // Passes skipped this frame cost nothing; their queries hold an older frame's time.
   using Point = PassTimestamps::Point;
-  statistics_.depthPassMs = meshPassRan ? timestamps_->elapsedMs(Point::kDepthPassStart, Point::kListPassStart) : 0.0;
-  statistics_.listPassMs = meshPassRan ? timestamps_->elapsedMs(Point::kListPassStart, Point::kListPassEnd) : 0.0;
+  statistics_.depthPassMs =
+      meshPassRan ? timestamps_->elapsedMs(Point::kDepthPassStart, Point::kListPassStart) : 0.0;
+  statistics_.listPassMs =
+      meshPassRan ? timestamps_->elapsedMs(Point::kListPassStart, Point::kListPassEnd) : 0.0;
   statistics_.resolvePassMs = timestamps_->elapsedMs(Point::kResolveStart, Point::kResolveEnd);
-  statistics_.totalGpuMs = statistics_.depthPassMs + statistics_.listPassMs + statistics_.resolvePassMs;
+  statistics_.totalGpuMs =
+      statistics_.depthPassMs + statistics_.listPassMs + statistics_.resolvePassMs;
   statistics_.meshBytes = scene_->meshBytes();
-  statistics_.textureBytes = scene_->textureBytes() + classification_->bytes() +
-                             std::uint64_t{12} * static_cast<std::uint64_t>(size.x) * static_cast<std::uint64_t>(size.y);
+  statistics_.textureBytes =
+      scene_->textureBytes() + classification_->bytes() +
+      std::uint64_t{12} * static_cast<std::uint64_t>(size.x) * static_cast<std::uint64_t>(size.y);
 }
 
 void HybridRenderer::endFrame() {

@@ -26,13 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "model/Case.h"
 #include "render/FrameStatistics.h"
 #include "render/GlLimits.h"
 #include "render/GpuAllocationFailure.h"
 #include "render/RendererSettings.h"
 #include "render/VolumeResampling.h"
 #include "render/VolumeTextureLimits.h"
-#include "model/Case.h"
 
 namespace diaphane::render {
 
@@ -88,7 +88,8 @@ class HybridRenderer {
   bool provideLists(const RenderFrame& frame, const std::vector<std::size_t>& drawn);
   void resolve(const RenderFrame& frame, GLuint framebuffer, bool useLists, bool opaqueSurfaces);
   [[nodiscard]] std::vector<std::size_t> drawnSegments(const VisualState& state) const;
-  [[nodiscard]] bool drawsOpaqueSurfacesOnly(const RenderFrame& frame, const std::vector<std::size_t>& drawn) const;
+  [[nodiscard]] bool drawsOpaqueSurfacesOnly(const RenderFrame& frame,
+                                             const std::vector<std::size_t>& drawn) const;
   [[nodiscard]] VolumeTextureLimits volumeLimits() const;
   [[nodiscard]] std::uint64_t nodeChunkBytes() const;
   void beginFrame();

@@ -4,7 +4,8 @@
 
 namespace diaphane::render {
 
-ListCache::Inputs ListCache::inputsOf(const RenderFrame& frame, const std::vector<std::size_t>& drawn,
+ListCache::Inputs ListCache::inputsOf(const RenderFrame& frame,
+                                      const std::vector<std::size_t>& drawn,
                                       const RendererSettings& settings) {
   Inputs inputs;
   inputs.viewProjection = frame.viewProjection;

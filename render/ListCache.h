@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
+#include "model/RegionOfInterest.h"
 #include "render/FrameStatistics.h"
 #include "render/RendererSettings.h"
-#include "model/RegionOfInterest.h"
 
 namespace diaphane::render {
 
@@ -32,7 +32,8 @@ class ListCache {
     bool operator==(const Inputs&) const = default;
   };
 
-  [[nodiscard]] static Inputs inputsOf(const RenderFrame& frame, const std::vector<std::size_t>& drawn,
+  [[nodiscard]] static Inputs inputsOf(const RenderFrame& frame,
+                                       const std::vector<std::size_t>& drawn,
                                        const RendererSettings& settings);
 
   // Copies the kept build's list figures into `statistics` when `inputs` are what it was made

@@ -11,10 +11,12 @@ constexpr std::uint64_t kLargestBuffer = 0x7FFFFFF0ULL;
 
 NodeBuffer::NodeBuffer(QOpenGLFunctions_4_5_Core& gl, std::uint64_t maxChunkBytes)
     : gl_(gl),
-      nodesPerChunk_(std::max<std::uint64_t>(std::min(maxChunkBytes, kLargestBuffer) / kNodeBytes, 1)) {
+      nodesPerChunk_(
+          std::max<std::uint64_t>(std::min(maxChunkBytes, kLargestBuffer) / kNodeBytes, 1)) {
   for (GlBuffer& chunk : chunks_) chunk = GlBuffer::create(gl_);
   unusedBindingBuffer_ = GlBuffer::create(gl_);
-  gl_.glNamedBufferData(unusedBindingBuffer_.id(), static_cast<GLsizei>(kNodeBytes), nullptr, GL_DYNAMIC_COPY);
+  gl_.glNamedBufferData(unusedBindingBuffer_.id(), static_cast<GLsizei>(kNodeBytes), nullptr,
+                        GL_DYNAMIC_COPY);
   counter_ = GlBuffer::create(gl_);
   gl_.glNamedBufferData(counter_.id(), sizeof(GLuint), nullptr, GL_DYNAMIC_COPY);
 }
@@ -30,7 +32,8 @@ void NodeBuffer::resize(std::uint64_t nodes) {
     const std::uint64_t count = capacity_ > first ? std::min(nodesPerChunk_, capacity_ - first) : 0;
     // An empty chunk keeps a minimal store so that no binding is ever left without a buffer.
     const auto bytes = static_cast<GLsizei>(std::max<std::uint64_t>(count, 1) * kNodeBytes);
-    gl_.glNamedBufferData(chunks_[static_cast<std::size_t>(chunk)].id(), bytes, nullptr, GL_DYNAMIC_COPY);
+    gl_.glNamedBufferData(chunks_[static_cast<std::size_t>(chunk)].id(), bytes, nullptr,
+                          GL_DYNAMIC_COPY);
   }
 }
 
@@ -43,7 +46,8 @@ void NodeBuffer::bind() const {
   for (int chunk = 0; chunk < kMaxChunks; ++chunk) {
     const bool used = chunk < chunkCount();
     const GlBuffer& buffer = used ? chunks_[static_cast<std::size_t>(chunk)] : unusedBindingBuffer_;
-    gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kFirstNodeChunkBuffer + static_cast<GLuint>(chunk),
+    gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER,
+                         ShaderBindings::kFirstNodeChunkBuffer + static_cast<GLuint>(chunk),
                          buffer.id());
   }
   gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kNodeCounterBuffer, counter_.id());

@@ -21,7 +21,8 @@ QSurfaceFormat coreFormat() {
 }  // namespace
 
 OffscreenGlContext::OffscreenGlContext()
-    : surface_(std::make_unique<QOffscreenSurface>()), context_(std::make_unique<QOpenGLContext>()) {
+    : surface_(std::make_unique<QOffscreenSurface>()),
+      context_(std::make_unique<QOpenGLContext>()) {
   surface_->setFormat(coreFormat());
   surface_->create();
   context_->setFormat(coreFormat());

@@ -6,10 +6,10 @@
 namespace diaphane::render {
 
 struct RendererSettings {
-  double stepMm = 0.0;          // 0: half the smallest voxel spacing
+  double stepMm = 0.0;  // 0: half the smallest voxel spacing
   bool jitter = true;
   std::uint32_t jitterSeed = 0;
-  bool earlyStop = true;        // stops only when the 8-bit result cannot change
+  bool earlyStop = true;  // stops only when the 8-bit result cannot change
   // Node storage the renderer may allocate. Past it, the deterministic fallback of
   // docs/rendering.md leaves whole segments out and says which.
   std::uint64_t nodeBudgetBytes = 512ULL << 20;

@@ -27,7 +27,9 @@ int shaderMode(RenderMode mode) {
   return kModeComposite;
 }
 
-GLuint workgroups(int pixels) { return (static_cast<GLuint>(pixels) + kWorkgroupSize - 1) / kWorkgroupSize; }
+GLuint workgroups(int pixels) {
+  return (static_cast<GLuint>(pixels) + kWorkgroupSize - 1) / kWorkgroupSize;
+}
 
 }  // namespace
 
@@ -63,7 +65,8 @@ void ResolvePass::setSceneUniforms(ShaderProgram& program, const GpuScene& scene
   program.set("uIndexGradientToPatient", glm::mat3(glm::transpose(glm::dmat3(toIndex))));
 }
 
-void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& frame, const Inputs& inputs) {
+void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& frame,
+                                   const Inputs& inputs) {
   program.set("uMode", shaderMode(frame.state.renderMode));
   program.set("uUseLists", inputs.useLists);
   program.set("uOpaqueSurfaces", inputs.opaqueSurfaces);
@@ -78,24 +81,29 @@ void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& fr
   program.set("uSize", frame.size);
 }
 
-void ResolvePass::bindResources(const GpuScene& scene, const ClassificationTable& table, const NodeBuffer& nodes,
-                                const FrameTargets& targets) {
+void ResolvePass::bindResources(const GpuScene& scene, const ClassificationTable& table,
+                                const NodeBuffer& nodes, const FrameTargets& targets) {
   const ListFigures zeros;
   gl_.glNamedBufferSubData(listFigures_.id(), 0, sizeof zeros, &zeros);
-  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kListStatisticsBuffer, listFigures_.id());
+  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kListStatisticsBuffer,
+                       listFigures_.id());
   nodes.bind();
-  gl_.glBindImageTexture(ShaderBindings::kHeadsImage, targets.heads(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  gl_.glBindImageTexture(ShaderBindings::kCountsImage, targets.counts(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  gl_.glBindImageTexture(ShaderBindings::kOutputImage, targets.resolved(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-  gl_.glBindImageTexture(ShaderBindings::kSurfacesImage, targets.surfaces(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
+  gl_.glBindImageTexture(ShaderBindings::kHeadsImage, targets.heads(), 0, GL_FALSE, 0,
+                         GL_READ_WRITE, GL_R32UI);
+  gl_.glBindImageTexture(ShaderBindings::kCountsImage, targets.counts(), 0, GL_FALSE, 0,
+                         GL_READ_WRITE, GL_R32UI);
+  gl_.glBindImageTexture(ShaderBindings::kOutputImage, targets.resolved(), 0, GL_FALSE, 0,
+                         GL_WRITE_ONLY, GL_RGBA8);
+  gl_.glBindImageTexture(ShaderBindings::kSurfacesImage, targets.surfaces(), 0, GL_FALSE, 0,
+                         GL_READ_ONLY, GL_RG32UI);
   gl_.glBindTextureUnit(ShaderBindings::kVolumeTexture, scene.volumeTexture());
   gl_.glBindTextureUnit(ShaderBindings::kClassificationTexture, table.texture());
   gl_.glBindTextureUnit(ShaderBindings::kBrickTexture, scene.brickTexture());
 }
 
 void ResolvePass::run(const RenderFrame& frame, const Inputs& inputs, const GpuScene& scene,
-                      const ClassificationTable& table, const NodeBuffer& nodes, const FrameTargets& targets,
-                      GLuint framebuffer, PassTimestamps& timestamps) {
+                      const ClassificationTable& table, const NodeBuffer& nodes,
+                      const FrameTargets& targets, GLuint framebuffer, PassTimestamps& timestamps) {
   ShaderProgram& resolve = program(inputs.variant);
   frame.applyTo(resolve);
   table.applyTo(resolve);
@@ -112,17 +120,20 @@ void ResolvePass::run(const RenderFrame& frame, const Inputs& inputs, const GpuS
   timestamps.mark(PassTimestamps::kResolveEnd);
 }
 
-void ResolvePass::present(const VisualState& state, const FrameTargets& targets, GLuint framebuffer, glm::ivec2 size) {
-  gl_.glBlitNamedFramebuffer(targets.resolvedFramebuffer(), framebuffer, 0, 0, size.x, size.y, 0, 0, size.x, size.y,
-                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+void ResolvePass::present(const VisualState& state, const FrameTargets& targets, GLuint framebuffer,
+                          glm::ivec2 size) {
+  gl_.glBlitNamedFramebuffer(targets.resolvedFramebuffer(), framebuffer, 0, 0, size.x, size.y, 0, 0,
+                             size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   if (state.renderMode != RenderMode::DepthComplexity) return;
   gl_.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   gl_.glViewport(0, 0, size.x, size.y);
   gl_.glDisable(GL_DEPTH_TEST);
   gl_.glDisable(GL_BLEND);
   gl_.glBindVertexArray(emptyVertexArray_.id());
-  gl_.glBindImageTexture(ShaderBindings::kCountsImage, targets.counts(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kListStatisticsBuffer, listFigures_.id());
+  gl_.glBindImageTexture(ShaderBindings::kCountsImage, targets.counts(), 0, GL_FALSE, 0,
+                         GL_READ_WRITE, GL_R32UI);
+  gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kListStatisticsBuffer,
+                       listFigures_.id());
   heatProgram_.set("uBackground", state.background);
   heatProgram_.use();
   gl_.glDrawArrays(GL_TRIANGLES, 0, 3);

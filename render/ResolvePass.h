@@ -11,9 +11,9 @@
 #include <map>
 #include <memory>
 
+#include "model/VisualState.h"
 #include "render/GlObject.h"
 #include "render/ShaderProgram.h"
-#include "model/VisualState.h"
 
 namespace diaphane::render {
 
@@ -55,19 +55,21 @@ class ResolvePass {
   explicit ResolvePass(QOpenGLFunctions_4_5_Core& gl);
 
   // Resolves into the frame targets' `resolved` image and presents it on `framebuffer`.
-  void run(const RenderFrame& frame, const Inputs& inputs, const GpuScene& scene, const ClassificationTable& table,
-           const NodeBuffer& nodes, const FrameTargets& targets, GLuint framebuffer, PassTimestamps& timestamps);
+  void run(const RenderFrame& frame, const Inputs& inputs, const GpuScene& scene,
+           const ClassificationTable& table, const NodeBuffer& nodes, const FrameTargets& targets,
+           GLuint framebuffer, PassTimestamps& timestamps);
   // Copies the resolved image to `framebuffer`; the depth-complexity mode then draws its heat
   // map from the per-pixel counts over it. Also what a reused frame shows.
-  void present(const VisualState& state, const FrameTargets& targets, GLuint framebuffer, glm::ivec2 size);
+  void present(const VisualState& state, const FrameTargets& targets, GLuint framebuffer,
+               glm::ivec2 size);
   [[nodiscard]] ListFigures readListFigures();
 
  private:
   ShaderProgram& program(Variant variant);
   void setSceneUniforms(ShaderProgram& program, const GpuScene& scene);
   void setInputUniforms(ShaderProgram& program, const RenderFrame& frame, const Inputs& inputs);
-  void bindResources(const GpuScene& scene, const ClassificationTable& table, const NodeBuffer& nodes,
-                     const FrameTargets& targets);
+  void bindResources(const GpuScene& scene, const ClassificationTable& table,
+                     const NodeBuffer& nodes, const FrameTargets& targets);
 
   QOpenGLFunctions_4_5_Core& gl_;
   std::map<Variant, std::unique_ptr<ShaderProgram>> programs_;

@@ -8,7 +8,8 @@
 namespace diaphane::render {
 
 ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName,
-                             const std::string& fragmentName, const std::vector<std::string>& defines)
+                             const std::string& fragmentName,
+                             const std::vector<std::string>& defines)
     : gl_(gl) {
   link({compile(GL_VERTEX_SHADER, ShaderSource::load(vertexName, defines), vertexName),
         compile(GL_FRAGMENT_SHADER, ShaderSource::load(fragmentName, defines), fragmentName)},
@@ -18,14 +19,16 @@ ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& v
 ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& computeName,
                              const std::vector<std::string>& defines)
     : gl_(gl) {
-  link({compile(GL_COMPUTE_SHADER, ShaderSource::load(computeName, defines), computeName)}, computeName);
+  link({compile(GL_COMPUTE_SHADER, ShaderSource::load(computeName, defines), computeName)},
+       computeName);
 }
 
 ShaderProgram::ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const ComputeText& compute,
                              const std::vector<std::string>& defines)
     : gl_(gl) {
-  link({compile(GL_COMPUTE_SHADER, ShaderSource::fromText(compute.text, defines), "a compute text")},
-       "a compute text");
+  link(
+      {compile(GL_COMPUTE_SHADER, ShaderSource::fromText(compute.text, defines), "a compute text")},
+      "a compute text");
 }
 
 void ShaderProgram::link(const std::vector<GLuint>& shaders, const std::string& what) {
@@ -68,11 +71,15 @@ GLint ShaderProgram::location(const char* name) {
   return value;  // -1 (ignored by GL) when the compiler removed an unused uniform
 }
 
-void ShaderProgram::set(const char* name, int value) { gl_.glProgramUniform1i(program_.id(), location(name), value); }
+void ShaderProgram::set(const char* name, int value) {
+  gl_.glProgramUniform1i(program_.id(), location(name), value);
+}
 void ShaderProgram::set(const char* name, unsigned value) {
   gl_.glProgramUniform1ui(program_.id(), location(name), value);
 }
-void ShaderProgram::set(const char* name, float value) { gl_.glProgramUniform1f(program_.id(), location(name), value); }
+void ShaderProgram::set(const char* name, float value) {
+  gl_.glProgramUniform1f(program_.id(), location(name), value);
+}
 void ShaderProgram::set(const char* name, const glm::vec2& value) {
   gl_.glProgramUniform2fv(program_.id(), location(name), 1, glm::value_ptr(value));
 }

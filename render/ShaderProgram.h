@@ -19,8 +19,8 @@ class ShaderProgram {
     std::string text;
   };
 
-  ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName, const std::string& fragmentName,
-                const std::vector<std::string>& defines = {});
+  ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& vertexName,
+                const std::string& fragmentName, const std::vector<std::string>& defines = {});
   // A compute program.
   ShaderProgram(QOpenGLFunctions_4_5_Core& gl, const std::string& computeName,
                 const std::vector<std::string>& defines = {});

@@ -38,7 +38,8 @@ std::string ShaderSource::load(const std::string& name, const std::vector<std::s
   return fromText(readResource(name), defines);
 }
 
-std::string ShaderSource::fromText(const std::string& text, const std::vector<std::string>& defines) {
+std::string ShaderSource::fromText(const std::string& text,
+                                   const std::vector<std::string>& defines) {
   std::ostringstream out;
   out << "#version 450 core\n";
   for (const ShaderBinding& binding : ShaderBindings::kDefines) {

@@ -11,9 +11,11 @@ namespace diaphane::render {
 class ShaderSource {
  public:
   // Throws std::runtime_error naming the file when a source or an include is missing.
-  [[nodiscard]] static std::string load(const std::string& name, const std::vector<std::string>& defines = {});
+  [[nodiscard]] static std::string load(const std::string& name,
+                                        const std::vector<std::string>& defines = {});
   // The same for a source given as text (tests compile snippets this way).
-  [[nodiscard]] static std::string fromText(const std::string& text, const std::vector<std::string>& defines = {});
+  [[nodiscard]] static std::string fromText(const std::string& text,
+                                            const std::vector<std::string>& defines = {});
 };
 
 }  // namespace diaphane::render

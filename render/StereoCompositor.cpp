@@ -27,7 +27,8 @@ FrameStatistics combined(const FrameStatistics& left, const FrameStatistics& rig
   both.pixelsPastLayerLimit = std::max(left.pixelsPastLayerLimit, right.pixelsPastLayerLimit);
   both.fallbackActive = left.fallbackActive || right.fallbackActive;
   both.frameSkipped = left.frameSkipped || right.frameSkipped;
-  if (left.omittedSegments.size() > right.omittedSegments.size()) both.omittedSegments = left.omittedSegments;
+  if (left.omittedSegments.size() > right.omittedSegments.size())
+    both.omittedSegments = left.omittedSegments;
   if (!both.gpuMemoryFailure) both.gpuMemoryFailure = left.gpuMemoryFailure;
   return both;
 }
@@ -44,8 +45,9 @@ glm::ivec2 StereoCompositor::eyeSize(StereoMode mode, glm::ivec2 size) {
   return glm::max(size, glm::ivec2(1));
 }
 
-void StereoCompositor::render(HybridRenderer& renderer, const VisualState& state, const EyeView& left,
-                              const EyeView& right, StereoMode mode, GLuint framebuffer, glm::ivec2 size) {
+void StereoCompositor::render(HybridRenderer& renderer, const VisualState& state,
+                              const EyeView& left, const EyeView& right, StereoMode mode,
+                              GLuint framebuffer, glm::ivec2 size) {
   const glm::ivec2 eye = eyeSize(mode, size);
   renderEye(renderer, state, left, left_, eye);
   const FrameStatistics leftStatistics = renderer.statistics();
@@ -59,19 +61,21 @@ void StereoCompositor::render(HybridRenderer& renderer, const VisualState& state
   gl_.glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, background.data());
   gl_.glBlitNamedFramebuffer(left_->id(), framebuffer, 0, 0, eye.x, eye.y, 0, 0, eye.x, eye.y,
                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl_.glBlitNamedFramebuffer(right_->id(), framebuffer, 0, 0, eye.x, eye.y, eye.x, 0, 2 * eye.x, eye.y,
-                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.glBlitNamedFramebuffer(right_->id(), framebuffer, 0, 0, eye.x, eye.y, eye.x, 0, 2 * eye.x,
+                             eye.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-void StereoCompositor::renderEye(HybridRenderer& renderer, const VisualState& state, const EyeView& eye,
-                                 std::unique_ptr<OffscreenFramebuffer>& target, glm::ivec2 size) {
+void StereoCompositor::renderEye(HybridRenderer& renderer, const VisualState& state,
+                                 const EyeView& eye, std::unique_ptr<OffscreenFramebuffer>& target,
+                                 glm::ivec2 size) {
   if (!target || target->size() != size) target = std::make_unique<OffscreenFramebuffer>(gl_, size);
   renderer.render(state, eye.view, eye.projection, target->id(), size);
 }
 
 void StereoCompositor::combineAnaglyph(GLuint framebuffer, glm::ivec2 size) {
   const GlStateScope restoreState(gl_);
-  if (!anaglyph_) anaglyph_ = std::make_unique<ShaderProgram>(gl_, "fullscreen.vert", "anaglyph.frag");
+  if (!anaglyph_)
+    anaglyph_ = std::make_unique<ShaderProgram>(gl_, "fullscreen.vert", "anaglyph.frag");
   gl_.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   gl_.glViewport(0, 0, size.x, size.y);
   gl_.glDisable(GL_DEPTH_TEST);

@@ -8,11 +8,11 @@
 #include <glm/glm.hpp>
 #include <memory>
 
+#include "model/StereoRig.h"
+#include "model/VisualState.h"
 #include "render/FrameStatistics.h"
 #include "render/GlObject.h"
 #include "render/StereoMode.h"
-#include "model/StereoRig.h"
-#include "model/VisualState.h"
 
 namespace diaphane::render {
 

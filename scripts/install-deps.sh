@@ -22,6 +22,8 @@ packages=(
   libopenxr-dev libopenxr-loader1 libx11-dev
   # benchmark peer for DICOM loading speed
   dcm2niix
+  # source formatting (scripts/check-format.sh, .clang-format)
+  clang-format-14
   # fuzzing (scripts/run-fuzz.sh): clang++-14 and its libFuzzer, ASan and UBSan runtimes
   clang-14 libclang-rt-14-dev
 )

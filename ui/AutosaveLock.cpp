@@ -25,7 +25,8 @@ bool stillNamed(int fd, const QByteArray& path) {
 
 void writeProcessId(int fd) {
   const QByteArray id = QByteArray::number(QCoreApplication::applicationPid()) + '\n';
-  if (::ftruncate(fd, 0) == 0) (void)!::pwrite(fd, id.constData(), static_cast<std::size_t>(id.size()), 0);
+  if (::ftruncate(fd, 0) == 0)
+    (void)!::pwrite(fd, id.constData(), static_cast<std::size_t>(id.size()), 0);
 }
 
 }  // namespace

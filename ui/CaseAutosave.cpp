@@ -8,10 +8,10 @@
 #include <QUndoStack>
 #include <nlohmann/json.hpp>
 
-#include "ui/DiagnosticText.h"
 #include "io/CaseFile.h"
 #include "model/Case.h"
 #include "model/LoadError.h"
+#include "ui/DiagnosticText.h"
 #include "util/AtomicFileWriter.h"
 
 namespace diaphane::ui {
@@ -35,7 +35,10 @@ std::string autosaveText(const Case& shown, const std::string& path, const QStri
 }  // namespace
 
 CaseAutosave::CaseAutosave(QUndoStack* history, ShownCase shownCase, QObject* parent)
-    : QObject(parent), history_(history), shownCase_(std::move(shownCase)), sessionId_(newSessionId()) {
+    : QObject(parent),
+      history_(history),
+      shownCase_(std::move(shownCase)),
+      sessionId_(newSessionId()) {
   timer_.setSingleShot(true);
   timer_.setInterval(kDefaultDelayMs);
   connect(&timer_, &QTimer::timeout, this, &CaseAutosave::writeNow);
@@ -98,7 +101,8 @@ void CaseAutosave::write(const Case& shown) {
   opened.visualState = openedState_;
   try {
     CaseFile::write(opened, openedPath().toStdString());
-    AtomicFileWriter::write(path().toStdString(), autosaveText(shown, path().toStdString(), caseFile_));
+    AtomicFileWriter::write(path().toStdString(),
+                            autosaveText(shown, path().toStdString(), caseFile_));
   } catch (const LoadError& error) {
     emit failed(DiagnosticText::describe(error.diagnostic()));
     return;
@@ -119,7 +123,8 @@ QString CaseAutosave::path() const { return filePath(kAutosaveSuffix); }
 QString CaseAutosave::openedPath() const { return filePath(kOpenedSuffix); }
 
 QString CaseAutosave::filePath(const char* suffix) const {
-  return (folder_.isEmpty() ? folder() : folder_) + QLatin1Char('/') + sessionId_ + QLatin1String(suffix);
+  return (folder_.isEmpty() ? folder() : folder_) + QLatin1Char('/') + sessionId_ +
+         QLatin1String(suffix);
 }
 
 // The canonical path, so that the relative source paths of the case files resolve through the

@@ -17,8 +17,8 @@
 #include <QTimer>
 #include <functional>
 
-#include "ui/AutosaveLock.h"
 #include "model/VisualState.h"
+#include "ui/AutosaveLock.h"
 
 class QUndoStack;
 

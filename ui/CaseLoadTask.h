@@ -26,7 +26,8 @@ class CaseLoadTask : public QObject {
 
  signals:
   void progressed(int percent);
-  void loaded(std::shared_ptr<diaphane::Case> loadedCase, std::vector<diaphane::Diagnostic> warnings);
+  void loaded(std::shared_ptr<diaphane::Case> loadedCase,
+              std::vector<diaphane::Diagnostic> warnings);
   void failed(diaphane::Diagnostic error);
 
  private:

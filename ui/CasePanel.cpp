@@ -14,8 +14,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "ui/EditId.h"
 #include "model/Case.h"
+#include "ui/EditId.h"
 
 namespace diaphane::ui {
 namespace {
@@ -58,7 +58,8 @@ CasePanel::CasePanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(summary_);
   connect(segments_, &QTreeWidget::itemChanged, this, &CasePanel::onItemChanged);
   connect(segments_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    if (!showing_ && item != nullptr) emit segmentSelected(item->data(kNameColumn, Qt::UserRole).toInt());
+    if (!showing_ && item != nullptr)
+      emit segmentSelected(item->data(kNameColumn, Qt::UserRole).toInt());
   });
 }
 
@@ -120,10 +121,13 @@ void CasePanel::fillMetadata(const Case& shownCase) {
   add(tr("Format"), info.sourceFormat);
   const glm::ivec3 dims = volume.dimensions();
   const glm::dvec3 spacing = volume.spacing();
-  add(tr("Dimensions"), QStringLiteral("%1 × %2 × %3").arg(dims.x).arg(dims.y).arg(dims.z).toStdString());
+  add(tr("Dimensions"),
+      QStringLiteral("%1 × %2 × %3").arg(dims.x).arg(dims.y).arg(dims.z).toStdString());
   add(tr("Spacing (mm)"), QStringLiteral("%1 × %2 × %3")
-                              .arg(spacing.x, 0, 'f', 3).arg(spacing.y, 0, 'f', 3)
-                              .arg(spacing.z, 0, 'f', 3).toStdString());
+                              .arg(spacing.x, 0, 'f', 3)
+                              .arg(spacing.y, 0, 'f', 3)
+                              .arg(spacing.z, 0, 'f', 3)
+                              .toStdString());
   metadata_->resizeColumnToContents(0);
 }
 
@@ -159,7 +163,8 @@ QSlider* CasePanel::makeOpacitySlider(int index) {
   slider->setObjectName(QStringLiteral("segmentOpacity%1").arg(index));
   slider->setRange(0, 100);
   slider->setToolTip(tr("Opacity of %1").arg(segmentName(index)));
-  connect(slider, &QSlider::sliderPressed, this, [this] { editSerial_ = EditId::nextEditSerial(); });
+  connect(slider, &QSlider::sliderPressed, this,
+          [this] { editSerial_ = EditId::nextEditSerial(); });
   connect(slider, &QSlider::valueChanged, this, [this, index, slider](int value) {
     if (showing_ || case_ == nullptr) return;
     VisualState after = state_;
@@ -206,19 +211,23 @@ void CasePanel::onItemChanged(QTreeWidgetItem* item, int column) {
   const bool visible = item->checkState(kNameColumn) == Qt::Checked;
   if (visible == look.visible) return;
   look.visible = visible;
-  emitEdit(after, visible ? tr("Show %1").arg(segmentName(index)) : tr("Hide %1").arg(segmentName(index)));
+  emitEdit(after,
+           visible ? tr("Show %1").arg(segmentName(index)) : tr("Hide %1").arg(segmentName(index)));
 }
 
 void CasePanel::chooseColor(int index) {
   if (case_ == nullptr) return;
   const Case* asked = case_;
   const glm::vec3 now = state_.segments[static_cast<std::size_t>(index)].color;
-  const QColor chosen = QColorDialog::getColor(toQColor(now), this, tr("Colour of %1").arg(segmentName(index)));
+  const QColor chosen =
+      QColorDialog::getColor(toQColor(now), this, tr("Colour of %1").arg(segmentName(index)));
   // The dialog runs its own event loop: a load may have replaced the case meanwhile.
-  if (!chosen.isValid() || case_ != asked || index >= static_cast<int>(state_.segments.size())) return;
+  if (!chosen.isValid() || case_ != asked || index >= static_cast<int>(state_.segments.size()))
+    return;
   VisualState after = state_;
-  after.segments[static_cast<std::size_t>(index)].color = {
-      static_cast<float>(chosen.redF()), static_cast<float>(chosen.greenF()), static_cast<float>(chosen.blueF())};
+  after.segments[static_cast<std::size_t>(index)].color = {static_cast<float>(chosen.redF()),
+                                                           static_cast<float>(chosen.greenF()),
+                                                           static_cast<float>(chosen.blueF())};
   if (after == state_) return;
   emitEdit(after, tr("Colour of %1").arg(segmentName(index)));
 }
@@ -230,7 +239,8 @@ void CasePanel::setListedVisible(bool visible) {
   for (int row = 0; row < segments_->topLevelItemCount(); ++row) {
     QTreeWidgetItem* item = segments_->topLevelItem(row);
     if (item->isHidden()) continue;
-    after.segments[static_cast<std::size_t>(item->data(kNameColumn, Qt::UserRole).toInt())].visible = visible;
+    after.segments[static_cast<std::size_t>(item->data(kNameColumn, Qt::UserRole).toInt())]
+        .visible = visible;
   }
   if (after == state_) return;
   emitEdit(after, visible ? tr("Show listed segments") : tr("Hide listed segments"));

@@ -14,15 +14,16 @@ QStringList patientLines(const Case& shownCase) {
   QStringList lines;
   if (!shownCase.volume) return lines;
   const VolumeInfo& info = shownCase.volume->info;
-  for (const std::string& value : {info.patientName, info.patientId, info.studyDescription, info.studyDate,
-                                   info.seriesDescription}) {
+  for (const std::string& value : {info.patientName, info.patientId, info.studyDescription,
+                                   info.studyDate, info.seriesDescription}) {
     if (!value.empty()) lines << QString::fromStdString(value);
   }
   return lines;
 }
 
 void drawCaption(QPainter& painter, const QString& text, Qt::Alignment corner, int margin) {
-  const QRect bounds = painter.fontMetrics().boundingRect(QRect(0, 0, 4000, 4000), Qt::AlignLeft, text);
+  const QRect bounds =
+      painter.fontMetrics().boundingRect(QRect(0, 0, 4000, 4000), Qt::AlignLeft, text);
   const QSize band = bounds.size() + QSize(2 * margin, 2 * margin);
   const QRect area = painter.viewport();
   const int x = (corner & Qt::AlignRight) ? area.width() - band.width() - margin : margin;
@@ -49,7 +50,10 @@ QImage annotateForExport(QImage image, const Case& shownCase, const ExportOption
     drawCaption(painter, lines.join(QLatin1Char('\n')), Qt::AlignTop | Qt::AlignLeft, margin);
   }
   if (options.notForDiagnosticUseMark) {
-    drawCaption(painter, QCoreApplication::translate("diaphane::ui::ExportAnnotation", "Not for diagnostic use"), Qt::AlignBottom | Qt::AlignRight, margin);
+    drawCaption(
+        painter,
+        QCoreApplication::translate("diaphane::ui::ExportAnnotation", "Not for diagnostic use"),
+        Qt::AlignBottom | Qt::AlignRight, margin);
   }
   return image;
 }

@@ -12,6 +12,7 @@ class Case;
 
 namespace diaphane::ui {
 
-[[nodiscard]] QImage annotateForExport(QImage image, const Case& shownCase, const ExportOptions& options);
+[[nodiscard]] QImage annotateForExport(QImage image, const Case& shownCase,
+                                       const ExportOptions& options);
 
 }  // namespace diaphane::ui

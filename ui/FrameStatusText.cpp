@@ -5,14 +5,16 @@
 namespace diaphane::ui {
 namespace {
 
-QString megabytes(std::uint64_t bytes) { return QString::number(static_cast<double>(bytes) / (1 << 20), 'f', 1); }
+QString megabytes(std::uint64_t bytes) {
+  return QString::number(static_cast<double>(bytes) / (1 << 20), 'f', 1);
+}
 
 }  // namespace
 
 FrameStatusText FrameStatusText::describe(const render::FrameStatistics& statistics) {
   if (statistics.fallbackActive) {
-    return {tr("Too many transparent layers for the GPU memory budget: %n segment(s) not drawn", nullptr,
-               static_cast<int>(statistics.omittedSegments.size())),
+    return {tr("Too many transparent layers for the GPU memory budget: %n segment(s) not drawn",
+               nullptr, static_cast<int>(statistics.omittedSegments.size())),
             true};
   }
   if (statistics.pixelsPastLayerLimit > 0) {
@@ -27,16 +29,16 @@ FrameStatusText FrameStatusText::describe(const render::FrameStatistics& statist
                 .arg(statistics.resolvePassMs, 0, 'f', 0),
             false};
   }
-  const QString text =
-      tr("Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per pixel · nodes %7/%8 MiB")
-          .arg(statistics.totalGpuMs, 0, 'f', 0)
-          .arg(statistics.depthPassMs, 0, 'f', 0)
-          .arg(statistics.listPassMs, 0, 'f', 0)
-          .arg(statistics.resolvePassMs, 0, 'f', 0)
-          .arg(statistics.fragments)
-          .arg(statistics.maxListLength)
-          .arg(megabytes(statistics.fragments * render::NodeBuffer::kNodeBytes))
-          .arg(megabytes(statistics.nodeBytes));
+  const QString text = tr("Frame %1 ms (depth %2, lists %3, resolve %4) · %5 fragments, ≤ %6 per "
+                          "pixel · nodes %7/%8 MiB")
+                           .arg(statistics.totalGpuMs, 0, 'f', 0)
+                           .arg(statistics.depthPassMs, 0, 'f', 0)
+                           .arg(statistics.listPassMs, 0, 'f', 0)
+                           .arg(statistics.resolvePassMs, 0, 'f', 0)
+                           .arg(statistics.fragments)
+                           .arg(statistics.maxListLength)
+                           .arg(megabytes(statistics.fragments * render::NodeBuffer::kNodeBytes))
+                           .arg(megabytes(statistics.nodeBytes));
   return {text, false};
 }
 

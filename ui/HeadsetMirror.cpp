@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <array>
 
+#include "model/Case.h"
+#include "reference/SegmentPicker.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
 #include "xr/OpenXrSession.h"
-#include "model/Case.h"
-#include "reference/SegmentPicker.h"
 
 namespace diaphane::ui {
 namespace {
@@ -18,8 +18,10 @@ constexpr double kBudgetShare = 0.8;
 
 // The largest rectangle of `content`'s aspect centred in `area` (x, y, width, height).
 glm::ivec4 letterbox(glm::ivec2 content, glm::ivec4 area) {
-  const double scale = std::min(static_cast<double>(area.z) / content.x, static_cast<double>(area.w) / content.y);
-  const glm::ivec2 fitted(std::max(1, static_cast<int>(content.x * scale)), std::max(1, static_cast<int>(content.y * scale)));
+  const double scale =
+      std::min(static_cast<double>(area.z) / content.x, static_cast<double>(area.w) / content.y);
+  const glm::ivec2 fitted(std::max(1, static_cast<int>(content.x * scale)),
+                          std::max(1, static_cast<int>(content.y * scale)));
   return {area.x + (area.z - fitted.x) / 2, area.y + (area.w - fitted.y) / 2, fitted.x, fitted.y};
 }
 
@@ -30,8 +32,9 @@ HeadsetMirror::HeadsetMirror(QOpenGLFunctions_4_5_Core& gl)
 
 HeadsetMirror::~HeadsetMirror() = default;
 
-bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::RendererSettings& settings,
-                          const Case& shownCase, const Camera& desktop) {
+bool HeadsetMirror::frame(render::HybridRenderer& renderer,
+                          const render::RendererSettings& settings, const Case& shownCase,
+                          const Camera& desktop) {
   const Bounds scene = shownCase.sceneBounds();
   double slowestEyeMs = 0.0;
   // The desktop's own settings again when the frame is done, or fails.
@@ -42,15 +45,18 @@ bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::Render
   } restore{renderer, settings};
   renderer.setSettings(settings);
   const double fullQualityStepMm = renderer.stepMm();  // the view's step, or the automatic one
-  const bool rendered = session_->frame([&](const xr::HeadsetFrame& located, int eye, GLuint framebuffer, glm::ivec2 size) {
-    if (!scene_) scene_ = HeadsetScene::placeInFront(desktop, located.head);
-    const auto index = static_cast<std::size_t>(eye);
-    const EyeView view = scene_->eye(located.eyes[index], located.fovs[index], scene);
-    slowestEyeMs = std::max(slowestEyeMs, renderEye(renderer, settings, fullQualityStepMm, shownCase, view, framebuffer, size));
-  });
+  const bool rendered = session_->frame(
+      [&](const xr::HeadsetFrame& located, int eye, GLuint framebuffer, glm::ivec2 size) {
+        if (!scene_) scene_ = HeadsetScene::placeInFront(desktop, located.head);
+        const auto index = static_cast<std::size_t>(eye);
+        const EyeView view = scene_->eye(located.eyes[index], located.fovs[index], scene);
+        slowestEyeMs = std::max(slowestEyeMs, renderEye(renderer, settings, fullQualityStepMm,
+                                                        shownCase, view, framebuffer, size));
+      });
   if (rendered) {
     // Each eye's share of the display period, less a fifth for the copies and the compositor.
-    if (session_->displayPeriodMs() > 0.0) budget_.setBudget(session_->displayPeriodMs() * kBudgetShare / 2.0);
+    if (session_->displayPeriodMs() > 0.0)
+      budget_.setBudget(session_->displayPeriodMs() * kBudgetShare / 2.0);
     budget_.record(slowestEyeMs);
   }
   framed_ = framed_ || rendered;
@@ -58,9 +64,10 @@ bool HeadsetMirror::frame(render::HybridRenderer& renderer, const render::Render
   return rendered;
 }
 
-double HeadsetMirror::renderEye(render::HybridRenderer& renderer, const render::RendererSettings& settings,
-                                double fullQualityStepMm, const Case& shownCase, const EyeView& view,
-                                GLuint framebuffer, glm::ivec2 size) {
+double HeadsetMirror::renderEye(render::HybridRenderer& renderer,
+                                const render::RendererSettings& settings, double fullQualityStepMm,
+                                const Case& shownCase, const EyeView& view, GLuint framebuffer,
+                                glm::ivec2 size) {
   const FrameBudget::Quality quality = budget_.quality();
   render::RendererSettings cheaper = settings;
   cheaper.stepMm = fullQualityStepMm * quality.stepFactor;
@@ -70,15 +77,18 @@ double HeadsetMirror::renderEye(render::HybridRenderer& renderer, const render::
   if (quality.resolutionScale >= 1.0) {
     renderer.render(shownCase.visualState, view.view, view.projection, framebuffer, size);
   } else {
-    const glm::ivec2 reduced = glm::max(glm::ivec2(glm::dvec2(size) * quality.resolutionScale), glm::ivec2(1));
-    if (!reduced_ || reduced_->size() != reduced) reduced_ = std::make_unique<render::OffscreenFramebuffer>(gl_, reduced);
+    const glm::ivec2 reduced =
+        glm::max(glm::ivec2(glm::dvec2(size) * quality.resolutionScale), glm::ivec2(1));
+    if (!reduced_ || reduced_->size() != reduced)
+      reduced_ = std::make_unique<render::OffscreenFramebuffer>(gl_, reduced);
     renderer.render(shownCase.visualState, view.view, view.projection, reduced_->id(), reduced);
-    gl_.glBlitNamedFramebuffer(reduced_->id(), framebuffer, 0, 0, reduced.x, reduced.y, 0, 0, size.x, size.y,
-                               GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    gl_.glBlitNamedFramebuffer(reduced_->id(), framebuffer, 0, 0, reduced.x, reduced.y, 0, 0,
+                               size.x, size.y, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   }
   statistics_ = renderer.statistics();
   // The GPU's own time where the timer queries give it; the time to submit otherwise.
-  return statistics_.totalGpuMs > 0.0 ? statistics_.totalGpuMs : static_cast<double>(clock.nsecsElapsed()) / 1e6;
+  return statistics_.totalGpuMs > 0.0 ? statistics_.totalGpuMs
+                                      : static_cast<double>(clock.nsecsElapsed()) / 1e6;
 }
 
 void HeadsetMirror::mirror(GLuint framebuffer, glm::ivec2 size, bool bothEyes) {
@@ -90,8 +100,9 @@ void HeadsetMirror::mirror(GLuint framebuffer, glm::ivec2 size, bool bothEyes) {
     if (source == nullptr) continue;
     const int width = size.x / eyes;
     const glm::ivec4 to = letterbox(source->size(), {eye * width, 0, width, size.y});
-    gl_.glBlitNamedFramebuffer(source->id(), framebuffer, 0, 0, source->size().x, source->size().y, to.x, to.y,
-                               to.x + to.z, to.y + to.w, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    gl_.glBlitNamedFramebuffer(source->id(), framebuffer, 0, 0, source->size().x, source->size().y,
+                               to.x, to.y, to.x + to.z, to.y + to.w, GL_COLOR_BUFFER_BIT,
+                               GL_LINEAR);
   }
 }
 
@@ -112,8 +123,9 @@ HeadsetActions HeadsetMirror::takeActions(const Case& shownCase) {
     const bool select = hands[hand].tracked && hands[hand].select;
     if (select && !selectWasDown_[hand] && !shownCase.segments.empty()) {
       if (!picker_) picker_ = std::make_unique<reference::SegmentPicker>(shownCase);
-      const auto hit = picker_->pickAlong(shownCase.visualState, scene_->patientPosition(hands[hand].aim),
-                                          scene_->patientForward(hands[hand].aim), kPointerReachMm);
+      const auto hit =
+          picker_->pickAlong(shownCase.visualState, scene_->patientPosition(hands[hand].aim),
+                             scene_->patientForward(hands[hand].aim), kPointerReachMm);
       if (hit) actions.segmentToHide = static_cast<int>(hit->segment);
     }
     selectWasDown_[hand] = select;
@@ -130,6 +142,8 @@ bool HeadsetMirror::ended() const { return session_->ended(); }
 
 bool HeadsetMirror::running() const { return session_->running(); }
 
-QString HeadsetMirror::runtimeName() const { return QString::fromStdString(session_->runtimeName()); }
+QString HeadsetMirror::runtimeName() const {
+  return QString::fromStdString(session_->runtimeName());
+}
 
 }  // namespace diaphane::ui

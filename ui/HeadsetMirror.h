@@ -22,12 +22,12 @@
 #include <memory>
 #include <optional>
 
-#include "render/FrameStatistics.h"
 #include "model/Camera.h"
-#include "render/RendererSettings.h"
 #include "model/FrameBudget.h"
 #include "model/HeadsetScene.h"
 #include "model/RoiHandGesture.h"
+#include "render/FrameStatistics.h"
+#include "render/RendererSettings.h"
 
 namespace diaphane {
 class Case;
@@ -36,7 +36,7 @@ class Case;
 namespace diaphane::render {
 class HybridRenderer;
 class OffscreenFramebuffer;
-}
+}  // namespace diaphane::render
 
 namespace diaphane::reference {
 class SegmentPicker;
@@ -52,7 +52,7 @@ namespace diaphane::ui {
 struct HeadsetActions {
   std::optional<RegionOfInterest> roi;  // the ROI the hands hold now
   bool roiGrabStarted = false;          // a new grab: a new history entry
-  int segmentToHide = -1;              // the segment the pointer hid, or -1 (hidden ones cannot be picked)
+  int segmentToHide = -1;  // the segment the pointer hid, or -1 (hidden ones cannot be picked)
   bool undo = false;
 };
 
@@ -66,8 +66,8 @@ class HeadsetMirror {
   // One headset frame of `shownCase`; `desktop` places the case at the first frame. True when
   // the runtime asked for a frame and got one.
   // `settings` are the view's; the budget changes only their step, for the headset's frames.
-  bool frame(render::HybridRenderer& renderer, const render::RendererSettings& settings, const Case& shownCase,
-             const Camera& desktop);
+  bool frame(render::HybridRenderer& renderer, const render::RendererSettings& settings,
+             const Case& shownCase, const Camera& desktop);
   // The last eyes into `framebuffer` of `size` (cleared first): the left one, or both.
   void mirror(GLuint framebuffer, glm::ivec2 size, bool bothEyes);
   // The head of the last frame as a desktop camera; empty before the first frame.
@@ -85,8 +85,8 @@ class HeadsetMirror {
  private:
   // One eye at the budget's quality into `framebuffer` of `size`; its time in ms.
   double renderEye(render::HybridRenderer& renderer, const render::RendererSettings& settings,
-                   double fullQualityStepMm, const Case& shownCase, const EyeView& view, GLuint framebuffer,
-                   glm::ivec2 size);
+                   double fullQualityStepMm, const Case& shownCase, const EyeView& view,
+                   GLuint framebuffer, glm::ivec2 size);
 
   QOpenGLFunctions_4_5_Core& gl_;
   std::unique_ptr<xr::OpenXrSession> session_;

@@ -43,7 +43,8 @@ void Language::apply(const QString& code) {
   const QLocale locale = code.isEmpty() ? QLocale() : QLocale(code);
   active = QStringLiteral("en");
   auto* translation = new QTranslator(QCoreApplication::instance());
-  if (translation->load(locale, QStringLiteral("diaphane"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
+  if (translation->load(locale, QStringLiteral("diaphane"), QStringLiteral("_"),
+                        QStringLiteral(":/i18n"))) {
     QCoreApplication::installTranslator(translation);
     ours = translation;
     active = translation->language().section(QLatin1Char('_'), 0, 0);

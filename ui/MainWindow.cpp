@@ -18,14 +18,17 @@
 #include <cstdio>
 #include <utility>
 
+#include "io/CaseFile.h"
+#include "io/InputClassifier.h"
+#include "model/LoadError.h"
 #include "ui/AboutBox.h"
 #include "ui/CaseAutosave.h"
 #include "ui/CaseLoadTask.h"
 #include "ui/CasePanel.h"
 #include "ui/DiagnosticText.h"
+#include "ui/EditId.h"
 #include "ui/ExportAnnotation.h"
 #include "ui/ExportDialog.h"
-#include "ui/EditId.h"
 #include "ui/FrameStatusText.h"
 #include "ui/HeadsetSupport.h"
 #include "ui/Language.h"
@@ -38,28 +41,29 @@
 #include "ui/ViewGrid.h"
 #include "ui/VisualStateCommand.h"
 #include "ui/VolumePanel.h"
-#include "io/CaseFile.h"
-#include "io/InputClassifier.h"
-#include "model/LoadError.h"
 
 namespace diaphane::ui {
 namespace {
 
-constexpr std::array<SliceOrientation, 3> kOrientations{SliceOrientation::Axial, SliceOrientation::Coronal,
-                                                        SliceOrientation::Sagittal};
+constexpr std::array<SliceOrientation, 3> kOrientations{
+    SliceOrientation::Axial, SliceOrientation::Coronal, SliceOrientation::Sagittal};
 
 constexpr int kFrameLabelWidth = 720;
 
 // The case file a lone opened path stands for: itself, or the one case file of a folder; empty
 // when it is no case (or a folder with several, which the load reports).
 QString caseFileOf(const QStringList& paths) {
-  if (paths.size() != 1 || InputClassifier::classify(paths.first().toStdString()) != InputKind::CaseFile) return {};
-  const std::vector<std::string> inFolder = InputClassifier::caseFilesIn(paths.first().toStdString());
+  if (paths.size() != 1 ||
+      InputClassifier::classify(paths.first().toStdString()) != InputKind::CaseFile)
+    return {};
+  const std::vector<std::string> inFolder =
+      InputClassifier::caseFilesIn(paths.first().toStdString());
   if (inFolder.empty()) return paths.first();
   return inFolder.size() == 1 ? QString::fromStdString(inFolder.front()) : QString();
 }
 
-QDockWidget* makeDock(const QString& title, const QString& name, QWidget* content, QMainWindow* window) {
+QDockWidget* makeDock(const QString& title, const QString& name, QWidget* content,
+                      QMainWindow* window) {
   auto* dock = new QDockWidget(title, window);
   dock->setObjectName(name);
   dock->setWidget(content);
@@ -68,20 +72,24 @@ QDockWidget* makeDock(const QString& title, const QString& name, QWidget* conten
 
 // Whether the slice views show anything that changed between two states.
 bool slicesChanged(const VisualState& before, const VisualState& after) {
-  return before.windowing != after.windowing || before.segments != after.segments || before.roi != after.roi;
+  return before.windowing != after.windowing || before.segments != after.segments ||
+         before.roi != after.roi;
 }
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   undoStack_ = new QUndoStack(this);
-  connect(undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
-  autosave_ = new CaseAutosave(undoStack_, [this] { return case_.get(); }, this);
+  connect(undoStack_, &QUndoStack::cleanChanged, this,
+          [this](bool clean) { setWindowModified(!clean); });
+  autosave_ = new CaseAutosave(
+      undoStack_, [this] { return case_.get(); }, this);
   connect(autosave_, &CaseAutosave::failed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("Autosave failed: %1").arg(message));
   });
   recentFiles_ = new RecentFiles(this);
-  connect(recentFiles_, &RecentFiles::openRequested, this, [this](const QStringList& paths) { openPaths(paths); });
+  connect(recentFiles_, &RecentFiles::openRequested, this,
+          [this](const QStringList& paths) { openPaths(paths); });
   createViews();
   createDocks();
   createMenus();
@@ -115,17 +123,20 @@ void MainWindow::createViews() {
   connect(renderView_, &RenderView::segmentPicked, this, &MainWindow::onSegmentPicked);
   connect(renderView_, &RenderView::headsetEnded, this, &MainWindow::onHeadsetEnded);
   connect(renderView_, &RenderView::headsetRoiMoved, this, &MainWindow::moveRoiFromHeadset);
-  connect(renderView_, &RenderView::headsetHidSegment, this, [this](int segment) { setSegmentVisible(segment, false); });
+  connect(renderView_, &RenderView::headsetHidSegment, this,
+          [this](int segment) { setSegmentVisible(segment, false); });
   connect(renderView_, &RenderView::headsetUndoRequested, undoStack_, &QUndoStack::undo);
   connect(renderView_, &RenderView::hideSegmentRequested, this,
           [this](int segment) { setSegmentVisible(segment, false); });
-  const auto pushContinuousEdit = qOverload<const VisualState&, const QString&, int, int>(&MainWindow::pushEdit);
+  const auto pushContinuousEdit =
+      qOverload<const VisualState&, const QString&, int, int>(&MainWindow::pushEdit);
   std::array<QWidget*, 3> slices{};
   for (std::size_t i = 0; i < kOrientations.size(); ++i) {
     SliceView* view = new SliceView(kOrientations[i], this);
     connect(view, &SliceView::crosshairChanged, this, &MainWindow::setCrosshair);
     connect(view, &SliceView::edited, this, pushContinuousEdit);
-    connect(view, &SliceView::hovered, this, [this](const QString& text) { readoutLabel_->setText(text); });
+    connect(view, &SliceView::hovered, this,
+            [this](const QString& text) { readoutLabel_->setText(text); });
     sliceViews_[i] = view;
     slices[i] = view;
   }
@@ -136,10 +147,12 @@ void MainWindow::createViews() {
 void MainWindow::createDocks() {
   casePanel_ = new CasePanel(this);
   casePanel_->setMinimumWidth(340);
-  addDockWidget(Qt::LeftDockWidgetArea, makeDock(tr("Case"), QStringLiteral("caseDock"), casePanel_, this));
+  addDockWidget(Qt::LeftDockWidgetArea,
+                makeDock(tr("Case"), QStringLiteral("caseDock"), casePanel_, this));
   volumePanel_ = new VolumePanel(this);
   volumePanel_->setEnabled(false);
-  addDockWidget(Qt::RightDockWidgetArea, makeDock(tr("Volume"), QStringLiteral("volumeDock"), volumePanel_, this));
+  addDockWidget(Qt::RightDockWidgetArea,
+                makeDock(tr("Volume"), QStringLiteral("volumeDock"), volumePanel_, this));
   renderPanel_ = new RenderPanel(this);
   renderPanel_->setEnabled(false);
   auto* volumeDock = findChild<QDockWidget*>(QStringLiteral("volumeDock"));
@@ -162,7 +175,8 @@ void MainWindow::createDocks() {
 
 void MainWindow::connectPanels() {
   // The edits of a panel or a view may be continuous (they carry their EditId and serial).
-  const auto pushContinuousEdit = qOverload<const VisualState&, const QString&, int, int>(&MainWindow::pushEdit);
+  const auto pushContinuousEdit =
+      qOverload<const VisualState&, const QString&, int, int>(&MainWindow::pushEdit);
   connect(casePanel_, &CasePanel::edited, this, pushContinuousEdit);
   connect(casePanel_, &CasePanel::segmentSelected, this, &MainWindow::selectSegment);
   connect(volumePanel_, &VolumePanel::edited, this, pushContinuousEdit);
@@ -171,7 +185,8 @@ void MainWindow::connectPanels() {
   connect(renderPanel_, &RenderPanel::goToBookmarkRequested, this, &MainWindow::goToBookmark);
   connect(renderPanel_, &RenderPanel::stepChanged, this, &MainWindow::setRenderStep);
   connect(renderPanel_, &RenderPanel::stereoChanged, renderView_, &RenderView::setStereo);
-  connect(renderPanel_, &RenderPanel::stereoChanged, this, [this](render::StereoMode mode) { showStereoInMenu(mode); });
+  connect(renderPanel_, &RenderPanel::stereoChanged, this,
+          [this](render::StereoMode mode) { showStereoInMenu(mode); });
   renderView_->setStereo(renderPanel_->stereoMode(), renderPanel_->interpupillaryMm());
 }
 
@@ -198,7 +213,8 @@ void MainWindow::createFileMenu() {
   file->addSeparator();
   file->addAction(tr("&Save case"), QKeySequence::Save, this, [this] { save(); });
   file->addAction(tr("Save case &as..."), QKeySequence::SaveAs, this, [this] { saveCaseAs(); });
-  file->addAction(tr("&Export image..."), QKeySequence(QStringLiteral("Ctrl+E")), this, &MainWindow::chooseExport);
+  file->addAction(tr("&Export image..."), QKeySequence(QStringLiteral("Ctrl+E")), this,
+                  &MainWindow::chooseExport);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }
@@ -209,7 +225,8 @@ void MainWindow::createViewMenu() {
   layoutActions_.clear();
   const std::array<QString, 3> layoutNames{tr("3D only"), tr("2 × 2"), tr("3D with three slices")};
   for (int i = 0; i < 3; ++i) {
-    QAction* action = view->addAction(layoutNames[static_cast<std::size_t>(i)], this, [this, i] { setViewLayout(i); });
+    QAction* action = view->addAction(layoutNames[static_cast<std::size_t>(i)], this,
+                                      [this, i] { setViewLayout(i); });
     action->setCheckable(true);
     action->setChecked(static_cast<int>(viewGrid_->layoutKind()) == i);
     action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(i + 1)));
@@ -218,17 +235,20 @@ void MainWindow::createViewMenu() {
   }
   view->addSeparator();
   QMenu* standard = view->addMenu(tr("Standard &views"));
-  const std::array<std::pair<QString, QString>, 6> named{{{QStringLiteral("anterior"), tr("Anterior")},
-                                                          {QStringLiteral("posterior"), tr("Posterior")},
-                                                          {QStringLiteral("left"), tr("Left")},
-                                                          {QStringLiteral("right"), tr("Right")},
-                                                          {QStringLiteral("superior"), tr("Superior")},
-                                                          {QStringLiteral("inferior"), tr("Inferior")}}};
+  const std::array<std::pair<QString, QString>, 6> named{
+      {{QStringLiteral("anterior"), tr("Anterior")},
+       {QStringLiteral("posterior"), tr("Posterior")},
+       {QStringLiteral("left"), tr("Left")},
+       {QStringLiteral("right"), tr("Right")},
+       {QStringLiteral("superior"), tr("Superior")},
+       {QStringLiteral("inferior"), tr("Inferior")}}};
   for (const auto& [name, label] : named) {
-    standard->addAction(label, this, [this, name, label] { renderView_->goToStandardView(name, label); });
+    standard->addAction(label, this,
+                        [this, name, label] { renderView_->goToStandardView(name, label); });
   }
-  view->addAction(tr("&Reset 3D view"), QKeySequence(Qt::Key_Home), this,
-                  [this] { renderView_->goToStandardView(QStringLiteral("anterior"), tr("Anterior")); });
+  view->addAction(tr("&Reset 3D view"), QKeySequence(Qt::Key_Home), this, [this] {
+    renderView_->goToStandardView(QStringLiteral("anterior"), tr("Anterior"));
+  });
   view->addSeparator();
   createStereoMenu(view);
   createHeadsetAction(view);
@@ -236,12 +256,14 @@ void MainWindow::createViewMenu() {
   QMenu* language = view->addMenu(tr("&Language"));
   language->setObjectName(QStringLiteral("languageMenu"));
   auto* languages = new QActionGroup(language);
-  QAction* system = language->addAction(tr("System language"), this, [this] { setLanguage(QString()); });
+  QAction* system =
+      language->addAction(tr("System language"), this, [this] { setLanguage(QString()); });
   system->setCheckable(true);
   system->setChecked(Language::saved().isEmpty());
   languages->addAction(system);
   for (const Language::Choice& choice : Language::choices()) {
-    QAction* action = language->addAction(choice.nativeName, this, [this, code = choice.code] { setLanguage(code); });
+    QAction* action = language->addAction(choice.nativeName, this,
+                                          [this, code = choice.code] { setLanguage(code); });
     action->setCheckable(true);
     action->setChecked(Language::saved() == choice.code);
     languages->addAction(action);
@@ -261,7 +283,8 @@ void MainWindow::createStereoMenu(QMenu* view) {
        {render::StereoMode::SideBySide, tr("&Side by side")},
        {render::StereoMode::Anaglyph, tr("&Anaglyph (red-cyan)")}}};
   for (const auto& [mode, label] : choices) {
-    QAction* action = stereo->addAction(label, this, [this, mode] { renderPanel_->setStereoMode(mode); });
+    QAction* action =
+        stereo->addAction(label, this, [this, mode] { renderPanel_->setStereoMode(mode); });
     action->setCheckable(true);
     action->setData(static_cast<int>(mode));
     modes->addAction(action);
@@ -292,7 +315,8 @@ void MainWindow::refreshHeadsetAction() {
   if (headsetAction_ == nullptr || renderView_->headsetActive()) return;
   const HeadsetSupport::Availability support = HeadsetSupport::check();
   headsetAction_->setEnabled(support.available);
-  headsetAction_->setToolTip(support.available ? tr("Shows the case in the headset and mirrors it here") : support.reason);
+  headsetAction_->setToolTip(
+      support.available ? tr("Shows the case in the headset and mirrors it here") : support.reason);
 }
 
 void MainWindow::toggleHeadset(bool on) {
@@ -312,7 +336,8 @@ void MainWindow::toggleHeadset(bool on) {
 
 void MainWindow::onHeadsetEnded(const QString& error) {
   if (headsetAction_ != nullptr) headsetAction_->setChecked(false);
-  statusBar()->showMessage(error.isEmpty() ? tr("Headset session ended") : tr("Headset session ended: %1").arg(error));
+  statusBar()->showMessage(error.isEmpty() ? tr("Headset session ended")
+                                           : tr("Headset session ended: %1").arg(error));
   refreshHeadsetAction();
 }
 
@@ -326,12 +351,14 @@ void MainWindow::moveRoiFromHeadset(const RegionOfInterest& roi, bool newGrab) {
 }
 
 void MainWindow::showStereoInMenu(render::StereoMode mode) {
-  for (QAction* action : stereoActions_) action->setChecked(action->data().toInt() == static_cast<int>(mode));
+  for (QAction* action : stereoActions_)
+    action->setChecked(action->data().toInt() == static_cast<int>(mode));
 }
 
 void MainWindow::createHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Diaphane"), this, [this] { AboutBox::show(this, renderView_->openGlDescription()); });
+  help->addAction(tr("&About Diaphane"), this,
+                  [this] { AboutBox::show(this, renderView_->openGlDescription()); });
 }
 
 void MainWindow::setViewLayout(int layout) {
@@ -382,11 +409,12 @@ void MainWindow::updateTitle() {
                      : tr("Diaphane"));
 }
 
-void MainWindow::pushEdit(const VisualState& after, const QString& description, int editId, int editSerial) {
+void MainWindow::pushEdit(const VisualState& after, const QString& description, int editId,
+                          int editSerial) {
   if (!case_ || after == case_->visualState) return;
-  undoStack_->push(new VisualStateCommand(description, case_->visualState, after,
-                                          [this](const VisualState& state) { applyVisualState(state); },
-                                          editId, editSerial));
+  undoStack_->push(new VisualStateCommand(
+      description, case_->visualState, after,
+      [this](const VisualState& state) { applyVisualState(state); }, editId, editSerial));
 }
 
 // A one-off edit (a click, a menu entry): it never merges with another.
@@ -394,7 +422,8 @@ void MainWindow::pushEdit(const VisualState& after, const QString& description) 
   pushEdit(after, description, EditId::kNone, 0);
 }
 
-void MainWindow::pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial) {
+void MainWindow::pushCameraEdit(const Camera& camera, const QString& description, int editId,
+                                int editSerial) {
   if (!case_) return;
   VisualState after = case_->visualState;
   after.camera = camera;
@@ -410,18 +439,22 @@ void MainWindow::addBookmark() {
 }
 
 void MainWindow::goToBookmark(int index) {
-  if (!case_ || index < 0 || index >= static_cast<int>(case_->visualState.cameraBookmarks.size())) return;
-  const CameraBookmark& bookmark = case_->visualState.cameraBookmarks[static_cast<std::size_t>(index)];
+  if (!case_ || index < 0 || index >= static_cast<int>(case_->visualState.cameraBookmarks.size()))
+    return;
+  const CameraBookmark& bookmark =
+      case_->visualState.cameraBookmarks[static_cast<std::size_t>(index)];
   VisualState after = case_->visualState;
   after.camera = bookmark.camera;
   pushEdit(after, tr("Go to %1").arg(QString::fromStdString(bookmark.name)));
 }
 
 void MainWindow::setSegmentVisible(int segment, bool visible) {
-  if (!case_ || segment < 0 || segment >= static_cast<int>(case_->visualState.segments.size())) return;
+  if (!case_ || segment < 0 || segment >= static_cast<int>(case_->visualState.segments.size()))
+    return;
   VisualState after = case_->visualState;
   after.segments[static_cast<std::size_t>(segment)].visible = visible;
-  const QString name = QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
+  const QString name =
+      QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
   pushEdit(after, visible ? tr("Show %1").arg(name) : tr("Hide %1").arg(name));
 }
 
@@ -440,7 +473,8 @@ void MainWindow::onSegmentPicked(int segment, const glm::dvec3& point) {
   selectSegment(segment);
   setCrosshair(point);
   statusBar()->showMessage(
-      tr("Picked %1").arg(QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name)));
+      tr("Picked %1")
+          .arg(QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name)));
 }
 
 void MainWindow::setCrosshair(const glm::dvec3& patient) {
@@ -459,8 +493,10 @@ void MainWindow::applyVisualState(const VisualState& state) {
   if (slicesChanged(before, state)) {
     for (SliceView* view : sliceViews_) view->refresh();
   }
-  if (before.camera != state.camera) renderView_->showCamera(state.camera);
-  else renderView_->update();
+  if (before.camera != state.camera)
+    renderView_->showCamera(state.camera);
+  else
+    renderView_->update();
 }
 
 // Before unsaved changes would be lost, asks whether to save them (`question` says what they are
@@ -468,9 +504,9 @@ void MainWindow::applyVisualState(const VisualState& state) {
 // false when the user cancels or the save fails.
 bool MainWindow::settleUnsavedChanges(const QString& question) {
   if (!case_ || undoStack_->isClean()) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), question,
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
-                                            QMessageBox::Save);
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), question,
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Save) return save();
   return answer != QMessageBox::Cancel;
 }
@@ -486,7 +522,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   const QList<QUrl> urls = event->mimeData()->urls();
-  const bool local = !urls.isEmpty() && std::all_of(urls.begin(), urls.end(), [](const QUrl& url) { return url.isLocalFile(); });
+  const bool local = !urls.isEmpty() && std::all_of(urls.begin(), urls.end(), [](const QUrl& url) {
+    return url.isLocalFile();
+  });
   if (local && task_ == nullptr) event->acceptProposedAction();
 }
 
@@ -549,9 +587,11 @@ void MainWindow::chooseExport() {
   ExportDialog dialog(exportOptions_, this);
   if (dialog.exec() != QDialog::Accepted) return;
   exportOptions_ = dialog.options();
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG image (*.png)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export image"), QString(), tr("PNG image (*.png)"));
   if (path.isEmpty()) return;
-  if (!exportImage(exportOptions_, path)) QMessageBox::warning(this, tr("Cannot export the image"), lastError_);
+  if (!exportImage(exportOptions_, path))
+    QMessageBox::warning(this, tr("Cannot export the image"), lastError_);
 }
 
 QImage MainWindow::renderForExport(const ExportOptions& options) {
@@ -587,7 +627,8 @@ bool MainWindow::exportImage(const ExportOptions& options, const QString& path) 
 
 void MainWindow::openPaths(const QStringList& paths, bool quiet) {
   if (task_ != nullptr || paths.isEmpty()) return;
-  if (!quiet && !settleUnsavedChanges(tr("The open case has changes that are not saved. Save them first?"))) {
+  if (!quiet &&
+      !settleUnsavedChanges(tr("The open case has changes that are not saved. Save them first?"))) {
     return;
   }
   quiet_ = quiet;
@@ -618,7 +659,8 @@ void MainWindow::onLoaded(std::shared_ptr<Case> loadedCase, std::vector<Diagnost
   setCase(std::move(loadedCase));
   setCasePath(caseFileOf(pendingPaths_));
   recentFiles_->add(pendingPaths_);
-  for (const Diagnostic& warning : warnings) std::fprintf(stderr, "%s\n", describe(warning).c_str());
+  for (const Diagnostic& warning : warnings)
+    std::fprintf(stderr, "%s\n", describe(warning).c_str());
   statusBar()->showMessage(warnings.empty() ? tr("Case loaded")
                                             : tr("Case loaded with %n warning(s)", nullptr,
                                                  static_cast<int>(warnings.size())));
@@ -690,9 +732,11 @@ void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) 
   if (statistics.reusedPreviousFrame) return;  // the shown frame's report still holds
   const FrameStatusText status = FrameStatusText::describe(statistics);
   // A long report must not widen the window: it is elided, and complete in the tooltip.
-  frameLabel_->setText(frameLabel_->fontMetrics().elidedText(status.text, Qt::ElideRight, kFrameLabelWidth));
+  frameLabel_->setText(
+      frameLabel_->fontMetrics().elidedText(status.text, Qt::ElideRight, kFrameLabelWidth));
   frameLabel_->setToolTip(status.text);
-  frameLabel_->setStyleSheet(status.warning ? QStringLiteral("color: #d04040; font-weight: bold;") : QString());
+  frameLabel_->setStyleSheet(status.warning ? QStringLiteral("color: #d04040; font-weight: bold;")
+                                            : QString());
   if (status.warning && task_ == nullptr) statusBar()->showMessage(status.text);
 }
 

@@ -16,11 +16,11 @@
 #include <array>
 #include <memory>
 
-#include "ui/ExportOptions.h"
-#include "render/FrameStatistics.h"
-#include "render/StereoMode.h"
 #include "model/Case.h"
 #include "model/Diagnostic.h"
+#include "render/FrameStatistics.h"
+#include "render/StereoMode.h"
+#include "ui/ExportOptions.h"
 
 class QLabel;
 class QMenu;

@@ -51,7 +51,8 @@ void RecentFiles::fillMenu(QMenu* menu) {
   menu->clear();
   const QList<QStringList> list = entries();
   for (const QStringList& entry : list) {
-    QAction* action = menu->addAction(label(entry), this, [this, entry] { emit openRequested(entry); });
+    QAction* action =
+        menu->addAction(label(entry), this, [this, entry] { emit openRequested(entry); });
     action->setToolTip(entry.join(QStringLiteral(", ")));
   }
   if (list.isEmpty()) {

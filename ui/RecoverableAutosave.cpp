@@ -6,11 +6,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "ui/CaseAutosave.h"
-#include "ui/DiagnosticText.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"
 #include "model/LoadError.h"
+#include "ui/CaseAutosave.h"
+#include "ui/DiagnosticText.h"
 #include "util/AtomicFileWriter.h"
 
 namespace diaphane::ui {
@@ -36,7 +36,8 @@ void removeLeftovers(const QDir& folder) {
     if (!lock.isHeld()) continue;
     const QString opened = inFolder(folder.path(), sessionId, CaseAutosave::kOpenedSuffix);
     QFile::remove(opened);
-    for (const QString& file : {autosave, opened}) AtomicFileWriter::removeOrphanedTemporaries(file.toStdString());
+    for (const QString& file : {autosave, opened})
+      AtomicFileWriter::removeOrphanedTemporaries(file.toStdString());
     lock.removeFile();
   }
 }
@@ -54,7 +55,8 @@ QString recordedCaseFile(const QString& path) {
   try {
     std::ifstream stream(path.toStdString(), std::ios::binary);
     const nlohmann::json document = nlohmann::json::parse(stream);
-    const nlohmann::json record = document.value(CaseAutosave::kRecordKey, nlohmann::json::object());
+    const nlohmann::json record =
+        document.value(CaseAutosave::kRecordKey, nlohmann::json::object());
     return QString::fromStdString(record.value("caseFile", std::string()));
   } catch (const nlohmann::json::exception&) {
     return {};  // readManifest has read the file; a bad record only loses where to save
@@ -81,7 +83,8 @@ std::vector<RecoverableAutosave> RecoverableAutosave::findAll(const QString& fol
   return found;
 }
 
-RecoverableAutosave::RecoverableAutosave(const QString& folder, const QString& sessionId, AutosaveLock lock)
+RecoverableAutosave::RecoverableAutosave(const QString& folder, const QString& sessionId,
+                                         AutosaveLock lock)
     : folder_(folder),
       sessionId_(sessionId),
       path_(inFolder(folder, sessionId, CaseAutosave::kAutosaveSuffix)),

@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "ui/AutosaveLock.h"
 #include "model/VisualState.h"
+#include "ui/AutosaveLock.h"
 
 namespace diaphane::ui {
 

@@ -18,7 +18,8 @@ class RecoveryPrompt {
   // Later: the dialog was closed without a choice; the work stays for the next start.
   enum class Answer { Restore, Discard, Later };
   static Answer ask(QWidget* parent, const RecoverableAutosave& found);
-  static void reportUnrecoverable(QWidget* parent, const QString& problem, const QString& setAsideIn);
+  static void reportUnrecoverable(QWidget* parent, const QString& problem,
+                                  const QString& setAsideIn);
 };
 
 }  // namespace diaphane::ui

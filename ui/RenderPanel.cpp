@@ -13,14 +13,15 @@
 #include <algorithm>
 #include <array>
 
-#include "ui/EditId.h"
 #include "model/StereoRig.h"
+#include "ui/EditId.h"
 
 namespace diaphane::ui {
 namespace {
 
-constexpr std::array<RenderMode, 5> kModes{RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
-                                           RenderMode::MaximumIntensity, RenderMode::DepthComplexity};
+constexpr std::array<RenderMode, 5> kModes{RenderMode::MeshesOnly, RenderMode::Hybrid,
+                                           RenderMode::VolumeOnly, RenderMode::MaximumIntensity,
+                                           RenderMode::DepthComplexity};
 
 // Step multiples of the automatic step (half the smallest voxel spacing) for each quality.
 constexpr std::array<double, 3> kQualityFactors{2.0, 1.0, 0.5};
@@ -44,8 +45,10 @@ struct StereoChoice {
 };
 constexpr std::array<StereoChoice, 3> kStereoChoices{
     {{render::StereoMode::Off, "off", QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Off")},
-     {render::StereoMode::SideBySide, "side-by-side", QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Side by side")},
-     {render::StereoMode::Anaglyph, "anaglyph", QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Anaglyph (red-cyan)")}}};
+     {render::StereoMode::SideBySide, "side-by-side",
+      QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Side by side")},
+     {render::StereoMode::Anaglyph, "anaglyph",
+      QT_TRANSLATE_NOOP("diaphane::ui::RenderPanel", "Anaglyph (red-cyan)")}}};
 
 const QString kStereoKey = QStringLiteral("view/stereoMode");
 const QString kInterpupillaryKey = QStringLiteral("view/interpupillaryMm");
@@ -82,7 +85,8 @@ RenderPanel::RenderPanel(QWidget* parent) : QWidget(parent) {
 void RenderPanel::buildModeBox() {
   mode_ = new QComboBox(this);
   mode_->setObjectName(QStringLiteral("renderMode"));
-  mode_->addItems({tr("Meshes"), tr("Hybrid"), tr("Volume"), tr("Maximum intensity"), tr("Depth complexity")});
+  mode_->addItems(
+      {tr("Meshes"), tr("Hybrid"), tr("Volume"), tr("Maximum intensity"), tr("Depth complexity")});
   connect(mode_, &QComboBox::currentIndexChanged, this, [this](int index) {
     if (index < 0 || showing_) return;
     state_.renderMode = kModes[static_cast<std::size_t>(index)];
@@ -103,7 +107,8 @@ void RenderPanel::buildQualityControls() {
   step_->setSuffix(tr(" mm"));
   const QSettings settings;
   // A settings file edited by hand may hold anything.
-  quality_->setCurrentIndex(std::clamp(settings.value(QStringLiteral("render/quality"), 1).toInt(), 0, kCustomQuality));
+  quality_->setCurrentIndex(
+      std::clamp(settings.value(QStringLiteral("render/quality"), 1).toInt(), 0, kCustomQuality));
   step_->setValue(settings.value(QStringLiteral("render/stepMm"), automaticStep_).toDouble());
   step_->setEnabled(quality_->currentIndex() == kCustomQuality);
   connect(quality_, &QComboBox::currentIndexChanged, this, &RenderPanel::applyQuality);
@@ -170,13 +175,15 @@ void RenderPanel::chooseBackground(int index) {
 void RenderPanel::buildStereoControls() {
   stereo_ = new QComboBox(this);
   stereo_->setObjectName(QStringLiteral("stereoMode"));
-  stereo_->setToolTip(tr("Shows the 3D view as a stereo pair: side by side for a 3D screen or a viewer, "
-                         "as an anaglyph for red-cyan glasses"));
+  stereo_->setToolTip(
+      tr("Shows the 3D view as a stereo pair: side by side for a 3D screen or a viewer, "
+         "as an anaglyph for red-cyan glasses"));
   for (const StereoChoice& choice : kStereoChoices) stereo_->addItem(tr(choice.label));
   interpupillary_ = new QDoubleSpinBox(this);
   interpupillary_->setObjectName(QStringLiteral("interpupillaryDistance"));
-  interpupillary_->setToolTip(tr("The distance between the two eyes' cameras (interpupillary distance); "
-                                 "objects at the focal point appear on the screen"));
+  interpupillary_->setToolTip(
+      tr("The distance between the two eyes' cameras (interpupillary distance); "
+         "objects at the focal point appear on the screen"));
   interpupillary_->setRange(0.0, kMaxInterpupillaryMm);
   interpupillary_->setDecimals(1);
   interpupillary_->setSingleStep(1.0);
@@ -184,10 +191,12 @@ void RenderPanel::buildStereoControls() {
   const QSettings settings;
   const QString saved = settings.value(kStereoKey).toString();
   for (std::size_t i = 0; i < kStereoChoices.size(); ++i) {
-    if (saved == QLatin1String(kStereoChoices[i].settingsName)) stereo_->setCurrentIndex(static_cast<int>(i));
+    if (saved == QLatin1String(kStereoChoices[i].settingsName))
+      stereo_->setCurrentIndex(static_cast<int>(i));
   }
   // A settings file edited by hand may hold anything: the spin box clamps it to its range.
-  interpupillary_->setValue(settings.value(kInterpupillaryKey, StereoRig::kDefaultInterpupillaryMm).toDouble());
+  interpupillary_->setValue(
+      settings.value(kInterpupillaryKey, StereoRig::kDefaultInterpupillaryMm).toDouble());
   interpupillary_->setEnabled(stereoMode() != render::StereoMode::Off);
   connect(stereo_, &QComboBox::currentIndexChanged, this, &RenderPanel::applyStereo);
   connect(interpupillary_, &QDoubleSpinBox::valueChanged, this, &RenderPanel::applyStereo);
@@ -196,7 +205,8 @@ void RenderPanel::buildStereoControls() {
 void RenderPanel::applyStereo() {
   const int index = std::max(0, stereo_->currentIndex());
   QSettings settings;
-  settings.setValue(kStereoKey, QLatin1String(kStereoChoices[static_cast<std::size_t>(index)].settingsName));
+  settings.setValue(kStereoKey,
+                    QLatin1String(kStereoChoices[static_cast<std::size_t>(index)].settingsName));
   settings.setValue(kInterpupillaryKey, interpupillary_->value());
   interpupillary_->setEnabled(stereoMode() != render::StereoMode::Off);
   emit stereoChanged(stereoMode(), interpupillaryMm());

@@ -7,8 +7,8 @@
 // the workstation's settings, not case state.
 #include <QWidget>
 
-#include "render/StereoMode.h"
 #include "model/VisualState.h"
+#include "render/StereoMode.h"
 
 class QCheckBox;
 class QComboBox;

@@ -12,11 +12,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/CrosshairOverlay.h"
-#include "ui/EditId.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
 #include "render/StereoCompositor.h"
+#include "ui/CrosshairOverlay.h"
+#include "ui/EditId.h"
 #ifdef DIAPHANE_WITH_OPENXR
 #include "ui/HeadsetMirror.h"
 #else
@@ -52,7 +52,9 @@ QSurfaceFormat coreFormat() {
 
 constexpr double kMiB = 1 << 20;
 
-QString mebibytes(std::uint64_t bytes) { return QString::number(static_cast<double>(bytes) / kMiB, 'f', 0); }
+QString mebibytes(std::uint64_t bytes) {
+  return QString::number(static_cast<double>(bytes) / kMiB, 'f', 0);
+}
 
 QOpenGLFunctions_4_5_Core* functions(QOpenGLContext* context) {
   return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context);
@@ -69,7 +71,8 @@ RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
   warningLabel_->setObjectName(QStringLiteral("gpuWarning"));
   warningLabel_->setWordWrap(true);
   warningLabel_->setAttribute(Qt::WA_TransparentForMouseEvents);
-  warningLabel_->setStyleSheet(QStringLiteral("background: rgba(60, 20, 20, 200); color: #ffd0a0; padding: 4px;"));
+  warningLabel_->setStyleSheet(
+      QStringLiteral("background: rgba(60, 20, 20, 200); color: #ffd0a0; padding: 4px;"));
   warningLabel_->hide();
   wheelTimer_.setSingleShot(true);
   wheelTimer_.setInterval(kWheelRunMs);
@@ -90,7 +93,8 @@ void RenderView::releaseGl() {
   if (!renderer_ && !interactiveTarget_ && !stereo_ && !headset_) return;
   makeCurrent();
   // Its swapchains and frames live in this context.
-  if (headset_) dropHeadset(tr("The 3D view's OpenGL context was replaced; the headset session ended."));
+  if (headset_)
+    dropHeadset(tr("The 3D view's OpenGL context was replaced; the headset session ended."));
   interactiveTarget_.reset();
   stereo_.reset();
   renderer_.reset();
@@ -180,7 +184,8 @@ void RenderView::buildGl() {
     const auto glText = [gl](GLenum name) {
       return QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(name)));
     };
-    glDescription_ = QStringLiteral("%1, %2, %3").arg(glText(GL_VENDOR), glText(GL_RENDERER), glText(GL_VERSION));
+    glDescription_ = QStringLiteral("%1, %2, %3")
+                         .arg(glText(GL_VENDOR), glText(GL_RENDERER), glText(GL_VERSION));
   }
   try {
     renderer_ = std::make_unique<render::HybridRenderer>();
@@ -212,7 +217,8 @@ void RenderView::recreateContext() {
 void RenderView::uploadIfNeeded() {
   if (uploaded_ || !renderer_ || case_ == nullptr) return;
   if (!renderer_->setCase(*case_) && !renderer_->gpuMemoryFailure()) {
-    error_ = tr("The volume cannot be shown: %1").arg(QString::fromStdString(renderer_->sceneError()));
+    error_ =
+        tr("The volume cannot be shown: %1").arg(QString::fromStdString(renderer_->sceneError()));
   }
   uploaded_ = true;
 }
@@ -339,7 +345,8 @@ void RenderView::endHeadset(const QString&) {}
 void RenderView::dropHeadset(const QString& why) {
   headset_.reset();
   headsetTimer_.stop();
-  QMetaObject::invokeMethod(this, [this, why] { emit headsetEnded(why); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      this, [this, why] { emit headsetEnded(why); }, Qt::QueuedConnection);
 }
 
 void RenderView::updateGpuWarning() {
@@ -359,21 +366,32 @@ QString RenderView::describeGpuLimits() const {
   QStringList lines;
   if (wasReset_) lines << tr("The graphics driver reset the GPU; the 3D view was rebuilt.");
   if (const auto& resampled = renderer_->volumeResampling()) {
-    lines << tr("The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled to %4 × %5 × %6.")
-                 .arg(resampled->original.x).arg(resampled->original.y).arg(resampled->original.z)
-                 .arg(resampled->shown.x).arg(resampled->shown.y).arg(resampled->shown.z);
+    lines << tr("The volume (%1 × %2 × %3) is larger than the GPU can hold; it is shown resampled "
+                "to %4 × %5 × %6.")
+                 .arg(resampled->original.x)
+                 .arg(resampled->original.y)
+                 .arg(resampled->original.z)
+                 .arg(resampled->shown.x)
+                 .arg(resampled->shown.y)
+                 .arg(resampled->shown.z);
   }
   if (const auto& failure = renderer_->gpuMemoryFailure()) {
     const QString size = mebibytes(failure->bytes);
     switch (failure->resource) {
       case render::GpuResource::VolumeTexture:
-        lines << tr("The GPU ran out of memory for the volume texture (%1 MiB): the volume is not shown.").arg(size);
+        lines << tr("The GPU ran out of memory for the volume texture (%1 MiB): the volume is not "
+                    "shown.")
+                     .arg(size);
         break;
       case render::GpuResource::NodeBuffer:
-        lines << tr("The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent layers fit.").arg(size);
+        lines << tr("The GPU ran out of memory for the fragment lists (%1 MiB): fewer transparent "
+                    "layers fit.")
+                     .arg(size);
         break;
       case render::GpuResource::FrameTargets:
-        lines << tr("The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot be drawn at this size.").arg(size);
+        lines << tr("The GPU ran out of memory for the frame buffers (%1 MiB): the 3D view cannot "
+                    "be drawn at this size.")
+                     .arg(size);
         break;
     }
   }
@@ -403,7 +421,8 @@ void RenderView::renderFrame(GLuint framebuffer, glm::ivec2 size) {
   const Bounds scene = case_->sceneBounds();
   if (stereoMode_ == render::StereoMode::Off) {
     const double frameAspect = static_cast<double>(size.x) / size.y;
-    renderer_->render(case_->visualState, camera_.view(), camera_.projection(frameAspect, scene), framebuffer, size);
+    renderer_->render(case_->visualState, camera_.view(), camera_.projection(frameAspect, scene),
+                      framebuffer, size);
     statistics_ = renderer_->statistics();
     return;
   }
@@ -463,7 +482,8 @@ std::optional<QPointF> RenderView::toViewport(const glm::dvec3& patient, const V
   if (clip.w <= 0.0) return std::nullopt;  // behind the camera
   const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
   const QRectF& rect = viewport.rect;
-  return QPointF(rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(), rect.top() + (1.0 - ndc.y) * 0.5 * rect.height());
+  return QPointF(rect.left() + (ndc.x + 1.0) * 0.5 * rect.width(),
+                 rect.top() + (1.0 - ndc.y) * 0.5 * rect.height());
 }
 
 std::optional<QPointF> RenderView::toWidget(const glm::dvec3& patient) const {
@@ -475,12 +495,14 @@ int RenderView::segmentAt(QPointF widgetPoint, glm::dvec3* point) {
   if (case_ == nullptr || case_->segments.empty() || width() <= 0 || height() <= 0) return -1;
   if (!picker_) picker_ = std::make_unique<reference::SegmentPicker>(*case_);
   const std::vector<Viewport> all = viewports();
-  const auto within = std::find_if(all.begin(), all.end(), [&](const Viewport& v) { return v.rect.contains(widgetPoint); });
+  const auto within = std::find_if(all.begin(), all.end(),
+                                   [&](const Viewport& v) { return v.rect.contains(widgetPoint); });
   const Viewport& viewport = within != all.end() ? *within : all.front();
   // The picker counts pixels from the bottom-left of the viewport, as GL does.
   const QRectF& rect = viewport.rect;
   const glm::dvec2 pixel(widgetPoint.x() - rect.left(), rect.bottom() - widgetPoint.y());
-  const glm::ivec2 extent(static_cast<int>(std::lround(rect.width())), static_cast<int>(std::lround(rect.height())));
+  const glm::ivec2 extent(static_cast<int>(std::lround(rect.width())),
+                          static_cast<int>(std::lround(rect.height())));
   const auto pick = picker_->pick(case_->visualState, pixel, extent, viewport.viewProjection);
   if (!pick) return -1;
   if (point != nullptr) *point = pick->point;
@@ -497,8 +519,8 @@ QImage RenderView::renderImage(QSize size) {
   uploadIfNeeded();
   const glm::ivec2 extent(size.width(), size.height());
   render::OffscreenFramebuffer target(*functions(context()), extent);
-  const glm::dmat4 projection = camera_.projection(static_cast<double>(extent.x) / extent.y,
-                                                   case_->sceneBounds());
+  const glm::dmat4 projection =
+      camera_.projection(static_cast<double>(extent.x) / extent.y, case_->sceneBounds());
   renderer_->render(case_->visualState, camera_.view(), projection, target.id(), extent);
   const std::vector<std::uint8_t> pixels = target.readRgba8TopDown();
   doneCurrent();
@@ -508,8 +530,9 @@ QImage RenderView::renderImage(QSize size) {
 
 void RenderView::mousePressEvent(QMouseEvent* event) {
   if (case_ == nullptr || headset_) return;  // the head moves the camera
-  const bool panning = event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
-                       (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+  const bool panning =
+      event->button() == Qt::RightButton || event->button() == Qt::MiddleButton ||
+      (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
   if (!panning && event->button() != Qt::LeftButton) return;
   drag_ = panning ? Drag::Pan : Drag::Orbit;
   dragFrom_ = event->position().toPoint();
@@ -557,8 +580,10 @@ void RenderView::finishClick(QMouseEvent* event) {
 
 void RenderView::showSegmentMenu(int segment, QPoint globalPosition) {
   QMenu menu(this);
-  const QString name = QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
-  menu.addAction(tr("Hide %1").arg(name), this, [this, segment] { emit hideSegmentRequested(segment); });
+  const QString name =
+      QString::fromStdString(case_->segments[static_cast<std::size_t>(segment)].name);
+  menu.addAction(tr("Hide %1").arg(name), this,
+                 [this, segment] { emit hideSegmentRequested(segment); });
   menu.exec(globalPosition);
 }
 

@@ -31,11 +31,11 @@
 #include <optional>
 #include <vector>
 
+#include "model/Camera.h"
+#include "model/RegionOfInterest.h"
 #include "render/FrameStatistics.h"
 #include "render/RendererSettings.h"
 #include "render/StereoMode.h"
-#include "model/Camera.h"
-#include "model/RegionOfInterest.h"
 
 namespace diaphane {
 class Case;
@@ -101,7 +101,9 @@ class RenderView : public QOpenGLWidget {
   // The default camera for this viewport: the anterior view framing the case (in each half, side
   // by side).
   [[nodiscard]] Camera defaultCamera() const;
-  [[nodiscard]] bool isInteracting() const { return dragFrom_.has_value() || wheelTimer_.isActive(); }
+  [[nodiscard]] bool isInteracting() const {
+    return dragFrom_.has_value() || wheelTimer_.isActive();
+  }
   // Where a patient point appears in widget coordinates (for tests and overlays); side by side,
   // in the left eye's half.
   [[nodiscard]] std::optional<QPointF> toWidget(const glm::dvec3& patient) const;
@@ -149,7 +151,8 @@ class RenderView : public QOpenGLWidget {
   void endHeadset(const QString& error);
   void dropHeadset(const QString& why);
   [[nodiscard]] std::vector<Viewport> viewports() const;
-  [[nodiscard]] static std::optional<QPointF> toViewport(const glm::dvec3& patient, const Viewport& viewport);
+  [[nodiscard]] static std::optional<QPointF> toViewport(const glm::dvec3& patient,
+                                                         const Viewport& viewport);
   void placeCrosshair();
   void finishClick(QMouseEvent* event);
   void showSegmentMenu(int segment, QPoint globalPosition);

@@ -6,15 +6,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/EditId.h"
 #include "geometry/SliceReformatter.h"
 #include "model/Case.h"
+#include "ui/EditId.h"
 
 namespace diaphane::ui {
 
 namespace {
 
-constexpr double kMargin = 16.0;       // px kept free around the slice for the letters
+constexpr double kMargin = 16.0;        // px kept free around the slice for the letters
 constexpr double kCrosshairGap = 10.0;  // px left open around the crosshair point
 constexpr double kHandleRadius = 4.0;   // px, drawn
 constexpr double kHandleReach = 7.0;    // px, where a press still grabs a handle
@@ -40,7 +40,8 @@ SliceRange rangeOfBox(const Bounds& box, const glm::dvec3& normal) {
   range.first = INFINITY;
   range.last = -INFINITY;
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 p((corner & 1) != 0 ? box.max.x : box.min.x, (corner & 2) != 0 ? box.max.y : box.min.y,
+    const glm::dvec3 p((corner & 1) != 0 ? box.max.x : box.min.x,
+                       (corner & 2) != 0 ? box.max.y : box.min.y,
                        (corner & 4) != 0 ? box.max.z : box.min.z);
     range.first = std::min(range.first, glm::dot(normal, p));
     range.last = std::max(range.last, glm::dot(normal, p));
@@ -68,7 +69,8 @@ void SliceView::setCase(const Case* shownCase) {
   case_ = shownCase;
   volume_ = case_ != nullptr ? case_->volume : nullptr;
   reformatter_.reset();
-  if (volume_ && volume_->voxelCount() > 0) reformatter_ = std::make_unique<SliceReformatter>(*volume_);
+  if (volume_ && volume_->voxelCount() > 0)
+    reformatter_ = std::make_unique<SliceReformatter>(*volume_);
   outlines_.reset(case_);
   slice_ = SliceImage{};
   sliceAt_.reset();
@@ -201,7 +203,9 @@ void SliceView::ensureGreyImage() {
     uchar* row = grey_.scanLine(y);
     for (int x = 0; x < slice_.width; ++x) {
       const float value = slice_.at(x, y);
-      row[x] = std::isnan(value) ? 0 : static_cast<uchar>(std::clamp((value - low) * scale, 0.0F, 255.0F));
+      row[x] = std::isnan(value)
+                   ? 0
+                   : static_cast<uchar>(std::clamp((value - low) * scale, 0.0F, 255.0F));
     }
   }
 }
@@ -225,8 +229,8 @@ void SliceView::paintEvent(QPaintEvent* /*event*/) {
 void SliceView::paintSlice(QPainter& painter) const {
   if (grey_.isNull()) return;
   const double half = slice_.pixelSize / 2.0;
-  const QRectF target(slice_.origin.x - half, slice_.origin.y - half, slice_.width * slice_.pixelSize,
-                      slice_.height * slice_.pixelSize);
+  const QRectF target(slice_.origin.x - half, slice_.origin.y - half,
+                      slice_.width * slice_.pixelSize, slice_.height * slice_.pixelSize);
   painter.save();
   painter.setTransform(planeToWidget_);
   painter.setRenderHint(QPainter::SmoothPixmapTransform);
@@ -324,21 +328,24 @@ void SliceView::paintText(QPainter& painter) const {
     return metrics.elidedText(text, Qt::ElideRight, corner);
   };
   const char* names[] = {QT_TR_NOOP("Axial"), QT_TR_NOOP("Coronal"), QT_TR_NOOP("Sagittal")};
-  painter.drawText(area, Qt::AlignLeft | Qt::AlignTop, fitted(tr(names[static_cast<int>(orientation())])));
+  painter.drawText(area, Qt::AlignLeft | Qt::AlignTop,
+                   fitted(tr(names[static_cast<int>(orientation())])));
   const Windowing& window = case_->visualState.windowing;
   // The second line is below the top letter, so it may use the whole width.
   painter.drawText(area.adjusted(0, metrics.height(), 0, 0), Qt::AlignLeft | Qt::AlignTop,
                    tr("W %1  L %2").arg(window.width, 0, 'f', 0).arg(window.level, 0, 'f', 0));
   if (range_.count > 0) {
     const double coordinate = crosshair_[plane_.normalAxis()];
-    QString position = tr("Slice %1 / %2 (%3 mm)").arg(slice() + 1).arg(range_.count).arg(coordinate, 0, 'f', 1);
+    QString position =
+        tr("Slice %1 / %2 (%3 mm)").arg(slice() + 1).arg(range_.count).arg(coordinate, 0, 'f', 1);
     // Narrow views show the bare slice numbers rather than a cut-off sentence.
     if (metrics.horizontalAdvance(position) > corner) {
       position = QStringLiteral("%1 / %2").arg(slice() + 1).arg(range_.count);
     }
     painter.drawText(area, Qt::AlignLeft | Qt::AlignBottom, fitted(position));
   }
-  if (!readout_.isEmpty()) painter.drawText(area, Qt::AlignRight | Qt::AlignBottom, fitted(readout_));
+  if (!readout_.isEmpty())
+    painter.drawText(area, Qt::AlignRight | Qt::AlignBottom, fitted(readout_));
 }
 
 void SliceView::resizeEvent(QResizeEvent* event) {
@@ -428,7 +435,8 @@ std::optional<RoiSliceGeometry::Handle> SliceView::handleAt(QPointF widgetPoint)
   if (case_ == nullptr || !case_->visualState.roi.enabled) return std::nullopt;
   std::optional<RoiSliceGeometry::Handle> closest;
   double best = kHandleReach;
-  for (const RoiSliceGeometry::Handle& handle : RoiSliceGeometry::handles(case_->visualState.roi, plane_)) {
+  for (const RoiSliceGeometry::Handle& handle :
+       RoiSliceGeometry::handles(case_->visualState.roi, plane_)) {
     const QPointF offset = toWidget(handle.patient) - widgetPoint;
     const double distance = std::hypot(offset.x(), offset.y());
     if (distance <= best) {

@@ -16,7 +16,6 @@
 #include <memory>
 #include <optional>
 
-#include "ui/SegmentOutlineCache.h"
 #include "geometry/PlaneRect.h"
 #include "geometry/RoiSliceGeometry.h"
 #include "geometry/SliceImage.h"
@@ -24,6 +23,7 @@
 #include "geometry/SlicePlane.h"
 #include "geometry/SliceRange.h"
 #include "model/VisualState.h"
+#include "ui/SegmentOutlineCache.h"
 
 namespace diaphane {
 class Case;
@@ -110,14 +110,14 @@ class SliceView : public QWidget {
   std::unique_ptr<SliceReformatter> reformatter_;
   SlicePlane plane_;
   SliceRange range_;
-  PlaneRect extent_;            // what the view fits: the volume box (or the scene) in the plane
-  QTransform planeToWidget_;    // plane 2D mm -> widget pixels
+  PlaneRect extent_;          // what the view fits: the volume box (or the scene) in the plane
+  QTransform planeToWidget_;  // plane 2D mm -> widget pixels
   glm::dvec3 crosshair_{0.0};
   int selectedSegment_ = -1;
 
-  SliceImage slice_;            // the reformatted values at sliceAt_
+  SliceImage slice_;  // the reformatted values at sliceAt_
   std::optional<double> sliceAt_;
-  QImage grey_;                 // slice_ through greyWindow_
+  QImage grey_;  // slice_ through greyWindow_
   std::optional<Windowing> greyWindow_;
   SegmentOutlineCache outlines_;
 

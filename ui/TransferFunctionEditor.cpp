@@ -38,8 +38,9 @@ TransferFunctionEditor::TransferFunctionEditor(QWidget* parent) : QWidget(parent
   setObjectName(QStringLiteral("transferFunctionEditor"));
   setFocusPolicy(Qt::ClickFocus);  // for Delete on the selected point
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-  setToolTip(tr("Drag a point to move it, click to add one, right-click or Delete to remove it, "
-                "double-click to change its colour."));
+  setToolTip(
+      tr("Drag a point to move it, click to add one, right-click or Delete to remove it, "
+         "double-click to change its colour."));
 }
 
 void TransferFunctionEditor::setHistogram(const ValueHistogram& histogram) {
@@ -119,8 +120,9 @@ int TransferFunctionEditor::pointAt(const QPoint& position) const {
 glm::vec3 TransferFunctionEditor::colorAt(double hu) const {
   const auto& points = function_.points;
   if (points.empty()) return glm::vec3(1.0F);
-  const auto next = std::find_if(points.begin(), points.end(),
-                                 [hu](const TransferFunctionPoint& point) { return point.hu >= hu; });
+  const auto next =
+      std::find_if(points.begin(), points.end(),
+                   [hu](const TransferFunctionPoint& point) { return point.hu >= hu; });
   if (next == points.begin()) return glm::vec3(points.front().rgba);
   if (next == points.end()) return glm::vec3(points.back().rgba);
   const TransferFunctionPoint& before = *(next - 1);
@@ -191,8 +193,9 @@ void TransferFunctionEditor::addPoint(const QPoint& position) {
   point.hu = std::clamp(std::round(huAt(position.x())), lowHu_, highHu_);
   point.rgba = glm::vec4(colorAt(point.hu), roundAlpha(alphaAt(position.y())));
   auto& points = function_.points;
-  const auto at = std::upper_bound(points.begin(), points.end(), point.hu,
-                                   [](double hu, const TransferFunctionPoint& other) { return hu < other.hu; });
+  const auto at =
+      std::upper_bound(points.begin(), points.end(), point.hu,
+                       [](double hu, const TransferFunctionPoint& other) { return hu < other.hu; });
   selected_ = static_cast<int>(at - points.begin());
   points.insert(at, point);
   emitEdit(tr("Add transfer function point"), EditId::kNone);
@@ -253,7 +256,8 @@ void TransferFunctionEditor::paintHistogram(QPainter& painter) const {
     const double left = toWidget(histogram_.binLowerEdge(bin), 0.0).x();
     const double right = toWidget(histogram_.binLowerEdge(bin + 1), 0.0).x();
     const double height = histogram_.logHeight(bin) * plot.height();
-    painter.fillRect(QRectF(left, plot.bottom() - height, std::max(1.0, right - left), height), grey);
+    painter.fillRect(QRectF(left, plot.bottom() - height, std::max(1.0, right - left), height),
+                     grey);
   }
 }
 
@@ -289,7 +293,8 @@ void TransferFunctionEditor::paintPoints(QPainter& painter) const {
   for (int i = 0; i < static_cast<int>(function_.points.size()); ++i) {
     const TransferFunctionPoint& point = function_.points[static_cast<std::size_t>(i)];
     const bool selected = i == selected_;
-    painter.setPen(selected ? QPen(palette().highlight().color(), 2.5) : QPen(palette().text().color(), 1.0));
+    painter.setPen(selected ? QPen(palette().highlight().color(), 2.5)
+                            : QPen(palette().text().color(), 1.0));
     painter.setBrush(toQColor(point.rgba, 1.0F));
     const double radius = selected ? kPointRadius + 1.0 : kPointRadius;
     painter.drawEllipse(toWidget(point.hu, point.rgba.a), radius, radius);

@@ -29,9 +29,7 @@ void ViewGrid::setLayoutKind(Layout layout) {
   const bool slices = layout != Layout::ThreeDOnly;
   for (QWidget* view : others_) view->setVisible(slices);
   switch (layout) {
-    case Layout::ThreeDOnly:
-      grid_->addWidget(main_, 0, 0);
-      break;
+    case Layout::ThreeDOnly: grid_->addWidget(main_, 0, 0); break;
     case Layout::TwoByTwo:
       // Radiology's usual arrangement: axial top left, 3D top right, coronal and sagittal below.
       grid_->addWidget(others_[0], 0, 0);

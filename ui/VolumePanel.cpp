@@ -18,11 +18,11 @@
 #include <array>
 #include <cmath>
 
-#include "ui/EditId.h"
-#include "ui/TransferFunctionEditor.h"
 #include "model/Case.h"
 #include "model/ValueHistogram.h"
 #include "model/Volume.h"
+#include "ui/EditId.h"
+#include "ui/TransferFunctionEditor.h"
 
 namespace diaphane::ui {
 namespace {
@@ -48,9 +48,11 @@ struct TransferPreset {
 };
 
 const std::array<TransferPreset, 5> kTransferPresets{{
-    {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "CT soft tissue"), &TransferFunction::ctSoftTissue},
+    {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "CT soft tissue"),
+     &TransferFunction::ctSoftTissue},
     {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "CT bone"), &TransferFunction::ctBone},
-    {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "CT vessels (contrast)"), &TransferFunction::ctVessels},
+    {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "CT vessels (contrast)"),
+     &TransferFunction::ctVessels},
     {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "CT lung"), &TransferFunction::ctLung},
     {QT_TRANSLATE_NOOP("diaphane::ui::VolumePanel", "MR default"), &TransferFunction::mrDefault},
 }};
@@ -135,18 +137,22 @@ QGroupBox* VolumePanel::buildWindowSection() {
     state_.windowing.level = value;
     showState(state_);
     // Only a drag merges: a click on the groove or an arrow key is an entry of its own.
-    emitEdit(tr("Window level"), fromSlider && level_->isSliderDown() ? EditId::kWindowLevel : EditId::kNone);
+    emitEdit(tr("Window level"),
+             fromSlider && level_->isSliderDown() ? EditId::kWindowLevel : EditId::kNone);
   };
   const auto onWidth = [this](int value, bool fromSlider) {
     if (showing_) return;
     state_.windowing.width = value;
     showState(state_);
-    emitEdit(tr("Window width"), fromSlider && width_->isSliderDown() ? EditId::kWindowWidth : EditId::kNone);
+    emitEdit(tr("Window width"),
+             fromSlider && width_->isSliderDown() ? EditId::kWindowWidth : EditId::kNone);
   };
   connect(level_, &QSlider::valueChanged, this, [onLevel](int value) { onLevel(value, true); });
-  connect(levelBox_, &QSpinBox::valueChanged, this, [onLevel](int value) { onLevel(value, false); });
+  connect(levelBox_, &QSpinBox::valueChanged, this,
+          [onLevel](int value) { onLevel(value, false); });
   connect(width_, &QSlider::valueChanged, this, [onWidth](int value) { onWidth(value, true); });
-  connect(widthBox_, &QSpinBox::valueChanged, this, [onWidth](int value) { onWidth(value, false); });
+  connect(widthBox_, &QSpinBox::valueChanged, this,
+          [onWidth](int value) { onWidth(value, false); });
   auto* form = makeForm();
   form->addRow(tr("Preset"), windowPresets_);
   form->addRow(tr("Level"), makeRow(level_, levelBox_));
@@ -192,13 +198,14 @@ QGroupBox* VolumePanel::buildTransferFunctionSection() {
   connect(transferPresets_, &QComboBox::currentIndexChanged, this,
           &VolumePanel::applyTransferFunctionPreset);
   editor_ = new TransferFunctionEditor(box);
-  connect(editor_, &TransferFunctionEditor::edited, this,
-          [this](const TransferFunction& after, const QString& description, int editId, int serial) {
-            state_.transferFunction = after;
-            lastSource_ = editor_;
-            showState(state_);
-            emit edited(state_, description, editId, serial);
-          });
+  connect(
+      editor_, &TransferFunctionEditor::edited, this,
+      [this](const TransferFunction& after, const QString& description, int editId, int serial) {
+        state_.transferFunction = after;
+        lastSource_ = editor_;
+        showState(state_);
+        emit edited(state_, description, editId, serial);
+      });
   greyscaleOpacity_ = makeValueControl(QStringLiteral("greyscaleOpacity"), 0.0, 1.0, 100.0, 2);
   connectValueControl(greyscaleOpacity_, tr("Greyscale opacity"), EditId::kGreyscaleOpacity,
                       [](VisualState& state, double value) {
@@ -211,7 +218,8 @@ QGroupBox* VolumePanel::buildTransferFunctionSection() {
   layout->addLayout(presetForm);
   layout->addWidget(editor_);
   auto* greyForm = makeForm();
-  greyForm->addRow(tr("Greyscale opacity"), makeRow(greyscaleOpacity_.slider, greyscaleOpacity_.box));
+  greyForm->addRow(tr("Greyscale opacity"),
+                   makeRow(greyscaleOpacity_.slider, greyscaleOpacity_.box));
   layout->addLayout(greyForm);
   return box;
 }
@@ -246,7 +254,8 @@ void VolumePanel::showTransferFunction() {
 }
 
 void VolumePanel::setVolume(const Volume* volume) {
-  editor_->setHistogram(volume != nullptr ? ValueHistogram(*volume, kHistogramBins) : ValueHistogram());
+  editor_->setHistogram(volume != nullptr ? ValueHistogram(*volume, kHistogramBins)
+                                          : ValueHistogram());
 }
 
 // --- Colour -----------------------------------------------------------------------------------
@@ -258,14 +267,18 @@ QGroupBox* VolumePanel::buildColorSection() {
   saturation_ = makeValueControl(QStringLiteral("saturation"), 0.0, 3.0, 100.0, 2);
   brightness_ = makeValueControl(QStringLiteral("brightness"), -1.0, 1.0, 100.0, 2);
   contrast_ = makeValueControl(QStringLiteral("contrast"), 0.0, 3.0, 100.0, 2);
-  connectValueControl(hue_, tr("Hue"), EditId::kHue,
-                      [](VisualState& state, double value) { state.colorAdjustment.hueDegrees = value; });
-  connectValueControl(saturation_, tr("Saturation"), EditId::kSaturation,
-                      [](VisualState& state, double value) { state.colorAdjustment.saturation = value; });
-  connectValueControl(brightness_, tr("Brightness"), EditId::kBrightness,
-                      [](VisualState& state, double value) { state.colorAdjustment.brightness = value; });
-  connectValueControl(contrast_, tr("Contrast"), EditId::kContrast,
-                      [](VisualState& state, double value) { state.colorAdjustment.contrast = value; });
+  connectValueControl(hue_, tr("Hue"), EditId::kHue, [](VisualState& state, double value) {
+    state.colorAdjustment.hueDegrees = value;
+  });
+  connectValueControl(
+      saturation_, tr("Saturation"), EditId::kSaturation,
+      [](VisualState& state, double value) { state.colorAdjustment.saturation = value; });
+  connectValueControl(
+      brightness_, tr("Brightness"), EditId::kBrightness,
+      [](VisualState& state, double value) { state.colorAdjustment.brightness = value; });
+  connectValueControl(
+      contrast_, tr("Contrast"), EditId::kContrast,
+      [](VisualState& state, double value) { state.colorAdjustment.contrast = value; });
   resetColor_ = new QPushButton(tr("Reset colour"), box);
   resetColor_->setObjectName(QStringLiteral("resetColor"));
   connect(resetColor_, &QPushButton::clicked, this, [this] {
@@ -340,7 +353,8 @@ QWidget* VolumePanel::buildRoiFields() {
   grid->setContentsMargins(0, 0, 0, 0);
   const std::array<QString, 3> axes{tr("x (L)"), tr("y (P)"), tr("z (S)")};
   for (int axis = 0; axis < 3; ++axis) {
-    grid->addWidget(new QLabel(axes[static_cast<std::size_t>(axis)], fields), 0, axis + 1, Qt::AlignHCenter);
+    grid->addWidget(new QLabel(axes[static_cast<std::size_t>(axis)], fields), 0, axis + 1,
+                    Qt::AlignHCenter);
   }
   const std::array<QString, 3> rows{tr("Centre (mm)"), tr("Size (mm)"), tr("Rotation (°)")};
   const std::array<RoiVector, 3> vectors{RoiVector::Center, RoiVector::Size, RoiVector::Rotation};
@@ -408,7 +422,8 @@ QWidget* VolumePanel::buildSegmentFit() {
   roiSegments_->setMinimumContentsLength(8);
   roiFit_ = new QPushButton(tr("Fit to segment"), fit);
   roiFit_->setObjectName(QStringLiteral("roiFitToSegment"));
-  connect(roiFit_, &QPushButton::clicked, this, [this] { fitRoiToSegment(roiSegments_->currentIndex()); });
+  connect(roiFit_, &QPushButton::clicked, this,
+          [this] { fitRoiToSegment(roiSegments_->currentIndex()); });
   row->addWidget(roiSegments_, 1);
   row->addWidget(roiFit_);
   return fit;
@@ -421,7 +436,8 @@ void VolumePanel::setSegments(const Case* shownCase) {
   if (shownCase != nullptr) {
     for (const Segment& segment : shownCase->segments) {
       const QString name = QString::fromStdString(segment.name);
-      roiSegments_->addItem(name.isEmpty() ? tr("Segment %1").arg(roiSegments_->count() + 1) : name);
+      roiSegments_->addItem(name.isEmpty() ? tr("Segment %1").arg(roiSegments_->count() + 1)
+                                           : name);
       segmentBounds_.push_back(segment.mesh ? segment.mesh->bounds() : Bounds{});
     }
   }
@@ -462,8 +478,8 @@ void VolumePanel::showRoi() {
 
 // --- Shared -----------------------------------------------------------------------------------
 
-VolumePanel::ValueControl VolumePanel::makeValueControl(const QString& name, double low, double high,
-                                                        double scale, int decimals) {
+VolumePanel::ValueControl VolumePanel::makeValueControl(const QString& name, double low,
+                                                        double high, double scale, int decimals) {
   ValueControl control;
   control.scale = scale;
   control.slider = makeSlider(name, static_cast<int>(std::lround(low * scale)),
@@ -480,17 +496,21 @@ void VolumePanel::connectValueControl(const ValueControl& control, const QString
                                       int editId, std::function<void(VisualState&, double)> set) {
   trackSliderDrags(control.slider);
   control.box->installEventFilter(this);
-  const auto apply = [this, description, editId, set = std::move(set)](double value, QObject* source) {
+  const auto apply = [this, description, editId, set = std::move(set)](double value,
+                                                                       QObject* source) {
     if (showing_) return;
     set(state_, value);
     const int serial = serialFor(source);
     showState(state_);
     // A slider step that is not a drag (groove click, arrow key, wheel) merges with nothing.
     const auto* slider = qobject_cast<const QSlider*>(source);
-    emit edited(state_, description, slider != nullptr && !slider->isSliderDown() ? EditId::kNone : editId, serial);
+    emit edited(state_, description,
+                slider != nullptr && !slider->isSliderDown() ? EditId::kNone : editId, serial);
   };
   connect(control.slider, &QSlider::valueChanged, this,
-          [apply, slider = control.slider, scale = control.scale](int value) { apply(value / scale, slider); });
+          [apply, slider = control.slider, scale = control.scale](int value) {
+            apply(value / scale, slider);
+          });
   connect(control.box, &QDoubleSpinBox::valueChanged, this,
           [apply, box = control.box](double value) { apply(value, box); });
 }

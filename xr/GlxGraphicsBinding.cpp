@@ -13,10 +13,12 @@
 namespace diaphane::xr {
 
 struct GlxGraphicsBinding::Storage {
-  XrGraphicsBindingOpenGLXlibKHR binding = xrStruct<XrGraphicsBindingOpenGLXlibKHR>(XR_TYPE_GRAPHICS_BINDING_OPENGL_XLIB_KHR);
+  XrGraphicsBindingOpenGLXlibKHR binding =
+      xrStruct<XrGraphicsBindingOpenGLXlibKHR>(XR_TYPE_GRAPHICS_BINDING_OPENGL_XLIB_KHR);
 };
 
-GlxGraphicsBinding::GlxGraphicsBinding(std::unique_ptr<Storage> storage) : storage_(std::move(storage)) {}
+GlxGraphicsBinding::GlxGraphicsBinding(std::unique_ptr<Storage> storage)
+    : storage_(std::move(storage)) {}
 GlxGraphicsBinding::~GlxGraphicsBinding() = default;
 
 const void* GlxGraphicsBinding::xrBinding() const { return &storage_->binding; }

@@ -34,7 +34,8 @@ XrAvailability OpenXrRuntimeProbe::probe() {
   XrAvailability availability;
   std::uint32_t count = 0;
   XrResult result = xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr);
-  std::vector<XrExtensionProperties> extensions(count, xrStruct<XrExtensionProperties>(XR_TYPE_EXTENSION_PROPERTIES));
+  std::vector<XrExtensionProperties> extensions(
+      count, xrStruct<XrExtensionProperties>(XR_TYPE_EXTENSION_PROPERTIES));
   if (XR_SUCCEEDED(result) && count > 0) {
     result = xrEnumerateInstanceExtensionProperties(nullptr, count, &count, extensions.data());
   }

@@ -7,8 +7,8 @@
 #include <cstring>
 #include <vector>
 
-#include "xr/GlxGraphicsBinding.h"
 #include "render/OffscreenFramebuffer.h"
+#include "xr/GlxGraphicsBinding.h"
 #include "xr/OpenXrRuntimeProbe.h"
 #include "xr/XrControllerInput.h"
 #include "xr/XrEyeSwapchain.h"
@@ -68,7 +68,8 @@ void OpenXrSession::createInstance() {
   const char* extensions[] = {XR_KHR_OPENGL_ENABLE_EXTENSION_NAME};
   auto info = xrStruct<XrInstanceCreateInfo>(XR_TYPE_INSTANCE_CREATE_INFO);
   std::strncpy(info.applicationInfo.applicationName, "Diaphane", XR_MAX_APPLICATION_NAME_SIZE - 1);
-  std::strncpy(info.applicationInfo.engineName, "Diaphane hybrid renderer", XR_MAX_ENGINE_NAME_SIZE - 1);
+  std::strncpy(info.applicationInfo.engineName, "Diaphane hybrid renderer",
+               XR_MAX_ENGINE_NAME_SIZE - 1);
   // OpenXR 1.0, whatever the headers are: a 1.0 runtime refuses an instance asking for 1.1.
   info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, XR_VERSION_PATCH(XR_CURRENT_API_VERSION));
   info.enabledExtensionCount = 1;
@@ -76,8 +77,9 @@ void OpenXrSession::createInstance() {
   XrFailure::check(xrCreateInstance(&info, &instance_), "xrCreateInstance");
   auto properties = xrStruct<XrInstanceProperties>(XR_TYPE_INSTANCE_PROPERTIES);
   XrFailure::check(xrGetInstanceProperties(instance_, &properties), "xrGetInstanceProperties");
-  runtimeName_ = std::string(properties.runtimeName) + " " + std::to_string(XR_VERSION_MAJOR(properties.runtimeVersion)) +
-                 "." + std::to_string(XR_VERSION_MINOR(properties.runtimeVersion)) + "." +
+  runtimeName_ = std::string(properties.runtimeName) + " " +
+                 std::to_string(XR_VERSION_MAJOR(properties.runtimeVersion)) + "." +
+                 std::to_string(XR_VERSION_MINOR(properties.runtimeVersion)) + "." +
                  std::to_string(XR_VERSION_PATCH(properties.runtimeVersion));
 }
 
@@ -86,34 +88,44 @@ void OpenXrSession::createSystem() {
   info.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
   const XrResult result = xrGetSystem(instance_, &info, &system_);
   if (result == XR_ERROR_FORM_FACTOR_UNAVAILABLE) {
-    throw XrFailure("no headset is connected to " + runtimeName_ + " (XR_ERROR_FORM_FACTOR_UNAVAILABLE)");
+    throw XrFailure("no headset is connected to " + runtimeName_ +
+                    " (XR_ERROR_FORM_FACTOR_UNAVAILABLE)");
   }
   XrFailure::check(result, "xrGetSystem");
   std::uint32_t count = 0;
-  XrFailure::check(xrEnumerateViewConfigurationViews(instance_, system_, kStereo, 0, &count, nullptr),
-                   "xrEnumerateViewConfigurationViews");
-  if (count != 2) throw XrFailure("the headset's stereo view configuration has " + std::to_string(count) + " views, not 2");
-  std::vector<XrViewConfigurationView> views(count, xrStruct<XrViewConfigurationView>(XR_TYPE_VIEW_CONFIGURATION_VIEW));
-  XrFailure::check(xrEnumerateViewConfigurationViews(instance_, system_, kStereo, count, &count, views.data()),
-                   "xrEnumerateViewConfigurationViews");
+  XrFailure::check(
+      xrEnumerateViewConfigurationViews(instance_, system_, kStereo, 0, &count, nullptr),
+      "xrEnumerateViewConfigurationViews");
+  if (count != 2)
+    throw XrFailure("the headset's stereo view configuration has " + std::to_string(count) +
+                    " views, not 2");
+  std::vector<XrViewConfigurationView> views(
+      count, xrStruct<XrViewConfigurationView>(XR_TYPE_VIEW_CONFIGURATION_VIEW));
+  XrFailure::check(
+      xrEnumerateViewConfigurationViews(instance_, system_, kStereo, count, &count, views.data()),
+      "xrEnumerateViewConfigurationViews");
   chooseBlendMode();
   for (std::size_t eye = 0; eye < 2; ++eye) {
     eyeSizes_[eye] = {static_cast<int>(views[eye].recommendedImageRectWidth),
                       static_cast<int>(views[eye].recommendedImageRectHeight)};
-    if (eyeSizes_[eye].x < 1 || eyeSizes_[eye].y < 1) throw XrFailure("the headset recommends an empty eye image");
+    if (eyeSizes_[eye].x < 1 || eyeSizes_[eye].y < 1)
+      throw XrFailure("the headset recommends an empty eye image");
   }
 }
 
 // Opaque where the headset offers it (every VR headset does); otherwise the first it offers.
 void OpenXrSession::chooseBlendMode() {
   std::uint32_t count = 0;
-  XrFailure::check(xrEnumerateEnvironmentBlendModes(instance_, system_, kStereo, 0, &count, nullptr),
-                   "xrEnumerateEnvironmentBlendModes");
+  XrFailure::check(
+      xrEnumerateEnvironmentBlendModes(instance_, system_, kStereo, 0, &count, nullptr),
+      "xrEnumerateEnvironmentBlendModes");
   std::vector<XrEnvironmentBlendMode> modes(count);
-  XrFailure::check(xrEnumerateEnvironmentBlendModes(instance_, system_, kStereo, count, &count, modes.data()),
-                   "xrEnumerateEnvironmentBlendModes");
+  XrFailure::check(
+      xrEnumerateEnvironmentBlendModes(instance_, system_, kStereo, count, &count, modes.data()),
+      "xrEnumerateEnvironmentBlendModes");
   if (modes.empty()) throw XrFailure("the headset offers no environment blend mode");
-  const bool opaque = std::find(modes.begin(), modes.end(), XR_ENVIRONMENT_BLEND_MODE_OPAQUE) != modes.end();
+  const bool opaque =
+      std::find(modes.begin(), modes.end(), XR_ENVIRONMENT_BLEND_MODE_OPAQUE) != modes.end();
   blendMode_ = opaque ? XR_ENVIRONMENT_BLEND_MODE_OPAQUE : modes.front();
 }
 
@@ -123,15 +135,19 @@ void OpenXrSession::createSession() {
   XrFailure::check(xrGetInstanceProcAddr(instance_, "xrGetOpenGLGraphicsRequirementsKHR",
                                          reinterpret_cast<PFN_xrVoidFunction*>(&requirementsOf)),
                    "xrGetInstanceProcAddr(xrGetOpenGLGraphicsRequirementsKHR)");
-  auto requirements = xrStruct<XrGraphicsRequirementsOpenGLKHR>(XR_TYPE_GRAPHICS_REQUIREMENTS_OPENGL_KHR);
-  XrFailure::check(requirementsOf(instance_, system_, &requirements), "xrGetOpenGLGraphicsRequirementsKHR");
+  auto requirements =
+      xrStruct<XrGraphicsRequirementsOpenGLKHR>(XR_TYPE_GRAPHICS_REQUIREMENTS_OPENGL_KHR);
+  XrFailure::check(requirementsOf(instance_, system_, &requirements),
+                   "xrGetOpenGLGraphicsRequirementsKHR");
   GLint major = 0;
   GLint minor = 0;
   gl_.glGetIntegerv(GL_MAJOR_VERSION, &major);
   gl_.glGetIntegerv(GL_MINOR_VERSION, &minor);
-  const XrVersion context = XR_MAKE_VERSION(static_cast<std::uint64_t>(major), static_cast<std::uint64_t>(minor), 0);
+  const XrVersion context =
+      XR_MAKE_VERSION(static_cast<std::uint64_t>(major), static_cast<std::uint64_t>(minor), 0);
   if (requirements.minApiVersionSupported > context) {
-    throw XrFailure(runtimeName_ + " needs a newer OpenGL than " + std::to_string(major) + "." + std::to_string(minor));
+    throw XrFailure(runtimeName_ + " needs a newer OpenGL than " + std::to_string(major) + "." +
+                    std::to_string(minor));
   }
   std::string error;
   const std::unique_ptr<GlxGraphicsBinding> binding = GlxGraphicsBinding::ofCurrentContext(error);
@@ -141,18 +157,23 @@ void OpenXrSession::createSession() {
   info.systemId = system_;
   XrFailure::check(xrCreateSession(instance_, &info, &session_), "xrCreateSession");
   const XrReferenceSpaceCreateInfo local = referenceSpace(XR_REFERENCE_SPACE_TYPE_LOCAL);
-  XrFailure::check(xrCreateReferenceSpace(session_, &local, &local_), "xrCreateReferenceSpace(LOCAL)");
+  XrFailure::check(xrCreateReferenceSpace(session_, &local, &local_),
+                   "xrCreateReferenceSpace(LOCAL)");
   const XrReferenceSpaceCreateInfo view = referenceSpace(XR_REFERENCE_SPACE_TYPE_VIEW);
   XrFailure::check(xrCreateReferenceSpace(session_, &view, &head_), "xrCreateReferenceSpace(VIEW)");
 }
 
 void OpenXrSession::createSwapchains() {
   std::uint32_t count = 0;
-  XrFailure::check(xrEnumerateSwapchainFormats(session_, 0, &count, nullptr), "xrEnumerateSwapchainFormats");
+  XrFailure::check(xrEnumerateSwapchainFormats(session_, 0, &count, nullptr),
+                   "xrEnumerateSwapchainFormats");
   std::vector<std::int64_t> offered(count);
-  XrFailure::check(xrEnumerateSwapchainFormats(session_, count, &count, offered.data()), "xrEnumerateSwapchainFormats");
-  const auto chosen = std::find_first_of(kFormats.begin(), kFormats.end(), offered.begin(), offered.end());
-  if (chosen == kFormats.end()) throw XrFailure(runtimeName_ + " offers no 8-bit RGBA swapchain format");
+  XrFailure::check(xrEnumerateSwapchainFormats(session_, count, &count, offered.data()),
+                   "xrEnumerateSwapchainFormats");
+  const auto chosen =
+      std::find_first_of(kFormats.begin(), kFormats.end(), offered.begin(), offered.end());
+  if (chosen == kFormats.end())
+    throw XrFailure(runtimeName_ + " offers no 8-bit RGBA swapchain format");
   for (std::size_t eye = 0; eye < 2; ++eye) {
     swapchains_[eye] = std::make_unique<XrEyeSwapchain>(gl_, session_, *chosen, eyeSizes_[eye]);
     eyeFrames_[eye] = std::make_unique<render::OffscreenFramebuffer>(gl_, eyeSizes_[eye]);
@@ -194,8 +215,10 @@ bool OpenXrSession::locate(XrTime time, HeadsetFrame& located) {
   auto state = xrStruct<XrViewState>(XR_TYPE_VIEW_STATE);
   std::array<XrView, 2> views{xrStruct<XrView>(XR_TYPE_VIEW), xrStruct<XrView>(XR_TYPE_VIEW)};
   std::uint32_t count = 0;
-  XrFailure::check(xrLocateViews(session_, &info, &state, 2, &count, views.data()), "xrLocateViews");
-  const XrViewStateFlags needed = XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT;
+  XrFailure::check(xrLocateViews(session_, &info, &state, 2, &count, views.data()),
+                   "xrLocateViews");
+  const XrViewStateFlags needed =
+      XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT;
   if (count != 2 || (state.viewStateFlags & needed) != needed) return false;
   for (std::size_t eye = 0; eye < 2; ++eye) {
     located.eyes[eye] = toHeadsetPose(views[eye].pose);
@@ -203,8 +226,10 @@ bool OpenXrSession::locate(XrTime time, HeadsetFrame& located) {
   }
   auto head = xrStruct<XrSpaceLocation>(XR_TYPE_SPACE_LOCATION);
   XrFailure::check(xrLocateSpace(head_, local_, time, &head), "xrLocateSpace(VIEW)");
-  const XrSpaceLocationFlags headNeeded = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
-  located.head = (head.locationFlags & headNeeded) == headNeeded ? toHeadsetPose(head.pose) : located.eyes[0];
+  const XrSpaceLocationFlags headNeeded =
+      XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
+  located.head =
+      (head.locationFlags & headNeeded) == headNeeded ? toHeadsetPose(head.pose) : located.eyes[0];
   // A failed controller read leaves the hands untracked for this frame, not the session ended.
   try {
     located.hands = controllers_->read(local_, time);
@@ -238,9 +263,11 @@ bool OpenXrSession::frame(const EyeRenderer& render) {
 bool OpenXrSession::renderAndEnd(const XrFrameState& state, const EyeRenderer& render) {
   std::array<XrCompositionLayerProjectionView, 2> views{};
   auto layer = xrStruct<XrCompositionLayerProjection>(XR_TYPE_COMPOSITION_LAYER_PROJECTION);
-  const XrCompositionLayerBaseHeader* layers[] = {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
+  const XrCompositionLayerBaseHeader* layers[] = {
+      reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer)};
   HeadsetFrame located;
-  const bool rendering = state.shouldRender == XR_TRUE && locate(state.predictedDisplayTime, located);
+  const bool rendering =
+      state.shouldRender == XR_TRUE && locate(state.predictedDisplayTime, located);
   if (rendering) {
     for (std::size_t eye = 0; eye < 2; ++eye) {
       render(located, static_cast<int>(eye), eyeFrames_[eye]->id(), eyeSizes_[eye]);

@@ -12,11 +12,11 @@
 // - The GL context must be current for every call, the destructor included.
 // Everything that fails throws XrFailure naming the OpenXR call and its result; a frame that
 // fails after xrBeginFrame is ended (with no layer) before the failure is thrown on.
+#include <openxr/openxr.h>
 #include <QOpenGLFunctions_4_5_Core>
 #include <array>
 #include <functional>
 #include <memory>
-#include <openxr/openxr.h>
 #include <string>
 
 #include "xr/HeadsetFrame.h"
@@ -32,7 +32,8 @@ class XrEyeSwapchain;
 
 class OpenXrSession {
  public:
-  using EyeRenderer = std::function<void(const HeadsetFrame& frame, int eye, GLuint framebuffer, glm::ivec2 size)>;
+  using EyeRenderer =
+      std::function<void(const HeadsetFrame& frame, int eye, GLuint framebuffer, glm::ivec2 size)>;
 
   explicit OpenXrSession(QOpenGLFunctions_4_5_Core& gl);
   ~OpenXrSession();

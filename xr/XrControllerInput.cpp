@@ -25,35 +25,55 @@ struct Profile {
 const std::vector<Profile>& profiles() {
   static const std::vector<Profile> all{
       {"/interaction_profiles/khr/simple_controller",
-       {{"select", "/user/hand/left/input/select/click"}, {"select", "/user/hand/right/input/select/click"},
-        {"undo", "/user/hand/left/input/menu/click"}, {"undo", "/user/hand/right/input/menu/click"},
-        {"grip", "/user/hand/left/input/grip/pose"}, {"grip", "/user/hand/right/input/grip/pose"},
-        {"aim", "/user/hand/left/input/aim/pose"}, {"aim", "/user/hand/right/input/aim/pose"}}},
+       {{"select", "/user/hand/left/input/select/click"},
+        {"select", "/user/hand/right/input/select/click"},
+        {"undo", "/user/hand/left/input/menu/click"},
+        {"undo", "/user/hand/right/input/menu/click"},
+        {"grip", "/user/hand/left/input/grip/pose"},
+        {"grip", "/user/hand/right/input/grip/pose"},
+        {"aim", "/user/hand/left/input/aim/pose"},
+        {"aim", "/user/hand/right/input/aim/pose"}}},
       {"/interaction_profiles/oculus/touch_controller",
-       {{"grab", "/user/hand/left/input/squeeze/value"}, {"grab", "/user/hand/right/input/squeeze/value"},
-        {"select", "/user/hand/left/input/trigger/value"}, {"select", "/user/hand/right/input/trigger/value"},
-        {"undo", "/user/hand/left/input/y/click"}, {"undo", "/user/hand/right/input/b/click"},
-        {"grip", "/user/hand/left/input/grip/pose"}, {"grip", "/user/hand/right/input/grip/pose"},
-        {"aim", "/user/hand/left/input/aim/pose"}, {"aim", "/user/hand/right/input/aim/pose"}}},
+       {{"grab", "/user/hand/left/input/squeeze/value"},
+        {"grab", "/user/hand/right/input/squeeze/value"},
+        {"select", "/user/hand/left/input/trigger/value"},
+        {"select", "/user/hand/right/input/trigger/value"},
+        {"undo", "/user/hand/left/input/y/click"},
+        {"undo", "/user/hand/right/input/b/click"},
+        {"grip", "/user/hand/left/input/grip/pose"},
+        {"grip", "/user/hand/right/input/grip/pose"},
+        {"aim", "/user/hand/left/input/aim/pose"},
+        {"aim", "/user/hand/right/input/aim/pose"}}},
       {"/interaction_profiles/valve/index_controller",
-       {{"grab", "/user/hand/left/input/squeeze/value"}, {"grab", "/user/hand/right/input/squeeze/value"},
-        {"select", "/user/hand/left/input/trigger/click"}, {"select", "/user/hand/right/input/trigger/click"},
-        {"undo", "/user/hand/left/input/b/click"}, {"undo", "/user/hand/right/input/b/click"},
-        {"grip", "/user/hand/left/input/grip/pose"}, {"grip", "/user/hand/right/input/grip/pose"},
-        {"aim", "/user/hand/left/input/aim/pose"}, {"aim", "/user/hand/right/input/aim/pose"}}},
+       {{"grab", "/user/hand/left/input/squeeze/value"},
+        {"grab", "/user/hand/right/input/squeeze/value"},
+        {"select", "/user/hand/left/input/trigger/click"},
+        {"select", "/user/hand/right/input/trigger/click"},
+        {"undo", "/user/hand/left/input/b/click"},
+        {"undo", "/user/hand/right/input/b/click"},
+        {"grip", "/user/hand/left/input/grip/pose"},
+        {"grip", "/user/hand/right/input/grip/pose"},
+        {"aim", "/user/hand/left/input/aim/pose"},
+        {"aim", "/user/hand/right/input/aim/pose"}}},
       {"/interaction_profiles/htc/vive_controller",
-       {{"grab", "/user/hand/left/input/squeeze/click"}, {"grab", "/user/hand/right/input/squeeze/click"},
-        {"select", "/user/hand/left/input/trigger/click"}, {"select", "/user/hand/right/input/trigger/click"},
-        {"undo", "/user/hand/left/input/menu/click"}, {"undo", "/user/hand/right/input/menu/click"},
-        {"grip", "/user/hand/left/input/grip/pose"}, {"grip", "/user/hand/right/input/grip/pose"},
-        {"aim", "/user/hand/left/input/aim/pose"}, {"aim", "/user/hand/right/input/aim/pose"}}},
+       {{"grab", "/user/hand/left/input/squeeze/click"},
+        {"grab", "/user/hand/right/input/squeeze/click"},
+        {"select", "/user/hand/left/input/trigger/click"},
+        {"select", "/user/hand/right/input/trigger/click"},
+        {"undo", "/user/hand/left/input/menu/click"},
+        {"undo", "/user/hand/right/input/menu/click"},
+        {"grip", "/user/hand/left/input/grip/pose"},
+        {"grip", "/user/hand/right/input/grip/pose"},
+        {"aim", "/user/hand/left/input/aim/pose"},
+        {"aim", "/user/hand/right/input/aim/pose"}}},
   };
   return all;
 }
 
 }  // namespace
 
-XrControllerInput::XrControllerInput(XrInstance instance, XrSession session) : instance_(instance), session_(session) {
+XrControllerInput::XrControllerInput(XrInstance instance, XrSession session)
+    : instance_(instance), session_(session) {
   handPaths_ = {path("/user/hand/left"), path("/user/hand/right")};
   auto info = xrStruct<XrActionSetCreateInfo>(XR_TYPE_ACTION_SET_CREATE_INFO);
   std::strncpy(info.actionSetName, "diaphane", XR_MAX_ACTION_SET_NAME_SIZE - 1);
@@ -86,7 +106,8 @@ XrPath XrControllerInput::path(const char* text) const {
 }
 
 void XrControllerInput::createActions() {
-  const auto make = [this](const char* name, const char* label, XrActionType type, XrAction& action) {
+  const auto make = [this](const char* name, const char* label, XrActionType type,
+                           XrAction& action) {
     auto info = xrStruct<XrActionCreateInfo>(XR_TYPE_ACTION_CREATE_INFO);
     std::strncpy(info.actionName, name, XR_MAX_ACTION_NAME_SIZE - 1);
     std::strncpy(info.localizedActionName, label, XR_MAX_LOCALIZED_ACTION_NAME_SIZE - 1);
@@ -112,8 +133,10 @@ void XrControllerInput::suggestBindings() {
   };
   for (const Profile& profile : profiles()) {
     std::vector<XrActionSuggestedBinding> bindings;
-    for (const Binding& binding : profile.bindings) bindings.push_back({actionNamed(binding.action), path(binding.path)});
-    auto suggested = xrStruct<XrInteractionProfileSuggestedBinding>(XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING);
+    for (const Binding& binding : profile.bindings)
+      bindings.push_back({actionNamed(binding.action), path(binding.path)});
+    auto suggested = xrStruct<XrInteractionProfileSuggestedBinding>(
+        XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING);
     suggested.interactionProfile = path(profile.name);
     suggested.countSuggestedBindings = static_cast<std::uint32_t>(bindings.size());
     suggested.suggestedBindings = bindings.data();
@@ -127,9 +150,11 @@ void XrControllerInput::createSpaces() {
     info.subactionPath = handPaths_[hand];
     info.poseInActionSpace.orientation.w = 1.0F;
     info.action = gripPose_;
-    XrFailure::check(xrCreateActionSpace(session_, &info, &gripSpaces_[hand]), "xrCreateActionSpace(grip)");
+    XrFailure::check(xrCreateActionSpace(session_, &info, &gripSpaces_[hand]),
+                     "xrCreateActionSpace(grip)");
     info.action = aimPose_;
-    XrFailure::check(xrCreateActionSpace(session_, &info, &aimSpaces_[hand]), "xrCreateActionSpace(aim)");
+    XrFailure::check(xrCreateActionSpace(session_, &info, &aimSpaces_[hand]),
+                     "xrCreateActionSpace(aim)");
   }
 }
 
@@ -145,7 +170,8 @@ bool XrControllerInput::pressed(XrAction action, std::size_t hand) const {
 bool XrControllerInput::locate(XrSpace space, XrSpace room, XrTime time, HeadsetPose& pose) const {
   auto location = xrStruct<XrSpaceLocation>(XR_TYPE_SPACE_LOCATION);
   XrFailure::check(xrLocateSpace(space, room, time, &location), "xrLocateSpace(hand)");
-  const XrSpaceLocationFlags needed = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
+  const XrSpaceLocationFlags needed =
+      XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
   if ((location.locationFlags & needed) != needed) return false;
   pose = toHeadsetPose(location.pose);
   return true;
@@ -162,7 +188,8 @@ std::array<HeadsetHand, 2> XrControllerInput::read(XrSpace room, XrTime time) {
   XrFailure::check(synced, "xrSyncActions");
   for (std::size_t hand = 0; hand < 2; ++hand) {
     HeadsetHand& read = hands[hand];
-    read.tracked = locate(gripSpaces_[hand], room, time, read.grip) && locate(aimSpaces_[hand], room, time, read.aim);
+    read.tracked = locate(gripSpaces_[hand], room, time, read.grip) &&
+                   locate(aimSpaces_[hand], room, time, read.aim);
     read.grab = pressed(grab_, hand);
     read.select = pressed(select_, hand);
     read.undo = pressed(undo_, hand);

@@ -4,8 +4,8 @@
 // for the Khronos simple controller, Oculus Touch, Valve Index and HTC Vive controllers (the
 // runtime maps them to what is connected; the simple controller has no squeeze, so no grab).
 // read() syncs the actions and locates both hands in the session's room space.
-#include <array>
 #include <openxr/openxr.h>
+#include <array>
 
 #include "model/HeadsetHand.h"
 

@@ -2,10 +2,10 @@
 // One eye's swapchain: the runtime's GL textures, each with a framebuffer to blit into. The eye
 // is rendered into a frame of the session's own, copied into the next image and handed back, so
 // the session keeps the frame for the desktop mirror without reading the runtime's image.
+#include <openxr/openxr.h>
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <glm/glm.hpp>
-#include <openxr/openxr.h>
 #include <vector>
 
 #include "render/GlObject.h"
@@ -15,7 +15,8 @@ namespace diaphane::xr {
 class XrEyeSwapchain {
  public:
   // Throws XrFailure.
-  XrEyeSwapchain(QOpenGLFunctions_4_5_Core& gl, XrSession session, std::int64_t format, glm::ivec2 size);
+  XrEyeSwapchain(QOpenGLFunctions_4_5_Core& gl, XrSession session, std::int64_t format,
+                 glm::ivec2 size);
   ~XrEyeSwapchain();  // destroys the swapchain; the framebuffers go with their handles
   XrEyeSwapchain(const XrEyeSwapchain&) = delete;
   XrEyeSwapchain& operator=(const XrEyeSwapchain&) = delete;

@@ -17,7 +17,12 @@ constexpr std::uint32_t kNoVertex = std::numeric_limits<std::uint32_t>::max();
 // inclusion and every tetrahedron edge is "lower corner + direction bits". All cubes use the same
 // split, so shared faces are split the same way on both sides.
 constexpr std::array<std::array<int, 4>, 6> kTetrahedra = {{
-    {0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7},
+    {0, 1, 3, 7},
+    {0, 1, 5, 7},
+    {0, 2, 3, 7},
+    {0, 2, 6, 7},
+    {0, 4, 5, 7},
+    {0, 4, 6, 7},
 }};
 
 glm::ivec3 cornerOffset(int corner) { return {corner & 1, (corner >> 1) & 1, (corner >> 2) & 1}; }
@@ -27,7 +32,9 @@ glm::ivec3 cornerOffset(int corner) { return {corner & 1, (corner >> 1) & 1, (co
 class EdgeVertexCache {
  public:
   EdgeVertexCache(glm::ivec3 dims, glm::dvec3 origin, TriangleSurface& surface)
-      : dims_(dims), origin_(origin), surface_(surface),
+      : dims_(dims),
+        origin_(origin),
+        surface_(surface),
         layerSize_(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * 7U),
         layers_{std::vector<std::uint32_t>(layerSize_, kNoVertex),
                 std::vector<std::uint32_t>(layerSize_, kNoVertex)} {}
@@ -43,12 +50,14 @@ class EdgeVertexCache {
   std::uint32_t vertex(glm::ivec3 lower, int direction) {
     auto& layer = layers_[static_cast<std::size_t>(lower.z - currentZ_)];
     const std::size_t slot =
-        (static_cast<std::size_t>(lower.x) + static_cast<std::size_t>(dims_.x) *
-                                                 static_cast<std::size_t>(lower.y)) * 7U +
+        (static_cast<std::size_t>(lower.x) +
+         static_cast<std::size_t>(dims_.x) * static_cast<std::size_t>(lower.y)) *
+            7U +
         static_cast<std::size_t>(direction - 1);
     if (layer[slot] == kNoVertex) {
       layer[slot] = static_cast<std::uint32_t>(surface_.positions.size());
-      surface_.positions.push_back(origin_ + glm::dvec3(lower) + 0.5 * glm::dvec3(cornerOffset(direction)));
+      surface_.positions.push_back(origin_ + glm::dvec3(lower) +
+                                   0.5 * glm::dvec3(cornerOffset(direction)));
     }
     return layer[slot];
   }
@@ -69,7 +78,8 @@ struct CellCorners {
 
 // Emits a triangle facing from the inside corners towards the outside ones. Within one
 // tetrahedron the level set is planar and normal to the (constant) gradient, so this test is exact.
-void emitOriented(TriangleSurface& surface, std::array<std::uint32_t, 3> v, const glm::dvec3& outward) {
+void emitOriented(TriangleSurface& surface, std::array<std::uint32_t, 3> v,
+                  const glm::dvec3& outward) {
   const glm::dvec3& a = surface.positions[v[0]];
   const glm::dvec3 n = glm::cross(surface.positions[v[1]] - a, surface.positions[v[2]] - a);
   if (glm::dot(n, outward) < 0.0) std::swap(v[1], v[2]);
@@ -83,8 +93,10 @@ void polygoniseTetrahedron(const CellCorners& cell, const std::array<int, 4>& te
   std::size_t inCount = 0;
   std::size_t outCount = 0;
   for (int corner : tet) {
-    if (cell.inside[static_cast<std::size_t>(corner)]) in[inCount++] = corner;
-    else out[outCount++] = corner;
+    if (cell.inside[static_cast<std::size_t>(corner)])
+      in[inCount++] = corner;
+    else
+      out[outCount++] = corner;
   }
   if (inCount == 0 || outCount == 0) return;
   auto edgeVertex = [&](int p, int q) {
@@ -92,15 +104,19 @@ void polygoniseTetrahedron(const CellCorners& cell, const std::array<int, 4>& te
     return cache.vertex(cell.base + cornerOffset(lower), p ^ q);
   };
   glm::dvec3 outward(0.0);
-  for (std::size_t i = 0; i < outCount; ++i) outward += glm::dvec3(cornerOffset(out[i])) / double(outCount);
-  for (std::size_t i = 0; i < inCount; ++i) outward -= glm::dvec3(cornerOffset(in[i])) / double(inCount);
+  for (std::size_t i = 0; i < outCount; ++i)
+    outward += glm::dvec3(cornerOffset(out[i])) / double(outCount);
+  for (std::size_t i = 0; i < inCount; ++i)
+    outward -= glm::dvec3(cornerOffset(in[i])) / double(inCount);
 
   if (inCount == 1 || outCount == 1) {
     const bool single = inCount == 1;
     const int apex = single ? in[0] : out[0];
     const auto& others = single ? out : in;
-    emitOriented(surface, {edgeVertex(apex, others[0]), edgeVertex(apex, others[1]),
-                           edgeVertex(apex, others[2])}, outward);
+    emitOriented(
+        surface,
+        {edgeVertex(apex, others[0]), edgeVertex(apex, others[1]), edgeVertex(apex, others[2])},
+        outward);
     return;
   }
   // Two in, two out: a planar quad a-c, a-d, b-d, b-c, split along one diagonal.
@@ -118,13 +134,15 @@ TriangleSurface MarchingTetrahedra::extract(std::span<const std::uint8_t> mask, 
                                             glm::dvec3 origin) {
   const std::size_t nx = static_cast<std::size_t>(dims.x);
   const std::size_t ny = static_cast<std::size_t>(dims.y);
-  if (dims.x < 2 || dims.y < 2 || dims.z < 2 || mask.size() != nx * ny * static_cast<std::size_t>(dims.z)) {
+  if (dims.x < 2 || dims.y < 2 || dims.z < 2 ||
+      mask.size() != nx * ny * static_cast<std::size_t>(dims.z)) {
     throw std::invalid_argument("MarchingTetrahedra: mask size does not match dimensions");
   }
   TriangleSurface surface;
   EdgeVertexCache cache(dims, origin, surface);
   auto at = [&](int x, int y, int z) {
-    return mask[static_cast<std::size_t>(x) + nx * (static_cast<std::size_t>(y) + ny * static_cast<std::size_t>(z))] != 0;
+    return mask[static_cast<std::size_t>(x) +
+                nx * (static_cast<std::size_t>(y) + ny * static_cast<std::size_t>(z))] != 0;
   };
   CellCorners cell;
   for (int z = 0; z + 1 < dims.z; ++z) {

@@ -22,8 +22,10 @@ bool MeshPlaneSection::planeMisses(const Bounds& box, const SlicePlane& plane) {
   if (box.empty) return true;
   const glm::dvec3& n = plane.normal();
   // The box's extreme signed distances along the normal.
-  const glm::dvec3 low = glm::mix(box.max, box.min, glm::dvec3(glm::greaterThanEqual(n, glm::dvec3(0.0))));
-  const glm::dvec3 high = glm::mix(box.min, box.max, glm::dvec3(glm::greaterThanEqual(n, glm::dvec3(0.0))));
+  const glm::dvec3 low =
+      glm::mix(box.max, box.min, glm::dvec3(glm::greaterThanEqual(n, glm::dvec3(0.0))));
+  const glm::dvec3 high =
+      glm::mix(box.min, box.max, glm::dvec3(glm::greaterThanEqual(n, glm::dvec3(0.0))));
   return plane.signedDistance(high) < 0.0 || plane.signedDistance(low) >= 0.0;
 }
 
@@ -37,7 +39,8 @@ std::vector<MeshPlaneSection::Segment> MeshPlaneSection::compute(const Mesh& mes
     distance[v] = plane.signedDistance(glm::dvec3(mesh.positions[v]));
   }
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const std::array<std::uint32_t, 3> corner{mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+    const std::array<std::uint32_t, 3> corner{mesh.indices[t], mesh.indices[t + 1],
+                                              mesh.indices[t + 2]};
     const std::array<double, 3> d{distance[corner[0]], distance[corner[1]], distance[corner[2]]};
     const int positives = (d[0] >= 0.0) + (d[1] >= 0.0) + (d[2] >= 0.0);
     if (positives == 0 || positives == 3) continue;  // the quick test: all on one side

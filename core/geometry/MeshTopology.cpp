@@ -62,7 +62,8 @@ std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t x) {
   return x;
 }
 
-std::vector<std::uint32_t> unionFind(std::span<const std::uint32_t> indices, std::size_t vertexCount) {
+std::vector<std::uint32_t> unionFind(std::span<const std::uint32_t> indices,
+                                     std::size_t vertexCount) {
   std::vector<std::uint32_t> parent(vertexCount);
   std::iota(parent.begin(), parent.end(), 0U);
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
@@ -75,7 +76,8 @@ std::vector<std::uint32_t> unionFind(std::span<const std::uint32_t> indices, std
 
 }  // namespace
 
-std::size_t MeshTopology::componentCount(std::span<const std::uint32_t> indices, std::size_t vertexCount) {
+std::size_t MeshTopology::componentCount(std::span<const std::uint32_t> indices,
+                                         std::size_t vertexCount) {
   const std::vector<std::uint32_t> roots = unionFind(indices, vertexCount);
   std::vector<bool> used(vertexCount, false);
   for (const std::uint32_t v : indices) used[v] = true;

@@ -12,10 +12,10 @@ namespace diaphane {
 
 struct TopologyReport {
   std::size_t edges = 0;
-  std::size_t boundaryEdges = 0;       // used by one triangle
-  std::size_t nonManifoldEdges = 0;    // used by three or more
-  std::size_t misorientedEdges = 0;    // two triangles traversing it the same way
-  std::size_t degenerateTriangles = 0; // repeated vertex index
+  std::size_t boundaryEdges = 0;        // used by one triangle
+  std::size_t nonManifoldEdges = 0;     // used by three or more
+  std::size_t misorientedEdges = 0;     // two triangles traversing it the same way
+  std::size_t degenerateTriangles = 0;  // repeated vertex index
 
   [[nodiscard]] bool watertight() const {
     return edges > 0 && boundaryEdges == 0 && nonManifoldEdges == 0 && degenerateTriangles == 0;
@@ -28,7 +28,8 @@ class MeshTopology {
   static TopologyReport analyse(std::span<const std::uint32_t> indices);
   static TopologyReport analyse(const Mesh& mesh) { return analyse(mesh.indices); }
   // Number of connected components (through shared vertices).
-  static std::size_t componentCount(std::span<const std::uint32_t> indices, std::size_t vertexCount);
+  static std::size_t componentCount(std::span<const std::uint32_t> indices,
+                                    std::size_t vertexCount);
   // Component number (0, 1, ...) of every vertex; unused vertices get their own.
   static std::vector<std::uint32_t> componentLabels(std::span<const std::uint32_t> indices,
                                                     std::size_t vertexCount);

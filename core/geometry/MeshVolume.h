@@ -25,7 +25,8 @@ class MeshVolume {
   [[nodiscard]] const char* statusName() const;
 
  private:
-  MeshVolume(Status status, double mm3, bool inward) : status_(status), mm3_(mm3), inward_(inward) {}
+  MeshVolume(Status status, double mm3, bool inward)
+      : status_(status), mm3_(mm3), inward_(inward) {}
 
   Status status_;
   double mm3_;

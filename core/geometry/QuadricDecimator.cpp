@@ -89,7 +89,8 @@ class Decimator {
   void addTriangleQuadric(std::uint32_t t) {
     const Triangle& tri = triangles_[t];
     const glm::dvec3& p0 = surface_.positions[tri[0]];
-    const glm::dvec3 cross = glm::cross(surface_.positions[tri[1]] - p0, surface_.positions[tri[2]] - p0);
+    const glm::dvec3 cross =
+        glm::cross(surface_.positions[tri[1]] - p0, surface_.positions[tri[2]] - p0);
     const double length = glm::length(cross);
     if (length <= 0.0) return;
     const glm::dvec3 normal = cross / length;
@@ -160,7 +161,8 @@ class Decimator {
   }
 
   // Refuses to turn any surviving triangle over or make it (nearly) degenerate.
-  [[nodiscard]] bool keepsOrientation(std::uint32_t keep, std::uint32_t remove, const glm::dvec3& target) const {
+  [[nodiscard]] bool keepsOrientation(std::uint32_t keep, std::uint32_t remove,
+                                      const glm::dvec3& target) const {
     for (const std::uint32_t v : {keep, remove}) {
       for (const std::uint32_t t : vertexTriangles_[v]) {
         if (!alive_[t]) continue;
@@ -198,7 +200,8 @@ class Decimator {
       vertexTriangles_[c.keep].push_back(t);
     }
     auto& keepList = vertexTriangles_[c.keep];
-    keepList.erase(std::remove_if(keepList.begin(), keepList.end(), [this](std::uint32_t t) { return !alive_[t]; }),
+    keepList.erase(std::remove_if(keepList.begin(), keepList.end(),
+                                  [this](std::uint32_t t) { return !alive_[t]; }),
                    keepList.end());
     vertexTriangles_[c.remove].clear();
     surface_.positions[c.keep] = c.position;

@@ -22,7 +22,8 @@ void sortAroundCentroid(std::vector<glm::dvec2>& points) {
   for (const glm::dvec2& p : points) centroid += p;
   centroid /= static_cast<double>(points.size());
   std::sort(points.begin(), points.end(), [&centroid](const glm::dvec2& a, const glm::dvec2& b) {
-    return std::atan2(a.y - centroid.y, a.x - centroid.x) < std::atan2(b.y - centroid.y, b.x - centroid.x);
+    return std::atan2(a.y - centroid.y, a.x - centroid.x) <
+           std::atan2(b.y - centroid.y, b.x - centroid.x);
   });
 }
 
@@ -35,8 +36,8 @@ void appendUnlessNear(std::vector<glm::dvec2>& points, const glm::dvec2& point) 
 
 }  // namespace
 
-std::vector<glm::dvec2> RoiSliceGeometry::outline(const RegionOfInterest& roi, const SlicePlane& plane,
-                                                  int ellipseSamples) {
+std::vector<glm::dvec2> RoiSliceGeometry::outline(const RegionOfInterest& roi,
+                                                  const SlicePlane& plane, int ellipseSamples) {
   const glm::dmat4 patientToUnit = roi.patientToUnit();
   if (roi.shape == RoiShape::Sphere) return ellipseOutline(patientToUnit, plane, ellipseSamples);
   return boxOutline(glm::inverse(patientToUnit), plane);

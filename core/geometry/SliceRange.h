@@ -9,8 +9,8 @@ namespace diaphane {
 struct SliceRange {
   double first = 0.0;  // plane position (dot(normal, p)) in mm
   double last = 0.0;
-  double step = 1.0;   // mm, > 0
-  int count = 0;       // 0 when there is nothing to slice
+  double step = 1.0;  // mm, > 0
+  int count = 0;      // 0 when there is nothing to slice
 
   // Nearest slice index of a plane position, clamped to the range.
   [[nodiscard]] int indexOf(double position) const {

@@ -52,7 +52,8 @@ SliceImage SliceReformatter::reformat(const SlicePlane& plane, const PlaneRect& 
   image.width = std::max(1, static_cast<int>(std::ceil(area.width() / pixelSize - 1e-9)));
   image.height = std::max(1, static_cast<int>(std::ceil(area.height() / pixelSize - 1e-9)));
   image.origin = area.min + pixelSize * 0.5;
-  image.values.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  image.values.resize(static_cast<std::size_t>(image.width) *
+                      static_cast<std::size_t>(image.height));
   // The map from pixel to index is affine: walk it incrementally instead of a matrix per pixel.
   const glm::dmat3 linear(patientToIndex_);
   const glm::dvec3 stepX = linear * (plane.right() * pixelSize);
@@ -60,7 +61,8 @@ SliceImage SliceReformatter::reformat(const SlicePlane& plane, const PlaneRect& 
   const glm::dvec3 start =
       glm::dvec3(patientToIndex_ * glm::dvec4(plane.toPatient(image.origin), 1.0));
   for (int y = 0; y < image.height; ++y) {
-    float* row = image.values.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
+    float* row =
+        image.values.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width);
     fillRow(start + stepY * static_cast<double>(y), stepX, image.width, row);
   }
   return image;

@@ -16,7 +16,8 @@ namespace {
 bool matches(std::int16_t value, int label) { return label == 0 ? value != 0 : value == label; }
 
 // The label's voxels inside `box`, with one empty voxel of padding on every side.
-std::vector<std::uint8_t> paddedMask(const Volume& labels, int label, const VoxelBox& box, glm::ivec3& dims) {
+std::vector<std::uint8_t> paddedMask(const Volume& labels, int label, const VoxelBox& box,
+                                     glm::ivec3& dims) {
   dims = box.max - box.min + glm::ivec3(3);
   const auto nx = static_cast<std::size_t>(dims.x);
   const auto ny = static_cast<std::size_t>(dims.y);
@@ -40,8 +41,8 @@ std::vector<std::uint8_t> paddedMask(const Volume& labels, int label, const Voxe
 }
 
 // Signed volume of each connected component.
-std::vector<double> componentVolumes(const TriangleSurface& surface, const std::vector<std::uint32_t>& labels,
-                                     std::size_t count) {
+std::vector<double> componentVolumes(const TriangleSurface& surface,
+                                     const std::vector<std::uint32_t>& labels, std::size_t count) {
   std::vector<double> volumes(count, 0.0);
   for (std::size_t t = 0; t + 2 < surface.indices.size(); t += 3) {
     const glm::dvec3& a = surface.positions[surface.indices[t]];
@@ -57,7 +58,8 @@ std::vector<glm::dvec3> areaNormals(const TriangleSurface& surface) {
   std::vector<glm::dvec3> normals(surface.positions.size(), glm::dvec3(0.0));
   for (std::size_t t = 0; t + 2 < surface.indices.size(); t += 3) {
     const glm::dvec3& a = surface.positions[surface.indices[t]];
-    const glm::dvec3 n = glm::cross(surface.positions[surface.indices[t + 1]] - a, surface.positions[surface.indices[t + 2]] - a);
+    const glm::dvec3 n = glm::cross(surface.positions[surface.indices[t + 1]] - a,
+                                    surface.positions[surface.indices[t + 2]] - a);
     for (std::size_t c = 0; c < 3; ++c) normals[surface.indices[t + c]] += n;
   }
   return normals;
@@ -75,8 +77,9 @@ void restoreVolumes(TriangleSurface& surface, const std::vector<std::uint32_t>& 
     std::vector<double> areas(target.size(), 0.0);
     for (std::size_t t = 0; t + 2 < surface.indices.size(); t += 3) {
       const glm::dvec3& a = surface.positions[surface.indices[t]];
-      areas[labels[surface.indices[t]]] += 0.5 * glm::length(glm::cross(
-          surface.positions[surface.indices[t + 1]] - a, surface.positions[surface.indices[t + 2]] - a));
+      areas[labels[surface.indices[t]]] +=
+          0.5 * glm::length(glm::cross(surface.positions[surface.indices[t + 1]] - a,
+                                       surface.positions[surface.indices[t + 2]] - a));
     }
     const std::vector<glm::dvec3> normals = areaNormals(surface);
     for (std::size_t v = 0; v < surface.positions.size(); ++v) {
@@ -95,8 +98,10 @@ void smoothKeepingSmallComponents(TriangleSurface& surface, const SurfaceOptions
   if (options.smoothingIterations <= 0) return;
   const TriangleSurface raw = surface;
   WindowedSincSmoother::smooth(surface, {options.smoothingIterations, options.smoothingPassBand});
-  const std::vector<std::uint32_t> labels = MeshTopology::componentLabels(raw.indices, raw.positions.size());
-  const std::size_t count = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1U;
+  const std::vector<std::uint32_t> labels =
+      MeshTopology::componentLabels(raw.indices, raw.positions.size());
+  const std::size_t count =
+      labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1U;
   const std::vector<double> before = componentVolumes(raw, labels, count);
   const std::vector<double> after = componentVolumes(surface, labels, count);
   for (std::size_t v = 0; v < surface.positions.size(); ++v) {
@@ -133,7 +138,8 @@ Mesh SurfaceExtractor::extract(const Volume& labels, int label, const VoxelBox& 
   glm::ivec3 dims{0};
   const std::vector<std::uint8_t> mask = paddedMask(labels, label, box, dims);
   // Mask index m is volume index m + box.min - 1.
-  TriangleSurface surface = MarchingTetrahedra::extract(mask, dims, glm::dvec3(box.min - glm::ivec3(1)));
+  TriangleSurface surface =
+      MarchingTetrahedra::extract(mask, dims, glm::dvec3(box.min - glm::ivec3(1)));
   // Smooth and decimate in millimetres, so anisotropic voxels are treated by their true shape.
   surface.transform(labels.indexToPatient());
   smoothKeepingSmallComponents(surface, options);

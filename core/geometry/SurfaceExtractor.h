@@ -12,8 +12,8 @@
 namespace diaphane {
 
 struct SurfaceOptions {
-  int smoothingIterations = 15;     // windowed sinc filter degree; 0 = no smoothing
-  double smoothingPassBand = 0.1;   // k_PB, as in VTK's vtkWindowedSincPolyDataFilter
+  int smoothingIterations = 15;          // windowed sinc filter degree; 0 = no smoothing
+  double smoothingPassBand = 0.1;        // k_PB, as in VTK's vtkWindowedSincPolyDataFilter
   double decimateTargetReduction = 0.5;  // fraction of triangles removed; 0 = none
 };
 
@@ -24,7 +24,8 @@ class SurfaceExtractor {
   static Mesh extract(const Volume& labels, int label, const SurfaceOptions& options = {});
   // The same, restricted to `box` (which must contain every voxel of the label), for callers
   // that found all label extents in one pass.
-  static Mesh extract(const Volume& labels, int label, const VoxelBox& box, const SurfaceOptions& options);
+  static Mesh extract(const Volume& labels, int label, const VoxelBox& box,
+                      const SurfaceOptions& options);
   // Inclusive voxel extent of `label` (0: any non-zero).
   static VoxelBox labelBox(const Volume& labels, int label);
 };

@@ -36,13 +36,15 @@ Adjacency buildAdjacency(const TriangleSurface& surface) {
     ++adjacency.rows[(edge >> 32U) + 1];
     adjacency.columns.push_back(static_cast<std::uint32_t>(edge & 0xFFFFFFFFU));
   }
-  for (std::size_t v = 0; v + 1 < adjacency.rows.size(); ++v) adjacency.rows[v + 1] += adjacency.rows[v];
+  for (std::size_t v = 0; v + 1 < adjacency.rows.size(); ++v)
+    adjacency.rows[v + 1] += adjacency.rows[v];
   return adjacency;
 }
 
 // out = M x with M = I - K/2 = (I + W)/2, W the neighbour average and K = I - W the umbrella
 // Laplacian; M's eigenvalues cos(theta) lie in [0, 1] for the frequencies k = 2 (1 - cos theta).
-void applyHalfStep(const Adjacency& adjacency, const std::vector<glm::dvec3>& x, std::vector<glm::dvec3>& out) {
+void applyHalfStep(const Adjacency& adjacency, const std::vector<glm::dvec3>& x,
+                   std::vector<glm::dvec3>& out) {
   out.resize(x.size());
   for (std::size_t v = 0; v < x.size(); ++v) {
     const std::size_t begin = adjacency.rows[v];
@@ -64,7 +66,8 @@ std::vector<double> windowedCoefficients(int degree, double theta) {
   std::vector<double> c(static_cast<std::size_t>(degree) + 1);
   double sum = 0.0;
   for (int n = 0; n <= degree; ++n) {
-    const double ideal = n == 0 ? theta / std::numbers::pi : 2.0 * std::sin(n * theta) / (n * std::numbers::pi);
+    const double ideal =
+        n == 0 ? theta / std::numbers::pi : 2.0 * std::sin(n * theta) / (n * std::numbers::pi);
     const double window = 0.54 + 0.46 * std::cos(n * std::numbers::pi / (degree + 1));
     c[static_cast<std::size_t>(n)] = ideal * window;
     sum += c[static_cast<std::size_t>(n)];
@@ -90,7 +93,8 @@ void WindowedSincSmoother::smooth(TriangleSurface& surface, const SmoothingParam
   std::vector<glm::dvec3> current;
   applyHalfStep(adjacency, previous, current);
   std::vector<glm::dvec3> result(previous.size());
-  for (std::size_t v = 0; v < result.size(); ++v) result[v] = c[0] * previous[v] + c[1] * current[v];
+  for (std::size_t v = 0; v < result.size(); ++v)
+    result[v] = c[0] * previous[v] + c[1] * current[v];
   std::vector<glm::dvec3> next;
   for (std::size_t n = 2; n < c.size(); ++n) {
     applyHalfStep(adjacency, current, next);

@@ -10,11 +10,11 @@
 namespace diaphane {
 namespace {
 
-using nlohmann::json;
 using jsonfields::fail;
 using jsonfields::finiteNumber;
 using jsonfields::readIfPresent;
 using jsonfields::vector3;
+using nlohmann::json;
 
 // Below this sine of the angle between viewUp and the view direction, lookAt has no stable
 // "up" to build the view from.
@@ -64,15 +64,16 @@ Camera CameraFile::fromJsonText(const std::string& text, const std::string& file
   try {
     document = json::parse(text);
   } catch (const json::exception& error) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(fileForErrors, {"reason", error.what()}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(fileForErrors, {"reason", error.what()}));
   }
   return fromJson(document, fileForErrors);
 }
 
 std::string CameraFile::toJsonText(const Camera& camera) { return toJson(camera).dump(2) + "\n"; }
 
-Camera CameraFile::fromJson(const json& object, const std::string& fileForErrors,
-                            ReasonCode code, const std::string& where) {
+Camera CameraFile::fromJson(const json& object, const std::string& fileForErrors, ReasonCode code,
+                            const std::string& where) {
   try {
     return parse(object, where);
   } catch (const jsonfields::FieldError& error) {

@@ -13,13 +13,13 @@
 namespace diaphane {
 namespace {
 
-using nlohmann::json;
 using jsonfields::fail;
 using jsonfields::finiteNumber;
 using jsonfields::floatToJson;
 using jsonfields::readIfPresent;
 using jsonfields::vector3;
 using jsonfields::vector3ToJson;
+using nlohmann::json;
 namespace fs = std::filesystem;
 
 constexpr const char* kFormatName = "diaphane-case";
@@ -227,7 +227,8 @@ json visualStateToJson(const VisualState& state) {
               {"gradientShading", state.gradientShading},
               {"background", colorToJson(state.background)}};
   if (state.camera) result["camera"] = CameraFile::toJson(*state.camera);
-  if (!state.cameraBookmarks.empty()) result["cameraBookmarks"] = bookmarksToJson(state.cameraBookmarks);
+  if (!state.cameraBookmarks.empty())
+    result["cameraBookmarks"] = bookmarksToJson(state.cameraBookmarks);
   return result;
 }
 
@@ -261,7 +262,8 @@ void visualStateFromJson(const json& value, VisualState& state, const std::strin
                                         where + ".camera");
   }
   if (value.contains("cameraBookmarks")) {
-    state.cameraBookmarks = bookmarksFromJson(value.at("cameraBookmarks"), file, where + ".cameraBookmarks");
+    state.cameraBookmarks =
+        bookmarksFromJson(value.at("cameraBookmarks"), file, where + ".cameraBookmarks");
   }
 }
 
@@ -291,7 +293,8 @@ void segmentFromJson(const json& entry, const fs::path& folder, const std::strin
   segment.source.path = resolve(folder, source.at("path").get<std::string>());
   segment.source.label = source.value("label", 0);
   segment.source.space = source.value("space", std::string());
-  if (!segment.source.space.empty() && segment.source.space != "LPS" && segment.source.space != "RAS") {
+  if (!segment.source.space.empty() && segment.source.space != "LPS" &&
+      segment.source.space != "RAS") {
     invalid(file, "a mesh space must be \"LPS\" or \"RAS\"");
   }
   segment.terminologyCode = entry.value("terminology", std::string());
@@ -356,9 +359,10 @@ std::string CaseFile::toJson(const Case& shownCase, const std::string& path) {
   }
   json segments = json::array();
   for (std::size_t i = 0; i < shownCase.segments.size(); ++i) {
-    const SegmentAppearance appearance = i < shownCase.visualState.segments.size()
-                                             ? shownCase.visualState.segments[i]
-                                             : SegmentAppearance{shownCase.segments[i].defaultColor};
+    const SegmentAppearance appearance =
+        i < shownCase.visualState.segments.size()
+            ? shownCase.visualState.segments[i]
+            : SegmentAppearance{shownCase.segments[i].defaultColor};
     segments.push_back(segmentToJson(shownCase.segments[i], appearance, folder));
   }
   document["segments"] = std::move(segments);

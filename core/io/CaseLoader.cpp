@@ -45,13 +45,13 @@ Segment meshSegment(const std::string& path, Diagnostics& diagnostics) {
 void addVolume(Case& result, const std::string& path, Diagnostics& diagnostics,
                const LoadOptions& options) {
   if (result.volume) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(path,
-        {"reason", "a case holds one image, and one is already open"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(
+        path, {"reason", "a case holds one image, and one is already open"}));
     return;
   }
   result.volumeSource = VolumeSource{fs::absolute(path).string(), ""};
-  result.volume = std::make_shared<const Volume>(
-      CaseLoader::loadVolume(path, "", diagnostics, options));
+  result.volume =
+      std::make_shared<const Volume>(CaseLoader::loadVolume(path, "", diagnostics, options));
 }
 
 void addInput(Case& result, const std::string& path, Diagnostics& diagnostics,
@@ -66,8 +66,8 @@ void addInput(Case& result, const std::string& path, Diagnostics& diagnostics,
     }
     case InputKind::MeshFile: result.segments.push_back(meshSegment(path, diagnostics)); return;
     case InputKind::CaseFile:
-      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-          {"reason", "a case file must be opened on its own"}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+          path, {"reason", "a case file must be opened on its own"}));
     case InputKind::Unknown: break;
   }
   std::error_code error;
@@ -76,8 +76,9 @@ void addInput(Case& result, const std::string& path, Diagnostics& diagnostics,
 }
 
 // Label-map segments of one file share one read of that file.
-std::shared_ptr<const Volume> cachedLabels(std::map<std::string, std::shared_ptr<const Volume>>& cache,
-                                           const std::string& path, Diagnostics& diagnostics) {
+std::shared_ptr<const Volume> cachedLabels(
+    std::map<std::string, std::shared_ptr<const Volume>>& cache, const std::string& path,
+    Diagnostics& diagnostics) {
   auto found = cache.find(path);
   if (found != cache.end()) return found->second;
   auto labels = std::make_shared<const Volume>(VolumeFileReader::read(path, diagnostics));
@@ -97,7 +98,8 @@ void loadSegmentMesh(Segment& segment, std::map<std::string, std::shared_ptr<con
   const auto labels = cachedLabels(cache, source.path, diagnostics);
   segment.mesh = std::make_shared<const Mesh>(SurfaceExtractor::extract(*labels, source.label));
   if (segment.mesh->triangleCount() == 0) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::SegmentEmpty>(source.path, {"name", segment.name}));
+    diagnostics.warn(
+        Diagnostic::of<DiagnosticCode::SegmentEmpty>(source.path, {"name", segment.name}));
   }
 }
 
@@ -133,7 +135,8 @@ Case CaseLoader::open(const std::vector<std::string>& paths, Diagnostics& diagno
                       const LoadOptions& options) {
   if (paths.empty()) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(""));
   if (paths.size() == 1 && InputClassifier::classify(paths.front()) == InputKind::CaseFile) {
-    Case manifest = CaseFile::readManifest(InputClassifier::caseFileFor(paths.front()), diagnostics);
+    Case manifest =
+        CaseFile::readManifest(InputClassifier::caseFileFor(paths.front()), diagnostics);
     loadSources(manifest, diagnostics, options);
     return manifest;
   }

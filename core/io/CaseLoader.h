@@ -17,7 +17,8 @@ class CaseLoader {
   static Case open(const std::vector<std::string>& paths, Diagnostics& diagnostics,
                    const LoadOptions& options = {});
   // Loads the volume and segment meshes a manifest names (CaseFile::readManifest).
-  static void loadSources(Case& manifest, Diagnostics& diagnostics, const LoadOptions& options = {});
+  static void loadSources(Case& manifest, Diagnostics& diagnostics,
+                          const LoadOptions& options = {});
   // The image at `path` (DICOM folder/file or volume file); `seriesKey` picks a DICOM series.
   static Volume loadVolume(const std::string& path, const std::string& seriesKey,
                            Diagnostics& diagnostics, const LoadOptions& options = {});

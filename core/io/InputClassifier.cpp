@@ -65,7 +65,8 @@ std::vector<std::string> InputClassifier::caseFilesIn(const std::string& folder)
   std::error_code error;
   if (!fs::is_directory(folder, error)) return found;
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    if (hasCaseFileName(it->path()) && it->is_regular_file(error)) found.push_back(it->path().string());
+    if (hasCaseFileName(it->path()) && it->is_regular_file(error))
+      found.push_back(it->path().string());
   }
   std::sort(found.begin(), found.end());
   return found;
@@ -75,8 +76,8 @@ std::string InputClassifier::caseFileFor(const std::string& path) {
   const std::vector<std::string> found = caseFilesIn(path);
   if (found.empty()) return path;
   if (found.size() == 1) return found.front();
-  throw LoadError(Diagnostic::of<DiagnosticCode::CaseFolderAmbiguous>(path,
-      {"count", std::to_string(found.size())}, {"files", fileNames(found)}));
+  throw LoadError(Diagnostic::of<DiagnosticCode::CaseFolderAmbiguous>(
+      path, {"count", std::to_string(found.size())}, {"files", fileNames(found)}));
 }
 
 }  // namespace diaphane

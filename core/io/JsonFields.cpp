@@ -75,14 +75,20 @@ json vector3ToJson(const glm::dvec3& value) { return json::array({value.x, value
 std::string readBoundedText(const std::string& path, std::uint64_t maxBytes,
                             ReasonCode tooLargeCode) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
+  if (!fs::is_regular_file(path, error))
+    throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   const auto size = fs::file_size(path, error);
-  if (error) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
+  if (error)
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
   if (size > maxBytes) {
-    throw LoadError(Diagnostic::withReason(tooLargeCode, path, "the file is over " + ByteSize::text(maxBytes)));
+    throw LoadError(
+        Diagnostic::withReason(tooLargeCode, path, "the file is over " + ByteSize::text(maxBytes)));
   }
   std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "cannot open"}));
+  if (!stream)
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "cannot open"}));
   std::ostringstream contents;
   contents << stream.rdbuf();
   return contents.str();

@@ -60,7 +60,9 @@ double framingDistance(const Bounds& scene, const glm::dvec3& towardCamera, cons
                        double viewAngleDegrees, double aspect) {
   const glm::dvec3 half = scene.empty ? glm::dvec3(100.0) : 0.5 * (scene.max - scene.min);
   const glm::dvec3 right = glm::cross(up, towardCamera);
-  const auto extentAlong = [&half](const glm::dvec3& axis) { return glm::dot(half, glm::abs(axis)); };
+  const auto extentAlong = [&half](const glm::dvec3& axis) {
+    return glm::dot(half, glm::abs(axis));
+  };
   const double tangent = std::tan(glm::radians(viewAngleDegrees) * 0.5);
   const double fitHeight = extentAlong(up) / tangent;
   const double fitWidth = extentAlong(right) / (tangent * std::max(aspect, 1e-3));
@@ -73,7 +75,8 @@ std::optional<Camera> Camera::named(const std::string& name, const Bounds& scene
   for (const NamedView& view : kNamedViews) {
     if (name != view.name) continue;
     Camera camera;
-    const double distance = framingDistance(scene, view.fromCentre, view.up, camera.viewAngleDegrees, aspect);
+    const double distance =
+        framingDistance(scene, view.fromCentre, view.up, camera.viewAngleDegrees, aspect);
     camera.focalPoint = centreOf(scene);
     camera.position = camera.focalPoint + view.fromCentre * distance;
     camera.viewUp = view.up;

@@ -42,7 +42,8 @@ ViewAxes axesOf(const glm::dvec3& offset, const glm::dvec3& viewUp) {
 Camera CameraController::orbit(const Camera& camera, glm::dvec2 pixels) {
   const glm::dvec3 offset = camera.position - camera.focalPoint;
   const ViewAxes axes = axesOf(offset, camera.viewUp);
-  glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), glm::radians(-pixels.x * kDegreesPerPixel), axes.up);
+  glm::dmat4 rotation =
+      glm::rotate(glm::dmat4(1.0), glm::radians(-pixels.x * kDegreesPerPixel), axes.up);
   rotation = glm::rotate(rotation, glm::radians(-pixels.y * kDegreesPerPixel), axes.right);
   Camera turned = camera;
   turned.position = camera.focalPoint + glm::dvec3(rotation * glm::dvec4(offset, 0.0));
@@ -53,8 +54,9 @@ Camera CameraController::orbit(const Camera& camera, glm::dvec2 pixels) {
 Camera CameraController::pan(const Camera& camera, glm::dvec2 pixels, int viewportHeight) {
   const glm::dvec3 offset = camera.position - camera.focalPoint;
   const double distance = glm::length(offset);
-  const double millimetresPerPixel =
-      2.0 * distance * std::tan(glm::radians(camera.viewAngleDegrees) / 2.0) / std::max(1, viewportHeight);
+  const double millimetresPerPixel = 2.0 * distance *
+                                     std::tan(glm::radians(camera.viewAngleDegrees) / 2.0) /
+                                     std::max(1, viewportHeight);
   const ViewAxes axes = axesOf(offset, camera.viewUp);
   const glm::dvec3 shift = (-pixels.x * axes.right + pixels.y * axes.up) * millimetresPerPixel;
   Camera moved = camera;

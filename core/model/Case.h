@@ -11,8 +11,8 @@
 namespace diaphane {
 
 struct VolumeSource {
-  std::string path;        // file or DICOM folder; absolute in memory
-  std::string seriesUid;   // which series of a DICOM folder, empty for the first/only one
+  std::string path;       // file or DICOM folder; absolute in memory
+  std::string seriesUid;  // which series of a DICOM folder, empty for the first/only one
   bool operator==(const VolumeSource&) const = default;
 };
 

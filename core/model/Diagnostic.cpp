@@ -71,37 +71,77 @@ namespace {
 
 constexpr const char* englishTemplate(DiagnosticCode code) {
   switch (code) {
-    case DiagnosticCode::FileNotFound: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "file not found");
-    case DiagnosticCode::FileUnreadable: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot read: {reason}");
-    case DiagnosticCode::UnknownFormat: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unknown file format");
-    case DiagnosticCode::Truncated: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "truncated: {what} needs {expected}, the file has {actual}");
-    case DiagnosticCode::Malformed: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "malformed: {reason}");
-    case DiagnosticCode::SizeOverBudget: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{what} needs {size}, over the limit of {limit}");
-    case DiagnosticCode::SizeMismatch: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "size mismatch: {reason}");
-    case DiagnosticCode::UnsupportedTransferSyntax: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unsupported transfer syntax {uid} ({name})");
-    case DiagnosticCode::UnsupportedPixelData: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unsupported pixel data: {reason}");
-    case DiagnosticCode::DecodeFailed: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot decode pixel data: {reason}");
-    case DiagnosticCode::DecompressionLimit: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "decompression stopped: {reason}");
-    case DiagnosticCode::NoImageSeries: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "no image series found");
-    case DiagnosticCode::DuplicateSlicePosition: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "duplicate slice position at {position} mm along the normal");
-    case DiagnosticCode::UnevenSliceSpacing: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "slice spacing varies from {min} to {max} mm; slices are placed at their true positions");
-    case DiagnosticCode::MissingSlices: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{count} slice(s) appear to be missing near {position} mm");
-    case DiagnosticCode::GantryTilt: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "gantry tilt of {degrees} degrees; the sheared geometry is kept");
-    case DiagnosticCode::SeriesSplit: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "series split by geometry: {reason}");
-    case DiagnosticCode::FileSkipped: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "file skipped: {reason}");
-    case DiagnosticCode::ValuesClamped: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{count} voxel value(s) outside the int16 range were clamped");
-    case DiagnosticCode::DicomdirFallback: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "DICOMDIR unusable, folder scanned instead: {reason}");
-    case DiagnosticCode::CharacterSetConverted: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "character set: {reason}");
-    case DiagnosticCode::MultipleSeries: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{count} series found; using {chosen}");
-    case DiagnosticCode::GeometryMismatch: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "geometry mismatch: {reason}");
-    case DiagnosticCode::MeshEmpty: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "mesh has no triangles");
-    case DiagnosticCode::MeshNormalsComputed: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "normals were missing and have been computed");
-    case DiagnosticCode::MeshCoordinateSystem: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "coordinates: {reason}");
+    case DiagnosticCode::FileNotFound:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "file not found");
+    case DiagnosticCode::FileUnreadable:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot read: {reason}");
+    case DiagnosticCode::UnknownFormat:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unknown file format");
+    case DiagnosticCode::Truncated:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "truncated: {what} needs {expected}, the file has {actual}");
+    case DiagnosticCode::Malformed:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "malformed: {reason}");
+    case DiagnosticCode::SizeOverBudget:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "{what} needs {size}, over the limit of {limit}");
+    case DiagnosticCode::SizeMismatch:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "size mismatch: {reason}");
+    case DiagnosticCode::UnsupportedTransferSyntax:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unsupported transfer syntax {uid} ({name})");
+    case DiagnosticCode::UnsupportedPixelData:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "unsupported pixel data: {reason}");
+    case DiagnosticCode::DecodeFailed:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot decode pixel data: {reason}");
+    case DiagnosticCode::DecompressionLimit:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "decompression stopped: {reason}");
+    case DiagnosticCode::NoImageSeries:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "no image series found");
+    case DiagnosticCode::DuplicateSlicePosition:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "duplicate slice position at {position} mm along the normal");
+    case DiagnosticCode::UnevenSliceSpacing:
+      return DIAPHANE_TRANSLATE_NOOP(
+          "Diagnostic",
+          "slice spacing varies from {min} to {max} mm; slices are placed at their true positions");
+    case DiagnosticCode::MissingSlices:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "{count} slice(s) appear to be missing near {position} mm");
+    case DiagnosticCode::GantryTilt:
+      return DIAPHANE_TRANSLATE_NOOP(
+          "Diagnostic", "gantry tilt of {degrees} degrees; the sheared geometry is kept");
+    case DiagnosticCode::SeriesSplit:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "series split by geometry: {reason}");
+    case DiagnosticCode::FileSkipped:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "file skipped: {reason}");
+    case DiagnosticCode::ValuesClamped:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "{count} voxel value(s) outside the int16 range were clamped");
+    case DiagnosticCode::DicomdirFallback:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "DICOMDIR unusable, folder scanned instead: {reason}");
+    case DiagnosticCode::CharacterSetConverted:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "character set: {reason}");
+    case DiagnosticCode::MultipleSeries:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "{count} series found; using {chosen}");
+    case DiagnosticCode::GeometryMismatch:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "geometry mismatch: {reason}");
+    case DiagnosticCode::MeshEmpty:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "mesh has no triangles");
+    case DiagnosticCode::MeshNormalsComputed:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "normals were missing and have been computed");
+    case DiagnosticCode::MeshCoordinateSystem:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "coordinates: {reason}");
     case DiagnosticCode::MeshUnits: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "units: {reason}");
-    case DiagnosticCode::SegmentEmpty: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "segment '{name}' is empty");
-    case DiagnosticCode::CaseFileInvalid: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "invalid case file: {reason}");
-    case DiagnosticCode::CaseFolderAmbiguous: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "the folder holds {count} case files ({files}); open one of them");
-    case DiagnosticCode::WriteFailed: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot write: {reason}");
+    case DiagnosticCode::SegmentEmpty:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "segment '{name}' is empty");
+    case DiagnosticCode::CaseFileInvalid:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "invalid case file: {reason}");
+    case DiagnosticCode::CaseFolderAmbiguous:
+      return DIAPHANE_TRANSLATE_NOOP(
+          "Diagnostic", "the folder holds {count} case files ({files}); open one of them");
+    case DiagnosticCode::WriteFailed:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cannot write: {reason}");
     case DiagnosticCode::Cancelled: return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "cancelled");
   }
   return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "problem");
@@ -112,7 +152,8 @@ constexpr bool placeholdersMatch(DiagnosticCode code) {
   const std::string_view text = englishTemplate(code);
   const DiagnosticParameterNames expected = parameterNames(code);
   std::size_t found = 0;
-  for (std::size_t open = text.find('{'); open != std::string_view::npos; open = text.find('{', open + 1)) {
+  for (std::size_t open = text.find('{'); open != std::string_view::npos;
+       open = text.find('{', open + 1)) {
     const std::size_t close = text.find('}', open);
     if (close == std::string_view::npos) return false;
     const std::string_view name = text.substr(open + 1, close - open - 1);
@@ -141,11 +182,13 @@ const char* messageTemplate(DiagnosticCode code) { return englishTemplate(code);
 
 std::vector<std::string> templatePlaceholders(std::string_view text) {
   std::vector<std::string> names;
-  for (std::size_t open = text.find('{'); open != std::string_view::npos; open = text.find('{', open + 1)) {
+  for (std::size_t open = text.find('{'); open != std::string_view::npos;
+       open = text.find('{', open + 1)) {
     const std::size_t close = text.find('}', open);
     if (close == std::string_view::npos) break;
     std::string name(text.substr(open + 1, close - open - 1));
-    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(std::move(name));
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      names.push_back(std::move(name));
   }
   return names;
 }

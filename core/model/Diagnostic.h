@@ -53,20 +53,38 @@ enum class DiagnosticCode {
 };
 
 // Every code, for tests and tables that must cover them all.
-inline constexpr std::array kAllDiagnosticCodes{
-    DiagnosticCode::FileNotFound, DiagnosticCode::FileUnreadable, DiagnosticCode::UnknownFormat,
-    DiagnosticCode::Truncated, DiagnosticCode::Malformed, DiagnosticCode::SizeOverBudget,
-    DiagnosticCode::SizeMismatch, DiagnosticCode::UnsupportedTransferSyntax,
-    DiagnosticCode::UnsupportedPixelData, DiagnosticCode::DecodeFailed,
-    DiagnosticCode::DecompressionLimit, DiagnosticCode::NoImageSeries,
-    DiagnosticCode::DuplicateSlicePosition, DiagnosticCode::UnevenSliceSpacing,
-    DiagnosticCode::MissingSlices, DiagnosticCode::GantryTilt, DiagnosticCode::SeriesSplit,
-    DiagnosticCode::FileSkipped, DiagnosticCode::ValuesClamped, DiagnosticCode::DicomdirFallback,
-    DiagnosticCode::CharacterSetConverted, DiagnosticCode::MultipleSeries,
-    DiagnosticCode::GeometryMismatch, DiagnosticCode::MeshEmpty,
-    DiagnosticCode::MeshNormalsComputed, DiagnosticCode::MeshCoordinateSystem,
-    DiagnosticCode::MeshUnits, DiagnosticCode::SegmentEmpty, DiagnosticCode::CaseFileInvalid,
-    DiagnosticCode::CaseFolderAmbiguous, DiagnosticCode::WriteFailed, DiagnosticCode::Cancelled};
+inline constexpr std::array kAllDiagnosticCodes{DiagnosticCode::FileNotFound,
+                                                DiagnosticCode::FileUnreadable,
+                                                DiagnosticCode::UnknownFormat,
+                                                DiagnosticCode::Truncated,
+                                                DiagnosticCode::Malformed,
+                                                DiagnosticCode::SizeOverBudget,
+                                                DiagnosticCode::SizeMismatch,
+                                                DiagnosticCode::UnsupportedTransferSyntax,
+                                                DiagnosticCode::UnsupportedPixelData,
+                                                DiagnosticCode::DecodeFailed,
+                                                DiagnosticCode::DecompressionLimit,
+                                                DiagnosticCode::NoImageSeries,
+                                                DiagnosticCode::DuplicateSlicePosition,
+                                                DiagnosticCode::UnevenSliceSpacing,
+                                                DiagnosticCode::MissingSlices,
+                                                DiagnosticCode::GantryTilt,
+                                                DiagnosticCode::SeriesSplit,
+                                                DiagnosticCode::FileSkipped,
+                                                DiagnosticCode::ValuesClamped,
+                                                DiagnosticCode::DicomdirFallback,
+                                                DiagnosticCode::CharacterSetConverted,
+                                                DiagnosticCode::MultipleSeries,
+                                                DiagnosticCode::GeometryMismatch,
+                                                DiagnosticCode::MeshEmpty,
+                                                DiagnosticCode::MeshNormalsComputed,
+                                                DiagnosticCode::MeshCoordinateSystem,
+                                                DiagnosticCode::MeshUnits,
+                                                DiagnosticCode::SegmentEmpty,
+                                                DiagnosticCode::CaseFileInvalid,
+                                                DiagnosticCode::CaseFolderAmbiguous,
+                                                DiagnosticCode::WriteFailed,
+                                                DiagnosticCode::Cancelled};
 static_assert(kAllDiagnosticCodes.size() == static_cast<std::size_t>(DiagnosticCode::Cancelled) + 1,
               "kAllDiagnosticCodes must list every DiagnosticCode");
 
@@ -75,7 +93,9 @@ struct DiagnosticParameterNames {
   std::array<std::string_view, 3> names{};
   std::size_t count = 0;
 
-  [[nodiscard]] constexpr std::string_view operator[](std::size_t index) const { return names[index]; }
+  [[nodiscard]] constexpr std::string_view operator[](std::size_t index) const {
+    return names[index];
+  }
 };
 
 [[nodiscard]] constexpr DiagnosticParameterNames parameterNames(DiagnosticCode code) {
@@ -182,31 +202,30 @@ struct Diagnostic {
   // parameters the code's template names, in its order:
   //   Diagnostic::of<DiagnosticCode::GantryTilt>(path, {"degrees", "15"})
   template <DiagnosticCode Code>
-    requires(parameterNames(Code).count == 0)
-  [[nodiscard]] static Diagnostic of(std::string path) {
+  requires(parameterNames(Code).count == 0) [[nodiscard]] static Diagnostic of(std::string path) {
     return Diagnostic(Code, std::move(path), {});
   }
   template <DiagnosticCode Code>
-    requires(parameterNames(Code).count == 1)
-  [[nodiscard]] static Diagnostic of(std::string path, DiagnosticParameter<Code, 0> first) {
+  requires(parameterNames(Code).count == 1) [[nodiscard]] static Diagnostic
+      of(std::string path, DiagnosticParameter<Code, 0> first) {
     return Diagnostic(Code, std::move(path), {entry(std::move(first))});
   }
   template <DiagnosticCode Code>
-    requires(parameterNames(Code).count == 2)
-  [[nodiscard]] static Diagnostic of(std::string path, DiagnosticParameter<Code, 0> first,
-                                     DiagnosticParameter<Code, 1> second) {
+  requires(parameterNames(Code).count == 2) [[nodiscard]] static Diagnostic
+      of(std::string path, DiagnosticParameter<Code, 0> first,
+         DiagnosticParameter<Code, 1> second) {
     return Diagnostic(Code, std::move(path), {entry(std::move(first)), entry(std::move(second))});
   }
   template <DiagnosticCode Code>
-    requires(parameterNames(Code).count == 3)
-  [[nodiscard]] static Diagnostic of(std::string path, DiagnosticParameter<Code, 0> first,
-                                     DiagnosticParameter<Code, 1> second,
-                                     DiagnosticParameter<Code, 2> third) {
+  requires(parameterNames(Code).count == 3) [[nodiscard]] static Diagnostic
+      of(std::string path, DiagnosticParameter<Code, 0> first, DiagnosticParameter<Code, 1> second,
+         DiagnosticParameter<Code, 2> third) {
     return Diagnostic(Code, std::move(path),
                       {entry(std::move(first)), entry(std::move(second)), entry(std::move(third))});
   }
   // An error with a {reason} code chosen at run time among those ReasonCode accepts.
-  [[nodiscard]] static Diagnostic withReason(ReasonCode reasonCode, std::string path, std::string reason);
+  [[nodiscard]] static Diagnostic withReason(ReasonCode reasonCode, std::string path,
+                                             std::string reason);
 
   // Value of a named parameter, or "" when absent.
   [[nodiscard]] std::string param(const std::string& name) const;

@@ -35,7 +35,8 @@ HeadsetScene::HeadsetScene(const glm::dmat4& roomFromPatient, double focusMillim
       patientFromRoom_(glm::inverse(roomFromPatient)),
       focusMillimetres_(focusMillimetres) {}
 
-HeadsetScene HeadsetScene::placeInFront(const Camera& desktop, const HeadsetPose& head, double distanceMetres) {
+HeadsetScene HeadsetScene::placeInFront(const Camera& desktop, const HeadsetPose& head,
+                                        double distanceMetres) {
   const glm::dvec3 cameraForward = glm::normalize(desktop.focalPoint - desktop.position);
   const glm::dmat3 patientFrame = frameLooking(cameraForward, desktop.viewUp);
   const glm::dvec3 forward = levelForward(head);
@@ -54,7 +55,8 @@ glm::dmat4 HeadsetScene::roomFromPose(const HeadsetPose& pose) const {
          glm::mat4_cast(glm::normalize(pose.orientation));
 }
 
-EyeView HeadsetScene::eye(const HeadsetPose& pose, const HeadsetFov& fov, const Bounds& scene) const {
+EyeView HeadsetScene::eye(const HeadsetPose& pose, const HeadsetFov& fov,
+                          const Bounds& scene) const {
   EyeView result;
   const glm::dmat4 patientFromEye = patientFromRoom_ * roomFromPose(pose);
   result.view = glm::inverse(patientFromEye);
@@ -62,11 +64,13 @@ EyeView HeadsetScene::eye(const HeadsetPose& pose, const HeadsetFov& fov, const 
   // The clip planes of a camera at the eye looking where the eye looks, as the desktop fits them.
   Camera atEye;
   atEye.position = result.position;
-  atEye.focalPoint = result.position + glm::dvec3(patientFromEye * glm::dvec4(kPoseForward, 0.0)) * focusMillimetres_;
+  atEye.focalPoint = result.position +
+                     glm::dvec3(patientFromEye * glm::dvec4(kPoseForward, 0.0)) * focusMillimetres_;
   atEye.viewUp = glm::dvec3(patientFromEye * glm::dvec4(kPoseUp, 0.0));
   const glm::dvec2 planes = atEye.clipPlanes(scene);
-  result.projection = glm::frustum(planes.x * std::tan(fov.left), planes.x * std::tan(fov.right),
-                                   planes.x * std::tan(fov.down), planes.x * std::tan(fov.up), planes.x, planes.y);
+  result.projection =
+      glm::frustum(planes.x * std::tan(fov.left), planes.x * std::tan(fov.right),
+                   planes.x * std::tan(fov.down), planes.x * std::tan(fov.up), planes.x, planes.y);
   return result;
 }
 

@@ -28,7 +28,8 @@ class HeadsetScene {
                                    double distanceMetres = kDefaultDistanceMetres);
 
   // The eye at `pose` with field of view `fov`, for the case's `scene` bounds.
-  [[nodiscard]] EyeView eye(const HeadsetPose& pose, const HeadsetFov& fov, const Bounds& scene) const;
+  [[nodiscard]] EyeView eye(const HeadsetPose& pose, const HeadsetFov& fov,
+                            const Bounds& scene) const;
   // The desktop camera at `head`: its position, forward and up in patient space, focused as far
   // ahead as the case was placed, with `viewAngleDegrees` as the desktop's field of view.
   [[nodiscard]] Camera headCamera(const HeadsetPose& head, double viewAngleDegrees) const;

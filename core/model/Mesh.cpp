@@ -47,7 +47,8 @@ void Mesh::transform(const glm::dmat4& matrix) {
   }
   // A mirroring transform reverses the winding; swap two corners so "outside" stays outside.
   if (flipsOrientation) {
-    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) std::swap(indices[t + 1], indices[t + 2]);
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+      std::swap(indices[t + 1], indices[t + 2]);
   }
 }
 

@@ -17,7 +17,7 @@ struct Bounds {
 class Mesh {
  public:
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;   // same length as positions
+  std::vector<glm::vec3> normals;      // same length as positions
   std::vector<std::uint32_t> indices;  // three per triangle
 
   [[nodiscard]] std::size_t triangleCount() const { return indices.size() / 3; }

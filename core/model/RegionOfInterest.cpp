@@ -1,8 +1,8 @@
 #include "model/RegionOfInterest.h"
 
 #include <cmath>
-#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 namespace diaphane {
 
@@ -24,7 +24,8 @@ bool RegionOfInterest::mayOverlap(const Bounds& box) const {
   glm::dvec3 low(std::numeric_limits<double>::infinity());
   glm::dvec3 high(-std::numeric_limits<double>::infinity());
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 point((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+    const glm::dvec3 point((corner & 1) ? box.max.x : box.min.x,
+                           (corner & 2) ? box.max.y : box.min.y,
                            (corner & 4) ? box.max.z : box.min.z);
     const glm::dvec3 unit(toUnit * glm::dvec4(point, 1.0));
     low = glm::min(low, unit);
@@ -37,9 +38,12 @@ bool RegionOfInterest::mayOverlap(const Bounds& box) const {
 const char* roiShapeName(RoiShape shape) { return shape == RoiShape::Sphere ? "sphere" : "box"; }
 
 bool parseRoiShape(const std::string& name, RoiShape& shape) {
-  if (name == "box") shape = RoiShape::Box;
-  else if (name == "sphere") shape = RoiShape::Sphere;
-  else return false;
+  if (name == "box")
+    shape = RoiShape::Box;
+  else if (name == "sphere")
+    shape = RoiShape::Sphere;
+  else
+    return false;
   return true;
 }
 

@@ -5,7 +5,8 @@
 
 namespace diaphane {
 
-std::optional<RegionOfInterest> RoiHandGesture::update(const HeadsetScene& scene, const std::array<HeadsetHand, 2>& hands,
+std::optional<RegionOfInterest> RoiHandGesture::update(const HeadsetScene& scene,
+                                                       const std::array<HeadsetHand, 2>& hands,
                                                        const RegionOfInterest& current) {
   std::vector<glm::dvec3> grabbing;
   for (const HeadsetHand& hand : hands) {
@@ -26,8 +27,8 @@ std::optional<RegionOfInterest> RoiHandGesture::update(const HeadsetScene& scene
   roi.enabled = true;
   roi.center = start_->roi.center + (anchor - start_->anchor);
   if (count == 2 && start_->span > kMinHalfSizeMm) {
-    roi.halfSize = glm::clamp(start_->roi.halfSize * (span / start_->span), glm::dvec3(kMinHalfSizeMm),
-                              glm::dvec3(kMaxHalfSizeMm));
+    roi.halfSize = glm::clamp(start_->roi.halfSize * (span / start_->span),
+                              glm::dvec3(kMinHalfSizeMm), glm::dvec3(kMaxHalfSizeMm));
   }
   return roi;
 }

@@ -18,7 +18,8 @@ class RoiHandGesture {
   static constexpr double kMaxHalfSizeMm = 2000.0;
 
   // The ROI for this frame while a hand grabs; empty when none does.
-  std::optional<RegionOfInterest> update(const HeadsetScene& scene, const std::array<HeadsetHand, 2>& hands,
+  std::optional<RegionOfInterest> update(const HeadsetScene& scene,
+                                         const std::array<HeadsetHand, 2>& hands,
                                          const RegionOfInterest& current);
   [[nodiscard]] bool active() const { return start_.has_value(); }
 

@@ -30,7 +30,7 @@ struct Segment {
   SegmentSource source;
   glm::vec3 defaultColor{0.8F, 0.8F, 0.8F};  // sRGB 0..1, from the terminology when known
   std::string terminologyCode;               // e.g. "SCT:78961009"
-  std::shared_ptr<const Mesh> mesh;           // never null after loading
+  std::shared_ptr<const Mesh> mesh;          // never null after loading
 };
 
 }  // namespace diaphane

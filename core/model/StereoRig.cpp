@@ -23,7 +23,8 @@ EyeView StereoRig::eye(const Camera& camera, Eye eye, double interpupillaryMm, d
   const double top = planes.x * std::tan(glm::radians(camera.viewAngleDegrees) * 0.5);
   const double halfWidth = top * aspect;
   const double shift = -side * 0.5 * interpupillaryMm * planes.x / focalDistance;
-  result.projection = glm::frustum(-halfWidth + shift, halfWidth + shift, -top, top, planes.x, planes.y);
+  result.projection =
+      glm::frustum(-halfWidth + shift, halfWidth + shift, -top, top, planes.x, planes.y);
   return result;
 }
 

@@ -7,12 +7,9 @@ TransferFunction TransferFunction::ctSoftTissue() {
   // Fat and air stay clear; soft tissue is a faint red-brown, contrast-filled vessels and bone
   // become bright and dense.
   function.points = {
-      {-200.0, {0.0F, 0.0F, 0.0F, 0.0F}},
-      {-20.0, {0.55F, 0.25F, 0.15F, 0.0F}},
-      {40.0, {0.80F, 0.40F, 0.30F, 0.03F}},
-      {150.0, {0.95F, 0.75F, 0.55F, 0.10F}},
-      {300.0, {1.00F, 0.95F, 0.85F, 0.40F}},
-      {1000.0, {1.00F, 1.00F, 1.00F, 0.80F}},
+      {-200.0, {0.0F, 0.0F, 0.0F, 0.0F}},    {-20.0, {0.55F, 0.25F, 0.15F, 0.0F}},
+      {40.0, {0.80F, 0.40F, 0.30F, 0.03F}},  {150.0, {0.95F, 0.75F, 0.55F, 0.10F}},
+      {300.0, {1.00F, 0.95F, 0.85F, 0.40F}}, {1000.0, {1.00F, 1.00F, 1.00F, 0.80F}},
   };
   return function;
 }
@@ -33,10 +30,8 @@ TransferFunction TransferFunction::ctVessels() {
   TransferFunction function;
   // Iodine contrast puts vessels at roughly 150-500 HU: red, brightening towards bone.
   function.points = {
-      {100.0, {0.60F, 0.10F, 0.08F, 0.0F}},
-      {180.0, {0.85F, 0.15F, 0.12F, 0.30F}},
-      {350.0, {1.00F, 0.40F, 0.30F, 0.60F}},
-      {600.0, {1.00F, 0.90F, 0.85F, 0.70F}},
+      {100.0, {0.60F, 0.10F, 0.08F, 0.0F}},   {180.0, {0.85F, 0.15F, 0.12F, 0.30F}},
+      {350.0, {1.00F, 0.40F, 0.30F, 0.60F}},  {600.0, {1.00F, 0.90F, 0.85F, 0.70F}},
       {1500.0, {1.00F, 1.00F, 1.00F, 0.80F}},
   };
   return function;
@@ -47,12 +42,9 @@ TransferFunction TransferFunction::ctLung() {
   // Aerated lung (about -900 to -500 HU) as a faint blue haze; air outside the body, soft
   // tissue and fluid are clear; dense bone stays a little visible for orientation.
   function.points = {
-      {-1000.0, {0.00F, 0.00F, 0.00F, 0.0F}},
-      {-900.0, {0.55F, 0.65F, 0.85F, 0.0F}},
-      {-700.0, {0.70F, 0.80F, 1.00F, 0.05F}},
-      {-500.0, {0.85F, 0.90F, 1.00F, 0.02F}},
-      {-300.0, {0.90F, 0.90F, 0.90F, 0.0F}},
-      {200.0, {0.95F, 0.90F, 0.85F, 0.0F}},
+      {-1000.0, {0.00F, 0.00F, 0.00F, 0.0F}}, {-900.0, {0.55F, 0.65F, 0.85F, 0.0F}},
+      {-700.0, {0.70F, 0.80F, 1.00F, 0.05F}}, {-500.0, {0.85F, 0.90F, 1.00F, 0.02F}},
+      {-300.0, {0.90F, 0.90F, 0.90F, 0.0F}},  {200.0, {0.95F, 0.90F, 0.85F, 0.0F}},
       {600.0, {1.00F, 1.00F, 1.00F, 0.30F}},
   };
   return function;

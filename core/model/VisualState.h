@@ -36,7 +36,7 @@ struct VisualState {
   RegionOfInterest roi;
   bool gradientShading = false;  // Blinn-Phong on the volume's gradient
   RenderMode renderMode = RenderMode::Hybrid;
-  glm::vec3 background{0.0F};  // sRGB 0..1, behind everything
+  glm::vec3 background{0.0F};    // sRGB 0..1, behind everything
   std::optional<Camera> camera;  // empty: the anterior view of the whole case
   std::vector<CameraBookmark> cameraBookmarks;
   std::vector<SegmentAppearance> segments;  // one per Case segment, same order

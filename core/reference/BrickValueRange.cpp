@@ -24,10 +24,12 @@ int brickCount(int voxels, int size) { return std::max(1, (voxels + size - 1) / 
 // Reduces one axis of a grid of ranges from voxels to bricks. `source(i, j, k)` gives the range
 // at a grid point; the output has the same extent on the other axes.
 template <typename Source>
-std::vector<ValueRange> reduceAxis(glm::ivec3 extent, int axis, int size, Source source, glm::ivec3& reduced) {
+std::vector<ValueRange> reduceAxis(glm::ivec3 extent, int axis, int size, Source source,
+                                   glm::ivec3& reduced) {
   reduced = extent;
   reduced[axis] = brickCount(extent[axis], size);
-  std::vector<ValueRange> out(static_cast<std::size_t>(reduced.x) * static_cast<std::size_t>(reduced.y) *
+  std::vector<ValueRange> out(static_cast<std::size_t>(reduced.x) *
+                              static_cast<std::size_t>(reduced.y) *
                               static_cast<std::size_t>(reduced.z));
   glm::ivec3 at{0};
   std::size_t index = 0;
@@ -58,10 +60,11 @@ BrickValueRange::BrickValueRange(const Volume& volume, int brickSize) : brickSiz
   // One axis at a time, so that each voxel is read about (size + 3) / size times, not cubed.
   const auto voxels = volume.voxels();
   const auto voxelAt = [&](glm::ivec3 v) {
-    const std::int16_t value = voxels[static_cast<std::size_t>(v.x) +
-                                      static_cast<std::size_t>(dimensions.x) *
-                                          (static_cast<std::size_t>(v.y) +
-                                           static_cast<std::size_t>(dimensions.y) * static_cast<std::size_t>(v.z))];
+    const std::int16_t value =
+        voxels[static_cast<std::size_t>(v.x) +
+               static_cast<std::size_t>(dimensions.x) *
+                   (static_cast<std::size_t>(v.y) +
+                    static_cast<std::size_t>(dimensions.y) * static_cast<std::size_t>(v.z))];
     return ValueRange{value, value};
   };
   glm::ivec3 extentX{0};
@@ -70,12 +73,15 @@ BrickValueRange::BrickValueRange(const Volume& volume, int brickSize) : brickSiz
     return [&grid, extent](glm::ivec3 v) {
       return grid[static_cast<std::size_t>(v.x) +
                   static_cast<std::size_t>(extent.x) *
-                      (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(extent.y) * static_cast<std::size_t>(v.z))];
+                      (static_cast<std::size_t>(v.y) +
+                       static_cast<std::size_t>(extent.y) * static_cast<std::size_t>(v.z))];
     };
   };
   glm::ivec3 extentY{0};
-  const std::vector<ValueRange> alongY = reduceAxis(extentX, 1, brickSize, gridAt(alongX, extentX), extentY);
-  const std::vector<ValueRange> alongZ = reduceAxis(extentY, 2, brickSize, gridAt(alongY, extentY), bricks_);
+  const std::vector<ValueRange> alongY =
+      reduceAxis(extentX, 1, brickSize, gridAt(alongX, extentX), extentY);
+  const std::vector<ValueRange> alongZ =
+      reduceAxis(extentY, 2, brickSize, gridAt(alongY, extentY), bricks_);
   minimum_.reserve(alongZ.size());
   maximum_.reserve(alongZ.size());
   for (const ValueRange& range : alongZ) {

@@ -12,8 +12,9 @@ namespace {
 glm::dvec4 evaluateTransferFunction(const TransferFunction& function, double hu) {
   const auto& points = function.points;
   if (points.empty()) return glm::dvec4(0.0);
-  const auto next = std::upper_bound(points.begin(), points.end(), hu,
-                                     [](double value, const auto& point) { return value < point.hu; });
+  const auto next =
+      std::upper_bound(points.begin(), points.end(), hu,
+                       [](double value, const auto& point) { return value < point.hu; });
   if (next == points.begin()) return glm::dvec4(points.front().rgba);
   if (next == points.end()) return glm::dvec4(points.back().rgba);
   const auto& before = *(next - 1);
@@ -45,8 +46,10 @@ glm::dvec4 ClassificationLut::classify(double hu, const VisualState& state) cons
   if (purpose_ == LutPurpose::MaximumIntensity) {
     return {HsbColor::adjust(glm::dvec3(grey), state.colorAdjustment), 1.0};
   }
-  glm::dvec4 straight{grey, grey, grey, grey * static_cast<double>(state.transferFunction.greyscaleOpacity)};
-  if (state.transferFunction.enabled) straight = evaluateTransferFunction(state.transferFunction, hu);
+  glm::dvec4 straight{grey, grey, grey,
+                      grey * static_cast<double>(state.transferFunction.greyscaleOpacity)};
+  if (state.transferFunction.enabled)
+    straight = evaluateTransferFunction(state.transferFunction, hu);
   const glm::dvec3 rgb = HsbColor::adjust(glm::dvec3(straight), state.colorAdjustment);
   const double alpha = std::clamp(straight.a, 0.0, 1.0);
   return {rgb * alpha, alpha};
@@ -72,7 +75,8 @@ bool ClassificationLut::transparentBetween(double lowHu, double highHu) const {
   const double from = std::max(0.0, std::floor((lowHu - firstHu_) / spacingHu_) - 1.0);
   const double to = std::min(last, std::ceil((highHu - firstHu_) / spacingHu_) + 1.0);
   if (from > to) return true;
-  return visibleBefore_[static_cast<std::size_t>(to) + 1] == visibleBefore_[static_cast<std::size_t>(from)];
+  return visibleBefore_[static_cast<std::size_t>(to) + 1] ==
+         visibleBefore_[static_cast<std::size_t>(from)];
 }
 
 bool ClassificationLut::transparentEverywhere() const {

@@ -11,9 +11,12 @@ glm::dvec3 HsbColor::fromRgb(const glm::dvec3& rgb) {
   const double chroma = maximum - minimum;
   double hue = 0.0;
   if (chroma > 0.0) {
-    if (maximum == rgb.r) hue = std::fmod((rgb.g - rgb.b) / chroma + 6.0, 6.0);
-    else if (maximum == rgb.g) hue = (rgb.b - rgb.r) / chroma + 2.0;
-    else hue = (rgb.r - rgb.g) / chroma + 4.0;
+    if (maximum == rgb.r)
+      hue = std::fmod((rgb.g - rgb.b) / chroma + 6.0, 6.0);
+    else if (maximum == rgb.g)
+      hue = (rgb.b - rgb.r) / chroma + 2.0;
+    else
+      hue = (rgb.r - rgb.g) / chroma + 4.0;
   }
   const double saturation = maximum > 0.0 ? chroma / maximum : 0.0;
   return {hue * 60.0, saturation, maximum};

@@ -45,7 +45,8 @@ ImageDifference ImageDifference::between(std::span<const std::uint8_t> a,
       percentileFound = true;
     }
   }
-  result.fractionPixelsWithin1 = static_cast<double>(pixelsWithin1) / static_cast<double>(result.pixels);
+  result.fractionPixelsWithin1 =
+      static_cast<double>(pixelsWithin1) / static_cast<double>(result.pixels);
   return result;
 }
 

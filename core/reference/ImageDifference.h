@@ -11,9 +11,9 @@ namespace diaphane::reference {
 struct ImageDifference {
   int maxAbs = 0;
   double rmse = 0.0;
-  double psnr = 0.0;                 // dB; infinite for identical images
-  int percentile999 = 0;             // of the per-channel absolute errors
-  double fractionOver1 = 0.0;        // channel values with |error| > 1
+  double psnr = 0.0;           // dB; infinite for identical images
+  int percentile999 = 0;       // of the per-channel absolute errors
+  double fractionOver1 = 0.0;  // channel values with |error| > 1
   double fractionPixelsWithin1 = 1.0;
   std::size_t pixels = 0;
 

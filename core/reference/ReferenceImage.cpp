@@ -5,7 +5,8 @@
 namespace diaphane::reference {
 
 std::vector<std::uint8_t> ReferenceImage::toRgba8TopDown() const {
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(size.x) * static_cast<std::size_t>(size.y) * 4U);
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(size.x) *
+                                   static_cast<std::size_t>(size.y) * 4U);
   for (int y = 0; y < size.y; ++y) {
     for (int x = 0; x < size.x; ++x) {
       const glm::dvec3& c = color[static_cast<std::size_t>(x + size.x * y)];

@@ -19,7 +19,8 @@ namespace {
 
 // Runs work(worker, threads) on `requested` threads (0: one per core) and waits for them all.
 void onThreads(unsigned requested, const std::function<void(unsigned, unsigned)>& work) {
-  const unsigned threads = requested > 0 ? requested : std::max(1U, std::thread::hardware_concurrency());
+  const unsigned threads =
+      requested > 0 ? requested : std::max(1U, std::thread::hardware_concurrency());
   std::vector<std::thread> workers;
   for (unsigned worker = 0; worker < threads; ++worker) workers.emplace_back(work, worker, threads);
   for (std::thread& worker : workers) worker.join();
@@ -79,10 +80,10 @@ class ReferenceRenderer::PixelTracer {
     fragmentCount = static_cast<std::uint32_t>(fragments.size());
     const glm::dvec3 background(state_.background);
     if (state_.renderMode == RenderMode::MaximumIntensity) return maximumIntensity(ray, background);
-    const double jitter = settings_.jitter ? Compositing::jitter(static_cast<std::uint32_t>(x),
-                                                                 static_cast<std::uint32_t>(y),
-                                                                 settings_.jitterSeed)
-                                           : 0.0;
+    const double jitter =
+        settings_.jitter ? Compositing::jitter(static_cast<std::uint32_t>(x),
+                                               static_cast<std::uint32_t>(y), settings_.jitterSeed)
+                         : 0.0;
     const glm::dvec4 accumulated = composite(ray, fragments, jitter);
     return glm::dvec3(accumulated) + (1.0 - accumulated.a) * background;
   }
@@ -97,8 +98,8 @@ class ReferenceRenderer::PixelTracer {
       const glm::dvec3 position = ray.at(hit.t);
       if (state_.roi.clipMeshes && !RayClipper::insideRoi(position, state_.roi)) continue;
       const SegmentAppearance& look = state_.segments[hit.segment];
-      glm::dvec4 shaded = SurfaceShading::shadeSurface(glm::dvec3(look.color), static_cast<double>(look.opacity),
-                                                       hit.normal, -ray.direction);
+      glm::dvec4 shaded = SurfaceShading::shadeSurface(
+          glm::dvec3(look.color), static_cast<double>(look.opacity), hit.normal, -ray.direction);
       if (settings_.quantizeFragments) shaded = Compositing::quantize8(shaded);
       fragments.push_back({hit.t, shaded});
     }
@@ -160,7 +161,8 @@ class ReferenceRenderer::PixelTracer {
 
   void addVolume(glm::dvec4& accumulated, const glm::dvec4& sample, double length) const {
     if (length <= 0.0 || sample.a <= 0.0) return;
-    Compositing::over(accumulated, Compositing::correctOpacity(sample, length, lut_.unitDistanceMm()));
+    Compositing::over(accumulated,
+                      Compositing::correctOpacity(sample, length, lut_.unitDistanceMm()));
   }
 
   glm::dvec3 maximumIntensity(const PixelRay& ray, const glm::dvec3& background) const {
@@ -204,10 +206,9 @@ double ReferenceRenderer::defaultStepMm(const Volume* volume) {
   return smallestSpacing(volume) / 2.0;
 }
 
-std::vector<glm::dvec3> ReferenceRenderer::renderPixels(const VisualState& state, const glm::dmat4& view,
-                                                       const glm::dmat4& projection, glm::ivec2 size,
-                                                       const ReferenceSettings& settings,
-                                                       const std::vector<glm::ivec2>& pixels) const {
+std::vector<glm::dvec3> ReferenceRenderer::renderPixels(
+    const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection, glm::ivec2 size,
+    const ReferenceSettings& settings, const std::vector<glm::ivec2>& pixels) const {
   std::vector<glm::dvec3> colors(pixels.size(), glm::dvec3(0.0));
   const PixelTracer tracer(*this, state, glm::inverse(projection * view), size, settings);
   onThreads(settings.threads, [&](unsigned worker, unsigned threads) {

@@ -22,8 +22,8 @@ namespace diaphane::reference {
 class TriangleBvh;
 
 struct ReferenceSettings {
-  double stepMm = 0.0;             // 0: fineStepMm of the volume
-  bool jitter = false;             // the GPU jitters; the fine oracle does not need to
+  double stepMm = 0.0;  // 0: fineStepMm of the volume
+  bool jitter = false;  // the GPU jitters; the fine oracle does not need to
   std::uint32_t jitterSeed = 0;
   bool quantizeFragments = false;  // round fragment colours to RGBA8, as the node buffer does
   unsigned threads = 0;            // 0: all cores
@@ -43,7 +43,8 @@ class ReferenceRenderer {
   // The colours of some pixels only (x, y from the bottom-left), as render() would give them,
   // for large images where the whole reference would take too long: a random subset of pixels
   // estimates the error. Not for the depth-complexity mode, whose colours depend on every pixel.
-  [[nodiscard]] std::vector<glm::dvec3> renderPixels(const VisualState& state, const glm::dmat4& view,
+  [[nodiscard]] std::vector<glm::dvec3> renderPixels(const VisualState& state,
+                                                     const glm::dmat4& view,
                                                      const glm::dmat4& projection, glm::ivec2 size,
                                                      const ReferenceSettings& settings,
                                                      const std::vector<glm::ivec2>& pixels) const;

@@ -28,8 +28,10 @@ std::optional<SegmentPick> SegmentPicker::pick(const VisualState& state, glm::dv
   return nearestDrawn(state, PixelRay::through(pixel, viewport, glm::inverse(viewProjection)));
 }
 
-std::optional<SegmentPick> SegmentPicker::pickAlong(const VisualState& state, const glm::dvec3& origin,
-                                                    const glm::dvec3& direction, double length) const {
+std::optional<SegmentPick> SegmentPicker::pickAlong(const VisualState& state,
+                                                    const glm::dvec3& origin,
+                                                    const glm::dvec3& direction,
+                                                    double length) const {
   PixelRay ray;
   ray.origin = origin;
   ray.direction = glm::normalize(direction);
@@ -37,7 +39,8 @@ std::optional<SegmentPick> SegmentPicker::pickAlong(const VisualState& state, co
   return nearestDrawn(state, ray);
 }
 
-std::optional<SegmentPick> SegmentPicker::nearestDrawn(const VisualState& state, const PixelRay& ray) const {
+std::optional<SegmentPick> SegmentPicker::nearestDrawn(const VisualState& state,
+                                                       const PixelRay& ray) const {
   std::vector<RayHit> hits;
   bvh_->intersectAll(ray, 0.0, ray.farT, drawnSegments(case_, state), hits);
   for (const RayHit& hit : hits) {

@@ -32,11 +32,14 @@ class SegmentPicker {
                                                 const glm::dmat4& viewProjection) const;
   // Along a ray from `origin` in `direction` (unit length, patient mm), up to `length` mm: a
   // headset controller's pointer.
-  [[nodiscard]] std::optional<SegmentPick> pickAlong(const VisualState& state, const glm::dvec3& origin,
-                                                     const glm::dvec3& direction, double length) const;
+  [[nodiscard]] std::optional<SegmentPick> pickAlong(const VisualState& state,
+                                                     const glm::dvec3& origin,
+                                                     const glm::dvec3& direction,
+                                                     double length) const;
 
  private:
-  [[nodiscard]] std::optional<SegmentPick> nearestDrawn(const VisualState& state, const PixelRay& ray) const;
+  [[nodiscard]] std::optional<SegmentPick> nearestDrawn(const VisualState& state,
+                                                        const PixelRay& ray) const;
 
   const Case& case_;
   std::unique_ptr<TriangleBvh> bvh_;

@@ -65,12 +65,14 @@ std::uint32_t TriangleBvh::build(std::uint32_t first, std::uint32_t count) {
   }
   if (count > kLeafSize) {
     const glm::dvec3 extent = centreHigh - centreLow;
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const int axis =
+        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     const auto begin = triangles_.begin() + first;
     const std::uint32_t half = count / 2;
-    std::nth_element(begin, begin + half, begin + count, [axis](const Triangle& l, const Triangle& r) {
-      return centroid(l.a, l.b, l.c)[axis] < centroid(r.a, r.b, r.c)[axis];
-    });
+    std::nth_element(begin, begin + half, begin + count,
+                     [axis](const Triangle& l, const Triangle& r) {
+                       return centroid(l.a, l.b, l.c)[axis] < centroid(r.a, r.b, r.c)[axis];
+                     });
     const std::uint32_t left = build(first, half);
     node.right = build(first + half, count - half);
     node.first = left;

@@ -25,8 +25,8 @@ class TriangleBvh {
   explicit TriangleBvh(const std::vector<const Mesh*>& meshes);
 
   // Appends the hits with tMin <= t <= tMax of segments whose `drawn` flag is set, sorted by t.
-  void intersectAll(const PixelRay& ray, double tMin, double tMax,
-                    const std::vector<bool>& drawn, std::vector<RayHit>& hits) const;
+  void intersectAll(const PixelRay& ray, double tMin, double tMax, const std::vector<bool>& drawn,
+                    std::vector<RayHit>& hits) const;
   [[nodiscard]] std::size_t triangleCount() const { return triangles_.size(); }
 
  private:

@@ -112,7 +112,8 @@ void writeTemporary(int fd, std::string_view bytes, const std::string& temporary
 void copyPermissions(const fs::path& target, const std::string& temporary) {
   std::error_code ignored;
   const auto status = fs::status(target, ignored);
-  const fs::perms permissions = !ignored && fs::exists(status) ? status.permissions() : fs::perms(0644);
+  const fs::perms permissions =
+      !ignored && fs::exists(status) ? status.permissions() : fs::perms(0644);
   fs::permissions(temporary, permissions, ignored);
 }
 
@@ -139,7 +140,8 @@ void AtomicFileWriter::removeOrphanedTemporaries(const std::string& path) {
   const std::string prefix = fs::path(temporaryPrefix(path)).filename().string();
   std::vector<fs::path> candidates;
   std::error_code error;
-  for (fs::directory_iterator entry(folderOf(path), error), end; !error && entry != end; entry.increment(error)) {
+  for (fs::directory_iterator entry(folderOf(path), error), end; !error && entry != end;
+       entry.increment(error)) {
     const std::string name = entry->path().filename().string();
     if (name.size() == prefix.size() + kRandomCharacters && name.starts_with(prefix)) {
       candidates.push_back(entry->path());

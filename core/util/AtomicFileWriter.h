@@ -16,7 +16,8 @@ namespace diaphane {
 class AtomicFileWriter {
  public:
   static void write(const std::string& path, std::string_view bytes);
-  // ".<name>.writing-": what the temporary files of `path` start with (six random characters follow).
+  // ".<name>.writing-": what the temporary files of `path` start with (six random characters
+  // follow).
   [[nodiscard]] static std::string temporaryPrefix(const std::string& path);
   // Removes the temporary files of `path` left by dead writers (see above); never throws, and
   // leaves those of writers still running.

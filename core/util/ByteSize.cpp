@@ -19,7 +19,8 @@ std::string ByteSize::text(std::uint64_t bytes) {
   std::array<char, 32> buffer{};
   std::snprintf(buffer.data(), buffer.size(), "%.1f", value);
   std::string number = buffer.data();
-  if (number.size() > 2 && number.compare(number.size() - 2, 2, ".0") == 0) number.resize(number.size() - 2);
+  if (number.size() > 2 && number.compare(number.size() - 2, 2, ".0") == 0)
+    number.resize(number.size() - 2);
   return number + " " + kUnits[unit];
 }
 

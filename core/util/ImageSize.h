@@ -8,6 +8,7 @@
 
 namespace diaphane {
 
-[[nodiscard]] std::optional<glm::ivec2> parseImageSize(const std::string& text, int largest = 16384);
+[[nodiscard]] std::optional<glm::ivec2> parseImageSize(const std::string& text,
+                                                       int largest = 16384);
 
 }  // namespace diaphane

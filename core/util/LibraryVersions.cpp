@@ -2,10 +2,10 @@
 
 #include <assimp/version.h>
 #include <dcmtk/dcmdata/dcuid.h>
-#include <glm/glm.hpp>
-#include <nlohmann/json.hpp>
 #include <openjpeg.h>
 #include <vtkVersion.h>
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 namespace diaphane {
 namespace {

@@ -36,8 +36,9 @@ std::uint64_t MemoryBudget::checkedProduct(std::initializer_list<std::uint64_t> 
   std::uint64_t product = 1;
   for (const std::uint64_t factor : factors) {
     if (factor != 0 && product > UINT64_MAX / factor) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
-          {"what", what}, {"size", "more than 16 EiB"}, {"limit", ByteSize::text(limitBytes())}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
+          file, {"what", what}, {"size", "more than 16 EiB"},
+          {"limit", ByteSize::text(limitBytes())}));
     }
     product *= factor;
   }
@@ -47,16 +48,18 @@ std::uint64_t MemoryBudget::checkedProduct(std::initializer_list<std::uint64_t> 
 
 void MemoryBudget::require(std::uint64_t bytes, const std::string& file, const std::string& what) {
   if (bytes > limitBytes()) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
-        {"what", what}, {"size", ByteSize::text(bytes)}, {"limit", ByteSize::text(limitBytes())}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
+        file, {"what", what}, {"size", ByteSize::text(bytes)},
+        {"limit", ByteSize::text(limitBytes())}));
   }
 }
 
 void MemoryBudget::requireBytesPresent(std::uint64_t needed, std::uint64_t available,
                                        const std::string& file, const std::string& what) {
   if (available < needed) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(file,
-        {"what", what}, {"expected", ByteSize::text(needed)}, {"actual", ByteSize::text(available)}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        file, {"what", what}, {"expected", ByteSize::text(needed)},
+        {"actual", ByteSize::text(available)}));
   }
 }
 

@@ -40,7 +40,8 @@ void requireRoundTrip(const std::string& path) {
   try {
     (void)CaseFile::readManifest(copy, diagnostics);
   } catch (const LoadError& error) {
-    std::fprintf(stderr, "fuzz_case_file: the written manifest does not read back: %s\n", error.what());
+    std::fprintf(stderr, "fuzz_case_file: the written manifest does not read back: %s\n",
+                 error.what());
     std::abort();
   }
 }

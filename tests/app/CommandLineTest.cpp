@@ -169,19 +169,20 @@ class CommandLineTest : public QObject {
     }
   }
 
-  void usageErrorExitsWithTwo() {
-    QCOMPARE(runDiaphane({QStringLiteral("info")}).exitCode, 2);
-  }
+  void usageErrorExitsWithTwo() { QCOMPARE(runDiaphane({QStringLiteral("info")}).exitCode, 2); }
 
   // `diaphane mesure CASE` opened the window, and aborted (exit 134) without a display.
   void mistypedCommandIsAUsageErrorListingTheCommands() {
-    for (const QString& first : {QStringLiteral("mesure"), QStringLiteral("no-such-case.diaphane.json")}) {
+    for (const QString& first :
+         {QStringLiteral("mesure"), QStringLiteral("no-such-case.diaphane.json")}) {
       const Run run = runDiaphane({first, demoCase()}, withoutDisplay());
       QCOMPARE(run.status, QProcess::NormalExit);
       QCOMPARE(run.exitCode, 2);
-      QVERIFY2(run.err.contains(QStringLiteral("'") + first + QStringLiteral("' is neither a command")),
-               qPrintable(run.err));
-      for (const QString& command : {QStringLiteral("info"), QStringLiteral("make-case"), QStringLiteral("render")}) {
+      QVERIFY2(
+          run.err.contains(QStringLiteral("'") + first + QStringLiteral("' is neither a command")),
+          qPrintable(run.err));
+      for (const QString& command :
+           {QStringLiteral("info"), QStringLiteral("make-case"), QStringLiteral("render")}) {
         QVERIFY2(run.err.contains(QStringLiteral("diaphane ") + command), qPrintable(run.err));
       }
     }
@@ -218,13 +219,16 @@ class CommandLineTest : public QObject {
 
   void infoOnAFolderWithTwoCasesNamesThem() {
     QTemporaryDir dir;
-    writeText(dir.filePath(QStringLiteral("a.diaphane.json")), R"({"format": "diaphane-case", "version": 1})");
-    writeText(dir.filePath(QStringLiteral("b.diaphane.json")), R"({"format": "diaphane-case", "version": 1})");
+    writeText(dir.filePath(QStringLiteral("a.diaphane.json")),
+              R"({"format": "diaphane-case", "version": 1})");
+    writeText(dir.filePath(QStringLiteral("b.diaphane.json")),
+              R"({"format": "diaphane-case", "version": 1})");
     const Run run = runDiaphane({QStringLiteral("info"), dir.path()});
     QCOMPARE(run.status, QProcess::NormalExit);
     QCOMPARE(run.exitCode, 1);
     QVERIFY2(run.err.contains(dir.path()), qPrintable(run.err));
-    QVERIFY2(run.err.contains(QStringLiteral("2 case files (a.diaphane.json, b.diaphane.json)")), qPrintable(run.err));
+    QVERIFY2(run.err.contains(QStringLiteral("2 case files (a.diaphane.json, b.diaphane.json)")),
+             qPrintable(run.err));
   }
 
   // A single refused file exited 0, said "file skipped: size-over-budget", and gave the size in
@@ -257,8 +261,10 @@ class CommandLineTest : public QObject {
     writeText(open, cubeObj(false, true));
     Run run = runDiaphane({QStringLiteral("info"), inward, open});
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
-    QVERIFY2(run.out.contains(QStringLiteral("volume: 1 mm3 (triangles face inward)")), qPrintable(run.out));
-    QVERIFY2(run.out.contains(QStringLiteral("volume: unknown (open surface)")), qPrintable(run.out));
+    QVERIFY2(run.out.contains(QStringLiteral("volume: 1 mm3 (triangles face inward)")),
+             qPrintable(run.out));
+    QVERIFY2(run.out.contains(QStringLiteral("volume: unknown (open surface)")),
+             qPrintable(run.out));
     QVERIFY2(!mentionsAnImpossibleFigure(run.out), qPrintable(run.out));
     run = runDiaphane({QStringLiteral("info"), QStringLiteral("--json"), inward, open});
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
@@ -269,7 +275,8 @@ class CommandLineTest : public QObject {
     QCOMPARE(closed.value(QStringLiteral("inwardFacing")).toBool(), true);
     const QJsonObject surface = all.at(1).toObject().value(QStringLiteral("mesh")).toObject();
     QVERIFY(surface.value(QStringLiteral("volumeMm3")).isNull());
-    QCOMPARE(surface.value(QStringLiteral("volumeStatus")).toString(), QStringLiteral("open-surface"));
+    QCOMPARE(surface.value(QStringLiteral("volumeStatus")).toString(),
+             QStringLiteral("open-surface"));
   }
 
   // Volume and MIP modes with no volume wrote a black image and exited 0. Refused before any GL
@@ -286,8 +293,9 @@ class CommandLineTest : public QObject {
       QCOMPARE(run.status, QProcess::NormalExit);
       QCOMPARE(run.exitCode, 1);
       QVERIFY2(run.err.contains(QStringLiteral("cube.obj")), qPrintable(run.err));
-      QVERIFY2(run.err.contains(QStringLiteral("--mode ") + mode + QStringLiteral(" needs a volume")),
-               qPrintable(run.err));
+      QVERIFY2(
+          run.err.contains(QStringLiteral("--mode ") + mode + QStringLiteral(" needs a volume")),
+          qPrintable(run.err));
       QVERIFY(!QFile::exists(image));
     }
   }
@@ -301,16 +309,19 @@ class CommandLineTest : public QObject {
     const QString camera = dir.filePath(QStringLiteral("camera.json"));
     QFile cameraFile(camera);
     QVERIFY(cameraFile.open(QIODevice::WriteOnly));
-    cameraFile.write(R"({"position": [0, -900, 40], "focalPoint": [0, 0, 0], "viewUp": [0, 0, 1], "viewAngle": 30})");
+    cameraFile.write(
+        R"({"position": [0, -900, 40], "focalPoint": [0, 0, 0], "viewUp": [0, 0, 1], "viewAngle": 30})");
     cameraFile.close();
     for (const QString& cameraArgument : {QStringLiteral("left"), camera}) {
-      const Run run = runDiaphane({QStringLiteral("render"), demoCase(), QStringLiteral("--out"), image,
-                                   QStringLiteral("--size"), QStringLiteral("64x36"), QStringLiteral("--mode"),
-                                   QStringLiteral("hybrid"), QStringLiteral("--camera"), cameraArgument,
-                                   QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--stats"), stats});
+      const Run run = runDiaphane(
+          {QStringLiteral("render"), demoCase(), QStringLiteral("--out"), image,
+           QStringLiteral("--size"), QStringLiteral("64x36"), QStringLiteral("--mode"),
+           QStringLiteral("hybrid"), QStringLiteral("--camera"), cameraArgument,
+           QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--stats"), stats});
       // Only a missing GL 4.5 context skips (render/OffscreenGlContext words it so); any other
       // failure, GL errors in the frame among them, fails with the command's message.
-      if (run.err.contains(QStringLiteral("OpenGL context")) || run.err.contains(QStringLiteral("OpenGL 4.5")))
+      if (run.err.contains(QStringLiteral("OpenGL context")) ||
+          run.err.contains(QStringLiteral("OpenGL 4.5")))
         QSKIP(qPrintable(run.err));
       QVERIFY2(run.exitCode == 0, qPrintable(run.err));
       const QImage rendered(image);
@@ -333,9 +344,11 @@ class CommandLineTest : public QObject {
     QTemporaryDir dir;
     const QString image = dir.filePath(QStringLiteral("volume.png"));
     const Run run = runDiaphane({QStringLiteral("render"), demoFolder(), QStringLiteral("--mode"),
-                                 QStringLiteral("volume"), QStringLiteral("--size"), QStringLiteral("64x36"),
-                                 QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--out"), image});
-    if (run.err.contains(QStringLiteral("OpenGL context")) || run.err.contains(QStringLiteral("OpenGL 4.5")))
+                                 QStringLiteral("volume"), QStringLiteral("--size"),
+                                 QStringLiteral("64x36"), QStringLiteral("--step"),
+                                 QStringLiteral("2"), QStringLiteral("--out"), image});
+    if (run.err.contains(QStringLiteral("OpenGL context")) ||
+        run.err.contains(QStringLiteral("OpenGL 4.5")))
       QSKIP(qPrintable(run.err));
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     const QImage rendered(image);
@@ -344,12 +357,15 @@ class CommandLineTest : public QObject {
   }
 
   void renderRefusesBadOptions() {
-    for (const QStringList& bad : {QStringList{QStringLiteral("--mode"), QStringLiteral("xray")},
-                                   QStringList{QStringLiteral("--size"), QStringLiteral("12")},
-                                   QStringList{QStringLiteral("--camera"), QStringLiteral("upside")},
-                                   QStringList{QStringLiteral("--step"), QStringLiteral("0")}}) {
-      const Run run = runDiaphane(QStringList{QStringLiteral("render"), demoCase(), QStringLiteral("--out"),
-                                              QStringLiteral("/nonexistent/x.png")} + bad);
+    for (const QStringList& bad :
+         {QStringList{QStringLiteral("--mode"), QStringLiteral("xray")},
+          QStringList{QStringLiteral("--size"), QStringLiteral("12")},
+          QStringList{QStringLiteral("--camera"), QStringLiteral("upside")},
+          QStringList{QStringLiteral("--step"), QStringLiteral("0")}}) {
+      const Run run =
+          runDiaphane(QStringList{QStringLiteral("render"), demoCase(), QStringLiteral("--out"),
+                                  QStringLiteral("/nonexistent/x.png")} +
+                      bad);
       QCOMPARE(run.exitCode, 2);
       QVERIFY2(run.err.contains(bad.first()), qPrintable(run.err));
     }

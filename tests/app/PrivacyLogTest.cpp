@@ -2,12 +2,12 @@
 // patient ID, birth date or DICOM UID, on the demo case and on real DICOM files that carry a
 // patient's identity; series are named by their hashed UidLabel. Two series in one folder make
 // the loader warn which one it chose, the message most likely to leak a UID.
+#include <dcmtk/dcmdata/dctk.h>
 #include <QDir>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
-#include <dcmtk/dcmdata/dctk.h>
 #include <string>
 #include <vector>
 
@@ -16,10 +16,13 @@
 
 namespace {
 
-QString demoCase() { return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json")); }
+QString demoCase() {
+  return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"));
+}
 
-const QStringList kDicomFiles = {QStringLiteral("pydicom-testfiles/src/pydicom/data/test_files/CT_small.dcm"),
-                                 QStringLiteral("pydicom-testfiles/src/pydicom/data/test_files/MR_small.dcm")};
+const QStringList kDicomFiles = {
+    QStringLiteral("pydicom-testfiles/src/pydicom/data/test_files/CT_small.dcm"),
+    QStringLiteral("pydicom-testfiles/src/pydicom/data/test_files/MR_small.dcm")};
 
 // Every identifying value of a file: patient name (and its components), IDs, birth date, UIDs.
 std::vector<std::string> identifyingValues(const std::string& path) {
@@ -27,11 +30,13 @@ std::vector<std::string> identifyingValues(const std::string& path) {
   if (file.loadFile(path.c_str()).bad()) return {};
   DcmDataset& dataset = *file.getDataset();
   std::vector<std::string> values;
-  for (const DcmTagKey& tag : {DCM_PatientName, DCM_PatientID, DCM_PatientBirthDate, DCM_RETIRED_OtherPatientIDs,
-                               DCM_StudyInstanceUID, DCM_SeriesInstanceUID, DCM_SOPInstanceUID, DCM_StudyID,
-                               DCM_AccessionNumber}) {
+  for (const DcmTagKey& tag :
+       {DCM_PatientName, DCM_PatientID, DCM_PatientBirthDate, DCM_RETIRED_OtherPatientIDs,
+        DCM_StudyInstanceUID, DCM_SeriesInstanceUID, DCM_SOPInstanceUID, DCM_StudyID,
+        DCM_AccessionNumber}) {
     OFString value;
-    if (dataset.findAndGetOFStringArray(tag, value).good() && value.length() >= 3) values.emplace_back(value.c_str());
+    if (dataset.findAndGetOFStringArray(tag, value).good() && value.length() >= 3)
+      values.emplace_back(value.c_str());
   }
   OFString name;
   if (dataset.findAndGetOFString(DCM_PatientName, name).good()) {
@@ -71,9 +76,11 @@ class PrivacyLogTest : public QObject {
 
   // The runs a user makes: the GUI with a screenshot, a headless render, `info`.
   std::vector<Run> runEverything(const QString& input) {
-    return {runDiaphane({input, QStringLiteral("--screenshot"), dir_.filePath(QStringLiteral("gui.png"))}),
-            runDiaphane({QStringLiteral("render"), input, QStringLiteral("--out"), dir_.filePath(QStringLiteral("r.png")),
-                         QStringLiteral("--size"), QStringLiteral("64x36")}),
+    return {runDiaphane(
+                {input, QStringLiteral("--screenshot"), dir_.filePath(QStringLiteral("gui.png"))}),
+            runDiaphane({QStringLiteral("render"), input, QStringLiteral("--out"),
+                         dir_.filePath(QStringLiteral("r.png")), QStringLiteral("--size"),
+                         QStringLiteral("64x36")}),
             runDiaphane({QStringLiteral("info"), input})};
   }
 
@@ -135,8 +142,9 @@ class PrivacyLogTest : public QObject {
     const std::vector<Run> runs = runEverything(demoCase());
     for (const Run& run : runs) {
       QVERIFY2(run.exitCode == 0, qPrintable(run.output));
-      for (const QString& field : {QStringLiteral("PatientName"), QStringLiteral("PatientID"), QStringLiteral("BirthDate"),
-                                   QStringLiteral("Patient ID"), QStringLiteral("1.2.840.")}) {
+      for (const QString& field :
+           {QStringLiteral("PatientName"), QStringLiteral("PatientID"), QStringLiteral("BirthDate"),
+            QStringLiteral("Patient ID"), QStringLiteral("1.2.840.")}) {
         QVERIFY2(!run.output.contains(field, Qt::CaseInsensitive), qPrintable(field));
       }
     }

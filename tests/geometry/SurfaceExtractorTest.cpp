@@ -2,15 +2,15 @@
 // Tolerances: 1 % of the analytic volume and area (smoothed, decimated output); 2 % of VTK's
 // result for the same voxels. The resolutions are chosen so that the voxel staircase is small
 // compared with 1 %: radii of 20+ voxels, which a real organ at 1-3 mm also has.
-#include <QtTest>
-#include <chrono>
-#include <random>
 #include <vtkDiscreteFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkMassProperties.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkWindowedSincPolyDataFilter.h>
+#include <QtTest>
+#include <chrono>
+#include <random>
 
 #include "LabelPhantom.h"
 #include "geometry/MeshTopology.h"
@@ -21,12 +21,15 @@ using diaphane::test::Ellipsoid;
 
 namespace {
 
-double relativeError(double value, double reference) { return std::abs(value - reference) / reference; }
+double relativeError(double value, double reference) {
+  return std::abs(value - reference) / reference;
+}
 
 void verifyClosedOutward(const Mesh& mesh) {
   const TopologyReport report = MeshTopology::analyse(mesh);
   QVERIFY2(report.watertight(), qPrintable(QString("boundary %1 non-manifold %2 degenerate %3")
-                                               .arg(report.boundaryEdges).arg(report.nonManifoldEdges)
+                                               .arg(report.boundaryEdges)
+                                               .arg(report.nonManifoldEdges)
                                                .arg(report.degenerateTriangles)));
   QVERIFY(report.consistentlyOriented());
   QVERIFY(mesh.signedVolume() > 0.0);
@@ -40,7 +43,8 @@ struct OracleMeasures {
   double area = 0.0;
 };
 
-OracleMeasures vtkOracle(const Volume& labels, int label, int smoothingIterations, double passBand) {
+OracleMeasures vtkOracle(const Volume& labels, int label, int smoothingIterations,
+                         double passBand) {
   vtkNew<vtkImageData> image;
   const glm::ivec3 d = labels.dimensions();
   image->SetDimensions(d.x + 2, d.y + 2, d.z + 2);  // padded so the surface closes
@@ -50,7 +54,8 @@ OracleMeasures vtkOracle(const Volume& labels, int label, int smoothingIteration
   for (int k = 0; k < d.z; ++k) {
     for (int j = 0; j < d.y; ++j) {
       for (int i = 0; i < d.x; ++i) {
-        if (labels.at(i, j, k) == label) scalars[(i + 1) + (d.x + 2) * ((j + 1) + (d.y + 2) * (k + 1))] = 1;
+        if (labels.at(i, j, k) == label)
+          scalars[(i + 1) + (d.x + 2) * ((j + 1) + (d.y + 2) * (k + 1))] = 1;
       }
     }
   }
@@ -81,7 +86,8 @@ OracleMeasures vtkOracle(const Volume& labels, int label, int smoothingIteration
 double voxelCountVolume(const Volume& labels, int label) {
   std::size_t count = 0;
   for (const auto v : labels.voxels()) count += v == label ? 1U : 0U;
-  return static_cast<double>(count) * std::abs(glm::determinant(glm::dmat3(labels.indexToPatient())));
+  return static_cast<double>(count) *
+         std::abs(glm::determinant(glm::dmat3(labels.indexToPatient())));
 }
 
 }  // namespace
@@ -92,13 +98,14 @@ class SurfaceExtractorTest : public QObject {
   void sphereMatchesAnalyticVolumeAndArea() {
     const Ellipsoid sphere{{0.0, 0.0, 0.0}, glm::dvec3(20.0), 1};
     const glm::ivec3 dims(48, 48, 48);
-    const Volume labels = test::labelVolume(dims, test::gridMatrix(dims, glm::dvec3(1.0), 0.0, {0, 0, 1}, false), {sphere});
+    const Volume labels = test::labelVolume(
+        dims, test::gridMatrix(dims, glm::dvec3(1.0), 0.0, {0, 0, 1}, false), {sphere});
     const Mesh mesh = SurfaceExtractor::extract(labels, 1);
     verifyClosedOutward(mesh);
     const double volumeError = relativeError(mesh.signedVolume(), sphere.volume());
     const double areaError = relativeError(mesh.surfaceArea(), sphere.area());
-    qInfo("sphere r=20 voxels: volume error %.3f %%, area error %.3f %%, %zu triangles", 100 * volumeError,
-          100 * areaError, mesh.triangleCount());
+    qInfo("sphere r=20 voxels: volume error %.3f %%, area error %.3f %%, %zu triangles",
+          100 * volumeError, 100 * areaError, mesh.triangleCount());
     QVERIFY(volumeError < 0.01);
     QVERIFY(areaError < 0.01);
   }
@@ -112,14 +119,17 @@ class SurfaceExtractorTest : public QObject {
     QFETCH(bool, mirrored);
     const Ellipsoid ellipsoid{{1.3, -2.1, 0.7}, {32.0, 24.0, 18.0}, 3};
     const glm::ivec3 dims(90, 80, 36);
-    const glm::dmat4 matrix = test::gridMatrix(dims, {0.8, 0.7, 1.5}, 27.0, {1.0, 2.0, 0.5}, mirrored);
+    const glm::dmat4 matrix =
+        test::gridMatrix(dims, {0.8, 0.7, 1.5}, 27.0, {1.0, 2.0, 0.5}, mirrored);
     const Volume labels = test::labelVolume(dims, matrix, {ellipsoid});
     const Mesh mesh = SurfaceExtractor::extract(labels, 3);
     verifyClosedOutward(mesh);
     const double volumeError = relativeError(mesh.signedVolume(), ellipsoid.volume());
     const double areaError = relativeError(mesh.surfaceArea(), ellipsoid.area());
-    qInfo("ellipsoid 32x24x18 mm, spacing 0.8x0.7x1.5, rotated%s: volume error %.3f %%, area error %.3f %%",
-          mirrored ? "+mirrored" : "", 100 * volumeError, 100 * areaError);
+    qInfo(
+        "ellipsoid 32x24x18 mm, spacing 0.8x0.7x1.5, rotated%s: volume error %.3f %%, area error "
+        "%.3f %%",
+        mirrored ? "+mirrored" : "", 100 * volumeError, 100 * areaError);
     QVERIFY(volumeError < 0.01);
     QVERIFY(areaError < 0.01);
     // The mesh lies where the voxels are: its centre is the ellipsoid's.
@@ -133,7 +143,8 @@ class SurfaceExtractorTest : public QObject {
   void agreesWithVtkFlyingEdges() {
     const Ellipsoid ellipsoid{{0.0, 0.0, 0.0}, {22.0, 16.0, 12.0}, 2};
     const glm::ivec3 dims(52, 40, 32);
-    const Volume labels = test::labelVolume(dims, test::gridMatrix(dims, glm::dvec3(1.0), 0.0, {0, 0, 1}, false), {ellipsoid});
+    const Volume labels = test::labelVolume(
+        dims, test::gridMatrix(dims, glm::dvec3(1.0), 0.0, {0, 0, 1}, false), {ellipsoid});
     SurfaceOptions raw;
     raw.smoothingIterations = 0;
     raw.decimateTargetReduction = 0.0;
@@ -146,9 +157,11 @@ class SurfaceExtractorTest : public QObject {
     const OracleMeasures smoothOracle = vtkOracle(labels, 2, smoothOnly.smoothingIterations, 0.1);
     const double voxels = voxelCountVolume(labels, 2);
     qInfo("raw volume ours %.1f vtk %.1f voxels %.1f analytic %.1f; raw area ours %.1f vtk %.1f",
-          rawMesh.signedVolume(), rawOracle.volume, voxels, ellipsoid.volume(), rawMesh.surfaceArea(), rawOracle.area);
+          rawMesh.signedVolume(), rawOracle.volume, voxels, ellipsoid.volume(),
+          rawMesh.surfaceArea(), rawOracle.area);
     qInfo("smoothed volume ours %.1f vtk %.1f; smoothed area ours %.1f vtk %.1f analytic %.1f",
-          smoothMesh.signedVolume(), smoothOracle.volume, smoothMesh.surfaceArea(), smoothOracle.area, ellipsoid.area());
+          smoothMesh.signedVolume(), smoothOracle.volume, smoothMesh.surfaceArea(),
+          smoothOracle.area, ellipsoid.area());
     QVERIFY(relativeError(rawMesh.signedVolume(), rawOracle.volume) < 0.02);
     QVERIFY(relativeError(smoothMesh.signedVolume(), smoothOracle.volume) < 0.02);
     QVERIFY(relativeError(smoothMesh.surfaceArea(), smoothOracle.area) < 0.02);
@@ -164,7 +177,8 @@ class SurfaceExtractorTest : public QObject {
     QFETCH(double, reduction);
     const Ellipsoid ellipsoid{{0.0, 0.0, 0.0}, {22.0, 16.0, 12.0}, 1};
     const glm::ivec3 dims(52, 40, 32);
-    const Volume labels = test::labelVolume(dims, test::gridMatrix(dims, glm::dvec3(1.0), 10.0, {0, 1, 0}, false), {ellipsoid});
+    const Volume labels = test::labelVolume(
+        dims, test::gridMatrix(dims, glm::dvec3(1.0), 10.0, {0, 1, 0}, false), {ellipsoid});
     SurfaceOptions full;
     full.decimateTargetReduction = 0.0;
     SurfaceOptions decimated;
@@ -172,10 +186,11 @@ class SurfaceExtractorTest : public QObject {
     const Mesh before = SurfaceExtractor::extract(labels, 1, full);
     const Mesh after = SurfaceExtractor::extract(labels, 1, decimated);
     verifyClosedOutward(after);
-    const double kept = static_cast<double>(after.triangleCount()) / static_cast<double>(before.triangleCount());
+    const double kept =
+        static_cast<double>(after.triangleCount()) / static_cast<double>(before.triangleCount());
     const double volumeChange = relativeError(after.signedVolume(), before.signedVolume());
-    qInfo("decimation %.0f %%: kept %.3f of %zu triangles, volume change %.4f %%", 100 * reduction, kept,
-          before.triangleCount(), 100 * volumeChange);
+    qInfo("decimation %.0f %%: kept %.3f of %zu triangles, volume change %.4f %%", 100 * reduction,
+          kept, before.triangleCount(), 100 * volumeChange);
     QVERIFY(kept < 1.0 - reduction + 0.05);
     QVERIFY(volumeChange < 0.01);
   }
@@ -188,7 +203,8 @@ class SurfaceExtractorTest : public QObject {
     std::bernoulli_distribution inside(0.35);
     std::vector<std::int16_t> voxels(static_cast<std::size_t>(dims.x * dims.y * dims.z));
     for (auto& v : voxels) v = inside(random) ? 5 : 0;
-    const Volume labels(dims, test::gridMatrix(dims, {1.0, 1.2, 2.0}, 0.0, {0, 0, 1}, true), std::move(voxels));
+    const Volume labels(dims, test::gridMatrix(dims, {1.0, 1.2, 2.0}, 0.0, {0, 0, 1}, true),
+                        std::move(voxels));
     for (const double reduction : {0.0, 0.5, 0.9}) {
       SurfaceOptions options;
       options.decimateTargetReduction = reduction;
@@ -231,7 +247,8 @@ class SurfaceExtractorTest : public QObject {
     std::uniform_real_distribution<double> position(-200.0, 200.0);
     std::uniform_real_distribution<double> size(8.0, 40.0);
     for (int label = 1; label <= 40; ++label) {
-      shapes.push_back({{position(random), position(random), 0.0}, {size(random), size(random), 15.0}, label});
+      shapes.push_back(
+          {{position(random), position(random), 0.0}, {size(random), size(random), 15.0}, label});
     }
     const Volume labels = test::labelVolume(dims, matrix, shapes);
     const auto start = std::chrono::steady_clock::now();
@@ -241,9 +258,11 @@ class SurfaceExtractorTest : public QObject {
       triangles += mesh.triangleCount();
       if (mesh.triangleCount() > 0) QVERIFY(MeshTopology::analyse(mesh).watertight());
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     qInfo("40 labels on 512x512x20, one thread: %.2f s, %zu triangles", seconds, triangles);
-    QVERIFY2(seconds < kSecondsAllowed, qPrintable(QString::number(seconds)));  // generous: the machine is shared
+    QVERIFY2(seconds < kSecondsAllowed,
+             qPrintable(QString::number(seconds)));  // generous: the machine is shared
   }
 };
 

@@ -42,7 +42,8 @@ class CaseFolderTest : public QObject {
   void theDemoFolderIsItsCase() {
     const std::string folder = test::repoPath("data/demo");
     QCOMPARE(InputClassifier::classify(folder), InputKind::CaseFile);
-    QCOMPARE(fs::path(InputClassifier::caseFileFor(folder)).filename().string(), std::string("demo.diaphane.json"));
+    QCOMPARE(fs::path(InputClassifier::caseFileFor(folder)).filename().string(),
+             std::string("demo.diaphane.json"));
   }
 
   void aFolderWithOneCaseFileOpensIt() {
@@ -51,7 +52,8 @@ class CaseFolderTest : public QObject {
     writeCube(folder / "cube.obj");
     writeCase(folder / "study.diaphane.json", "Study");
     QCOMPARE(InputClassifier::classify(folder.string()), InputKind::CaseFile);
-    QCOMPARE(InputClassifier::caseFileFor(folder.string()), (folder / "study.diaphane.json").string());
+    QCOMPARE(InputClassifier::caseFileFor(folder.string()),
+             (folder / "study.diaphane.json").string());
     Diagnostics diagnostics;
     const Case opened = CaseLoader::open({folder.string()}, diagnostics);
     QCOMPARE(opened.name, std::string("Study"));
@@ -75,7 +77,8 @@ class CaseFolderTest : public QObject {
       QCOMPARE(error.diagnostic().code, DiagnosticCode::CaseFolderAmbiguous);
       const std::string message = error.what();
       QVERIFY2(message.find(folder.string()) != std::string::npos, message.c_str());
-      QVERIFY2(message.find("2 case files (after.diaphane.json, before.diaphane.json)") != std::string::npos,
+      QVERIFY2(message.find("2 case files (after.diaphane.json, before.diaphane.json)") !=
+                   std::string::npos,
                message.c_str());
       QVERIFY2(message.find("open one of them") != std::string::npos, message.c_str());
     }

@@ -132,7 +132,8 @@ class DicomCompressedTest : public QObject {
     QVERIFY(reference.loaded);
     QCOMPARE(reference.volume.dimensions(), glm::ivec3(384, 384, 1));
     for (int index = 2; index <= 9; ++index) {
-      const Outcome other = load(test::sharedPath(QStringLiteral("transfer-syntaxes/In/%1.dcm").arg(index)));
+      const Outcome other =
+          load(test::sharedPath(QStringLiteral("transfer-syntaxes/In/%1.dcm").arg(index)));
       const QByteArray name = QByteArray::number(index) + ".dcm";
       QVERIFY2(other.loaded, name);
       QVERIFY2(other.volume.indexToPatient() == reference.volume.indexToPatient(), name);

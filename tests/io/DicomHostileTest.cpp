@@ -140,7 +140,8 @@ struct DeflatedFile {
 
 std::uint32_t little32(const std::vector<unsigned char>& bytes, std::size_t at) {
   return static_cast<std::uint32_t>(bytes[at]) | (static_cast<std::uint32_t>(bytes[at + 1]) << 8U) |
-         (static_cast<std::uint32_t>(bytes[at + 2]) << 16U) | (static_cast<std::uint32_t>(bytes[at + 3]) << 24U);
+         (static_cast<std::uint32_t>(bytes[at + 2]) << 16U) |
+         (static_cast<std::uint32_t>(bytes[at + 3]) << 24U);
 }
 
 void appendLittle(std::vector<unsigned char>& out, std::uint32_t value, int bytes) {
@@ -148,8 +149,8 @@ void appendLittle(std::vector<unsigned char>& out, std::uint32_t value, int byte
 }
 
 // Tag, explicit VR and 4-byte length of an element with a long VR.
-void appendLongElementHeader(std::vector<unsigned char>& out, std::uint16_t group, std::uint16_t element,
-                             const char* vr, std::uint32_t length) {
+void appendLongElementHeader(std::vector<unsigned char>& out, std::uint16_t group,
+                             std::uint16_t element, const char* vr, std::uint32_t length) {
   appendLittle(out, group, 2);
   appendLittle(out, element, 2);
   out.push_back(static_cast<unsigned char>(vr[0]));
@@ -173,7 +174,8 @@ DeflatedFile deflatedImage(const QString& path) {
   const std::size_t metaEnd = 144 + little32(all, 140);
   DeflatedFile deflated;
   deflated.meta.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(metaEnd));
-  deflated.dataset = test::inflateRawBytes({all.begin() + static_cast<std::ptrdiff_t>(metaEnd), all.end()});
+  deflated.dataset =
+      test::inflateRawBytes({all.begin() + static_cast<std::ptrdiff_t>(metaEnd), all.end()});
   return deflated;
 }
 
@@ -183,8 +185,9 @@ void writeDeflated(const QString& path, const DeflatedFile& deflated) {
   std::vector<unsigned char> bytes = deflated.meta;
   const auto compressed = test::deflateBytes(deflated.dataset, test::ZlibFraming::Raw);
   bytes.insert(bytes.end(), compressed.begin(), compressed.end());
-  QCOMPARE(out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size())),
-           static_cast<qint64>(bytes.size()));
+  QCOMPARE(
+      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size())),
+      static_cast<qint64>(bytes.size()));
 }
 
 constexpr std::uint32_t kHugeLength = 0xF0000000U;
@@ -209,7 +212,8 @@ class DicomHostileTest : public QObject {
                                                static_cast<unsigned long>(body.size()));
     QVERIFY(file.saveFile(path.toStdString().c_str(), EXS_LittleEndianExplicit).good());
     const Failure failure = failureOf(path.toStdString());
-    QVERIFY(failure.code == DiagnosticCode::SizeOverBudget || failure.code == DiagnosticCode::Truncated);
+    QVERIFY(failure.code == DiagnosticCode::SizeOverBudget ||
+            failure.code == DiagnosticCode::Truncated);
     QCOMPARE(failure.file, path.toStdString());
     QVERIFY2(failure.milliseconds < 1000, qPrintable(QString::number(failure.milliseconds)));
   }
@@ -274,16 +278,19 @@ class DicomHostileTest : public QObject {
     const QString path = dir.filePath("deflated-huge.dcm");
     DeflatedFile deflated = deflatedImage(path);
     const std::vector<unsigned char> pixelHeader{0xE0, 0x7F, 0x10, 0x00, 'O', 'W', 0, 0};
-    const auto found = std::search(deflated.dataset.begin(), deflated.dataset.end(), pixelHeader.begin(),
-                                   pixelHeader.end());
+    const auto found = std::search(deflated.dataset.begin(), deflated.dataset.end(),
+                                   pixelHeader.begin(), pixelHeader.end());
     QVERIFY(found != deflated.dataset.end());
-    const auto lengthAt = static_cast<std::size_t>(found - deflated.dataset.begin()) + pixelHeader.size();
-    for (std::size_t i = 0; i < 4; ++i) deflated.dataset[lengthAt + i] = static_cast<unsigned char>(kHugeLength >> (8 * i));
+    const auto lengthAt =
+        static_cast<std::size_t>(found - deflated.dataset.begin()) + pixelHeader.size();
+    for (std::size_t i = 0; i < 4; ++i)
+      deflated.dataset[lengthAt + i] = static_cast<unsigned char>(kHugeLength >> (8 * i));
     writeDeflated(path, deflated);
     const Failure failure = failureOf(path.toStdString());
     QCOMPARE(failure.code, DiagnosticCode::Truncated);
     QCOMPARE(failure.file, path.toStdString());
-    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos, failure.message.c_str());
+    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos,
+             failure.message.c_str());
     QVERIFY2(failure.milliseconds < 1000, qPrintable(QString::number(failure.milliseconds)));
   }
 
@@ -302,12 +309,14 @@ class DicomHostileTest : public QObject {
       deflated.meta[140 + i] = static_cast<unsigned char>(groupLength >> (8 * i));
       deflated.meta[versionAt + 8 + i] = static_cast<unsigned char>(versionLength >> (8 * i));
     }
-    deflated.meta.insert(deflated.meta.begin() + static_cast<std::ptrdiff_t>(versionAt + 12), extraBytes, 0);
+    deflated.meta.insert(deflated.meta.begin() + static_cast<std::ptrdiff_t>(versionAt + 12),
+                         extraBytes, 0);
     appendLongElementHeader(deflated.dataset, 0xFFFC, 0xFFFC, "OB", kHugeLength);
     writeDeflated(path, deflated);
     const Failure failure = failureOf(path.toStdString());
     QCOMPARE(failure.code, DiagnosticCode::Truncated);
-    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos, failure.message.c_str());
+    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos,
+             failure.message.c_str());
   }
 
   // An explicit UN of undefined length is read as a sequence in implicit VR: the huge length
@@ -324,7 +333,8 @@ class DicomHostileTest : public QObject {
     writeDeflated(path, deflated);
     const Failure failure = failureOf(path.toStdString());
     QCOMPARE(failure.code, DiagnosticCode::Truncated);
-    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos, failure.message.c_str());
+    QVERIFY2(failure.message.find("element value of 4026531840 bytes") != std::string::npos,
+             failure.message.c_str());
   }
 
   // 64 MiB of zeros deflate to 64 KB; DCMTK would hold them all in memory.
@@ -343,7 +353,8 @@ class DicomHostileTest : public QObject {
     MemoryBudget::setLimitBytes(saved);
     QCOMPARE(failure.code, DiagnosticCode::SizeOverBudget);
     QCOMPARE(failure.file, path.toStdString());
-    QVERIFY2(failure.message.find("inflated DICOM dataset") != std::string::npos, failure.message.c_str());
+    QVERIFY2(failure.message.find("inflated DICOM dataset") != std::string::npos,
+             failure.message.c_str());
     QVERIFY2(failure.milliseconds < 1000, qPrintable(QString::number(failure.milliseconds)));
   }
 

@@ -156,8 +156,8 @@ class DicomJpeg2000SeriesTest : public QObject {
     options.progress = [](double fraction) { return fraction < 0.5; };
     Diagnostics diagnostics;
     try {
-      (void)DicomSeriesReader(options).read(test::sharedPath("totalseg-abdomen-ct/ct-dicom-j2k"), "",
-                                            diagnostics);
+      (void)DicomSeriesReader(options).read(test::sharedPath("totalseg-abdomen-ct/ct-dicom-j2k"),
+                                            "", diagnostics);
       QFAIL("not cancelled");
     } catch (const LoadError& error) {
       QCOMPARE(error.diagnostic().code, DiagnosticCode::Cancelled);

@@ -68,7 +68,8 @@ class DicomPydicomFilesTest : public QObject {
     }
     for (const QString& line : mismatches) qWarning("%s", qPrintable(line));
     QVERIFY2(expected.size() > 100, "expected-outcome table missing or short");
-    QVERIFY2(mismatches.isEmpty(), qPrintable(QStringLiteral("%1 files differ").arg(mismatches.size())));
+    QVERIFY2(mismatches.isEmpty(),
+             qPrintable(QStringLiteral("%1 files differ").arg(mismatches.size())));
     QCOMPARE(checked, int(expected.size()));
     QVERIFY(loaded >= 30);
   }
@@ -77,9 +78,10 @@ class DicomPydicomFilesTest : public QObject {
   void encodingsOfOneImageAgree_data() {
     QTest::addColumn<QString>("reference");
     QTest::addColumn<QString>("variant");
-    for (const char* variant : {"MR_small_bigendian.dcm", "MR_small_expb.dcm", "MR_small_implicit.dcm",
-                                "MR_small_RLE.dcm", "MR_small_jp2klossless.dcm",
-                                "MR_small_jpeg_ls_lossless.dcm", "MR_small_padded.dcm"}) {
+    for (const char* variant :
+         {"MR_small_bigendian.dcm", "MR_small_expb.dcm", "MR_small_implicit.dcm",
+          "MR_small_RLE.dcm", "MR_small_jp2klossless.dcm", "MR_small_jpeg_ls_lossless.dcm",
+          "MR_small_padded.dcm"}) {
       QTest::newRow(variant) << "MR_small.dcm" << variant;
     }
   }

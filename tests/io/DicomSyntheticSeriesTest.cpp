@@ -54,7 +54,8 @@ std::string numbers(std::initializer_list<double> values) {
 void putCommon(DcmDataset& ds, const SeriesSpec& spec, const char* sopClass) {
   char uid[100];
   ds.putAndInsertString(DCM_SOPClassUID, sopClass);
-  ds.putAndInsertString(DCM_SOPInstanceUID, dcmGenerateUniqueIdentifier(uid, SITE_INSTANCE_UID_ROOT));
+  ds.putAndInsertString(DCM_SOPInstanceUID,
+                        dcmGenerateUniqueIdentifier(uid, SITE_INSTANCE_UID_ROOT));
   ds.putAndInsertString(DCM_StudyInstanceUID, spec.studyUid.c_str());
   ds.putAndInsertString(DCM_SeriesInstanceUID, spec.seriesUid.c_str());
   if (!spec.charset.empty()) ds.putAndInsertString(DCM_SpecificCharacterSet, spec.charset.c_str());
@@ -82,7 +83,8 @@ Uint16 pattern(int value, const SeriesSpec& spec) {
 std::vector<Uint16> slicePixels(const SeriesSpec& spec, int slice) {
   std::vector<Uint16> pixels;
   for (int j = 0; j < spec.rows; ++j) {
-    for (int i = 0; i < spec.columns; ++i) pixels.push_back(pattern(storedValue(i, j, slice), spec));
+    for (int i = 0; i < spec.columns; ++i)
+      pixels.push_back(pattern(storedValue(i, j, slice), spec));
   }
   return pixels;
 }
@@ -98,13 +100,15 @@ void writeSlice(const QString& path, const SeriesSpec& spec, const glm::dvec3& p
                         numbers({position.x, position.y, position.z}).c_str());
   const glm::dvec3& r = spec.rowCosine;
   const glm::dvec3& c = spec.columnCosine;
-  ds.putAndInsertString(DCM_ImageOrientationPatient, numbers({r.x, r.y, r.z, c.x, c.y, c.z}).c_str());
+  ds.putAndInsertString(DCM_ImageOrientationPatient,
+                        numbers({r.x, r.y, r.z, c.x, c.y, c.z}).c_str());
   ds.putAndInsertString(DCM_PixelSpacing, numbers({spec.rowSpacing, spec.columnSpacing}).c_str());
   ds.putAndInsertString(DCM_SliceThickness, "99");  // deliberately wrong: spacing comes from IPP
   ds.putAndInsertString(DCM_RescaleSlope, numbers({spec.slope}).c_str());
   ds.putAndInsertString(DCM_RescaleIntercept, numbers({spec.intercept}).c_str());
   const auto pixels = slicePixels(spec, slice);
-  ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), static_cast<unsigned long>(pixels.size()));
+  ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(),
+                             static_cast<unsigned long>(pixels.size()));
   QVERIFY(file.saveFile(path.toStdString().c_str(), EXS_LittleEndianExplicit).good());
 }
 
@@ -128,7 +132,8 @@ bool matrixClose(const glm::dmat4& a, const glm::dmat4& b, double tolerance = 1e
   return true;
 }
 
-glm::dmat4 expectedMatrix(const SeriesSpec& spec, const glm::dvec3& step, const glm::dvec3& origin) {
+glm::dmat4 expectedMatrix(const SeriesSpec& spec, const glm::dvec3& step,
+                          const glm::dvec3& origin) {
   glm::dmat4 m(1.0);
   m[0] = glm::dvec4(spec.rowCosine * spec.columnSpacing, 0.0);
   m[1] = glm::dvec4(spec.columnCosine * spec.rowSpacing, 0.0);
@@ -138,7 +143,8 @@ glm::dmat4 expectedMatrix(const SeriesSpec& spec, const glm::dvec3& step, const 
 }
 
 std::int16_t expectedValue(const SeriesSpec& spec, int i, int j, int slice) {
-  return static_cast<std::int16_t>(std::lround(spec.slope * storedValue(i, j, slice) + spec.intercept));
+  return static_cast<std::int16_t>(
+      std::lround(spec.slope * storedValue(i, j, slice) + spec.intercept));
 }
 
 void verifyValues(const Volume& volume, const SeriesSpec& spec) {
@@ -146,8 +152,12 @@ void verifyValues(const Volume& volume, const SeriesSpec& spec) {
     for (int j = 0; j < spec.rows; ++j) {
       for (int i = 0; i < spec.columns; ++i) {
         if (volume.at(i, j, k) != expectedValue(spec, i, j, k)) {
-          QFAIL(qPrintable(QStringLiteral("voxel %1,%2,%3 is %4, expected %5").arg(i).arg(j).arg(k)
-                               .arg(volume.at(i, j, k)).arg(expectedValue(spec, i, j, k))));
+          QFAIL(qPrintable(QStringLiteral("voxel %1,%2,%3 is %4, expected %5")
+                               .arg(i)
+                               .arg(j)
+                               .arg(k)
+                               .arg(volume.at(i, j, k))
+                               .arg(expectedValue(spec, i, j, k))));
         }
       }
     }
@@ -176,7 +186,8 @@ class DicomSyntheticSeriesTest : public QObject {
     const double a = glm::radians(30.0);
     const double b = glm::radians(20.0);
     spec.rowCosine = glm::dvec3(std::cos(a), std::sin(a), 0.0);
-    spec.columnCosine = glm::dvec3(-std::sin(a) * std::cos(b), std::cos(a) * std::cos(b), std::sin(b));
+    spec.columnCosine =
+        glm::dvec3(-std::sin(a) * std::cos(b), std::cos(a) * std::cos(b), std::sin(b));
     spec.rowSpacing = 0.7;
     spec.columnSpacing = 1.3;
     const glm::dvec3 normal = glm::cross(spec.rowCosine, spec.columnCosine);
@@ -215,7 +226,8 @@ class DicomSyntheticSeriesTest : public QObject {
     for (const auto& d : diagnostics.items()) {
       if (d.code != DiagnosticCode::GantryTilt) continue;
       QVERIFY(std::abs(std::stod(d.param("degrees")) - 15.0) < 0.01);
-      QVERIFY2(describe(d).find("gantry tilt of 15 degrees") != std::string::npos, describe(d).c_str());
+      QVERIFY2(describe(d).find("gantry tilt of 15 degrees") != std::string::npos,
+               describe(d).c_str());
     }
     // Written in reverse order: slice k of the volume is the file written as slice 4 - k.
     QCOMPARE(volume.at(0, 0, 0), expectedValue(spec, 0, 0, 4));
@@ -248,7 +260,8 @@ class DicomSyntheticSeriesTest : public QObject {
     QTemporaryDir dir;
     SeriesSpec spec;
     std::vector<glm::dvec3> positions;
-    for (const double value : {0.0, 2.0, 4.0, 8.0, 10.0}) positions.push_back(glm::dvec3(0, 0, value));
+    for (const double value : {0.0, 2.0, 4.0, 8.0, 10.0})
+      positions.push_back(glm::dvec3(0, 0, value));
     writeSeries(dir.path(), spec, positions);
     Diagnostics diagnostics;
     const Volume volume = DicomSeriesReader().read(dir.path().toStdString(), "", diagnostics);
@@ -260,10 +273,12 @@ class DicomSyntheticSeriesTest : public QObject {
                describe(d).c_str());
     }
     QCOMPARE(volume.dimensions().z, 6);
-    QVERIFY(matrixClose(volume.indexToPatient(), expectedMatrix(spec, glm::dvec3(0, 0, 2), glm::dvec3(0.0))));
+    QVERIFY(matrixClose(volume.indexToPatient(),
+                        expectedMatrix(spec, glm::dvec3(0, 0, 2), glm::dvec3(0.0))));
     // z = 6 is interpolated between written slices 2 and 3 (z = 4 and 8).
-    QCOMPARE(volume.at(1, 1, 3), static_cast<std::int16_t>(
-        std::lround(0.5 * (storedValue(1, 1, 2) + storedValue(1, 1, 3)) + spec.intercept)));
+    QCOMPARE(volume.at(1, 1, 3),
+             static_cast<std::int16_t>(std::lround(
+                 0.5 * (storedValue(1, 1, 2) + storedValue(1, 1, 3)) + spec.intercept)));
     QCOMPARE(volume.at(1, 1, 4), expectedValue(spec, 1, 1, 3));
   }
 
@@ -277,7 +292,8 @@ class DicomSyntheticSeriesTest : public QObject {
   void changingGeometrySplitsSeries() {
     QTemporaryDir dir;
     SeriesSpec spec;
-    writeSeries(dir.path(), spec, {glm::dvec3(0, 0, 0), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 2)}, "a");
+    writeSeries(dir.path(), spec, {glm::dvec3(0, 0, 0), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 2)},
+                "a");
     SeriesSpec smaller = spec;
     smaller.rows = 3;
     smaller.columns = 3;
@@ -340,7 +356,8 @@ class DicomSyntheticSeriesTest : public QObject {
     const Volume volume = DicomSeriesReader().read(dir.path().toStdString(), "", diagnostics);
     // Unsigned: -50 is stored as 65486, so 0.25 * 65486 + 100 = 16471.5 -> 16472.
     QCOMPARE(volume.at(0, 0, 0), std::int16_t{16472});
-    QCOMPARE(volume.at(4, 3, 1), static_cast<std::int16_t>(std::lround(0.25 * storedValue(4, 3, 1) + 100)));
+    QCOMPARE(volume.at(4, 3, 1),
+             static_cast<std::int16_t>(std::lround(0.25 * storedValue(4, 3, 1) + 100)));
   }
 
   void latin1PatientNameBecomesUtf8() {
@@ -370,7 +387,7 @@ class DicomSyntheticSeriesTest : public QObject {
   void enhancedMultiFrameUsesFunctionalGroups() {
     QTemporaryDir dir;
     SeriesSpec spec;
-    spec.rowCosine = glm::dvec3(0.0, 1.0, 0.0);   // sagittal
+    spec.rowCosine = glm::dvec3(0.0, 1.0, 0.0);  // sagittal
     spec.columnCosine = glm::dvec3(0.0, 0.0, -1.0);
     const glm::dvec3 normal = glm::cross(spec.rowCosine, spec.columnCosine);  // (-1, 0, 0)
     DcmFileFormat file;
@@ -381,12 +398,14 @@ class DicomSyntheticSeriesTest : public QObject {
     QVERIFY(ds.findOrCreateSequenceItem(DCM_SharedFunctionalGroupsSequence, shared, -2).good());
     DcmItem* item = nullptr;
     shared->findOrCreateSequenceItem(DCM_PixelMeasuresSequence, item, -2);
-    item->putAndInsertString(DCM_PixelSpacing, numbers({spec.rowSpacing, spec.columnSpacing}).c_str());
+    item->putAndInsertString(DCM_PixelSpacing,
+                             numbers({spec.rowSpacing, spec.columnSpacing}).c_str());
     item->putAndInsertString(DCM_SliceThickness, "7");
     shared->findOrCreateSequenceItem(DCM_PlaneOrientationSequence, item, -2);
     const glm::dvec3& r = spec.rowCosine;
     const glm::dvec3& c = spec.columnCosine;
-    item->putAndInsertString(DCM_ImageOrientationPatient, numbers({r.x, r.y, r.z, c.x, c.y, c.z}).c_str());
+    item->putAndInsertString(DCM_ImageOrientationPatient,
+                             numbers({r.x, r.y, r.z, c.x, c.y, c.z}).c_str());
     shared->findOrCreateSequenceItem(DCM_PixelValueTransformationSequence, item, -2);
     item->putAndInsertString(DCM_RescaleSlope, "1");
     item->putAndInsertString(DCM_RescaleIntercept, numbers({spec.intercept}).c_str());
@@ -403,7 +422,8 @@ class DicomSyntheticSeriesTest : public QObject {
       const auto slice = slicePixels(spec, f);
       pixels.insert(pixels.end(), slice.begin(), slice.end());
     }
-    ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), static_cast<unsigned long>(pixels.size()));
+    ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(),
+                               static_cast<unsigned long>(pixels.size()));
     const QString path = dir.filePath("enhanced.dcm");
     QVERIFY(file.saveFile(path.toStdString().c_str(), EXS_LittleEndianExplicit).good());
 
@@ -425,7 +445,9 @@ class DicomSyntheticSeriesTest : public QObject {
     DcmFileFormat report;
     report.getDataset()->putAndInsertString(DCM_SOPClassUID, UID_BasicTextSRStorage);
     report.getDataset()->putAndInsertString(DCM_Modality, "SR");
-    QVERIFY(report.saveFile(dir.filePath("report.dcm").toStdString().c_str(), EXS_LittleEndianExplicit).good());
+    QVERIFY(
+        report.saveFile(dir.filePath("report.dcm").toStdString().c_str(), EXS_LittleEndianExplicit)
+            .good());
     // A damaged file: a DICM preamble followed by garbage.
     QFile broken(dir.filePath("broken.dcm"));
     QVERIFY(broken.open(QIODevice::WriteOnly));
@@ -435,7 +457,8 @@ class DicomSyntheticSeriesTest : public QObject {
     const Volume volume = DicomSeriesReader().read(dir.path().toStdString(), "", diagnostics);
     QCOMPARE(volume.dimensions().z, 2);
     int skipped = 0;
-    for (const auto& d : diagnostics.items()) skipped += d.code == DiagnosticCode::FileSkipped ? 1 : 0;
+    for (const auto& d : diagnostics.items())
+      skipped += d.code == DiagnosticCode::FileSkipped ? 1 : 0;
     QCOMPARE(skipped, 2);
   }
 

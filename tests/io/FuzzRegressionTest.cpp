@@ -51,12 +51,14 @@ void readCaseFile(const std::string& path) {
   } catch (const LoadError&) {
     return;
   }
-  const std::string copy = (std::filesystem::path(path).parent_path() / "roundtrip.diaphane.json").string();
+  const std::string copy =
+      (std::filesystem::path(path).parent_path() / "roundtrip.diaphane.json").string();
   std::ofstream(copy, std::ios::trunc) << CaseFile::toJson(manifest, copy);
   try {
     (void)CaseFile::readManifest(copy, diagnostics);
   } catch (const LoadError& error) {  // what we wrote must read back: not a normal outcome
-    throw std::runtime_error(std::string("the written manifest does not read back: ") + error.what());
+    throw std::runtime_error(std::string("the written manifest does not read back: ") +
+                             error.what());
   }
 }
 
@@ -73,27 +75,35 @@ void readMesh(const std::string& path) {
 // Target name -> what it does with its input (fuzz/targets/<name>.cpp).
 const std::map<std::string, FuzzTargetReader>& readers() {
   static const std::map<std::string, FuzzTargetReader> table{
-      {"fuzz_dicom", {".dcm", [](const std::string& path) {
-         Diagnostics diagnostics;
-         (void)DicomSeriesReader(oneThread()).read(path, "", diagnostics);
-       }}},
-      {"fuzz_nifti", {".nii", [](const std::string& path) {
-         Diagnostics diagnostics;
-         (void)NiftiReader::read(path, diagnostics, oneThread());
-       }}},
-      {"fuzz_nrrd", {".seg.nrrd", [](const std::string& path) {
-         Diagnostics diagnostics;
-         try {
-           (void)NrrdReader::read(path, diagnostics, oneThread());
-         } catch (const LoadError&) {
-           // the target goes on to the label descriptions either way
-         }
-         (void)NrrdReader::readLabelDescriptions(path, diagnostics);
-       }}},
-      {"fuzz_metaimage", {".mha", [](const std::string& path) {
-         Diagnostics diagnostics;
-         (void)MetaImageReader::read(path, diagnostics, oneThread());
-       }}},
+      {"fuzz_dicom",
+       {".dcm",
+        [](const std::string& path) {
+          Diagnostics diagnostics;
+          (void)DicomSeriesReader(oneThread()).read(path, "", diagnostics);
+        }}},
+      {"fuzz_nifti",
+       {".nii",
+        [](const std::string& path) {
+          Diagnostics diagnostics;
+          (void)NiftiReader::read(path, diagnostics, oneThread());
+        }}},
+      {"fuzz_nrrd",
+       {".seg.nrrd",
+        [](const std::string& path) {
+          Diagnostics diagnostics;
+          try {
+            (void)NrrdReader::read(path, diagnostics, oneThread());
+          } catch (const LoadError&) {
+            // the target goes on to the label descriptions either way
+          }
+          (void)NrrdReader::readLabelDescriptions(path, diagnostics);
+        }}},
+      {"fuzz_metaimage",
+       {".mha",
+        [](const std::string& path) {
+          Diagnostics diagnostics;
+          (void)MetaImageReader::read(path, diagnostics, oneThread());
+        }}},
       {"fuzz_mesh_stl", {".stl", readMesh}},
       {"fuzz_mesh_ply", {".ply", readMesh}},
       {"fuzz_mesh_vtk", {".vtk", readMesh}},
@@ -123,12 +133,15 @@ class FuzzRegressionTest : public QObject {
   void initTestCase() { MemoryBudget::setLimitBytes(kFuzzMemoryBudgetBytes); }
 
   void everyFolderIsATarget() {
-    const QStringList targets = QDir(regressionsFolder()).entryList(QDir::Dirs | QDir::NoDotAndDotDot);
+    const QStringList targets =
+        QDir(regressionsFolder()).entryList(QDir::Dirs | QDir::NoDotAndDotDot);
     QVERIFY2(!targets.isEmpty(), "no regression inputs committed");
     for (const QString& target : targets) {
-      QVERIFY2(readers().count(target.toStdString()) == 1, qPrintable("no fuzz target named " + target));
-      QVERIFY2(!QDir(regressionsFolder() + "/" + target).entryList({"*.bin"}, QDir::Files).isEmpty(),
-               qPrintable(target + " holds no input"));
+      QVERIFY2(readers().count(target.toStdString()) == 1,
+               qPrintable("no fuzz target named " + target));
+      QVERIFY2(
+          !QDir(regressionsFolder() + "/" + target).entryList({"*.bin"}, QDir::Files).isEmpty(),
+          qPrintable(target + " holds no input"));
     }
   }
 
@@ -139,7 +152,8 @@ class FuzzRegressionTest : public QObject {
     for (const QString& target : root.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
       for (const QString& input : QDir(root.filePath(target)).entryList(QDir::Files, QDir::Name)) {
         if (input.endsWith(QStringLiteral(".reason"))) continue;
-        QTest::newRow(qPrintable(target + "/" + input)) << target << root.filePath(target + "/" + input);
+        QTest::newRow(qPrintable(target + "/" + input))
+            << target << root.filePath(target + "/" + input);
       }
     }
   }
@@ -152,14 +166,16 @@ class FuzzRegressionTest : public QObject {
     // The readers dispatch on the extension, as the target's private file has it.
     QTemporaryDir folder;
     QVERIFY(folder.isValid());
-    const QString path = folder.filePath(QStringLiteral("input") + QString::fromStdString(reader->second.extension));
+    const QString path =
+        folder.filePath(QStringLiteral("input") + QString::fromStdString(reader->second.extension));
     QVERIFY(QFile::copy(input, path));
     QElapsedTimer timer;
     timer.start();
     const QString expectedReason = expectedReasonFor(input);
     try {
       reader->second.read(path.toStdString());
-      QVERIFY2(expectedReason.isEmpty(), qPrintable("loaded, but expected a LoadError: " + expectedReason));
+      QVERIFY2(expectedReason.isEmpty(),
+               qPrintable("loaded, but expected a LoadError: " + expectedReason));
     } catch (const LoadError& error) {
       QVERIFY2(!error.diagnostic().file.empty(), error.what());  // the error names the file
       QVERIFY2(QString::fromUtf8(error.what()).contains(expectedReason), error.what());

@@ -1,6 +1,6 @@
-// Every reader refuses a file that declares about 2 GB (or more) of data in a body of 500 KB, through
-// the same entry point the app uses (CaseLoader), within a second and without allocating the
-// declared size: a LoadError naming the file, code Truncated or SizeOverBudget. DICOM has the
+// Every reader refuses a file that declares about 2 GB (or more) of data in a body of 500 KB,
+// through the same entry point the app uses (CaseLoader), within a second and without allocating
+// the declared size: a LoadError naming the file, code Truncated or SizeOverBudget. DICOM has the
 // same test in DicomHostileTest (hugeDeclaredFramesAreRefusedFast), written with DCMTK.
 #include <QTemporaryDir>
 #include <QtTest>
@@ -54,32 +54,38 @@ Bytes niftiHeader() {
   Bytes header(352, 0);
   put<std::int32_t>(header, 0, 348);
   const std::int16_t dims[8] = {3, 32000, 32000, 1, 1, 1, 1, 1};
-  for (int i = 0; i < 8; ++i) put<std::int16_t>(header, 40 + 2 * static_cast<std::size_t>(i), dims[i]);
+  for (int i = 0; i < 8; ++i)
+    put<std::int16_t>(header, 40 + 2 * static_cast<std::size_t>(i), dims[i]);
   put<std::int16_t>(header, 70, 4);   // DT_INT16
   put<std::int16_t>(header, 72, 16);  // bits per voxel
   for (int i = 0; i < 8; ++i) put<float>(header, 76 + 4 * static_cast<std::size_t>(i), 1.0F);
-  put<float>(header, 108, 352.0F);    // vox_offset
+  put<float>(header, 108, 352.0F);  // vox_offset
   std::memcpy(header.data() + 344, "n+1\0", 4);
   return header;
 }
 
 const std::string kNrrdHeader =
     "NRRD0004\ntype: short\ndimension: 3\nsizes: 32000 32000 1\nendian: little\n"
-    "space: left-posterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\n";
+    "space: left-posterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: "
+    "(0,0,0)\n";
 
 std::string metaImageHeader(bool compressed, const std::string& dataFile) {
   return "ObjectType = Image\nNDims = 3\nDimSize = 32000 32000 1\nElementType = MET_SHORT\n"
          "ElementSpacing = 1 1 1\nBinaryData = True\nBinaryDataByteOrderMSB = False\n" +
-         std::string(compressed ? "CompressedData = True\n" : "") + "ElementDataFile = " + dataFile + "\n";
+         std::string(compressed ? "CompressedData = True\n" : "") +
+         "ElementDataFile = " + dataFile + "\n";
 }
 
 // 0..31999 x 0..31999 x 0..0 Int16 points, appended raw: 2.05 GB declared.
 Bytes vtiFile(const Bytes& body) {
   const std::string head =
-      "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n<ImageData WholeExtent=\"0 31999 0 31999 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" "
+      "byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n<ImageData WholeExtent=\"0 31999 0 31999 0 0\" Origin=\"0 0 0\" "
+      "Spacing=\"1 1 1\">\n"
       "<Piece Extent=\"0 31999 0 31999 0 0\">\n<PointData Scalars=\"s\">\n"
-      "<DataArray type=\"Int16\" Name=\"s\" format=\"appended\" offset=\"0\"/>\n</PointData>\n</Piece>\n"
+      "<DataArray type=\"Int16\" Name=\"s\" format=\"appended\" "
+      "offset=\"0\"/>\n</PointData>\n</Piece>\n"
       "</ImageData>\n<AppendedData encoding=\"raw\">\n_";
   Bytes file = text(head);
   Bytes size(8);
@@ -96,7 +102,8 @@ Bytes stlFile(const Bytes& body) {
 }
 
 const std::string kPlyHeader =
-    "ply\nformat binary_little_endian 1.0\nelement vertex 200000000\nproperty float x\nproperty float y\n"
+    "ply\nformat binary_little_endian 1.0\nelement vertex 200000000\nproperty float x\nproperty "
+    "float y\n"
     "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
 
 const std::string kLegacyVtkHeader =
@@ -122,8 +129,9 @@ Refusal openCase(const std::string& path) {
     result.file = error.diagnostic().file;
     result.message = error.what();
   }
-  result.milliseconds =
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
+  result.milliseconds = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::steady_clock::now() - start)
+                            .count();
   return result;
 }
 
@@ -148,7 +156,8 @@ class HostileSizeTest : public QObject {
   std::string write(const QString& name, const Bytes& bytes) {
     const std::string path = dir_.filePath(name).toStdString();
     std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     return path;
   }
 
@@ -160,31 +169,39 @@ class HostileSizeTest : public QObject {
     QTest::addColumn<QByteArray>("detachedBytes");
     const Bytes body = randomBody();
     const auto qbytes = [](const Bytes& bytes) {
-      return QByteArray(reinterpret_cast<const char*>(bytes.data()), static_cast<qsizetype>(bytes.size()));
+      return QByteArray(reinterpret_cast<const char*>(bytes.data()),
+                        static_cast<qsizetype>(bytes.size()));
     };
     const QByteArray none;
     QTest::newRow("NIfTI") << "huge.nii" << qbytes(join(niftiHeader(), body)) << QString() << none;
-    QTest::newRow("NIfTI gzip") << "huge.nii.gz" << qbytes(deflateBytes(join(niftiHeader(), body), true))
+    QTest::newRow("NIfTI gzip") << "huge.nii.gz"
+                                << qbytes(deflateBytes(join(niftiHeader(), body), true))
                                 << QString() << none;
-    QTest::newRow("NRRD raw") << "huge.nrrd" << qbytes(join(text(kNrrdHeader + "encoding: raw\n\n"), body))
+    QTest::newRow("NRRD raw") << "huge.nrrd"
+                              << qbytes(join(text(kNrrdHeader + "encoding: raw\n\n"), body))
                               << QString() << none;
     QTest::newRow("NRRD gzip") << "huge-gz.nrrd"
-                               << qbytes(join(text(kNrrdHeader + "encoding: gzip\n\n"), deflateBytes(body, true)))
+                               << qbytes(join(text(kNrrdHeader + "encoding: gzip\n\n"),
+                                              deflateBytes(body, true)))
                                << QString() << none;
-    QTest::newRow("NRRD detached") << "huge.nhdr"
-                                   << qbytes(text(kNrrdHeader + "encoding: raw\ndata file: huge-body.raw\n\n"))
-                                   << "huge-body.raw" << qbytes(body);
-    QTest::newRow("MetaImage") << "huge.mha" << qbytes(join(text(metaImageHeader(false, "LOCAL")), body))
+    QTest::newRow("NRRD detached")
+        << "huge.nhdr" << qbytes(text(kNrrdHeader + "encoding: raw\ndata file: huge-body.raw\n\n"))
+        << "huge-body.raw" << qbytes(body);
+    QTest::newRow("MetaImage") << "huge.mha"
+                               << qbytes(join(text(metaImageHeader(false, "LOCAL")), body))
                                << QString() << none;
-    QTest::newRow("MetaImage zlib") << "huge-z.mha"
-                                    << qbytes(join(text(metaImageHeader(true, "LOCAL")), deflateBytes(body, false)))
-                                    << QString() << none;
-    QTest::newRow("MetaImage detached") << "huge.mhd" << qbytes(text(metaImageHeader(false, "huge.raw")))
-                                        << "huge.raw" << qbytes(body);
+    QTest::newRow("MetaImage zlib")
+        << "huge-z.mha"
+        << qbytes(join(text(metaImageHeader(true, "LOCAL")), deflateBytes(body, false)))
+        << QString() << none;
+    QTest::newRow("MetaImage detached")
+        << "huge.mhd" << qbytes(text(metaImageHeader(false, "huge.raw"))) << "huge.raw"
+        << qbytes(body);
     QTest::newRow("VTK ImageData") << "huge.vti" << qbytes(vtiFile(body)) << QString() << none;
     QTest::newRow("STL") << "huge.stl" << qbytes(stlFile(body)) << QString() << none;
     QTest::newRow("PLY") << "huge.ply" << qbytes(join(text(kPlyHeader), body)) << QString() << none;
-    QTest::newRow("legacy VTK") << "huge.vtk" << qbytes(join(text(kLegacyVtkHeader), body)) << QString() << none;
+    QTest::newRow("legacy VTK") << "huge.vtk" << qbytes(join(text(kLegacyVtkHeader), body))
+                                << QString() << none;
   }
 
   void hugeDeclarationsInASmallBodyAreRefusedWithinASecond() {
@@ -202,14 +219,18 @@ class HostileSizeTest : public QObject {
     const long long peakGrowthMib = (peakResidentKib() - peakBefore) / 1024;
 
     QVERIFY2(refusal.refused, "the file was accepted");
-    QVERIFY2(refusal.code == DiagnosticCode::Truncated || refusal.code == DiagnosticCode::SizeOverBudget,
-             refusal.message.c_str());
+    QVERIFY2(
+        refusal.code == DiagnosticCode::Truncated || refusal.code == DiagnosticCode::SizeOverBudget,
+        refusal.message.c_str());
     QVERIFY2(refusal.message.find(name.toStdString()) != std::string::npos ||
-                 (!detachedName.isEmpty() && refusal.message.find(detachedName.toStdString()) != std::string::npos),
+                 (!detachedName.isEmpty() &&
+                  refusal.message.find(detachedName.toStdString()) != std::string::npos),
              refusal.message.c_str());
-    QVERIFY2(refusal.milliseconds < kSecond, qPrintable(QString::number(refusal.milliseconds) + " ms"));
+    QVERIFY2(refusal.milliseconds < kSecond,
+             qPrintable(QString::number(refusal.milliseconds) + " ms"));
     // Allocating (and zeroing) the declared size would raise the peak by gigabytes.
-    QVERIFY2(peakGrowthMib < 200, qPrintable(QString::number(peakGrowthMib) + " MiB more at the peak"));
+    QVERIFY2(peakGrowthMib < 200,
+             qPrintable(QString::number(peakGrowthMib) + " MiB more at the peak"));
   }
 };
 

@@ -1,14 +1,14 @@
 // Mesh files of every supported format, written here byte by byte (and VTP by VTK's writer), read
 // back in patient LPS mm: RAS headers converted, glTF metres and axes mapped, polygons
 // triangulated, normals computed when missing, broken files refused naming the file.
-#include <QTemporaryDir>
-#include <QtTest>
-#include <cstring>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cstring>
 
 #include "geometry/MeshTopology.h"
 #include "io/mesh/MeshFileReader.h"
@@ -24,8 +24,11 @@ const glm::dvec3 kMin(1.0, 2.0, 3.0);
 const glm::dvec3 kMax(11.0, 22.0, 33.0);
 const double kBoxVolume = 10.0 * 20.0 * 30.0;
 
-glm::dvec3 corner(int i) { return {(i & 1) ? kMax.x : kMin.x, (i & 2) ? kMax.y : kMin.y, (i & 4) ? kMax.z : kMin.z}; }
-const int kQuads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+glm::dvec3 corner(int i) {
+  return {(i & 1) ? kMax.x : kMin.x, (i & 2) ? kMax.y : kMin.y, (i & 4) ? kMax.z : kMin.z};
+}
+const int kQuads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                          {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
 
 std::vector<std::array<int, 3>> triangles() {
   std::vector<std::array<int, 3>> result;
@@ -70,13 +73,15 @@ std::string vertexLines(const char* prefix) {
   std::string text;
   for (int i = 0; i < 8; ++i) {
     const glm::dvec3 p = corner(i);
-    text += prefix + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+    text +=
+        prefix + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
   }
   return text;
 }
 
 std::string plyText(bool withNormals, const std::string& comment) {
-  std::string text = "ply\nformat ascii 1.0\n" + comment + "element vertex 8\nproperty float x\nproperty float y\nproperty float z\n";
+  std::string text = "ply\nformat ascii 1.0\n" + comment +
+                     "element vertex 8\nproperty float x\nproperty float y\nproperty float z\n";
   if (withNormals) text += "property float nx\nproperty float ny\nproperty float nz\n";
   text += "element face 6\nproperty list uchar int vertex_indices\nend_header\n";
   for (int i = 0; i < 8; ++i) {
@@ -88,20 +93,27 @@ std::string plyText(bool withNormals, const std::string& comment) {
     }
     text += "\n";
   }
-  for (const auto& q : kQuads) text += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+  for (const auto& q : kQuads)
+    text += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) +
+            " " + std::to_string(q[3]) + "\n";
   return text;
 }
 
 std::string legacyVtk(const std::string& header) {
-  std::string text = "# vtk DataFile Version 3.0\n" + header + "\nASCII\nDATASET POLYDATA\nPOINTS 8 float\n" + vertexLines("");
+  std::string text = "# vtk DataFile Version 3.0\n" + header +
+                     "\nASCII\nDATASET POLYDATA\nPOINTS 8 float\n" + vertexLines("");
   text += "POLYGONS 6 30\n";
-  for (const auto& q : kQuads) text += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+  for (const auto& q : kQuads)
+    text += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) +
+            " " + std::to_string(q[3]) + "\n";
   return text;
 }
 
 std::string objText() {
   std::string text = "# box\n" + vertexLines("v ");
-  for (const auto& q : kQuads) text += "f " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " + std::to_string(q[2] + 1) + " " + std::to_string(q[3] + 1) + "\n";
+  for (const auto& q : kQuads)
+    text += "f " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " +
+            std::to_string(q[2] + 1) + " " + std::to_string(q[3] + 1) + "\n";
   return text;
 }
 
@@ -122,7 +134,9 @@ std::string gltfText() {
   const std::string size = std::to_string(buffer.size());
   return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
          R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
-         R"("buffers":[{"byteLength":)" + size + R"(,"uri":"data:application/octet-stream;base64,)" + base64(buffer) + R"("}],)"
+         R"("buffers":[{"byteLength":)" +
+         size + R"(,"uri":"data:application/octet-stream;base64,)" + base64(buffer) +
+         R"("}],)"
          R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":96},{"buffer":0,"byteOffset":96,"byteLength":72}],)"
          R"("accessors":[{"bufferView":0,"componentType":5126,"count":8,"type":"VEC3","min":[0.001,0.002,0.003],"max":[0.011,0.022,0.033]},)"
          R"({"bufferView":1,"componentType":5123,"count":36,"type":"SCALAR"}]})";
@@ -131,8 +145,13 @@ std::string gltfText() {
 void verifyBox(const Mesh& mesh, const glm::dvec3& expectedMin, const glm::dvec3& expectedMax) {
   const Bounds box = mesh.bounds();
   QVERIFY2(glm::length(box.min - expectedMin) < 1e-3 && glm::length(box.max - expectedMax) < 1e-3,
-           qPrintable(QString("bounds %1 %2 %3 .. %4 %5 %6").arg(box.min.x).arg(box.min.y).arg(box.min.z)
-                          .arg(box.max.x).arg(box.max.y).arg(box.max.z)));
+           qPrintable(QString("bounds %1 %2 %3 .. %4 %5 %6")
+                          .arg(box.min.x)
+                          .arg(box.min.y)
+                          .arg(box.min.z)
+                          .arg(box.max.x)
+                          .arg(box.max.y)
+                          .arg(box.max.z)));
   QCOMPARE(mesh.triangleCount(), std::size_t{12});
   QCOMPARE(mesh.normals.size(), mesh.positions.size());
   QVERIFY(std::abs(mesh.signedVolume() - kBoxVolume) < 1e-3 * kBoxVolume);  // still outward
@@ -149,7 +168,8 @@ void verifyLoadErrorNamesFile(const std::string& path, DiagnosticCode expected) 
     QFAIL(qPrintable(QString("no error for %1").arg(path.c_str())));
   } catch (const LoadError& error) {
     QCOMPARE(codeName(error.diagnostic().code), codeName(expected));
-    QVERIFY(std::string(error.what()).find(path) != std::string::npos || error.diagnostic().file == path);
+    QVERIFY(std::string(error.what()).find(path) != std::string::npos ||
+            error.diagnostic().file == path);
   }
 }
 
@@ -180,7 +200,8 @@ class MeshFileReaderTest : public QObject {
     QCOMPARE(MeshFileReader::declaredSpace(path("plain.stl")), MeshSpace::FromFile);
     Diagnostics diagnostics;
     verifyBox(MeshFileReader::read(path("plain.stl"), diagnostics), kMin, kMax);
-    verifyBox(MeshFileReader::read(path("plain.stl"), diagnostics, {MeshSpace::Ras}), kRasMin, kRasMax);
+    verifyBox(MeshFileReader::read(path("plain.stl"), diagnostics, {MeshSpace::Ras}), kRasMin,
+              kRasMax);
   }
 
   void plyQuadsAreTriangulatedAndKeepTheirNormals() {
@@ -251,9 +272,12 @@ class MeshFileReaderTest : public QObject {
     verifyBox(MeshFileReader::read(path("index.ply"), diagnostics), kMin, kMax);
     std::string tabs;
     for (const char c : plyText(false, "")) {
-      if (c == ' ') tabs += '\t';
-      else if (c == '\n') tabs += "\r\n";
-      else tabs += c;
+      if (c == ' ')
+        tabs += '\t';
+      else if (c == '\n')
+        tabs += "\r\n";
+      else
+        tabs += c;
     }
     writeFile(path("tabs.ply"), tabs);
     verifyBox(MeshFileReader::read(path("tabs.ply"), diagnostics), kMin, kMax);
@@ -263,7 +287,8 @@ class MeshFileReaderTest : public QObject {
     verifyBox(MeshFileReader::read(path("count-word.ply"), diagnostics), kMin, kMax);
     // VTK would read a missing fourth index through a null word.
     const std::size_t lineEnd = text.find('\n', firstFace);
-    writeFile(path("short-face.ply"), std::string(text).replace(firstFace, lineEnd - firstFace, "4+0 0 1"));
+    writeFile(path("short-face.ply"),
+              std::string(text).replace(firstFace, lineEnd - firstFace, "4+0 0 1"));
     verifyLoadErrorNamesFile(path("short-face.ply"), DiagnosticCode::Malformed);
   }
 
@@ -273,7 +298,8 @@ class MeshFileReaderTest : public QObject {
     verifyLoadErrorNamesFile(path("empty.ply"), DiagnosticCode::Truncated);
     writeFile(path("truncated.stl"), binaryStl("cut", true));
     verifyLoadErrorNamesFile(path("truncated.stl"), DiagnosticCode::Truncated);
-    writeFile(path("garbage.ply"), "ply\nformat ascii 1.0\nelement vertex 99999999\nend_header\n1 2\n");
+    writeFile(path("garbage.ply"),
+              "ply\nformat ascii 1.0\nelement vertex 99999999\nend_header\n1 2\n");
     verifyLoadErrorNamesFile(path("garbage.ply"), DiagnosticCode::Malformed);
     writeFile(path("garbage.vtp"), "<VTKFile type=\"PolyData\"><broken");
     verifyLoadErrorNamesFile(path("garbage.vtp"), DiagnosticCode::Malformed);
@@ -287,7 +313,8 @@ class MeshFileReaderTest : public QObject {
     writeFile(path("points.obj"), "v 1 2 3\nv 4 5 6\n");
     verifyLoadErrorNamesFile(path("points.obj"), DiagnosticCode::MeshEmpty);
     verifyLoadErrorNamesFile(path("box.xyz"), DiagnosticCode::UnknownFormat);
-    QVERIFY(MeshFileReader::canRead("a.STL") && MeshFileReader::canRead("b.glb") && !MeshFileReader::canRead("c.nii"));
+    QVERIFY(MeshFileReader::canRead("a.STL") && MeshFileReader::canRead("b.glb") &&
+            !MeshFileReader::canRead("c.nii"));
   }
 };
 

@@ -85,12 +85,13 @@ class MetaImageReaderTest : public QObject {
 
  private slots:
   void mhaLocalWithTransformMatrix() {
-    const std::string file = write(
-        "rot.mha",
-        "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-        "CompressedData = False\n" + geometryFields() +
-            "DimSize = 4 3 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
-        rampBytes(false));
+    const std::string file =
+        write("rot.mha",
+              "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+              "CompressedData = False\n" +
+                  geometryFields() +
+                  "DimSize = 4 3 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
+              rampBytes(false));
     Diagnostics d;
     const Volume v = VolumeFileReader::read(file, d);
     checkRamp(v);
@@ -101,12 +102,13 @@ class MetaImageReaderTest : public QObject {
 
   void mhaCompressed() {
     const auto compressed = zlibCompress(rampBytes(false));
-    const std::string file = write(
-        "rotz.mha",
-        "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-        "CompressedData = True\nCompressedDataSize = " + std::to_string(compressed.size()) + "\n" +
-            geometryFields() + "DimSize = 4 3 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
-        compressed);
+    const std::string file =
+        write("rotz.mha",
+              "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+              "CompressedData = True\nCompressedDataSize = " +
+                  std::to_string(compressed.size()) + "\n" + geometryFields() +
+                  "DimSize = 4 3 2\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
+              compressed);
     Diagnostics d;
     const Volume v = VolumeFileReader::read(file, d);
     checkRamp(v);
@@ -115,11 +117,12 @@ class MetaImageReaderTest : public QObject {
 
   void mhdDetachedBigEndian() {
     writeFile(path("rot.raw"), rampBytes(true));
-    const std::string file = write(
-        "rot.mhd",
-        "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = True\n" +
-            geometryFields() + "DimSize = 4 3 2\nElementType = MET_SHORT\nElementDataFile = rot.raw\n",
-        {});
+    const std::string file =
+        write("rot.mhd",
+              "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = True\n" +
+                  geometryFields() +
+                  "DimSize = 4 3 2\nElementType = MET_SHORT\nElementDataFile = rot.raw\n",
+              {});
     Diagnostics d;
     const Volume v = VolumeFileReader::read(file, d);
     checkRamp(v);
@@ -128,27 +131,28 @@ class MetaImageReaderTest : public QObject {
   }
 
   void channelsKeepTheFirst() {
-    const std::string file = write(
-        "rgb.mha",
-        "NDims = 3\n" + geometryFields() +
-            "DimSize = 4 3 2\nElementNumberOfChannels = 2\nElementType = MET_USHORT\n"
-            "ElementDataFile = LOCAL\n",
-        rampBytes(false, 2));
+    const std::string file =
+        write("rgb.mha",
+              "NDims = 3\n" + geometryFields() +
+                  "DimSize = 4 3 2\nElementNumberOfChannels = 2\nElementType = MET_USHORT\n"
+                  "ElementDataFile = LOCAL\n",
+              rampBytes(false, 2));
     Diagnostics d;
     checkRamp(VolumeFileReader::read(file, d));
     QVERIFY(d.has(DiagnosticCode::UnsupportedPixelData));
   }
 
   void noTransformIsIdentityDirection() {
-    const std::string file = write(
-        "plain.mha", "NDims = 3\nDimSize = 2 1 1\nElementSpacing = 0.5 2 3\nPosition = 1 2 3\n"
-                     "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n",
-        [] {
-          std::vector<unsigned char> b(8);
-          const float values[2] = {-1.5F, 70000.0F};
-          std::memcpy(b.data(), values, 8);
-          return b;
-        }());
+    const std::string file =
+        write("plain.mha",
+              "NDims = 3\nDimSize = 2 1 1\nElementSpacing = 0.5 2 3\nPosition = 1 2 3\n"
+              "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n",
+              [] {
+                std::vector<unsigned char> b(8);
+                const float values[2] = {-1.5F, 70000.0F};
+                std::memcpy(b.data(), values, 8);
+                return b;
+              }());
     Diagnostics d;
     const Volume v = VolumeFileReader::read(file, d);
     QCOMPARE(v.at(0, 0, 0), std::int16_t{-2});
@@ -189,43 +193,58 @@ class MetaImageReaderTest : public QObject {
   void truncatedAndHuge() {
     auto body = rampBytes(false);
     body.resize(body.size() - 1);
-    expectError(write("cut.mha", "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                 "ElementDataFile = LOCAL\n", body),
+    expectError(write("cut.mha",
+                      "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
+                      "ElementDataFile = LOCAL\n",
+                      body),
                 DiagnosticCode::Truncated);
     const std::vector<unsigned char> big(500 * 1024, 0);
-    expectError(write("huge.mha", "NDims = 3\nDimSize = 32000 32000 1\nElementType = MET_SHORT\n"
-                                  "ElementDataFile = LOCAL\n", big),
+    expectError(write("huge.mha",
+                      "NDims = 3\nDimSize = 32000 32000 1\nElementType = MET_SHORT\n"
+                      "ElementDataFile = LOCAL\n",
+                      big),
                 DiagnosticCode::Truncated);
-    expectError(write("hugez.mha", "NDims = 3\nDimSize = 32000 32000 1\nCompressedData = True\n"
-                                   "ElementType = MET_SHORT\nElementDataFile = LOCAL\n",
+    expectError(write("hugez.mha",
+                      "NDims = 3\nDimSize = 32000 32000 1\nCompressedData = True\n"
+                      "ElementType = MET_SHORT\nElementDataFile = LOCAL\n",
                       zlibCompress(big)),
                 DiagnosticCode::Truncated);
     expectError(write("overflow.mha",
                       "NDims = 3\nDimSize = 2000000000 2000000000 2000000000\n"
-                      "ElementType = MET_DOUBLE\nElementDataFile = LOCAL\n", big),
+                      "ElementType = MET_DOUBLE\nElementDataFile = LOCAL\n",
+                      big),
                 DiagnosticCode::SizeOverBudget);
   }
   void malformedHeaders() {
-    expectError(write("zero.mha", "NDims = 3\nDimSize = 4 0 2\nElementType = MET_SHORT\n"
-                                  "ElementDataFile = LOCAL\n", rampBytes(false)),
+    expectError(write("zero.mha",
+                      "NDims = 3\nDimSize = 4 0 2\nElementType = MET_SHORT\n"
+                      "ElementDataFile = LOCAL\n",
+                      rampBytes(false)),
                 DiagnosticCode::Malformed);
-    expectError(write("neg.mha", "NDims = 3\nDimSize = 4 -3 2\nElementType = MET_SHORT\n"
-                                 "ElementDataFile = LOCAL\n", rampBytes(false)),
+    expectError(write("neg.mha",
+                      "NDims = 3\nDimSize = 4 -3 2\nElementType = MET_SHORT\n"
+                      "ElementDataFile = LOCAL\n",
+                      rampBytes(false)),
                 DiagnosticCode::Malformed);
-    expectError(write("nofile.mha", "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n",
-                      {}),
+    expectError(write("nofile.mha", "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n", {}),
                 DiagnosticCode::Malformed);
-    expectError(write("badtype.mha", "NDims = 3\nDimSize = 4 3 2\nElementType = MET_STRING\n"
-                                     "ElementDataFile = LOCAL\n", rampBytes(false)),
+    expectError(write("badtype.mha",
+                      "NDims = 3\nDimSize = 4 3 2\nElementType = MET_STRING\n"
+                      "ElementDataFile = LOCAL\n",
+                      rampBytes(false)),
                 DiagnosticCode::UnsupportedPixelData);
-    expectError(write("missing.mhd", "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
-                                     "ElementDataFile = gone.raw\n", {}),
+    expectError(write("missing.mhd",
+                      "NDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
+                      "ElementDataFile = gone.raw\n",
+                      {}),
                 DiagnosticCode::FileNotFound);
     std::vector<unsigned char> bad(100, 0xFF);
     bad[0] = 0x78;
     bad[1] = 0x9C;
-    expectError(write("badz.mha", "NDims = 3\nDimSize = 4 3 2\nCompressedData = True\n"
-                                  "ElementType = MET_SHORT\nElementDataFile = LOCAL\n", bad),
+    expectError(write("badz.mha",
+                      "NDims = 3\nDimSize = 4 3 2\nCompressedData = True\n"
+                      "ElementType = MET_SHORT\nElementDataFile = LOCAL\n",
+                      bad),
                 DiagnosticCode::DecodeFailed);
   }
 };

@@ -100,15 +100,15 @@ void checkRamp(const Volume& v) {
 }
 
 // Rotated, anisotropic RAS sform (rows) and the LPS index->patient it must become.
-const std::array<std::array<float, 4>, 3> kSform = {{{0.6F, -1.6F, 0.0F, -10.5F},
-                                                     {0.8F, 1.2F, 0.0F, 20.25F},
-                                                     {0.0F, 0.0F, 3.0F, -30.0F}}};
+const std::array<std::array<float, 4>, 3> kSform = {
+    {{0.6F, -1.6F, 0.0F, -10.5F}, {0.8F, 1.2F, 0.0F, 20.25F}, {0.0F, 0.0F, 3.0F, -30.0F}}};
 
 glm::dmat4 expectedFromSform() {
   glm::dmat4 m(1.0);
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 3; ++r) {
-      const double value = static_cast<double>(kSform[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]);
+      const double value =
+          static_cast<double>(kSform[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]);
       m[c][r] = r < 2 ? -value : value;
     }
   }
@@ -176,8 +176,8 @@ class NiftiReaderTest : public QObject {
     NiftiWriter w;
     w.header({3, 4, 3, 2, 1, 1, 1, 1}, 4, 16,
              {static_cast<float>(qfac), 0.7F, 1.3F, 2.9F, 0, 0, 0, 0});
-    w.qform(static_cast<float>(bcd.x), static_cast<float>(bcd.y), static_cast<float>(bcd.z),
-            12.0F, -7.5F, 40.0F);
+    w.qform(static_cast<float>(bcd.x), static_cast<float>(bcd.y), static_cast<float>(bcd.z), 12.0F,
+            -7.5F, 40.0F);
     w.data(ramp(4, 3, 2));
     const std::string file = path("qform.nii");
     writeFile(file, w.bytes);
@@ -245,7 +245,7 @@ class NiftiReaderTest : public QObject {
     NiftiWriter w;
     w.header({3, 5, 1, 1, 1, 1, 1, 1}, 16, 32, {1.0F, 1.0F, 1.0F, 1.0F, 0, 0, 0, 0});
     w.sform(kSform);
-    w.put<float>(112, 2.0F);     // scl_slope
+    w.put<float>(112, 2.0F);      // scl_slope
     w.put<float>(116, -1024.0F);  // scl_inter
     w.data(std::vector<float>{0.0F, 0.25F, 0.75F, 1.0e6F, -1.0e6F});
     const std::string file = path("float.nii");
@@ -295,8 +295,8 @@ class NiftiReaderTest : public QObject {
   void realCtIsPlausibleHu() {
     DIAPHANE_REQUIRE_SHARED_DATA();
     Diagnostics d;
-    const Volume v = VolumeFileReader::read(
-        test::sharedPath("totalseg-abdomen-ct/ct-3mm.nii.gz"), d);
+    const Volume v =
+        VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-3mm.nii.gz"), d);
     QCOMPARE(v.dimensions(), glm::ivec3(122, 101, 112));
     QVERIFY(std::abs(v.spacing().x - 3.0) < 0.01);
     QVERIFY(std::abs(v.spacing().y - 3.0) < 0.01);
@@ -307,7 +307,7 @@ class NiftiReaderTest : public QObject {
     const auto airish = std::count_if(v.voxels().begin(), v.voxels().end(),
                                       [](std::int16_t x) { return x < -900; });
     QVERIFY(airish > static_cast<long>(v.voxelCount() / 10));
-    QVERIFY2(hi >= 1000 && hi <= 4000, qPrintable(QString::number(hi)));   // bone/contrast
+    QVERIFY2(hi >= 1000 && hi <= 4000, qPrintable(QString::number(hi)));  // bone/contrast
     QVERIFY(!d.has(DiagnosticCode::ValuesClamped));
     // Determinant non-zero, no shear beyond rounding.
     QVERIFY(std::abs(glm::determinant(glm::dmat3(v.indexToPatient()))) > 1.0);
@@ -316,16 +316,16 @@ class NiftiReaderTest : public QObject {
   void cropIsExactlySlicesOfTheFullCt() {
     DIAPHANE_REQUIRE_SHARED_DATA();
     Diagnostics d;
-    const Volume full = VolumeFileReader::read(
-        test::sharedPath("totalseg-abdomen-ct/ct-3mm.nii.gz"), d);
-    const Volume crop = VolumeFileReader::read(
-        test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), d);
+    const Volume full =
+        VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-3mm.nii.gz"), d);
+    const Volume crop =
+        VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), d);
     QCOMPARE(crop.dimensions(), glm::ivec3(122, 101, 30));
     const auto sliceSize = static_cast<std::size_t>(122 * 101);
     int match = -1;
     for (int offset = 0; offset + 30 <= 112; ++offset) {
-      const auto a = full.voxels().subspan(static_cast<std::size_t>(offset) * sliceSize,
-                                           30 * sliceSize);
+      const auto a =
+          full.voxels().subspan(static_cast<std::size_t>(offset) * sliceSize, 30 * sliceSize);
       if (std::equal(a.begin(), a.end(), crop.voxels().begin())) {
         QVERIFY2(match < 0, "crop matches at two offsets");
         match = offset;
@@ -354,8 +354,8 @@ class NiftiReaderTest : public QObject {
     // Whatever the origin, the crop's label maps must sit on the crop's own voxels: the liver
     // mask covers soft tissue (mean about 40..200 HU), not air or bone.
     Diagnostics d;
-    const Volume crop = VolumeFileReader::read(
-        test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), d);
+    const Volume crop =
+        VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), d);
     const Volume mask = VolumeFileReader::read(
         test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop-masks/liver.nii.gz"), d);
     QCOMPARE(mask.dimensions(), crop.dimensions());
@@ -375,8 +375,8 @@ class NiftiReaderTest : public QObject {
   void labelMapsAndMasks() {
     DIAPHANE_REQUIRE_SHARED_DATA();
     Diagnostics d;
-    const Volume crop = VolumeFileReader::read(
-        test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), d);
+    const Volume crop =
+        VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), d);
     const Volume labels = VolumeFileReader::read(
         test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop-labels.nii.gz"), d);
     QCOMPARE(labels.dimensions(), crop.dimensions());
@@ -393,8 +393,8 @@ class NiftiReaderTest : public QObject {
     QCOMPARE(mhi, std::int16_t{1});
     QVERIFY(std::count(mask.voxels().begin(), mask.voxels().end(), std::int16_t{1}) > 100);
 
-    const Volume dicomLabels = VolumeFileReader::read(
-        test::sharedPath("totalseg-abdomen-ct/ct-dicom-labels.nii.gz"), d);
+    const Volume dicomLabels =
+        VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-dicom-labels.nii.gz"), d);
     QCOMPARE(dicomLabels.dimensions(), glm::ivec3(512, 512, 20));
     QVERIFY(dicomLabels.spacing().x < 1.0);
   }
@@ -491,9 +491,8 @@ class NiftiReaderTest : public QObject {
   }
   void notNifti() {
     const std::string file = path("garbage.nii");
-    expectError(file, DiagnosticCode::Malformed, [&] {
-      writeFile(file, std::vector<unsigned char>(1000, 'x'));
-    });
+    expectError(file, DiagnosticCode::Malformed,
+                [&] { writeFile(file, std::vector<unsigned char>(1000, 'x')); });
   }
   void missingFile() {
     const std::string file = path("does-not-exist.nii");

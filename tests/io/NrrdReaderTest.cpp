@@ -98,11 +98,10 @@ class NrrdReaderTest : public QObject {
   }
 
   void lpsGzipBigEndian() {
-    const std::string file = write(
-        "lps.nrrd",
-        "NRRD0005\ntype: int16\ndimension: 3\nsizes: 4 3 2\n" + geometryFields("LPS") +
-            "endian: big\nencoding: gzip\n\n",
-        gzip(rampBytes(true)));
+    const std::string file = write("lps.nrrd",
+                                   "NRRD0005\ntype: int16\ndimension: 3\nsizes: 4 3 2\n" +
+                                       geometryFields("LPS") + "endian: big\nencoding: gzip\n\n",
+                                   gzip(rampBytes(true)));
     Diagnostics d;
     const Volume v = VolumeFileReader::read(file, d);
     checkRamp(v);
@@ -126,20 +125,21 @@ class NrrdReaderTest : public QObject {
     compareMatrix(v.indexToPatient(), flipXY(fileMatrix()), 1e-9);
 
     // byte skip -1: the data ends the file.
-    writeFile(path("detached2.nhdr"),
-              toBytes("NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\n" +
-                      geometryFields("LPS") + "endian: little\nencoding: raw\nbyte skip: -1\n"
-                      "datafile: data.raw\n\n"));
+    writeFile(
+        path("detached2.nhdr"),
+        toBytes("NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\n" + geometryFields("LPS") +
+                "endian: little\nencoding: raw\nbyte skip: -1\n"
+                "datafile: data.raw\n\n"));
     checkRamp(VolumeFileReader::read(path("detached2.nhdr"), d));
   }
 
   void componentAxisIsSkipped() {
-    const std::string file = write(
-        "vector.nrrd",
-        "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 4 3 2\n" +
-            geometryFields("RAS", true) + "kinds: vector domain domain domain\n"
-            "endian: little\nencoding: raw\n\n",
-        rampBytes(false, 2));
+    const std::string file = write("vector.nrrd",
+                                   "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 4 3 2\n" +
+                                       geometryFields("RAS", true) +
+                                       "kinds: vector domain domain domain\n"
+                                       "endian: little\nencoding: raw\n\n",
+                                   rampBytes(false, 2));
     Diagnostics d;
     const Volume v = VolumeFileReader::read(file, d);
     checkRamp(v);
@@ -211,8 +211,10 @@ class NrrdReaderTest : public QObject {
   }
 
   void sniffedWithoutExtension() {
-    const std::string file = write("noext", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\n"
-                                            "encoding: raw\n\n", {42});
+    const std::string file = write("noext",
+                                   "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\n"
+                                   "encoding: raw\n\n",
+                                   {42});
     QVERIFY(VolumeFileReader::canRead(file));
     Diagnostics d;
     QCOMPARE(VolumeFileReader::read(file, d).at(0, 0, 0), std::int16_t{42});
@@ -223,48 +225,61 @@ class NrrdReaderTest : public QObject {
   void truncatedRaw() {
     auto body = rampBytes(false);
     body.pop_back();
-    expectError(write("cut.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\n"
-                                  "endian: little\nencoding: raw\n\n", body),
+    expectError(write("cut.nrrd",
+                      "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\n"
+                      "endian: little\nencoding: raw\n\n",
+                      body),
                 DiagnosticCode::Truncated);
   }
   void hugeSizesInSmallBody() {
     const std::vector<unsigned char> body(500 * 1024, 0);
-    expectError(write("huge.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 32000 32000 1\n"
-                                   "endian: little\nencoding: raw\n\n", body),
+    expectError(write("huge.nrrd",
+                      "NRRD0004\ntype: short\ndimension: 3\nsizes: 32000 32000 1\n"
+                      "endian: little\nencoding: raw\n\n",
+                      body),
                 DiagnosticCode::Truncated);
-    expectError(write("hugegz.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 32000 32000 1\n"
-                                     "endian: little\nencoding: gzip\n\n", gzip(body)),
+    expectError(write("hugegz.nrrd",
+                      "NRRD0004\ntype: short\ndimension: 3\nsizes: 32000 32000 1\n"
+                      "endian: little\nencoding: gzip\n\n",
+                      gzip(body)),
                 DiagnosticCode::Truncated);
     expectError(write("overflow.nrrd",
                       "NRRD0004\ntype: double\ndimension: 3\n"
-                      "sizes: 4000000000 4000000000 4000000000\nencoding: raw\n\n", body),
+                      "sizes: 4000000000 4000000000 4000000000\nencoding: raw\n\n",
+                      body),
                 DiagnosticCode::SizeOverBudget);
   }
   void zeroAndNegativeSizes() {
-    expectError(write("zero.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 0 2\n"
-                                   "encoding: raw\n\n", rampBytes(false)),
+    expectError(write("zero.nrrd",
+                      "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 0 2\n"
+                      "encoding: raw\n\n",
+                      rampBytes(false)),
                 DiagnosticCode::Malformed);
-    expectError(write("neg.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 -3 2\n"
-                                  "encoding: raw\n\n", rampBytes(false)),
+    expectError(write("neg.nrrd",
+                      "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 -3 2\n"
+                      "encoding: raw\n\n",
+                      rampBytes(false)),
                 DiagnosticCode::Malformed);
   }
   void badGzip() {
     std::vector<unsigned char> body = {0x1F, 0x8B, 8, 0, 0, 0, 0, 0, 0, 3};
     body.resize(200, 0xFF);
-    expectError(write("badgz.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 3 2\n"
-                                    "encoding: gzip\n\n", body),
+    expectError(write("badgz.nrrd",
+                      "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 3 2\n"
+                      "encoding: gzip\n\n",
+                      body),
                 DiagnosticCode::DecodeFailed);
   }
   void missingDataFileAndBadHeaders() {
     writeFile(path("nodata.nhdr"), toBytes("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 3 2\n"
                                            "encoding: raw\ndata file: missing.raw\n"));
     expectError(path("nodata.nhdr"), DiagnosticCode::FileNotFound);
-    expectError(write("nosizes.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n\n",
-                      {1, 2, 3}),
-                DiagnosticCode::Malformed);
-    expectError(write("badtype.nrrd", "NRRD0004\ntype: block\ndimension: 1\nsizes: 3\n\n",
-                      {1, 2, 3}),
-                DiagnosticCode::UnsupportedPixelData);
+    expectError(
+        write("nosizes.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n\n", {1, 2, 3}),
+        DiagnosticCode::Malformed);
+    expectError(
+        write("badtype.nrrd", "NRRD0004\ntype: block\ndimension: 1\nsizes: 3\n\n", {1, 2, 3}),
+        DiagnosticCode::UnsupportedPixelData);
     std::string endless = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 3 2\n";
     endless.append(std::size_t{2} << 20, 'x');
     expectError(write("noblank.nrrd", endless, {}), DiagnosticCode::Malformed);

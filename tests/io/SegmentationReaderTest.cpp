@@ -98,7 +98,8 @@ class SegmentationReaderTest : public QObject {
   void maskMeshesAreClosedInsideTheCtWithTheVoxelVolume() {
     DIAPHANE_REQUIRE_SHARED_DATA();
     Diagnostics diagnostics;
-    const Bounds ct = volumeBounds(VolumeFileReader::read(test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), diagnostics));
+    const Bounds ct = volumeBounds(VolumeFileReader::read(
+        test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz"), diagnostics));
     std::string failures;
     for (const Segment& segment : maskSegments_) {
       QVERIFY(segment.mesh != nullptr);
@@ -113,11 +114,14 @@ class SegmentationReaderTest : public QObject {
       for (int axis = 0; axis < 3; ++axis) {
         outside = std::max({outside, ct.min[axis] - box.min[axis], box.max[axis] - ct.max[axis]});
       }
-      QVERIFY2(outside < 1.0, qPrintable(QString("%1: %2 mm outside the CT").arg(segment.name.c_str()).arg(outside)));
+      QVERIFY2(
+          outside < 1.0,
+          qPrintable(QString("%1: %2 mm outside the CT").arg(segment.name.c_str()).arg(outside)));
       const double voxels = voxelVolume(segment.source.path, 0);
       const double error = std::abs(mesh.signedVolume() - voxels) / voxels;
-      qInfo("%-28s voxel volume %9.0f mm3, mesh %9.0f mm3 (%+.2f %%), %zu triangles", segment.name.c_str(), voxels,
-            mesh.signedVolume(), 100.0 * (mesh.signedVolume() / voxels - 1.0), mesh.triangleCount());
+      qInfo("%-28s voxel volume %9.0f mm3, mesh %9.0f mm3 (%+.2f %%), %zu triangles",
+            segment.name.c_str(), voxels, mesh.signedVolume(),
+            100.0 * (mesh.signedVolume() / voxels - 1.0), mesh.triangleCount());
       if (error > volumeTolerance(voxels)) failures += segment.name + " ";
     }
     QVERIFY2(failures.empty(), failures.c_str());
@@ -138,8 +142,10 @@ class SegmentationReaderTest : public QObject {
       QVERIFY(segment.name.find("Label ") != 0);  // TotalSegmentator names were recognised
       const double voxels = voxelVolume(path, segment.source.label);
       const double volume = segment.mesh->signedVolume();
-      qInfo("%-28s label voxels %9.0f mesh %9.0f (%+.2f %%)", segment.name.c_str(), voxels, volume, 100 * (volume / voxels - 1));
-      if (std::abs(volume - voxels) / voxels > volumeTolerance(voxels)) failures += segment.name + " ";
+      qInfo("%-28s label voxels %9.0f mesh %9.0f (%+.2f %%)", segment.name.c_str(), voxels, volume,
+            100 * (volume / voxels - 1));
+      if (std::abs(volume - voxels) / voxels > volumeTolerance(voxels))
+        failures += segment.name + " ";
       const Segment* mask = findSegment(maskSegments_, segment.name);
       if (mask == nullptr) continue;
       ++compared;
@@ -174,8 +180,9 @@ class SegmentationReaderTest : public QObject {
     {
       QFile header(QString::fromStdString(stem + ".mhd"));
       QVERIFY(header.open(QIODevice::WriteOnly));
-      header.write("ObjectType = Image\nNDims = 3\nDimSize = 8 8 8\nElementSpacing = 1 1 1\n"
-                   "ElementType = MET_SHORT\nElementDataFile = case-seg.raw\n");
+      header.write(
+          "ObjectType = Image\nNDims = 3\nDimSize = 8 8 8\nElementSpacing = 1 1 1\n"
+          "ElementType = MET_SHORT\nElementDataFile = case-seg.raw\n");
       QFile raw(QString::fromStdString(stem + ".raw"));
       QVERIFY(raw.open(QIODevice::WriteOnly));
       std::vector<std::int16_t> voxels(512, 0);
@@ -201,16 +208,20 @@ class SegmentationReaderTest : public QObject {
   void recognisesSegmentationPaths() {
     DIAPHANE_REQUIRE_SHARED_DATA();
     QVERIFY(SegmentationReader::looksLikeSegmentation(test::sharedPath(kFolder)));
-    QVERIFY(SegmentationReader::looksLikeSegmentation(test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop-labels.nii.gz")));
-    QVERIFY(!SegmentationReader::looksLikeSegmentation(test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz")));
+    QVERIFY(SegmentationReader::looksLikeSegmentation(
+        test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop-labels.nii.gz")));
+    QVERIFY(!SegmentationReader::looksLikeSegmentation(
+        test::sharedPath("totalseg-abdomen-ct/ct-3mm-crop.nii.gz")));
     QVERIFY(SegmentationReader::looksLikeSegmentation("/x/heart.seg.nrrd"));
-    QCOMPARE(SegmentationReader::structureName("/x/kidney_left.nii.gz"), std::string("kidney_left"));
+    QCOMPARE(SegmentationReader::structureName("/x/kidney_left.nii.gz"),
+             std::string("kidney_left"));
     QCOMPARE(SegmentationReader::structureName("/x/heart.seg.nrrd"), std::string("heart"));
   }
 
   void missingPathIsALoadError() {
     Diagnostics diagnostics;
-    QVERIFY_THROWS_EXCEPTION(LoadError, SegmentationReader::read("/nonexistent/seg.nii.gz", diagnostics));
+    QVERIFY_THROWS_EXCEPTION(LoadError,
+                             SegmentationReader::read("/nonexistent/seg.nii.gz", diagnostics));
   }
 };
 

@@ -67,7 +67,8 @@ class TerminologyTest : public QObject {
     const QJsonObject json = QJsonDocument::fromJson(labels.readAll()).object();
     QCOMPARE(static_cast<std::size_t>(json.size()), TotalSegmentatorTerminology::labels().size());
     for (auto it = json.begin(); it != json.end(); ++it) {
-      QCOMPARE(Terminology::totalSegmentatorName(it.key().toInt()), it.value().toString().toStdString());
+      QCOMPARE(Terminology::totalSegmentatorName(it.key().toInt()),
+               it.value().toString().toStdString());
     }
     QFile csv(QString::fromStdString(test::repoPath("data/terminology/snomed-mapping.csv")));
     QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
@@ -80,11 +81,12 @@ class TerminologyTest : public QObject {
       ++rows;
       const std::string name = fields[0].toStdString();
       const LabelDescription d = Terminology::describe(name);
-      const QString code = fields[column("Type_CodingScheme")] + ":" + fields[column("Type_CodeValue")];
+      const QString code =
+          fields[column("Type_CodingScheme")] + ":" + fields[column("Type_CodeValue")];
       QCOMPARE(QString::fromStdString(d.terminologyCode), code);
       if (!fields[column("Color_R")].isEmpty()) {
-        QVERIFY(sameColor(d.color, fields[column("Color_R")].toInt(), fields[column("Color_G")].toInt(),
-                          fields[column("Color_B")].toInt()));
+        QVERIFY(sameColor(d.color, fields[column("Color_R")].toInt(),
+                          fields[column("Color_G")].toInt(), fields[column("Color_B")].toInt()));
       }
     }
     QCOMPARE(rows, TotalSegmentatorTerminology::records().size());

@@ -42,8 +42,9 @@ class VolumeFileReaderTest : public QObject {
     QVERIFY_THROWS_EXCEPTION(LoadError, (void)VolumeFileReader::read(file, d));
   }
   void metaImageSniffedAndCancelled() {
-    std::string content = "NDims = 3\nDimSize = 2 1 1\nElementType = MET_UCHAR\n"
-                          "ElementDataFile = LOCAL\n";
+    std::string content =
+        "NDims = 3\nDimSize = 2 1 1\nElementType = MET_UCHAR\n"
+        "ElementDataFile = LOCAL\n";
     content += std::string("\x05\x07", 2);
     const std::string file = write("image.dat", content);
     QVERIFY(VolumeFileReader::canRead(file));
@@ -63,8 +64,8 @@ class VolumeFileReaderTest : public QObject {
     }
   }
   void extensionsAreRecognised() {
-    for (const char* name : {"a.nii", "b.NII.GZ", "c.nrrd", "d.nhdr", "e.seg.nrrd", "f.mha",
-                             "g.MHD", "h.vti"}) {
+    for (const char* name :
+         {"a.nii", "b.NII.GZ", "c.nrrd", "d.nhdr", "e.seg.nrrd", "f.mha", "g.MHD", "h.vti"}) {
       QVERIFY2(VolumeFileReader::canRead(write(name, "x")), name);
     }
   }

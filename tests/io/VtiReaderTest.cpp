@@ -42,8 +42,8 @@ class VtiReaderTest : public QObject {
   void rotatedDirectionAndExtent() {
     QFETCH(int, components);
     QFETCH(bool, compressed);
-    const glm::dmat3 r =
-        glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(25.0), glm::dvec3(1, 1, -1) / std::sqrt(3.0)));
+    const glm::dmat3 r = glm::dmat3(
+        glm::rotate(glm::dmat4(1.0), glm::radians(25.0), glm::dvec3(1, 1, -1) / std::sqrt(3.0)));
     const glm::dvec3 spacing(0.7, 1.3, 2.9);
     const glm::dvec3 origin(-100.25, 33.5, 12.0);
     vtkNew<vtkImageData> image;

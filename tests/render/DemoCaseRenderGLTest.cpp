@@ -36,18 +36,21 @@ class DemoCaseRenderGLTest : public QObject {
     harness_ = std::make_unique<test::GlRenderHarness>();
     if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
     demo_ = test::openDemoCase();
-    camera_ = *Camera::named("anterior", demo_.sceneBounds(), static_cast<double>(kSize.x) / kSize.y);
+    camera_ =
+        *Camera::named("anterior", demo_.sceneBounds(), static_cast<double>(kSize.x) / kSize.y);
     harness_->setCase(demo_);
   }
 
   void everyModeRendersAndMatchesTheReference() {
-    for (const RenderMode mode : {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
-                                  RenderMode::MaximumIntensity, RenderMode::DepthComplexity}) {
+    for (const RenderMode mode :
+         {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
+          RenderMode::MaximumIntensity, RenderMode::DepthComplexity}) {
       VisualState state = demo_.visualState;
       state.renderMode = mode;
       const test::GlFrame frame = harness_->render(state, camera_, kSize);
       QCOMPARE(frame.statistics.glErrors, 0U);
-      const auto expected = harness_->referenceAtGpuSampling(state, camera_, kSize).toRgba8TopDown();
+      const auto expected =
+          harness_->referenceAtGpuSampling(state, camera_, kSize).toRgba8TopDown();
       bool passed = false;
       const std::string name = std::string("demo-") + renderModeName(mode);
       // The bar: >= 99.9 % of pixels within 1 LSB, and p99.9 <= 2 LSB. The maximum is not
@@ -64,16 +67,19 @@ class DemoCaseRenderGLTest : public QObject {
 
   void hybridMatchesTheGoldenImage() {
     const test::GlFrame frame = harness_->render(demo_.visualState, camera_, kSize);
-    const QString golden = QStringLiteral(DIAPHANE_SOURCE_DIR "/tests/render/golden/demo-hybrid-160x90.png");
+    const QString golden =
+        QStringLiteral(DIAPHANE_SOURCE_DIR "/tests/render/golden/demo-hybrid-160x90.png");
     const std::vector<std::uint8_t> stored = loadPng(golden);
     if (stored.size() != frame.rgba.size()) {
       const std::string written = test::testOutputFolder() + "/demo-hybrid-160x90.png";
       test::writePng(written, frame.size, frame.rgba);
-      QFAIL(qPrintable("no usable golden image " + golden + "; the new image is " + QString::fromStdString(written)));
+      QFAIL(qPrintable("no usable golden image " + golden + "; the new image is " +
+                       QString::fromStdString(written)));
     }
     bool passed = false;
     // Regression tolerance: another Mesa or GPU may round a few values differently.
-    const auto difference = test::compareAndKeep("demo-hybrid-golden", frame, stored, passed, 2, 0.999);
+    const auto difference =
+        test::compareAndKeep("demo-hybrid-golden", frame, stored, passed, 2, 0.999);
     QVERIFY2(passed, difference.summary().c_str());
   }
 };

@@ -46,14 +46,17 @@ Case blobScene() {
   Case scene;
   scene.name = "blobs";
   scene.volume = blobVolume();
-  test::addSegment(scene, "in empty space", test::sphereMesh({10.0, -10.0, -14.0}, 6.0, 2), {0.2F, 0.8F, 0.3F}, 0.4F);
-  test::addSegment(scene, "across a blob", test::boxMesh({-12.0, 0.0, -10.0}, {4.0, 12.0, 3.0}, 20.0),
-                   {0.3F, 0.4F, 0.9F}, 0.5F);
+  test::addSegment(scene, "in empty space", test::sphereMesh({10.0, -10.0, -14.0}, 6.0, 2),
+                   {0.2F, 0.8F, 0.3F}, 0.4F);
+  test::addSegment(scene, "across a blob",
+                   test::boxMesh({-12.0, 0.0, -10.0}, {4.0, 12.0, 3.0}, 20.0), {0.3F, 0.4F, 0.9F},
+                   0.5F);
   // A shell in the empty bricks around the first blob: its fragments lie just before the
   // bricks where the march must sample again.
-  test::addSegment(scene, "shell around a blob", test::sphereMesh({-12.0, 0.0, -10.0}, 14.0, 3), {0.8F, 0.3F, 0.8F},
-                   0.3F);
-  test::addSegment(scene, "plane", test::quadMesh({0.0, 8.0, 5.0}, {18.0, 0.0, 0.0}, {0.0, 0.0, 9.0}),
+  test::addSegment(scene, "shell around a blob", test::sphereMesh({-12.0, 0.0, -10.0}, 14.0, 3),
+                   {0.8F, 0.3F, 0.8F}, 0.3F);
+  test::addSegment(scene, "plane",
+                   test::quadMesh({0.0, 8.0, 5.0}, {18.0, 0.0, 0.0}, {0.0, 0.0, 9.0}),
                    {0.9F, 0.9F, 0.2F}, 0.3F);
   scene.syncAppearances();
   useBlobTransferFunction(scene.visualState);
@@ -75,8 +78,8 @@ class EmptySpaceSkippingGLTest : public QObject {
 
   // Renders with and without skipping; the two must agree in every byte, and skipping must
   // have left out part of the volume.
-  void expectIdentical(const std::string& name, const VisualState& state, const Camera& camera, glm::ivec2 size,
-                       render::RendererSettings settings) {
+  void expectIdentical(const std::string& name, const VisualState& state, const Camera& camera,
+                       glm::ivec2 size, render::RendererSettings settings) {
     settings.skipEmptyBricks = false;
     const test::GlFrame every = harness_->render(state, camera, size, settings);
     settings.skipEmptyBricks = true;
@@ -84,24 +87,29 @@ class EmptySpaceSkippingGLTest : public QObject {
     QCOMPARE(every.statistics.glErrors, 0U);
     QCOMPARE(skipping.statistics.glErrors, 0U);
     QCOMPARE(every.statistics.sampledBrickFraction, 1.0);
-    QVERIFY2(skipping.statistics.sampledBrickFraction < 1.0,
-             qPrintable(QString::fromStdString(name) + ": no brick was empty, so nothing was tested"));
+    QVERIFY2(
+        skipping.statistics.sampledBrickFraction < 1.0,
+        qPrintable(QString::fromStdString(name) + ": no brick was empty, so nothing was tested"));
     bool passed = true;
-    const auto difference = test::compareAndKeep(name + "-skip", skipping, every.rgba, passed, 0, 1.0);
+    const auto difference =
+        test::compareAndKeep(name + "-skip", skipping, every.rgba, passed, 0, 1.0);
     QVERIFY2(skipping.rgba == every.rgba,
-             qPrintable(QString::fromStdString(name + ": skipping changed the image: " + difference.summary())));
+             qPrintable(QString::fromStdString(
+                 name + ": skipping changed the image: " + difference.summary())));
     // Not only background: the scene shows.
     std::size_t shown = 0;
     for (std::size_t i = 0; i < every.rgba.size(); i += 4) {
       for (std::size_t channel = 0; channel < 3; ++channel) {
-        const int background = reference::Compositing::toByte(state.background[static_cast<int>(channel)]);
+        const int background =
+            reference::Compositing::toByte(state.background[static_cast<int>(channel)]);
         if (std::abs(int{every.rgba[i + channel]} - background) > 8) {
           ++shown;
           break;
         }
       }
     }
-    QVERIFY2(shown > every.rgba.size() / 4 / 50, qPrintable(QString::fromStdString(name) + ": almost nothing shows"));
+    QVERIFY2(shown > every.rgba.size() / 4 / 50,
+             qPrintable(QString::fromStdString(name) + ": almost nothing shows"));
   }
 
  private slots:
@@ -112,9 +120,10 @@ class EmptySpaceSkippingGLTest : public QObject {
 
   void syntheticSceneIsBitIdentical_data() {
     QTest::addColumn<QString>("variant");
-    for (const char* variant : {"hybrid", "no jitter, no early stop", "gradient shading", "volume only",
-                                "oblique", "camera inside the volume", "coarse step", "step of a brick", "fine step", "rotated roi sphere",
-                                "other jitter seed"}) {
+    for (const char* variant :
+         {"hybrid", "no jitter, no early stop", "gradient shading", "volume only", "oblique",
+          "camera inside the volume", "coarse step", "step of a brick", "fine step",
+          "rotated roi sphere", "other jitter seed"}) {
       QTest::newRow(variant) << QString(variant);
     }
   }
@@ -160,10 +169,12 @@ class EmptySpaceSkippingGLTest : public QObject {
     const Case scene = blobScene();
     harness_->setCase(scene);
     VisualState state = scene.visualState;
-    const double narrow = harness_->render(state, test::frontCamera(160.0), kSize).statistics.sampledBrickFraction;
+    const double narrow =
+        harness_->render(state, test::frontCamera(160.0), kSize).statistics.sampledBrickFraction;
     state.transferFunction.points.front().hu = -1100.0;  // now air is faintly visible too
     state.transferFunction.points.front().rgba.a = 0.002F;
-    const double wide = harness_->render(state, test::frontCamera(160.0), kSize).statistics.sampledBrickFraction;
+    const double wide =
+        harness_->render(state, test::frontCamera(160.0), kSize).statistics.sampledBrickFraction;
     QVERIFY2(narrow < 0.5, qPrintable(QString("blob table samples %1 of the bricks").arg(narrow)));
     QCOMPARE(wide, 1.0);
     useBlobTransferFunction(state);
@@ -208,12 +219,14 @@ class EmptySpaceSkippingGLTest : public QObject {
                                        {1200.0, {1.0F, 1.0F, 1.0F, 0.8F}}};
     }
     const glm::ivec2 size{160, 90};
-    Camera camera = *Camera::named("anterior", demo.sceneBounds(), static_cast<double>(size.x) / size.y);
+    Camera camera =
+        *Camera::named("anterior", demo.sceneBounds(), static_cast<double>(size.x) / size.y);
     if (oblique) {
       const double distance = glm::length(camera.position - camera.focalPoint);
       camera.position = camera.focalPoint + distance * glm::normalize(glm::dvec3(0.5, -1.0, 0.35));
     }
-    expectIdentical("demo-" + table.toStdString() + (oblique ? "-oblique" : ""), state, camera, size, {});
+    expectIdentical("demo-" + table.toStdString() + (oblique ? "-oblique" : ""), state, camera,
+                    size, {});
   }
 };
 

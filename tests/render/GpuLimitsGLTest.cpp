@@ -11,9 +11,9 @@
 #include <QtTest>
 
 #include "GlRenderHarness.h"
-#include "render/GpuMemoryCheck.h"
 #include "SyntheticScenes.h"
 #include "geometry/VolumeDownsampler.h"
+#include "render/GpuMemoryCheck.h"
 
 using namespace diaphane;
 using diaphane::test::GlRenderHarness;
@@ -30,7 +30,8 @@ Case withVolume(const Case& scene, std::shared_ptr<Volume> volume) {
 
 bool allPixelsAre(const std::vector<std::uint8_t>& rgba, std::array<std::uint8_t, 4> colour) {
   for (std::size_t i = 0; i < rgba.size(); i += 4) {
-    if (!std::equal(colour.begin(), colour.end(), rgba.begin() + static_cast<std::ptrdiff_t>(i))) return false;
+    if (!std::equal(colour.begin(), colour.end(), rgba.begin() + static_cast<std::ptrdiff_t>(i)))
+      return false;
   }
   return true;
 }
@@ -49,9 +50,11 @@ class GpuLimitsGLTest : public QObject {
     return *scenes_.back();
   }
 
-  void expectMatches(const std::string& name, const test::GlFrame& frame, const reference::ReferenceImage& expected) {
+  void expectMatches(const std::string& name, const test::GlFrame& frame,
+                     const reference::ReferenceImage& expected) {
     bool passed = false;
-    const auto difference = test::compareAndKeep(name, frame, expected.toRgba8TopDown(), passed, 2, 0.999);
+    const auto difference =
+        test::compareAndKeep(name, frame, expected.toRgba8TopDown(), passed, 2, 0.999);
     QVERIFY2(passed, (name + ": max " + std::to_string(difference.maxAbs)).c_str());
   }
 
@@ -74,18 +77,23 @@ class GpuLimitsGLTest : public QObject {
     harness_->setCase(scene);
     render::RendererSettings capped;
     capped.max3dTextureSize = 24;
-    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, capped);
+    const test::GlFrame frame =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, capped);
     QCOMPARE(frame.statistics.glErrors, 0U);
     QVERIFY(frame.statistics.volumeResampled);
     QVERIFY(!frame.statistics.gpuMemoryFailure);
-    const glm::ivec3 fitted = VolumeDownsampler::fittingDimensions(scene.volume->dimensions(), 24, 0);
+    const glm::ivec3 fitted =
+        VolumeDownsampler::fittingDimensions(scene.volume->dimensions(), 24, 0);
     QCOMPARE(fitted, glm::ivec3(24));
-    const Case& resampled = keep(withVolume(scene, std::make_shared<Volume>(VolumeDownsampler::downsample(*scene.volume, fitted))));
+    const Case& resampled = keep(withVolume(
+        scene, std::make_shared<Volume>(VolumeDownsampler::downsample(*scene.volume, fitted))));
     harness_->setCase(resampled);
-    expectMatches("resampled-volume", frame, harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
+    expectMatches("resampled-volume", frame,
+                  harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
     const test::GlFrame direct = harness_->render(scene.visualState, test::frontCamera(), kSize);
     QVERIFY(!direct.statistics.volumeResampled);
-    QVERIFY2(direct.rgba == frame.rgba, "the capped upload differs from uploading the resampled volume");
+    QVERIFY2(direct.rgba == frame.rgba,
+             "the capped upload differs from uploading the resampled volume");
     // And the resampling is visible: the full volume gives another image.
     harness_->setCase(scene);
     QVERIFY(harness_->render(scene.visualState, test::frontCamera(), kSize).rgba != frame.rgba);
@@ -101,9 +109,11 @@ class GpuLimitsGLTest : public QObject {
       render::RendererSettings settings;
       settings.max3dTextureSize = cap;
       settings.volumeBudgetBytes = 40ULL * 40 * 40 * sizeof(float);
-      const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, settings);
+      const test::GlFrame frame =
+          harness_->render(scene.visualState, test::frontCamera(), kSize, settings);
       QVERIFY(!frame.statistics.volumeResampled);
-      QVERIFY2(frame.rgba == plain.rgba, qPrintable(QStringLiteral("cap %1 changed the image").arg(cap)));
+      QVERIFY2(frame.rgba == plain.rgba,
+               qPrintable(QStringLiteral("cap %1 changed the image").arg(cap)));
     }
   }
 
@@ -112,15 +122,19 @@ class GpuLimitsGLTest : public QObject {
     harness_->setCase(scene);
     render::RendererSettings budgeted;
     budgeted.volumeBudgetBytes = 20ULL * 20 * 20 * sizeof(float);
-    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, budgeted);
+    const test::GlFrame frame =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, budgeted);
     QCOMPARE(frame.statistics.glErrors, 0U);
     QVERIFY(frame.statistics.volumeResampled);
     QVERIFY(frame.statistics.textureBytes < 40ULL * 40 * 40 * sizeof(float));
-    const glm::ivec3 fitted = VolumeDownsampler::fittingDimensions({40, 40, 40}, 2048, 20 * 20 * 20);
+    const glm::ivec3 fitted =
+        VolumeDownsampler::fittingDimensions({40, 40, 40}, 2048, 20 * 20 * 20);
     QCOMPARE(fitted, glm::ivec3(20));
-    const Case& resampled = keep(withVolume(scene, std::make_shared<Volume>(VolumeDownsampler::downsample(*scene.volume, fitted))));
+    const Case& resampled = keep(withVolume(
+        scene, std::make_shared<Volume>(VolumeDownsampler::downsample(*scene.volume, fitted))));
     harness_->setCase(resampled);
-    expectMatches("budget-volume", frame, harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
+    expectMatches("budget-volume", frame,
+                  harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
   }
 
   // The GPU refuses the volume texture: the meshes are drawn without it, the failure is reported,
@@ -131,7 +145,8 @@ class GpuLimitsGLTest : public QObject {
     const test::GlFrame full = harness_->render(scene.visualState, test::frontCamera(), kSize);
     render::RendererSettings tight;
     tight.simulatedAllocationLimitBytes = 40ULL * 40 * 40 * sizeof(float) - 1;
-    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, tight);
+    const test::GlFrame frame =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, tight);
     QCOMPARE(frame.statistics.glErrors, 0U);
     QVERIFY(frame.statistics.gpuMemoryFailure.has_value());
     QCOMPARE(frame.statistics.gpuMemoryFailure->resource, render::GpuResource::VolumeTexture);
@@ -139,10 +154,12 @@ class GpuLimitsGLTest : public QObject {
     QVERIFY(!frame.statistics.volumeMarched);
     const Case& meshesOnly = keep(withVolume(scene, nullptr));
     harness_->setCase(meshesOnly);
-    expectMatches("refused-volume", frame, harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
+    expectMatches("refused-volume", frame,
+                  harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
     harness_->setCase(scene);
     render::RendererSettings roomy;  // the limit changes: the case is uploaded again, and fits
-    const test::GlFrame again = harness_->render(scene.visualState, test::frontCamera(), kSize, roomy);
+    const test::GlFrame again =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, roomy);
     QVERIFY(!again.statistics.gpuMemoryFailure);
     QVERIFY2(again.rgba == full.rgba, "the volume did not come back");
   }
@@ -164,7 +181,8 @@ class GpuLimitsGLTest : public QObject {
     QVERIFY(!frame.statistics.omittedSegments.empty());
     QVERIFY(frame.statistics.nodeBytes <= tight.simulatedAllocationLimitBytes);
     VisualState hidden = scene.visualState;
-    for (const std::size_t segment : frame.statistics.omittedSegments) hidden.segments[segment].visible = false;
+    for (const std::size_t segment : frame.statistics.omittedSegments)
+      hidden.segments[segment].visible = false;
     expectMatches("refused-nodes", frame, harness_->referenceAtGpuSampling(hidden, close, kSize));
     // Still usable: the next frame of the same scene renders the same way, without GL errors.
     const test::GlFrame next = harness_->render(scene.visualState, close, kSize, tight);
@@ -182,23 +200,27 @@ class GpuLimitsGLTest : public QObject {
     harness_->setCase(scene);
     render::RendererSettings tight;
     tight.simulatedAllocationLimitBytes = 200U << 10U;  // 80 x 60 needs 113 KiB, 200 x 150 703 KiB
-    const test::GlFrame skipped = harness_->render(scene.visualState, test::frontCamera(), {200, 150}, tight);
+    const test::GlFrame skipped =
+        harness_->render(scene.visualState, test::frontCamera(), {200, 150}, tight);
     QCOMPARE(skipped.statistics.glErrors, 0U);
     QVERIFY(skipped.statistics.frameSkipped);
     QVERIFY(skipped.statistics.gpuMemoryFailure.has_value());
     QCOMPARE(skipped.statistics.gpuMemoryFailure->resource, render::GpuResource::FrameTargets);
     QCOMPARE(skipped.statistics.gpuMemoryFailure->bytes, 24ULL * 200 * 150);
     QVERIFY(allPixelsAre(skipped.rgba, {0, 0, 0, 255}));
-    const test::GlFrame fits = harness_->render(scene.visualState, test::frontCamera(), kSize, tight);
+    const test::GlFrame fits =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, tight);
     QCOMPARE(fits.statistics.glErrors, 0U);
     QVERIFY(!fits.statistics.frameSkipped);
-    expectMatches("after-refused-targets", fits, harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
+    expectMatches("after-refused-targets", fits,
+                  harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize));
   }
 
   // llvmpipe refuses a 32 GiB 3D texture with a real GL_OUT_OF_MEMORY (it never allocates it):
   // the check the renderer uses after each allocation sees it, and a small one succeeds.
   void realOutOfMemoryIsDetected() {
-    auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(QOpenGLContext::currentContext());
+    auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(
+        QOpenGLContext::currentContext());
     QVERIFY(gl != nullptr);
     render::GpuMemoryCheck memory(*gl);
     GLint largest = 0;

@@ -61,7 +61,8 @@ class HybridRendererAccuracyGLTest : public QObject {
       render::RendererSettings settings;
       settings.stepMm = step;
       const test::GlFrame frame = harness_->render(scene.visualState, camera, kSize, settings);
-      const glm::dmat4 inverse = glm::inverse(GlRenderHarness::projectionFor(camera, kSize, scene) * camera.view());
+      const glm::dmat4 inverse =
+          glm::inverse(GlRenderHarness::projectionFor(camera, kSize, scene) * camera.view());
       int worst = 0;
       for (int y = 0; y < kSize.y; ++y) {
         for (int x = 0; x < kSize.x; ++x) {
@@ -70,10 +71,12 @@ class HybridRendererAccuracyGLTest : public QObject {
                                                             scene.volume->dimensions());
           const double length = box.empty() ? 0.0 : box.exit - box.enter;
           const double expected = 1.0 - std::pow(1.0 - static_cast<double>(alpha), length);
-          worst = std::max(worst, std::abs(int{channelAt(frame, x, y, 0)} - int{reference::Compositing::toByte(expected)}));
+          worst = std::max(worst, std::abs(int{channelAt(frame, x, y, 0)} -
+                                           int{reference::Compositing::toByte(expected)}));
         }
       }
-      QVERIFY2(worst <= 1, qPrintable(QString("step %1 mm: %2 LSB off the closed form").arg(step).arg(worst)));
+      QVERIFY2(worst <= 1,
+               qPrintable(QString("step %1 mm: %2 LSB off the closed form").arg(step).arg(worst)));
     }
   }
 
@@ -82,8 +85,10 @@ class HybridRendererAccuracyGLTest : public QObject {
     harness_->setCase(scene);
     const Camera camera = test::frontCamera();
     const test::GlFrame frame = harness_->render(scene.visualState, camera, kSize);
-    const glm::dmat4 inverse = glm::inverse(GlRenderHarness::projectionFor(camera, kSize, scene) * camera.view());
-    const auto ray = reference::PixelRay::through({kSize.x / 2 + 0.5, kSize.y / 2 + 0.5}, kSize, inverse);
+    const glm::dmat4 inverse =
+        glm::inverse(GlRenderHarness::projectionFor(camera, kSize, scene) * camera.view());
+    const auto ray =
+        reference::PixelRay::through({kSize.x / 2 + 0.5, kSize.y / 2 + 0.5}, kSize, inverse);
     glm::dvec4 accumulated(0.0);
     for (int plane = 0; plane < 3; ++plane) {
       const glm::dvec3 colour(scene.visualState.segments[static_cast<std::size_t>(plane)].color);
@@ -94,14 +99,16 @@ class HybridRendererAccuracyGLTest : public QObject {
     for (int channel = 0; channel < 3; ++channel) {
       const int expected = reference::Compositing::toByte(accumulated[channel]);
       const int actual = channelAt(frame, kSize.x / 2, kSize.y / 2, channel);
-      QVERIFY2(std::abs(actual - expected) <= 1, qPrintable(QString("channel %1: %2 vs %3").arg(channel).arg(actual).arg(expected)));
+      QVERIFY2(std::abs(actual - expected) <= 1,
+               qPrintable(QString("channel %1: %2 vs %3").arg(channel).arg(actual).arg(expected)));
     }
     QCOMPARE(frame.statistics.maxListLength, 3U);
     QCOMPARE(channelAt(frame, 0, 0, 0), std::uint8_t{0});  // outside the planes: background
   }
 
   void analyticScenesMatchReference() {
-    expectSameAsReference("slab", test::homogeneousSlab(0.03F), test::homogeneousSlab(0.03F).visualState);
+    expectSameAsReference("slab", test::homogeneousSlab(0.03F),
+                          test::homogeneousSlab(0.03F).visualState);
     const Case planes = test::colouredPlanes(0.5F);
     expectSameAsReference("planes", planes, planes.visualState);
     const Case spheres = test::nestedSpheres();

@@ -28,8 +28,8 @@ class HybridRendererBehaviourGLTest : public QObject {
   void expectSameAsReference(const std::string& name, const VisualState& state,
                              const render::RendererSettings& settings = {}, int maxAbs = 2,
                              double within1 = 0.999) {
-    const auto check = harness_->compareWithReference(name, state, test::frontCamera(), kSize, settings,
-                                                      maxAbs, within1);
+    const auto check = harness_->compareWithReference(name, state, test::frontCamera(), kSize,
+                                                      settings, maxAbs, within1);
     QCOMPARE(check.glErrors, 0U);
     QVERIFY2(check.passed, check.summary.c_str());
   }
@@ -74,18 +74,22 @@ class HybridRendererBehaviourGLTest : public QObject {
     faded.segments[0].opacity = 0.2F;
     QVERIFY(!harness_->render(faded, test::frontCamera(), kSize).statistics.reusedPreviousFrame);
     QVERIFY(!harness_->render(state, test::frontCamera(), kSize).statistics.reusedPreviousFrame);
-    QVERIFY(!harness_->render(state, test::frontCamera(301.0), kSize).statistics.reusedPreviousFrame);
-    QVERIFY(!harness_->render(state, test::frontCamera(), kSize + glm::ivec2(8, 0)).statistics.reusedPreviousFrame);
+    QVERIFY(
+        !harness_->render(state, test::frontCamera(301.0), kSize).statistics.reusedPreviousFrame);
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize + glm::ivec2(8, 0))
+                 .statistics.reusedPreviousFrame);
     render::RendererSettings finer;
     finer.stepMm = 0.25;
-    QVERIFY(!harness_->render(state, test::frontCamera(), kSize, finer).statistics.reusedPreviousFrame);
+    QVERIFY(
+        !harness_->render(state, test::frontCamera(), kSize, finer).statistics.reusedPreviousFrame);
     const test::GlFrame back = harness_->render(state, test::frontCamera(), kSize);
     QVERIFY(!back.statistics.reusedPreviousFrame);
     QVERIFY(back.rgba == first.rgba);
     // Switched off, the same inputs run every pass again.
     render::RendererSettings always;
     always.reuseUnchangedFrames = false;
-    QVERIFY(!harness_->render(state, test::frontCamera(), kSize, always).statistics.reusedPreviousFrame);
+    QVERIFY(!harness_->render(state, test::frontCamera(), kSize, always)
+                 .statistics.reusedPreviousFrame);
     // A new case forgets the kept frame.
     harness_->setCase(scene);
     QVERIFY(!harness_->render(state, test::frontCamera(), kSize).statistics.reusedPreviousFrame);
@@ -117,7 +121,8 @@ class HybridRendererBehaviourGLTest : public QObject {
     const test::GlFrame skipped = harness_->render(state, test::frontCamera(), kSize);
     QVERIFY(marched.statistics.volumeMarched);
     QVERIFY(!skipped.statistics.volumeMarched);
-    const reference::ImageDifference difference = reference::ImageDifference::between(marched.rgba, skipped.rgba);
+    const reference::ImageDifference difference =
+        reference::ImageDifference::between(marched.rgba, skipped.rgba);
     QVERIFY2(difference.maxAbs == 0, qPrintable(QString::fromStdString(difference.summary())));
     // An opaque-enough table is marched as before.
     const test::GlFrame visible = harness_->render(scene.visualState, test::frontCamera(), kSize);
@@ -150,7 +155,7 @@ class HybridRendererBehaviourGLTest : public QObject {
       const test::GlFrame built = harness_->render(changed, test::frontCamera(), kSize, settings);
       QVERIFY2(!built.statistics.listsReused, what);
       QVERIFY2(kept.rgba == built.rgba, what);
-      QVERIFY2(kept.rgba != first.rgba, what);  // the change shows
+      QVERIFY2(kept.rgba != first.rgba, what);                    // the change shows
       (void)harness_->render(state, test::frontCamera(), kSize);  // the lists of `state` again
     };
     VisualState changed = state;
@@ -168,8 +173,8 @@ class HybridRendererBehaviourGLTest : public QObject {
     finer.stepMm = 0.3;
     expectKeptAndIdentical("step", state, finer);
     // Each input of the lists, changed alone, builds them again.
-    const auto expectBuilt = [&](const char* what, const VisualState& changedLists, const Camera& camera,
-                                 glm::ivec2 size) {
+    const auto expectBuilt = [&](const char* what, const VisualState& changedLists,
+                                 const Camera& camera, glm::ivec2 size) {
       (void)harness_->render(state, test::frontCamera(), kSize);
       QVERIFY2(!harness_->render(changedLists, camera, size).statistics.listsReused, what);
     };
@@ -204,7 +209,8 @@ class HybridRendererBehaviourGLTest : public QObject {
     VisualState state = scene.visualState;
     const test::GlFrame first = harness_->render(state, test::frontCamera(), kSize);
     QVERIFY(first.statistics.maxListLength >= 100);
-    for (const glm::vec3 background : {glm::vec3(0.2F, 0.1F, 0.0F), glm::vec3(0.0F, 0.3F, 0.6F), glm::vec3(0.0F)}) {
+    for (const glm::vec3 background :
+         {glm::vec3(0.2F, 0.1F, 0.0F), glm::vec3(0.0F, 0.3F, 0.6F), glm::vec3(0.0F)}) {
       state.background = background;
       const test::GlFrame kept = harness_->render(state, test::frontCamera(), kSize);
       QVERIFY(kept.statistics.listsReused);
@@ -233,11 +239,13 @@ class HybridRendererBehaviourGLTest : public QObject {
     harness_->setCase(scene);
     render::RendererSettings fixed;
     fixed.localSortCapacity = 64;
-    const test::GlFrame reference = harness_->render(scene.visualState, test::frontCamera(), kSize, fixed);
+    const test::GlFrame reference =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, fixed);
     QCOMPARE(reference.statistics.localSortCapacity, 64);
     for (const int capacity : {16, 32, 128}) {
       fixed.localSortCapacity = capacity;
-      const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, fixed);
+      const test::GlFrame frame =
+          harness_->render(scene.visualState, test::frontCamera(), kSize, fixed);
       QCOMPARE(frame.statistics.localSortCapacity, capacity);
       QVERIFY2(frame.rgba == reference.rgba, qPrintable(QString("local sort %1").arg(capacity)));
     }
@@ -269,7 +277,8 @@ class HybridRendererBehaviourGLTest : public QObject {
       if (!shown.volume) QSKIP("the demo case did not load");
       shown.syncAppearances();
       size = {160, 90};
-      camera = *Camera::named("anterior", shown.sceneBounds(), static_cast<double>(size.x) / size.y);
+      camera =
+          *Camera::named("anterior", shown.sceneBounds(), static_cast<double>(size.x) / size.y);
     }
     VisualState state = shown.visualState;
     for (SegmentAppearance& look : state.segments) look.opacity = 1.0F;
@@ -283,10 +292,12 @@ class HybridRendererBehaviourGLTest : public QObject {
     QVERIFY(!listed.statistics.opaqueSurfacesOnly);
     QVERIFY(listed.statistics.fragments > 0);
     bool passed = true;
-    const auto difference = test::compareAndKeep("opaque-surfaces-" + scene.toStdString(), surfaces, listed.rgba, passed, 0, 1.0);
+    const auto difference = test::compareAndKeep("opaque-surfaces-" + scene.toStdString(), surfaces,
+                                                 listed.rgba, passed, 0, 1.0);
     QVERIFY2(surfaces.rgba == listed.rgba, difference.summary().c_str());
     if (scene != "demo") {  // and against the CPU reference at the GPU's sampling
-      const auto check = harness_->compareWithReference("opaque-reference-" + scene.toStdString(), state, camera, size);
+      const auto check = harness_->compareWithReference("opaque-reference-" + scene.toStdString(),
+                                                        state, camera, size);
       QVERIFY2(check.passed, check.summary.c_str());
     }
     // One translucent segment brings the lists back.
@@ -337,7 +348,8 @@ class HybridRendererBehaviourGLTest : public QObject {
     QVERIFY(none.rgba == harness_->render(state, test::frontCamera(), kSize, drawing).rgba);
     // Without mesh clipping, the ROI removes nothing.
     state.roi.clipMeshes = false;
-    QCOMPARE(harness_->render(state, test::frontCamera(), kSize).statistics.segmentsDrawn, std::size_t{3});
+    QCOMPARE(harness_->render(state, test::frontCamera(), kSize).statistics.segmentsDrawn,
+             std::size_t{3});
   }
 
   void shuffledDrawOrderGivesTheSameImage() {
@@ -349,7 +361,8 @@ class HybridRendererBehaviourGLTest : public QObject {
       render::RendererSettings shuffled;
       shuffled.drawOrder = {0, 1, 2};
       std::shuffle(shuffled.drawOrder.begin(), shuffled.drawOrder.end(), random);
-      const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, shuffled);
+      const test::GlFrame frame =
+          harness_->render(scene.visualState, test::frontCamera(), kSize, shuffled);
       QVERIFY2(frame.rgba == natural.rgba, "the image depends on the draw order");
     }
   }
@@ -358,16 +371,21 @@ class HybridRendererBehaviourGLTest : public QObject {
     // Two planes 0.5 mm apart at 300 mm: the front one (red) must stay in front whatever the
     // small rotation; depths are linear millimetres, so 0.5 mm is far above float precision.
     Case scene;
-    test::addSegment(scene, "front", test::quadMesh({0, -0.25, 0}, {30, 0, 0}, {0, 0, 30}), {1, 0, 0}, 0.9F);
-    test::addSegment(scene, "back", test::quadMesh({0, 0.25, 0}, {30, 0, 0}, {0, 0, 30}), {0, 0, 1}, 0.9F);
+    test::addSegment(scene, "front", test::quadMesh({0, -0.25, 0}, {30, 0, 0}, {0, 0, 30}),
+                     {1, 0, 0}, 0.9F);
+    test::addSegment(scene, "back", test::quadMesh({0, 0.25, 0}, {30, 0, 0}, {0, 0, 30}), {0, 0, 1},
+                     0.9F);
     scene.visualState.renderMode = RenderMode::MeshesOnly;
     harness_->setCase(scene);
     for (const double angle : {-2.0, -0.5, 0.0, 0.7, 2.0}) {
       Camera camera = test::frontCamera();
-      camera.position = {300.0 * std::sin(glm::radians(angle)), -300.0 * std::cos(glm::radians(angle)), 1.0};
+      camera.position = {300.0 * std::sin(glm::radians(angle)),
+                         -300.0 * std::cos(glm::radians(angle)), 1.0};
       const test::GlFrame frame = harness_->render(scene.visualState, camera, kSize);
-      const std::size_t centre = 4 * static_cast<std::size_t>(kSize.x / 2 + kSize.x * (kSize.y / 2));
-      QVERIFY2(frame.rgba[centre] > frame.rgba[centre + 2], qPrintable(QString("angle %1: blue in front").arg(angle)));
+      const std::size_t centre =
+          4 * static_cast<std::size_t>(kSize.x / 2 + kSize.x * (kSize.y / 2));
+      QVERIFY2(frame.rgba[centre] > frame.rgba[centre + 2],
+               qPrintable(QString("angle %1: blue in front").arg(angle)));
     }
   }
 
@@ -375,7 +393,8 @@ class HybridRendererBehaviourGLTest : public QObject {
     const Case scene = test::planeStack(300, 0.02F);
     harness_->setCase(scene);
     const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize);
-    QVERIFY2(frame.statistics.attempts > 1, "300 layers should overflow a buffer of one node per pixel");
+    QVERIFY2(frame.statistics.attempts > 1,
+             "300 layers should overflow a buffer of one node per pixel");
     QCOMPARE(frame.statistics.fragments, frame.statistics.fragmentsNeeded);
     QVERIFY(frame.statistics.maxListLength >= 290);
     QVERIFY(!frame.statistics.fallbackActive);
@@ -409,8 +428,10 @@ class HybridRendererBehaviourGLTest : public QObject {
     render::RendererSettings split;
     split.maxChunkBytes = 12 * 20000;  // 20 000 nodes per binding
     (void)harness_->render(scene.visualState, test::frontCamera(), kSize, split);
-    const test::GlFrame chunked = harness_->render(scene.visualState, test::frontCamera(), kSize, split);
-    QVERIFY2(chunked.statistics.nodeChunks >= 2, qPrintable(QString("%1 chunk(s)").arg(chunked.statistics.nodeChunks)));
+    const test::GlFrame chunked =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, split);
+    QVERIFY2(chunked.statistics.nodeChunks >= 2,
+             qPrintable(QString("%1 chunk(s)").arg(chunked.statistics.nodeChunks)));
     QVERIFY(chunked.rgba == single.rgba);
   }
 
@@ -422,24 +443,30 @@ class HybridRendererBehaviourGLTest : public QObject {
     harness_->setCase(scene);
     render::RendererSettings tiny;
     tiny.nodeBudgetBytes = 12ULL * 8000;  // about 8000 nodes: a few planes at this size
-    const test::GlFrame frame = harness_->render(scene.visualState, test::frontCamera(), kSize, tiny);
+    const test::GlFrame frame =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, tiny);
     QVERIFY(frame.statistics.fallbackActive);
     QVERIFY(!frame.statistics.omittedSegments.empty());
     QVERIFY(frame.statistics.fragments <= 8000);
     // Documented degradation: exactly the image with the omitted segments hidden.
     VisualState hidden = scene.visualState;
-    for (const std::size_t segment : frame.statistics.omittedSegments) hidden.segments[segment].visible = false;
+    for (const std::size_t segment : frame.statistics.omittedSegments)
+      hidden.segments[segment].visible = false;
     const test::GlFrame expected = harness_->render(hidden, test::frontCamera(), kSize);
     QVERIFY(!expected.statistics.fallbackActive);
-    QVERIFY2(frame.rgba == expected.rgba, "the fallback image is not the image without the omitted segments");
+    QVERIFY2(frame.rgba == expected.rgba,
+             "the fallback image is not the image without the omitted segments");
     // The most transparent go first.
     float keptMin = 1.0F, omittedMax = 0.0F;
     for (std::size_t i = 0; i < scene.visualState.segments.size(); ++i) {
-      const bool omitted = std::find(frame.statistics.omittedSegments.begin(), frame.statistics.omittedSegments.end(), i) !=
-                           frame.statistics.omittedSegments.end();
+      const bool omitted = std::find(frame.statistics.omittedSegments.begin(),
+                                     frame.statistics.omittedSegments.end(),
+                                     i) != frame.statistics.omittedSegments.end();
       const float opacity = scene.visualState.segments[i].opacity;
-      if (omitted) omittedMax = std::max(omittedMax, opacity);
-      else keptMin = std::min(keptMin, opacity);
+      if (omitted)
+        omittedMax = std::max(omittedMax, opacity);
+      else
+        keptMin = std::min(keptMin, opacity);
     }
     QVERIFY(omittedMax <= keptMin);
   }
@@ -447,8 +474,9 @@ class HybridRendererBehaviourGLTest : public QObject {
   void everyModeMatchesTheReference() {
     const Case scene = test::nestedSpheres();
     harness_->setCase(scene);
-    for (const RenderMode mode : {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
-                                  RenderMode::MaximumIntensity, RenderMode::DepthComplexity}) {
+    for (const RenderMode mode :
+         {RenderMode::MeshesOnly, RenderMode::Hybrid, RenderMode::VolumeOnly,
+          RenderMode::MaximumIntensity, RenderMode::DepthComplexity}) {
       VisualState state = scene.visualState;
       state.renderMode = mode;
       expectSameAsReference(std::string("mode-") + renderModeName(mode), state);
@@ -462,7 +490,8 @@ class HybridRendererBehaviourGLTest : public QObject {
     render::RendererSettings full;
     full.earlyStop = false;
     const test::GlFrame stopping = harness_->render(scene.visualState, test::frontCamera(), kSize);
-    const test::GlFrame complete = harness_->render(scene.visualState, test::frontCamera(), kSize, full);
+    const test::GlFrame complete =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, full);
     QVERIFY(stopping.rgba == complete.rgba);
   }
 
@@ -471,13 +500,17 @@ class HybridRendererBehaviourGLTest : public QObject {
     harness_->setCase(scene);
     render::RendererSettings paper;
     paper.paperVariant = true;
-    const test::GlFrame variant = harness_->render(scene.visualState, test::frontCamera(), kSize, paper);
+    const test::GlFrame variant =
+        harness_->render(scene.visualState, test::frontCamera(), kSize, paper);
     const test::GlFrame corrected = harness_->render(scene.visualState, test::frontCamera(), kSize);
     QCOMPARE(variant.statistics.glErrors, 0U);
-    const auto reference = harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize).toRgba8TopDown();
+    const auto reference =
+        harness_->referenceAtGpuSampling(scene.visualState, test::frontCamera(), kSize)
+            .toRgba8TopDown();
     const auto paperError = reference::ImageDifference::between(variant.rgba, reference);
     const auto correctedError = reference::ImageDifference::between(corrected.rgba, reference);
-    qInfo("paper variant: %s; corrected: %s", paperError.summary().c_str(), correctedError.summary().c_str());
+    qInfo("paper variant: %s; corrected: %s", paperError.summary().c_str(),
+          correctedError.summary().c_str());
     QVERIFY(paperError.rmse > 4.0 * std::max(correctedError.rmse, 0.25));
   }
 
@@ -501,25 +534,50 @@ class HybridRendererBehaviourGLTest : public QObject {
       void (*apply)(VisualState&);
     };
     const Variant variants[] = {
-        {"roi-box", [](VisualState& s) { s.roi.enabled = true; s.roi.halfSize = {20, 40, 15}; s.roi.rotationDegrees = {0, 0, 30}; }},
-        {"roi-sphere-clipping-meshes", [](VisualState& s) { s.roi.enabled = true; s.roi.shape = RoiShape::Sphere; s.roi.halfSize = glm::dvec3(28); s.roi.clipMeshes = true; }},
-        {"windowing", [](VisualState& s) { s.windowing = {250.0, 200.0}; }},
+        {"roi-box",
+         [](VisualState& s) {
+           s.roi.enabled = true;
+           s.roi.halfSize = {20, 40, 15};
+           s.roi.rotationDegrees = {0, 0, 30};
+         }},
+        {"roi-sphere-clipping-meshes",
+         [](VisualState& s) {
+           s.roi.enabled = true;
+           s.roi.shape = RoiShape::Sphere;
+           s.roi.halfSize = glm::dvec3(28);
+           s.roi.clipMeshes = true;
+         }},
+        {"windowing",
+         [](VisualState& s) {
+           s.windowing = {250.0, 200.0};
+         }},
         {"hue", [](VisualState& s) { s.colorAdjustment.hueDegrees = 120.0; }},
         {"saturation", [](VisualState& s) { s.colorAdjustment.saturation = 0.2; }},
         {"brightness", [](VisualState& s) { s.colorAdjustment.brightness = 0.3; }},
         {"contrast", [](VisualState& s) { s.colorAdjustment.contrast = 2.0; }},
-        {"transfer-function-off", [](VisualState& s) { s.transferFunction.enabled = false; s.transferFunction.greyscaleOpacity = 0.2F; }},
+        {"transfer-function-off",
+         [](VisualState& s) {
+           s.transferFunction.enabled = false;
+           s.transferFunction.greyscaleOpacity = 0.2F;
+         }},
         {"gradient-shading", [](VisualState& s) { s.gradientShading = true; }},
         {"segment-opacity", [](VisualState& s) { s.segments[1].opacity = 0.9F; }},
         {"segment-hidden", [](VisualState& s) { s.segments[2].visible = false; }},
-        {"segment-colour", [](VisualState& s) { s.segments[0].color = {0.1F, 0.9F, 0.9F}; }},
-        {"background", [](VisualState& s) { s.background = {0.2F, 0.2F, 0.3F}; }},
+        {"segment-colour",
+         [](VisualState& s) {
+           s.segments[0].color = {0.1F, 0.9F, 0.9F};
+         }},
+        {"background",
+         [](VisualState& s) {
+           s.background = {0.2F, 0.2F, 0.3F};
+         }},
     };
     for (const Variant& variant : variants) {
       VisualState state = scene.visualState;
       variant.apply(state);
       const test::GlFrame frame = harness_->render(state, test::frontCamera(), kSize);
-      QVERIFY2(frame.rgba != plain.rgba, qPrintable(QString("%1 did not change the image").arg(variant.name)));
+      QVERIFY2(frame.rgba != plain.rgba,
+               qPrintable(QString("%1 did not change the image").arg(variant.name)));
       expectSameAsReference(std::string("tool-") + variant.name, state);
     }
   }

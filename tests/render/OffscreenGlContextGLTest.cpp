@@ -11,7 +11,8 @@ class OffscreenGlContextGLTest : public QObject {
  private slots:
   void createsA45CoreContextWithLimits() {
     OffscreenGlContext context;
-    if (!context.isValid()) QSKIP(qPrintable(QString::fromStdString("no GL 4.5: " + context.error())));
+    if (!context.isValid())
+      QSKIP(qPrintable(QString::fromStdString("no GL 4.5: " + context.error())));
     const auto limits = context.limits();
     QVERIFY2(!limits.renderer.empty(), "no GL_RENDERER string");
     QVERIFY2(limits.max3dTextureSize >= 256, "GL_MAX_3D_TEXTURE_SIZE below the GL 4.5 minimum");

@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "render/GlObject.h"
 #include "LargestDifference.h"
-#include "render/OffscreenGlContext.h"
-#include "render/ShaderProgram.h"
 #include "reference/Compositing.h"
 #include "reference/HeatColorScale.h"
 #include "reference/RayClipper.h"
 #include "reference/SurfaceShading.h"
+#include "render/GlObject.h"
+#include "render/OffscreenGlContext.h"
+#include "render/ShaderProgram.h"
 
 using namespace diaphane;
 using reference::Compositing;
@@ -52,7 +52,8 @@ void put(uint k, vec4 value) { outputs[caseIndex * uOutputsPerCase + k] = value;
 void main() {
   caseIndex = gl_GlobalInvocationID.x;
   if (caseIndex >= uCases) return;
-)glsl" + body + "\n}\n";
+)glsl" + body +
+         "\n}\n";
 }
 
 std::mt19937& generator() {
@@ -60,16 +61,20 @@ std::mt19937& generator() {
   return generator;
 }
 
-double uniform(double low, double high) { return std::uniform_real_distribution<double>(low, high)(generator()); }
+double uniform(double low, double high) {
+  return std::uniform_real_distribution<double>(low, high)(generator());
+}
 
 glm::vec4 randomPremultiplied() {
   const double alpha = uniform(0.0, 1.0);
-  return glm::vec4(glm::dvec3(uniform(0.0, 1.0), uniform(0.0, 1.0), uniform(0.0, 1.0)) * alpha, alpha);
+  return glm::vec4(glm::dvec3(uniform(0.0, 1.0), uniform(0.0, 1.0), uniform(0.0, 1.0)) * alpha,
+                   alpha);
 }
 
 glm::vec3 randomDirection() {
   glm::dvec3 direction(uniform(-1.0, 1.0), uniform(-1.0, 1.0), uniform(-1.0, 1.0));
-  while (glm::length(direction) < 1e-3) direction = glm::dvec3(uniform(-1.0, 1.0), uniform(-1.0, 1.0), 1.0);
+  while (glm::length(direction) < 1e-3)
+    direction = glm::dvec3(uniform(-1.0, 1.0), uniform(-1.0, 1.0), 1.0);
   return glm::vec3(glm::normalize(direction));
 }
 
@@ -90,17 +95,19 @@ class ShaderSnippetTwinGLTest : public QObject {
   std::unique_ptr<render::OffscreenGlContext> context_;
   QOpenGLFunctions_4_5_Core* gl_ = nullptr;
 
-  // Runs `program` over `inputs` (inputsPerCase vec4 a case) and returns outputsPerCase vec4 a case.
+  // Runs `program` over `inputs` (inputsPerCase vec4 a case) and returns outputsPerCase vec4 a
+  // case.
   std::vector<glm::vec4> run(render::ShaderProgram& program, const std::vector<glm::vec4>& inputs,
                              GLuint inputsPerCase, GLuint outputsPerCase) {
     const auto cases = static_cast<GLuint>(inputs.size() / inputsPerCase);
     const render::GlBuffer in = render::GlBuffer::create(*gl_);
     const render::GlBuffer out = render::GlBuffer::create(*gl_);
-    gl_->glNamedBufferData(in.id(), static_cast<GLsizei>(inputs.size() * sizeof(glm::vec4)), inputs.data(),
-                           GL_STATIC_DRAW);
-    std::vector<glm::vec4> outputs(static_cast<std::size_t>(cases) * outputsPerCase, glm::vec4(-7.0F));
-    gl_->glNamedBufferData(out.id(), static_cast<GLsizei>(outputs.size() * sizeof(glm::vec4)), outputs.data(),
-                           GL_DYNAMIC_COPY);
+    gl_->glNamedBufferData(in.id(), static_cast<GLsizei>(inputs.size() * sizeof(glm::vec4)),
+                           inputs.data(), GL_STATIC_DRAW);
+    std::vector<glm::vec4> outputs(static_cast<std::size_t>(cases) * outputsPerCase,
+                                   glm::vec4(-7.0F));
+    gl_->glNamedBufferData(out.id(), static_cast<GLsizei>(outputs.size() * sizeof(glm::vec4)),
+                           outputs.data(), GL_DYNAMIC_COPY);
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.id());
     gl_->glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out.id());
     program.set("uCases", cases);
@@ -109,14 +116,15 @@ class ShaderSnippetTwinGLTest : public QObject {
     program.use();
     gl_->glDispatchCompute((cases + kGroupSize - 1) / kGroupSize, 1, 1);
     gl_->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    gl_->glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizei>(outputs.size() * sizeof(glm::vec4)),
-                                 outputs.data());
+    gl_->glGetNamedBufferSubData(
+        out.id(), 0, static_cast<GLsizei>(outputs.size() * sizeof(glm::vec4)), outputs.data());
     gl_->glUseProgram(0);
     return outputs;
   }
 
   std::vector<glm::vec4> run(const std::string& includes, const std::string& body,
-                             const std::vector<glm::vec4>& inputs, GLuint inputsPerCase, GLuint outputsPerCase,
+                             const std::vector<glm::vec4>& inputs, GLuint inputsPerCase,
+                             GLuint outputsPerCase,
                              const std::function<void(render::ShaderProgram&)>& uniforms = {}) {
     render::ShaderProgram program(*gl_, render::ShaderProgram::ComputeText{kernel(includes, body)});
     if (uniforms) uniforms(program);
@@ -126,7 +134,8 @@ class ShaderSnippetTwinGLTest : public QObject {
  private slots:
   void initTestCase() {
     context_ = std::make_unique<render::OffscreenGlContext>();
-    if (!context_->isValid() || !context_->makeCurrent()) QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
+    if (!context_->isValid() || !context_->makeCurrent())
+      QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
     gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
     QVERIFY(gl_ != nullptr);
   }
@@ -143,17 +152,19 @@ class ShaderSnippetTwinGLTest : public QObject {
       inputs.push_back(sample);
       inputs.emplace_back(length, uniform(0.1, 4.0), 0.0F, 0.0F);
     }
-    const auto outputs = run("#include \"compositing.glsl\"\n",
-                             "vec4 p = arg(1u); put(0u, correctOpacity(arg(0u), p.x, p.y));", inputs, 2, 1);
+    const auto outputs =
+        run("#include \"compositing.glsl\"\n",
+            "vec4 p = arg(1u); put(0u, correctOpacity(arg(0u), p.x, p.y));", inputs, 2, 1);
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       const glm::dvec4 sample(inputs[2 * i]);
       const glm::dvec4 parameters(inputs[2 * i + 1]);
       const glm::dvec4 expected = Compositing::correctOpacity(sample, parameters.x, parameters.y);
       const double difference = test::largestDifference(glm::dvec4(outputs[i]), expected);
-      QVERIFY2(difference <= 4.0 * kFloatTolerance,
-               qPrintable(QString::fromStdString("correctOpacity" + describe(sample) + ", length " +
-                                                 std::to_string(parameters.x) + ": GPU " +
-                                                 describe(glm::dvec4(outputs[i])) + ", CPU " + describe(expected))));
+      QVERIFY2(
+          difference <= 4.0 * kFloatTolerance,
+          qPrintable(QString::fromStdString(
+              "correctOpacity" + describe(sample) + ", length " + std::to_string(parameters.x) +
+              ": GPU " + describe(glm::dvec4(outputs[i])) + ", CPU " + describe(expected))));
     }
   }
 
@@ -162,18 +173,21 @@ class ShaderSnippetTwinGLTest : public QObject {
     constexpr int kLayers = 8;
     std::vector<glm::vec4> inputs;
     for (int i = 0; i < 1000 * kLayers; ++i) inputs.push_back(randomPremultiplied());
-    const auto outputs = run("#include \"compositing.glsl\"\n",
-                             "vec4 a = vec4(0.0); for (uint k = 0u; k < 8u; ++k) { over(a, arg(k)); "
-                             "put(k, a); }",
-                             inputs, kLayers, kLayers);
+    const auto outputs =
+        run("#include \"compositing.glsl\"\n",
+            "vec4 a = vec4(0.0); for (uint k = 0u; k < 8u; ++k) { over(a, arg(k)); "
+            "put(k, a); }",
+            inputs, kLayers, kLayers);
     for (std::size_t c = 0; c < inputs.size() / kLayers; ++c) {
       glm::dvec4 accumulated(0.0);
       for (int k = 0; k < kLayers; ++k) {
-        Compositing::over(accumulated, glm::dvec4(inputs[c * kLayers + static_cast<std::size_t>(k)]));
+        Compositing::over(accumulated,
+                          glm::dvec4(inputs[c * kLayers + static_cast<std::size_t>(k)]));
         const glm::dvec4 gpu(outputs[c * kLayers + static_cast<std::size_t>(k)]);
-        QVERIFY2(test::largestDifference(gpu, accumulated) <= kFloatTolerance,
-                 qPrintable(QString::fromStdString("over, layer " + std::to_string(k) + ": GPU " + describe(gpu) +
-                                                   ", CPU " + describe(accumulated))));
+        QVERIFY2(
+            test::largestDifference(gpu, accumulated) <= kFloatTolerance,
+            qPrintable(QString::fromStdString("over, layer " + std::to_string(k) + ": GPU " +
+                                              describe(gpu) + ", CPU " + describe(accumulated))));
       }
     }
   }
@@ -184,7 +198,8 @@ class ShaderSnippetTwinGLTest : public QObject {
     std::vector<glm::vec4> inputs;
     for (int i = 0; i < 20000; ++i) {
       const double alpha = 1.0 - std::pow(10.0, uniform(-5.0, 0.0));
-      inputs.emplace_back(glm::dvec3(uniform(0.0, alpha), uniform(0.0, alpha), uniform(0.0, alpha)), alpha);
+      inputs.emplace_back(glm::dvec3(uniform(0.0, alpha), uniform(0.0, alpha), uniform(0.0, alpha)),
+                          alpha);
     }
     const auto outputs = run("#include \"compositing.glsl\"\n",
                              "vec4 a = arg(0u); put(0u, vec4(restCannotChange8Bit(a) ? 1.0 : 0.0, "
@@ -202,9 +217,11 @@ class ShaderSnippetTwinGLTest : public QObject {
       const double rest = 1.0 - accumulated.a;
       bool ambiguous = false;
       for (int channel = 0; channel < 3; ++channel) {
-        ambiguous = ambiguous || nearBoundary(accumulated[channel]) || nearBoundary(accumulated[channel] + rest);
+        ambiguous = ambiguous || nearBoundary(accumulated[channel]) ||
+                    nearBoundary(accumulated[channel] + rest);
         if (!nearBoundary(accumulated[channel])) {
-          QCOMPARE(static_cast<int>(outputs[i][channel + 1]), static_cast<int>(Compositing::toByte(accumulated[channel])));
+          QCOMPARE(static_cast<int>(outputs[i][channel + 1]),
+                   static_cast<int>(Compositing::toByte(accumulated[channel])));
         }
       }
       if (ambiguous) continue;
@@ -222,20 +239,27 @@ class ShaderSnippetTwinGLTest : public QObject {
     std::vector<glm::vec4> inputs;
     std::uniform_int_distribution<std::uint32_t> anyWord;
     for (int i = 0; i < 5000; ++i) {
-      const std::uint32_t x = i < 2500 ? static_cast<std::uint32_t>(i % 64) : anyWord(generator()) % 8192U;
-      const std::uint32_t y = i < 2500 ? static_cast<std::uint32_t>(i / 64) : anyWord(generator()) % 8192U;
+      const std::uint32_t x =
+          i < 2500 ? static_cast<std::uint32_t>(i % 64) : anyWord(generator()) % 8192U;
+      const std::uint32_t y =
+          i < 2500 ? static_cast<std::uint32_t>(i / 64) : anyWord(generator()) % 8192U;
       const std::uint32_t seed = i % 3 == 0 ? 0U : anyWord(generator());
       inputs.emplace_back(asFloat(x), asFloat(y), asFloat(seed), 0.0F);
     }
-    const auto outputs = run("#include \"compositing.glsl\"\n",
-                             "uvec4 p = floatBitsToUint(arg(0u)); put(0u, vec4(jitterOffset(p.x, p.y, p.z)));",
-                             inputs, 1, 1);
+    const auto outputs =
+        run("#include \"compositing.glsl\"\n",
+            "uvec4 p = floatBitsToUint(arg(0u)); put(0u, vec4(jitterOffset(p.x, p.y, p.z)));",
+            inputs, 1, 1);
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       const auto bits = [&](int k) { return std::bit_cast<std::uint32_t>(inputs[i][k]); };
       const double expected = Compositing::jitter(bits(0), bits(1), bits(2));
       QVERIFY2(static_cast<double>(outputs[i].x) == expected,
                qPrintable(QString("jitterOffset(%1, %2, %3): GPU %4, CPU %5")
-                              .arg(bits(0)).arg(bits(1)).arg(bits(2)).arg(outputs[i].x, 0, 'g', 9).arg(expected, 0, 'g', 9)));
+                              .arg(bits(0))
+                              .arg(bits(1))
+                              .arg(bits(2))
+                              .arg(outputs[i].x, 0, 'g', 9)
+                              .arg(expected, 0, 'g', 9)));
     }
   }
 
@@ -259,7 +283,8 @@ class ShaderSnippetTwinGLTest : public QObject {
     roi.rotationDegrees = glm::dvec3(20.0, -35.0, 50.0);
     std::vector<glm::vec4> inputs;
     for (int i = 0; i < 4000; ++i) {
-      const glm::dvec3 point = roi.center + glm::dvec3(uniform(-90.0, 90.0), uniform(-90.0, 90.0), uniform(-90.0, 90.0));
+      const glm::dvec3 point =
+          roi.center + glm::dvec3(uniform(-90.0, 90.0), uniform(-90.0, 90.0), uniform(-90.0, 90.0));
       inputs.emplace_back(glm::vec3(point), 0.0F);
       inputs.emplace_back(randomDirection(), 0.0F);
     }
@@ -268,10 +293,11 @@ class ShaderSnippetTwinGLTest : public QObject {
       program.set("uRoiIsSphere", roi.shape == RoiShape::Sphere);
       program.set("uPatientToRoi", glm::mat4(roi.patientToUnit()));
     };
-    const auto outputs = run("#include \"roi.glsl\"\n",
-                             "Ray ray; ray.origin = arg(0u).xyz; ray.direction = arg(1u).xyz; ray.farT = 1e30;\n"
-                             "put(0u, vec4(insideRoi(ray.origin) ? 1.0 : 0.0, intersectRoi(ray), 0.0));",
-                             inputs, 2, 1, setRoi);
+    const auto outputs =
+        run("#include \"roi.glsl\"\n",
+            "Ray ray; ray.origin = arg(0u).xyz; ray.direction = arg(1u).xyz; ray.farT = 1e30;\n"
+            "put(0u, vec4(insideRoi(ray.origin) ? 1.0 : 0.0, intersectRoi(ray), 0.0));",
+            inputs, 2, 1, setRoi);
     const glm::dmat4 toUnit = roi.patientToUnit();
     int inside = 0;
     for (std::size_t i = 0; i < outputs.size(); ++i) {
@@ -281,13 +307,16 @@ class ShaderSnippetTwinGLTest : public QObject {
       ray.direction = glm::dvec3(inputs[2 * i + 1]);
       ray.farT = 1e30;
       const glm::dvec3 unit(toUnit * glm::dvec4(point, 1.0));
-      const double boundary = roi.shape == RoiShape::Sphere ? std::abs(glm::length(unit) - 1.0)
-                                                            : std::abs(std::max({std::abs(unit.x), std::abs(unit.y), std::abs(unit.z)}) - 1.0);
+      const double boundary =
+          roi.shape == RoiShape::Sphere
+              ? std::abs(glm::length(unit) - 1.0)
+              : std::abs(std::max({std::abs(unit.x), std::abs(unit.y), std::abs(unit.z)}) - 1.0);
       const bool expectedInside = reference::RayClipper::insideRoi(point, roi);
       inside += expectedInside ? 1 : 0;
       if (!enabled || boundary > 1e-5) {
-        QVERIFY2((outputs[i].x == 1.0F) == expectedInside,
-                 qPrintable(QString::fromStdString("insideRoi" + describe(glm::dvec4(point, 0.0)))));
+        QVERIFY2(
+            (outputs[i].x == 1.0F) == expectedInside,
+            qPrintable(QString::fromStdString("insideRoi" + describe(glm::dvec4(point, 0.0)))));
       }
       const reference::RayInterval expected = reference::RayClipper::roi(ray, roi);
       if (!enabled) {
@@ -297,19 +326,25 @@ class ShaderSnippetTwinGLTest : public QObject {
       const bool gpuEmpty = !(outputs[i].z > outputs[i].y);
       // A ray that grazes the region (a chord of less than a micrometre) may be empty on one side.
       if (expected.exit - expected.enter < 1e-3) continue;
-      QVERIFY2(!gpuEmpty, qPrintable(QString::fromStdString("intersectRoi misses" + describe(glm::dvec4(point, 0.0)))));
+      QVERIFY2(!gpuEmpty, qPrintable(QString::fromStdString("intersectRoi misses" +
+                                                            describe(glm::dvec4(point, 0.0)))));
       // Float rounding of |origin|^2 - 1 in the unit frame moves the roots of a grazing ray by
       // about that error over the chord: the intersection is ill-conditioned there on any GPU.
       const double largestHalf = std::max({roi.halfSize.x, roi.halfSize.y, roi.halfSize.z});
       const double grazing = 2.4e-7 * glm::dot(unit, unit) * largestHalf * largestHalf /
                              std::max(expected.exit - expected.enter, 1e-3);
-      const double scale = 1e-6 * (std::abs(expected.enter) + std::abs(expected.exit) + 100.0) + grazing;
+      const double scale =
+          1e-6 * (std::abs(expected.enter) + std::abs(expected.exit) + 100.0) + grazing;
       QVERIFY2(std::abs(static_cast<double>(outputs[i].y) - expected.enter) <= scale &&
                    std::abs(static_cast<double>(outputs[i].z) - expected.exit) <= scale,
                qPrintable(QString("intersectRoi: GPU [%1, %2], CPU [%3, %4]")
-                              .arg(outputs[i].y).arg(outputs[i].z).arg(expected.enter).arg(expected.exit)));
+                              .arg(outputs[i].y)
+                              .arg(outputs[i].z)
+                              .arg(expected.enter)
+                              .arg(expected.exit)));
     }
-    if (enabled) QVERIFY2(inside > 100 && inside < 3900, "the table must hold points inside and outside");
+    if (enabled)
+      QVERIFY2(inside > 100 && inside < 3900, "the table must hold points inside and outside");
   }
 
   // shading.glsl shadeSurface and shadePremultiplied against SurfaceShading, every angle
@@ -317,8 +352,11 @@ class ShaderSnippetTwinGLTest : public QObject {
   void shadingMatchesItsTwin() {
     std::vector<glm::vec4> inputs;
     for (int i = 0; i < 4000; ++i) {
-      const glm::vec3 normal = i % 101 == 0 ? glm::vec3(0.0F) : randomDirection() * static_cast<float>(uniform(0.1, 3.0));
-      inputs.emplace_back(glm::dvec3(uniform(0.0, 1.0), uniform(0.0, 1.0), uniform(0.0, 1.0)), uniform(0.0, 1.0));
+      const glm::vec3 normal = i % 101 == 0
+                                   ? glm::vec3(0.0F)
+                                   : randomDirection() * static_cast<float>(uniform(0.1, 3.0));
+      inputs.emplace_back(glm::dvec3(uniform(0.0, 1.0), uniform(0.0, 1.0), uniform(0.0, 1.0)),
+                          uniform(0.0, 1.0));
       inputs.emplace_back(normal, 0.0F);
       inputs.emplace_back(randomDirection(), 0.0F);
       inputs.push_back(randomPremultiplied());
@@ -335,15 +373,19 @@ class ShaderSnippetTwinGLTest : public QObject {
       const glm::dvec4 sample(inputs[4 * i + 3]);
       const glm::dvec4 expectedSurface =
           reference::SurfaceShading::shadeSurface(glm::dvec3(surface), surface.a, normal, toEye);
-      const glm::dvec4 expectedSample = reference::SurfaceShading::shadePremultiplied(sample, normal, toEye);
+      const glm::dvec4 expectedSample =
+          reference::SurfaceShading::shadePremultiplied(sample, normal, toEye);
       // pow(cosine, 24) near a grazing angle is the least exact step in float.
-      QVERIFY2(test::largestDifference(glm::dvec4(outputs[2 * i]), expectedSurface) <= 8.0 * kFloatTolerance,
-               qPrintable(QString::fromStdString("shadeSurface: GPU " + describe(glm::dvec4(outputs[2 * i])) +
-                                                 ", CPU " + describe(expectedSurface))));
-      QVERIFY2(test::largestDifference(glm::dvec4(outputs[2 * i + 1]), expectedSample) <= 8.0 * kFloatTolerance,
+      QVERIFY2(test::largestDifference(glm::dvec4(outputs[2 * i]), expectedSurface) <=
+                   8.0 * kFloatTolerance,
+               qPrintable(QString::fromStdString("shadeSurface: GPU " +
+                                                 describe(glm::dvec4(outputs[2 * i])) + ", CPU " +
+                                                 describe(expectedSurface))));
+      QVERIFY2(test::largestDifference(glm::dvec4(outputs[2 * i + 1]), expectedSample) <=
+                   8.0 * kFloatTolerance,
                qPrintable(QString::fromStdString("shadePremultiplied: GPU " +
-                                                 describe(glm::dvec4(outputs[2 * i + 1])) + ", CPU " +
-                                                 describe(expectedSample))));
+                                                 describe(glm::dvec4(outputs[2 * i + 1])) +
+                                                 ", CPU " + describe(expectedSample))));
     }
   }
 
@@ -358,9 +400,10 @@ class ShaderSnippetTwinGLTest : public QObject {
       inputs.emplace_back(asFloat(maximum), asFloat(maximum), 0.0F, 0.0F);
       inputs.emplace_back(asFloat(maximum / 3U), asFloat(maximum), 0.0F, 0.0F);
     }
-    const auto outputs = run("#include \"heat.glsl\"\n",
-                             "uvec4 p = floatBitsToUint(arg(0u)); put(0u, vec4(heatColor(p.x, p.y), 0.0));",
-                             inputs, 1, 1);
+    const auto outputs =
+        run("#include \"heat.glsl\"\n",
+            "uvec4 p = floatBitsToUint(arg(0u)); put(0u, vec4(heatColor(p.x, p.y), 0.0));", inputs,
+            1, 1);
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       const auto count = std::bit_cast<std::uint32_t>(inputs[i].x);
       const auto maximum = std::bit_cast<std::uint32_t>(inputs[i].y);

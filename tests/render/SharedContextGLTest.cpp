@@ -7,14 +7,14 @@
 #include <memory>
 #include <vector>
 
-#include "render/GlObject.h"
 #include "GlRenderHarness.h"
+#include "SyntheticScenes.h"
+#include "model/StereoRig.h"
+#include "render/GlObject.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
 #include "render/OffscreenGlContext.h"
 #include "render/StereoCompositor.h"
-#include "SyntheticScenes.h"
-#include "model/StereoRig.h"
 
 using namespace diaphane;
 using render::GlBuffer;
@@ -30,12 +30,14 @@ constexpr glm::ivec2 kSize{64, 48};
 // The state GlStateScope covers, as plain numbers, so that two readings compare with ==.
 std::vector<GLint64> readState(QOpenGLFunctions_4_5_Core& gl) {
   std::vector<GLint64> state;
-  for (const GLenum capability : std::initializer_list<GLenum>{GL_DEPTH_TEST, GL_CULL_FACE, GL_BLEND, GL_POLYGON_OFFSET_FILL}) {
+  for (const GLenum capability : std::initializer_list<GLenum>{GL_DEPTH_TEST, GL_CULL_FACE,
+                                                               GL_BLEND, GL_POLYGON_OFFSET_FILL}) {
     state.push_back(gl.glIsEnabled(capability));
   }
-  for (const GLenum name : std::initializer_list<GLenum>{GL_DEPTH_FUNC, GL_DEPTH_WRITEMASK, GL_CURRENT_PROGRAM, GL_VERTEX_ARRAY_BINDING,
-                            GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_PACK_ALIGNMENT,
-                            GL_UNPACK_ALIGNMENT, GL_ACTIVE_TEXTURE, GL_SHADER_STORAGE_BUFFER_BINDING}) {
+  for (const GLenum name : std::initializer_list<GLenum>{
+           GL_DEPTH_FUNC, GL_DEPTH_WRITEMASK, GL_CURRENT_PROGRAM, GL_VERTEX_ARRAY_BINDING,
+           GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_PACK_ALIGNMENT,
+           GL_UNPACK_ALIGNMENT, GL_ACTIVE_TEXTURE, GL_SHADER_STORAGE_BUFFER_BINDING}) {
     GLint value = 0;
     gl.glGetIntegerv(name, &value);
     state.push_back(value);
@@ -52,7 +54,8 @@ std::vector<GLint64> readState(QOpenGLFunctions_4_5_Core& gl) {
   gl.glGetIntegerv(GL_VIEWPORT, viewport.data());
   state.insert(state.end(), viewport.begin(), viewport.end());
   for (GLuint unit = 0; unit < 4; ++unit) {
-    for (const GLenum name : std::initializer_list<GLenum>{GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_ACCESS, GL_IMAGE_BINDING_FORMAT}) {
+    for (const GLenum name : std::initializer_list<GLenum>{
+             GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_ACCESS, GL_IMAGE_BINDING_FORMAT}) {
       GLint value = 0;
       gl.glGetIntegeri_v(name, unit, &value);
       state.push_back(value);
@@ -67,7 +70,8 @@ std::vector<GLint64> readState(QOpenGLFunctions_4_5_Core& gl) {
   gl.glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
   for (GLuint unit = 0; unit < 3; ++unit) {
     gl.glActiveTexture(GL_TEXTURE0 + unit);
-    for (const GLenum name : std::initializer_list<GLenum>{GL_TEXTURE_BINDING_1D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_BINDING_3D}) {
+    for (const GLenum name : std::initializer_list<GLenum>{
+             GL_TEXTURE_BINDING_1D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_BINDING_3D}) {
       GLint value = 0;
       gl.glGetIntegerv(name, &value);
       state.push_back(value);
@@ -117,7 +121,8 @@ struct ForeignState {
     for (GLuint unit = 0; unit < 4; ++unit) {
       gl.glBindImageTexture(unit, image.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
     }
-    for (GLuint index = 0; index < 6; ++index) gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer.id());
+    for (GLuint index = 0; index < 6; ++index)
+      gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer.id());
     gl.glBindBufferRange(GL_SHADER_STORAGE_BUFFER, 3, buffer.id(), 64, 128);
     for (GLuint unit = 0; unit < 3; ++unit) {
       gl.glActiveTexture(GL_TEXTURE0 + unit);
@@ -152,7 +157,8 @@ class SharedContextGLTest : public QObject {
  private slots:
   void initTestCase() {
     context_ = std::make_unique<render::OffscreenGlContext>();
-    if (!context_->isValid() || !context_->makeCurrent()) QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
+    if (!context_->isValid() || !context_->makeCurrent())
+      QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
     gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
     QVERIFY(gl_ != nullptr);
   }
@@ -198,9 +204,12 @@ class SharedContextGLTest : public QObject {
     foreign.bind(*gl_);
     const std::vector<GLint64> before = readState(*gl_);
     const double aspect = static_cast<double>(kSize.x) / kSize.y;
-    const EyeView left = StereoRig::eye(test::frontCamera(), Eye::Left, 64.0, aspect, scene.sceneBounds());
-    const EyeView right = StereoRig::eye(test::frontCamera(), Eye::Right, 64.0, aspect, scene.sceneBounds());
-    for (const render::StereoMode mode : {render::StereoMode::Anaglyph, render::StereoMode::SideBySide}) {
+    const EyeView left =
+        StereoRig::eye(test::frontCamera(), Eye::Left, 64.0, aspect, scene.sceneBounds());
+    const EyeView right =
+        StereoRig::eye(test::frontCamera(), Eye::Right, 64.0, aspect, scene.sceneBounds());
+    for (const render::StereoMode mode :
+         {render::StereoMode::Anaglyph, render::StereoMode::SideBySide}) {
       stereo.render(renderer, scene.visualState, left, right, mode, target.id(), kSize);
       QVERIFY2(readState(*gl_) == before, "a stereo pair left the context's state changed");
     }
@@ -226,9 +235,11 @@ class SharedContextGLTest : public QObject {
     render::OffscreenFramebuffer secondTarget(*gl_, kSize);
     for (int turn = 0; turn < 2; ++turn) {
       first.render(heat, test::frontCamera().view(), projection(spheres), firstTarget.id(), kSize);
-      second.render(bars.visualState, test::frontCamera().view(), projection(bars), secondTarget.id(), kSize);
+      second.render(bars.visualState, test::frontCamera().view(), projection(bars),
+                    secondTarget.id(), kSize);
       QCOMPARE(first.statistics().reusedPreviousFrame, turn == 1);
-      QVERIFY2(firstTarget.readRgba8TopDown() == spheresAlone, "the first renderer's frame changed");
+      QVERIFY2(firstTarget.readRgba8TopDown() == spheresAlone,
+               "the first renderer's frame changed");
       QVERIFY2(secondTarget.readRgba8TopDown() == barsAlone, "the second renderer's frame changed");
     }
   }

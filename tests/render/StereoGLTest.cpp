@@ -26,10 +26,12 @@ std::vector<std::uint8_t> columns(const test::GlFrame& frame, int x0, int width)
   return out;
 }
 
-std::size_t differingPixels(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+std::size_t differingPixels(const std::vector<std::uint8_t>& a,
+                            const std::vector<std::uint8_t>& b) {
   std::size_t count = 0;
   for (std::size_t i = 0; i + 3 < a.size(); i += 4) {
-    if (!std::equal(a.begin() + static_cast<std::ptrdiff_t>(i), a.begin() + static_cast<std::ptrdiff_t>(i + 3),
+    if (!std::equal(a.begin() + static_cast<std::ptrdiff_t>(i),
+                    a.begin() + static_cast<std::ptrdiff_t>(i + 3),
                     b.begin() + static_cast<std::ptrdiff_t>(i))) {
       ++count;
     }
@@ -60,13 +62,15 @@ class StereoGLTest : public QObject {
     const EyeView right = eye(Eye::Right, frames.eyeSize);
     frames.stereo = harness_->renderStereo(demo_.visualState, left, right, mode, kSize);
     frames.left = harness_->render(demo_.visualState, left.view, left.projection, frames.eyeSize);
-    frames.right = harness_->render(demo_.visualState, right.view, right.projection, frames.eyeSize);
+    frames.right =
+        harness_->render(demo_.visualState, right.view, right.projection, frames.eyeSize);
     return frames;
   }
 
-  [[nodiscard]] EyeView eye(Eye which, glm::ivec2 eyeSize, double interpupillaryMm = kInterpupillaryMm) const {
-    return StereoRig::eye(camera_, which, interpupillaryMm, static_cast<double>(eyeSize.x) / eyeSize.y,
-                          demo_.sceneBounds());
+  [[nodiscard]] EyeView eye(Eye which, glm::ivec2 eyeSize,
+                            double interpupillaryMm = kInterpupillaryMm) const {
+    return StereoRig::eye(camera_, which, interpupillaryMm,
+                          static_cast<double>(eyeSize.x) / eyeSize.y, demo_.sceneBounds());
   }
 
  private slots:
@@ -74,12 +78,14 @@ class StereoGLTest : public QObject {
     harness_ = std::make_unique<test::GlRenderHarness>();
     if (!harness_->isValid()) QSKIP(("no usable GL 4.5: " + harness_->error()).c_str());
     demo_ = test::openDemoCase();
-    camera_ = *Camera::named("anterior", demo_.sceneBounds(), static_cast<double>(kSize.x) / kSize.y);
+    camera_ =
+        *Camera::named("anterior", demo_.sceneBounds(), static_cast<double>(kSize.x) / kSize.y);
     harness_->setCase(demo_);
   }
 
   void sideBySideHalvesAreEachEyesMonoFrame() {
-    const auto [eyeSize, stereo, monoLeft, monoRight] = renderWithEyes(render::StereoMode::SideBySide);
+    const auto [eyeSize, stereo, monoLeft, monoRight] =
+        renderWithEyes(render::StereoMode::SideBySide);
     QCOMPARE(eyeSize, glm::ivec2(80, 90));
     QCOMPARE(stereo.statistics.glErrors, 0U);
     QVERIFY(columns(stereo, 0, eyeSize.x) == monoLeft.rgba);
@@ -94,7 +100,8 @@ class StereoGLTest : public QObject {
   }
 
   void anaglyphChannelsAreEachEyesMonoFrame() {
-    const auto [eyeSize, stereo, monoLeft, monoRight] = renderWithEyes(render::StereoMode::Anaglyph);
+    const auto [eyeSize, stereo, monoLeft, monoRight] =
+        renderWithEyes(render::StereoMode::Anaglyph);
     QCOMPARE(eyeSize, kSize);
     QCOMPARE(stereo.statistics.glErrors, 0U);
     std::size_t mismatches = 0;
@@ -109,25 +116,27 @@ class StereoGLTest : public QObject {
 
   // With no distance between the eyes, both are the mono camera.
   void zeroDistanceGivesTwoEqualEyes() {
-    const glm::ivec2 eyeSize = render::StereoCompositor::eyeSize(render::StereoMode::SideBySide, kSize);
-    const test::GlFrame stereo = harness_->renderStereo(demo_.visualState, eye(Eye::Left, eyeSize, 0.0),
-                                                        eye(Eye::Right, eyeSize, 0.0),
-                                                        render::StereoMode::SideBySide, kSize);
+    const glm::ivec2 eyeSize =
+        render::StereoCompositor::eyeSize(render::StereoMode::SideBySide, kSize);
+    const test::GlFrame stereo = harness_->renderStereo(
+        demo_.visualState, eye(Eye::Left, eyeSize, 0.0), eye(Eye::Right, eyeSize, 0.0),
+        render::StereoMode::SideBySide, kSize);
     QVERIFY(columns(stereo, 0, eyeSize.x) == columns(stereo, eyeSize.x, eyeSize.x));
-    const glm::dmat4 monoProjection = camera_.projection(static_cast<double>(eyeSize.x) / eyeSize.y,
-                                                         demo_.sceneBounds());
+    const glm::dmat4 monoProjection =
+        camera_.projection(static_cast<double>(eyeSize.x) / eyeSize.y, demo_.sceneBounds());
     QVERIFY(columns(stereo, 0, eyeSize.x) ==
             harness_->render(demo_.visualState, camera_.view(), monoProjection, eyeSize).rgba);
   }
 
   // Each eye against the CPU reference, at the demo test's bar (DemoCaseRenderGLTest).
   void eachEyeMatchesTheReference() {
-    const glm::ivec2 eyeSize = render::StereoCompositor::eyeSize(render::StereoMode::SideBySide, kSize);
+    const glm::ivec2 eyeSize =
+        render::StereoCompositor::eyeSize(render::StereoMode::SideBySide, kSize);
     for (const Eye which : {Eye::Left, Eye::Right}) {
       const EyeView view = eye(which, eyeSize);
-      const auto check = harness_->compareWithReference(which == Eye::Left ? "stereo-left" : "stereo-right",
-                                                        demo_.visualState, view.view, view.projection,
-                                                        eyeSize, {}, 255, 0.999);
+      const auto check = harness_->compareWithReference(
+          which == Eye::Left ? "stereo-left" : "stereo-right", demo_.visualState, view.view,
+          view.projection, eyeSize, {}, 255, 0.999);
       qInfo("%s", check.summary.c_str());
       QCOMPARE(check.glErrors, 0U);
       QVERIFY2(check.passed, check.summary.c_str());

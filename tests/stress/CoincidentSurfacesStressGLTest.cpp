@@ -31,10 +31,14 @@ constexpr double kBaseDepth = 7.3;  // away from y = 0, where interpolating y wo
 Case twoQuads(double separation, float redOpacity, float blueOpacity) {
   Case scene;
   scene.name = "coincident";
-  test::addSegment(scene, "red", test::quadMesh({0.0, kBaseDepth + 0.5 * separation, 0.0}, {45, 0, 0}, {0, 0, 45}),
-                   {1.0F, 0.1F, 0.1F}, redOpacity);
-  test::addSegment(scene, "blue", test::quadMesh({0.0, kBaseDepth - 0.5 * separation, 0.0}, {45, 0, 0}, {0, 0, 45}),
-                   {0.1F, 0.2F, 1.0F}, blueOpacity);
+  test::addSegment(
+      scene, "red",
+      test::quadMesh({0.0, kBaseDepth + 0.5 * separation, 0.0}, {45, 0, 0}, {0, 0, 45}),
+      {1.0F, 0.1F, 0.1F}, redOpacity);
+  test::addSegment(
+      scene, "blue",
+      test::quadMesh({0.0, kBaseDepth - 0.5 * separation, 0.0}, {45, 0, 0}, {0, 0, 45}),
+      {0.1F, 0.2F, 1.0F}, blueOpacity);
   scene.visualState.renderMode = RenderMode::MeshesOnly;
   return scene;
 }
@@ -42,7 +46,8 @@ Case twoQuads(double separation, float redOpacity, float blueOpacity) {
 // frontCamera moved across the view by (dx, dy) pixels at the focal distance.
 Camera shifted(double dx, double dy) {
   Camera camera = test::frontCamera(kDistance);
-  const double pixel = 2.0 * kDistance * std::tan(glm::radians(camera.viewAngleDegrees) / 2.0) / kSize.y;
+  const double pixel =
+      2.0 * kDistance * std::tan(glm::radians(camera.viewAngleDegrees) / 2.0) / kSize.y;
   const glm::dvec3 move(dx * pixel, 0.0, dy * pixel);  // right is +x, up is +z
   camera.position += move;
   camera.focalPoint += move;
@@ -52,7 +57,8 @@ Camera shifted(double dx, double dy) {
 enum class Front { Red, Blue };
 
 // "" when every pixel inside both quads (with its 8 neighbours) shows `expected` in front.
-std::string orderProblems(const test::GlFrame& frame, const reference::ReferenceImage& reference, Front expected) {
+std::string orderProblems(const test::GlFrame& frame, const reference::ReferenceImage& reference,
+                          Front expected) {
   int inside = 0;
   int wrong = 0;
   std::string first;
@@ -72,17 +78,20 @@ std::string orderProblems(const test::GlFrame& frame, const reference::Reference
       const int blue = frame.rgba[offset + 2];
       const Front front = red > blue ? Front::Red : Front::Blue;
       if (front != expected && wrong++ == 0) {
-        first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") R " + std::to_string(red) +
-                " B " + std::to_string(blue);
+        first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") R " +
+                std::to_string(red) + " B " + std::to_string(blue);
       }
     }
   }
-  if (inside < kSize.x * kSize.y / 10) return "only " + std::to_string(inside) + " pixels inside both quads";
+  if (inside < kSize.x * kSize.y / 10)
+    return "only " + std::to_string(inside) + " pixels inside both quads";
   if (wrong == 0) return {};
-  return std::to_string(wrong) + " of " + std::to_string(inside) + " pixels show the wrong surface in front; first " + first;
+  return std::to_string(wrong) + " of " + std::to_string(inside) +
+         " pixels show the wrong surface in front; first " + first;
 }
 
-const double kShifts[][2] = {{0.0, 0.0}, {0.25, 0.0}, {0.5, 0.5}, {1.0 / 3.0, 2.0 / 3.0}, {0.75, 0.1}, {0.9, 0.45}};
+const double kShifts[][2] = {{0.0, 0.0},  {0.25, 0.0}, {0.5, 0.5}, {1.0 / 3.0, 2.0 / 3.0},
+                             {0.75, 0.1}, {0.9, 0.45}};
 
 }  // namespace
 
@@ -92,9 +101,7 @@ class CoincidentSurfacesStressGLTest : public QObject {
   std::unique_ptr<GlRenderHarness> harness_;
 
  private slots:
-  void initTestCase() {
-    DIAPHANE_START_GL_HARNESS(harness_);
-  }
+  void initTestCase() { DIAPHANE_START_GL_HARNESS(harness_); }
 
   void orderIsStableAndMatchesTheReference_data() {
     QTest::addColumn<double>("separation");
@@ -120,9 +127,11 @@ class CoincidentSurfacesStressGLTest : public QObject {
     const Front expected = redInFront ? Front::Red : Front::Blue;
     for (const auto& shift : kShifts) {
       const std::string name = "coincident-" + std::string(QTest::currentDataTag()) + "-shift-" +
-                               std::to_string(shift[0]).substr(0, 4) + "-" + std::to_string(shift[1]).substr(0, 4);
+                               std::to_string(shift[0]).substr(0, 4) + "-" +
+                               std::to_string(shift[1]).substr(0, 4);
       const Camera camera = shifted(shift[0], shift[1]);
-      const auto outcome = test::stress::checkAgainstReference(*harness_, name, scene, scene.visualState, camera, kSize);
+      const auto outcome = test::stress::checkAgainstReference(*harness_, name, scene,
+                                                               scene.visualState, camera, kSize);
       QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
       // The reference itself follows the rule, and the GL image does in every inner pixel.
       const test::GlFrame referenceFrame{kSize, outcome.expected, {}};
@@ -134,31 +143,38 @@ class CoincidentSurfacesStressGLTest : public QObject {
       render::RendererSettings reversed;
       reversed.drawOrder = {1, 0};
       const test::GlFrame other = harness_->render(scene.visualState, camera, kSize, reversed);
-      QVERIFY2(other.rgba == outcome.frame.rgba, (name + ": the image depends on the draw order").c_str());
+      QVERIFY2(other.rgba == outcome.frame.rgba,
+               (name + ": the image depends on the draw order").c_str());
     }
   }
 
   void repeatedFramesWithAFixedSeedAreIdentical() {
     // Coincident quads inside a volume, so the jitter of the march matters too.
     Case scene = twoQuads(0.0, 0.5F, 0.5F);
-    scene.volume = test::centredVolume({24, 24, 24}, 2.0, [](glm::ivec3 index) { return 40 * index.x + 7 * index.z; });
+    scene.volume = test::centredVolume({24, 24, 24}, 2.0,
+                                       [](glm::ivec3 index) { return 40 * index.x + 7 * index.z; });
     scene.visualState.windowing = {500.0, 1000.0};
-    scene.visualState.transferFunction.points = {{0.0, {0.9F, 0.8F, 0.7F, 0.0F}}, {1000.0, {0.9F, 0.8F, 0.7F, 0.08F}}};
+    scene.visualState.transferFunction.points = {{0.0, {0.9F, 0.8F, 0.7F, 0.0F}},
+                                                 {1000.0, {0.9F, 0.8F, 0.7F, 0.08F}}};
     scene.visualState.renderMode = RenderMode::Hybrid;
     harness_->setCase(scene);
     render::RendererSettings seeded;
     seeded.jitterSeed = 12345;
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "coincident-hybrid-seeded", scene,
-                                                             scene.visualState, test::frontCamera(kDistance), kSize, seeded);
+    const auto outcome = test::stress::checkAgainstReference(
+        *harness_, "coincident-hybrid-seeded", scene, scene.visualState,
+        test::frontCamera(kDistance), kSize, seeded);
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
     for (int frame = 0; frame < 4; ++frame) {
-      const test::GlFrame again = harness_->render(scene.visualState, test::frontCamera(kDistance), kSize, seeded);
-      QVERIFY2(again.rgba == outcome.frame.rgba, qPrintable(QString("frame %1 differs: flicker").arg(frame + 2)));
+      const test::GlFrame again =
+          harness_->render(scene.visualState, test::frontCamera(kDistance), kSize, seeded);
+      QVERIFY2(again.rgba == outcome.frame.rgba,
+               qPrintable(QString("frame %1 differs: flicker").arg(frame + 2)));
     }
     // The seed is really used: another one moves the samples and so the image.
     render::RendererSettings other = seeded;
     other.jitterSeed = 54321;
-    QVERIFY(harness_->render(scene.visualState, test::frontCamera(kDistance), kSize, other).rgba != outcome.frame.rgba);
+    QVERIFY(harness_->render(scene.visualState, test::frontCamera(kDistance), kSize, other).rgba !=
+            outcome.frame.rgba);
   }
 };
 

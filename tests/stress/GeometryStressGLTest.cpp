@@ -34,7 +34,8 @@ Mesh quadWithDegenerateTriangles(bool withDegenerate) {
   Mesh mesh = test::quadMesh({0.0, 0.0, 0.0}, {30, 0, 0}, {0, 0, 30});
   if (!withDegenerate) return mesh;
   const std::vector<glm::vec3> points = {
-      {-20, 0, -20}, {20, 0, 20}, {0, 0, 0}, {-25, 0, 5}, {25, 0, 5}, {10, 0, -28}, {10, 0, 28}, {-40, -5, 0}, {0, 0, 5},
+      {-20, 0, -20}, {20, 0, 20}, {0, 0, 0},    {-25, 0, 5}, {25, 0, 5},
+      {10, 0, -28},  {10, 0, 28}, {-40, -5, 0}, {0, 0, 5},
   };
   const auto base = static_cast<std::uint32_t>(mesh.positions.size());
   for (const glm::vec3& point : points) mesh.positions.push_back(point);
@@ -61,9 +62,7 @@ class GeometryStressGLTest : public QObject {
   std::unique_ptr<GlRenderHarness> harness_;
 
  private slots:
-  void initTestCase() {
-    DIAPHANE_START_GL_HARNESS(harness_);
-  }
+  void initTestCase() { DIAPHANE_START_GL_HARNESS(harness_); }
 
   void oneVoxelThinStructures_data() {
     QTest::addColumn<int>("kind");
@@ -77,19 +76,23 @@ class GeometryStressGLTest : public QObject {
     Case scene;
     scene.name = "thin";
     scene.volume = test::centredVolume({40, 40, 40}, 1.0, [kind](glm::ivec3 i) {
-      if (kind == 0) return i.y == 20 ? 1000 : 0;            // one voxel thick across the view
-      if (kind == 1) return i.x == 20 ? 1000 : 0;            // seen at 50 degrees
-      return (i.y == 20 && i.z == 20) ? 1000 : 0;             // one voxel square, along x
+      if (kind == 0) return i.y == 20 ? 1000 : 0;  // one voxel thick across the view
+      if (kind == 1) return i.x == 20 ? 1000 : 0;  // seen at 50 degrees
+      return (i.y == 20 && i.z == 20) ? 1000 : 0;  // one voxel square, along x
     });
     VisualState& state = scene.visualState;
     state.renderMode = RenderMode::VolumeOnly;
     state.windowing = {500.0, 1200.0};
-    state.transferFunction.points = {{0.0, {1.0F, 0.9F, 0.6F, 0.0F}}, {1000.0, {1.0F, 0.9F, 0.6F, 0.6F}}};
+    state.transferFunction.points = {{0.0, {1.0F, 0.9F, 0.6F, 0.0F}},
+                                     {1000.0, {1.0F, 0.9F, 0.6F, 0.6F}}};
     harness_->setCase(scene);
     Camera camera = test::frontCamera(kind == 2 ? 60.0 : 150.0);
-    if (kind == 1) camera.position = {150.0 * std::sin(glm::radians(40.0)), -150.0 * std::cos(glm::radians(40.0)), 10.0};
+    if (kind == 1)
+      camera.position = {150.0 * std::sin(glm::radians(40.0)),
+                         -150.0 * std::cos(glm::radians(40.0)), 10.0};
     const std::string name = "thin-" + std::string(QTest::currentDataTag());
-    const auto outcome = test::stress::checkAgainstReference(*harness_, name, scene, state, camera, kSize);
+    const auto outcome =
+        test::stress::checkAgainstReference(*harness_, name, scene, state, camera, kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
     // Visible: the centre for the planes; for the rod, the brightest pixel of the centre column.
@@ -101,8 +104,9 @@ class GeometryStressGLTest : public QObject {
       expectedValue = std::max(expectedValue, red(outcome.expected, kSize.x / 2, y));
     }
     const int least = kind == 2 ? 20 : 40;
-    QVERIFY2(glValue >= least && expectedValue >= least,
-             qPrintable(QString("not visible: GL %1, reference %2").arg(glValue).arg(expectedValue)));
+    QVERIFY2(
+        glValue >= least && expectedValue >= least,
+        qPrintable(QString("not visible: GL %1, reference %2").arg(glValue).arg(expectedValue)));
   }
 
   void cameraInsideTheVolume_data() {
@@ -120,8 +124,9 @@ class GeometryStressGLTest : public QObject {
     camera.focalPoint = position + glm::dvec3(0.1, 20.0, 0.3);
     camera.viewUp = {0.0, 0.0, 1.0};
     camera.viewAngleDegrees = 70.0;
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "inside-volume-" + std::string(QTest::currentDataTag()),
-                                                             scene, scene.visualState, camera, kSize);
+    const auto outcome = test::stress::checkAgainstReference(
+        *harness_, "inside-volume-" + std::string(QTest::currentDataTag()), scene,
+        scene.visualState, camera, kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
   }
@@ -136,13 +141,17 @@ class GeometryStressGLTest : public QObject {
     QFETCH(bool, withVolume);
     Case scene;
     scene.name = "inside a sphere";
-    test::addSegment(scene, "shell", test::sphereMesh({0, 0, 0}, 45.0, 3), {0.3F, 0.8F, 1.0F}, 0.4F);
-    test::addSegment(scene, "box", test::boxMesh({0, 20, 0}, {6, 4, 6}, 20.0), {1.0F, 0.4F, 0.2F}, 1.0F);
+    test::addSegment(scene, "shell", test::sphereMesh({0, 0, 0}, 45.0, 3), {0.3F, 0.8F, 1.0F},
+                     0.4F);
+    test::addSegment(scene, "box", test::boxMesh({0, 20, 0}, {6, 4, 6}, 20.0), {1.0F, 0.4F, 0.2F},
+                     1.0F);
     scene.visualState.renderMode = RenderMode::MeshesOnly;
     if (withVolume) {
-      scene.volume = test::centredVolume({30, 30, 30}, 2.0, [](glm::ivec3 i) { return 30 * i.z + 10 * i.x; });
+      scene.volume =
+          test::centredVolume({30, 30, 30}, 2.0, [](glm::ivec3 i) { return 30 * i.z + 10 * i.x; });
       scene.visualState.windowing = {600.0, 1200.0};
-      scene.visualState.transferFunction.points = {{0.0, {0.9F, 0.9F, 0.5F, 0.0F}}, {1200.0, {0.9F, 0.9F, 0.5F, 0.05F}}};
+      scene.visualState.transferFunction.points = {{0.0, {0.9F, 0.9F, 0.5F, 0.0F}},
+                                                   {1200.0, {0.9F, 0.9F, 0.5F, 0.05F}}};
       scene.visualState.renderMode = RenderMode::Hybrid;
     }
     harness_->setCase(scene);
@@ -151,8 +160,9 @@ class GeometryStressGLTest : public QObject {
     camera.focalPoint = {0.0, 20.0, 0.0};
     camera.viewUp = {0.0, 0.0, 1.0};
     camera.viewAngleDegrees = 80.0;
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "inside-sphere-" + std::string(QTest::currentDataTag()),
-                                                             scene, scene.visualState, camera, kSize);
+    const auto outcome = test::stress::checkAgainstReference(
+        *harness_, "inside-sphere-" + std::string(QTest::currentDataTag()), scene,
+        scene.visualState, camera, kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
     // Closed form: each ray leaves the closed sphere exactly once.
@@ -162,7 +172,8 @@ class GeometryStressGLTest : public QObject {
     }
     QCOMPARE(bare, 0);
     for (std::size_t i = 0; i < outcome.frame.rgba.size(); i += 4) {
-      const int brightest = std::max({outcome.frame.rgba[i], outcome.frame.rgba[i + 1], outcome.frame.rgba[i + 2]});
+      const int brightest =
+          std::max({outcome.frame.rgba[i], outcome.frame.rgba[i + 1], outcome.frame.rgba[i + 2]});
       QVERIFY2(brightest > 20, qPrintable(QString("pixel %1 shows the background").arg(i / 4)));
     }
     QVERIFY(outcome.frame.statistics.maxListLength >= 1);
@@ -174,14 +185,17 @@ class GeometryStressGLTest : public QObject {
     test::addSegment(clean, "quad", quadWithDegenerateTriangles(false), {0.9F, 0.5F, 0.2F}, 0.6F);
     clean.visualState.renderMode = RenderMode::MeshesOnly;
     Case degenerate;
-    test::addSegment(degenerate, "quad", quadWithDegenerateTriangles(true), {0.9F, 0.5F, 0.2F}, 0.6F);
+    test::addSegment(degenerate, "quad", quadWithDegenerateTriangles(true), {0.9F, 0.5F, 0.2F},
+                     0.6F);
     // A segment of degenerate triangles only, opaque, so it also goes through the depth pre-pass.
     Mesh onlyDegenerate = quadWithDegenerateTriangles(true);
-    onlyDegenerate.indices.erase(onlyDegenerate.indices.begin(), onlyDegenerate.indices.begin() + 6);
+    onlyDegenerate.indices.erase(onlyDegenerate.indices.begin(),
+                                 onlyDegenerate.indices.begin() + 6);
     test::addSegment(degenerate, "nothing", std::move(onlyDegenerate), {0.1F, 1.0F, 0.1F}, 1.0F);
     degenerate.visualState.renderMode = RenderMode::MeshesOnly;
     for (const auto& mesh : {degenerate.segments[0].mesh, degenerate.segments[1].mesh}) {
-      for (const glm::vec3& n : mesh->normals) QVERIFY(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
+      for (const glm::vec3& n : mesh->normals)
+        QVERIFY(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
     }
     // Looking straight down the diagonal line and slightly off it.
     for (const double x : {0.0, 0.37}) {
@@ -191,8 +205,9 @@ class GeometryStressGLTest : public QObject {
       harness_->setCase(clean);
       const test::GlFrame expected = harness_->render(clean.visualState, camera, kSize);
       harness_->setCase(degenerate);
-      const auto outcome = test::stress::checkAgainstReference(*harness_, "degenerate-" + std::to_string(x).substr(0, 4),
-                                                               degenerate, degenerate.visualState, camera, kSize);
+      const auto outcome = test::stress::checkAgainstReference(
+          *harness_, "degenerate-" + std::to_string(x).substr(0, 4), degenerate,
+          degenerate.visualState, camera, kSize);
       QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
       QCOMPARE(outcome.frame.statistics.fragments, expected.statistics.fragments);
       QCOMPARE(outcome.frame.statistics.maxListLength, 1U);

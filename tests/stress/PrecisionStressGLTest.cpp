@@ -43,19 +43,26 @@ Case depthRangeScene(double distance) {
   const glm::dvec3 centre(0.0, s, 0.0);
   Case scene;
   scene.name = "depth range";
-  test::addSegment(scene, "red", test::quadMesh(centre + towardsEye - 0.1 * s * across, 0.12 * s * across, 0.15 * s * up),
-                   {1.0F, 0.15F, 0.1F}, 0.5F);
-  test::addSegment(scene, "blue", test::quadMesh(centre, 0.2 * s * across, 0.2 * s * up), {0.1F, 0.2F, 1.0F}, 1.0F);
-  test::addSegment(scene, "green", test::quadMesh(centre + towardsEye + 0.1 * s * across, 0.08 * s * across, 0.15 * s * up),
-                   {0.1F, 0.9F, 0.2F}, 1.0F);
+  test::addSegment(
+      scene, "red",
+      test::quadMesh(centre + towardsEye - 0.1 * s * across, 0.12 * s * across, 0.15 * s * up),
+      {1.0F, 0.15F, 0.1F}, 0.5F);
+  test::addSegment(scene, "blue", test::quadMesh(centre, 0.2 * s * across, 0.2 * s * up),
+                   {0.1F, 0.2F, 1.0F}, 1.0F);
+  test::addSegment(
+      scene, "green",
+      test::quadMesh(centre + towardsEye + 0.1 * s * across, 0.08 * s * across, 0.15 * s * up),
+      {0.1F, 0.9F, 0.2F}, 1.0F);
   scene.visualState.renderMode = RenderMode::MeshesOnly;
   return scene;
 }
 
-std::shared_ptr<Volume> volumeAround(const glm::dvec3& centre, glm::ivec3 dims, const glm::dvec3& spacing,
+std::shared_ptr<Volume> volumeAround(const glm::dvec3& centre, glm::ivec3 dims,
+                                     const glm::dvec3& spacing,
                                      const std::function<int(glm::dvec3)>& valueAtUnit) {
   std::vector<std::int16_t> voxels;
-  voxels.reserve(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(dims.z));
+  voxels.reserve(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) *
+                 static_cast<std::size_t>(dims.z));
   for (int k = 0; k < dims.z; ++k) {
     for (int j = 0; j < dims.y; ++j) {
       for (int i = 0; i < dims.x; ++i) {
@@ -72,7 +79,8 @@ std::shared_ptr<Volume> volumeAround(const glm::dvec3& centre, glm::ivec3 dims, 
 
 // A camera looking at the volume obliquely, so that rays cross every axis' spacing.
 Camera obliqueCamera(const Case& scene, glm::ivec2 size) {
-  Camera camera = *Camera::named("anterior", scene.sceneBounds(), static_cast<double>(size.x) / size.y);
+  Camera camera =
+      *Camera::named("anterior", scene.sceneBounds(), static_cast<double>(size.x) / size.y);
   const double distance = glm::length(camera.position - camera.focalPoint);
   camera.position = camera.focalPoint + distance * glm::normalize(glm::dvec3(0.35, -1.0, 0.25));
   return camera;
@@ -88,9 +96,7 @@ class PrecisionStressGLTest : public QObject {
   std::unique_ptr<GlRenderHarness> harness_;
 
  private slots:
-  void initTestCase() {
-    DIAPHANE_START_GL_HARNESS(harness_);
-  }
+  void initTestCase() { DIAPHANE_START_GL_HARNESS(harness_); }
 
   void nearAndFarPlanesKeepTheMeshOrder_data() {
     QTest::addColumn<double>("nearPlane");
@@ -112,17 +118,20 @@ class PrecisionStressGLTest : public QObject {
     QFETCH(double, distance);
     const Case scene = depthRangeScene(distance);
     harness_->setCase(scene);
-    const glm::dmat4 view = glm::lookAt(glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(0.0, 0.0, 1.0));
-    const glm::dmat4 projection = glm::perspective(glm::radians(30.0), static_cast<double>(kMeshSize.x) / kMeshSize.y,
-                                                   nearPlane, farPlane);
+    const glm::dmat4 view =
+        glm::lookAt(glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(0.0, 0.0, 1.0));
+    const glm::dmat4 projection = glm::perspective(
+        glm::radians(30.0), static_cast<double>(kMeshSize.x) / kMeshSize.y, nearPlane, farPlane);
     const std::string name = "depth-range-" + std::string(QTest::currentDataTag());
-    const auto outcome = test::stress::checkAgainstReference(*harness_, name, scene.visualState, view, projection, kMeshSize);
+    const auto outcome = test::stress::checkAgainstReference(*harness_, name, scene.visualState,
+                                                             view, projection, kMeshSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
     // Closed form at two pixels: left of centre, red over opaque blue (blue shows through);
     // right of centre, opaque green alone.
     const auto at = [&](const std::vector<std::uint8_t>& rgba, int x, int channel) {
-      return int{rgba[test::stress::topDownOffset(kMeshSize, x, kMeshSize.y / 2) + static_cast<std::size_t>(channel)]};
+      return int{rgba[test::stress::topDownOffset(kMeshSize, x, kMeshSize.y / 2) +
+                      static_cast<std::size_t>(channel)]};
     };
     const int left = kMeshSize.x / 2 - kMeshSize.x / 6;
     const int right = kMeshSize.x / 2 + kMeshSize.x / 8;
@@ -141,11 +150,13 @@ class PrecisionStressGLTest : public QObject {
     QTest::newRow("0.1 mm") << glm::dvec3(0.1) << glm::ivec3(24) << glm::dvec3(0.0);
     QTest::newRow("1 mm") << glm::dvec3(1.0) << glm::ivec3(24) << glm::dvec3(0.0);
     QTest::newRow("10 mm") << glm::dvec3(10.0) << glm::ivec3(24) << glm::dvec3(0.0);
-    QTest::newRow("1:20 in z") << glm::dvec3(0.5, 0.5, 10.0) << glm::ivec3(48, 48, 3) << glm::dvec3(0.0);
-    QTest::newRow("20:1 in x") << glm::dvec3(10.0, 0.5, 0.5) << glm::ivec3(3, 48, 48) << glm::dvec3(0.0);
+    QTest::newRow("1:20 in z") << glm::dvec3(0.5, 0.5, 10.0) << glm::ivec3(48, 48, 3)
+                               << glm::dvec3(0.0);
+    QTest::newRow("20:1 in x") << glm::dvec3(10.0, 0.5, 0.5) << glm::ivec3(3, 48, 48)
+                               << glm::dvec3(0.0);
     // Far from the patient origin, where float32 positions have 1/170 of a voxel of precision.
-    QTest::newRow("0.01 mm, 800 mm off the origin") << glm::dvec3(0.01) << glm::ivec3(24)
-                                                    << glm::dvec3(-250.0, 300.0, 800.0);
+    QTest::newRow("0.01 mm, 800 mm off the origin")
+        << glm::dvec3(0.01) << glm::ivec3(24) << glm::dvec3(-250.0, 300.0, 800.0);
   }
 
   void voxelSpacingAndAnisotropy() {
@@ -160,7 +171,8 @@ class PrecisionStressGLTest : public QObject {
       scene.name = "spacing";
       scene.volume = volumeAround(centre, dims, spacing, [](glm::dvec3 u) {
         const double r = glm::length(u);
-        return static_cast<int>(std::lround(900.0 * std::max(0.0, 1.0 - r) + 120.0 * std::sin(5.0 * u.x + 3.0 * u.z)));
+        return static_cast<int>(
+            std::lround(900.0 * std::max(0.0, 1.0 - r) + 120.0 * std::sin(5.0 * u.x + 3.0 * u.z)));
       });
       VisualState& state = scene.visualState;
       state.renderMode = RenderMode::VolumeOnly;
@@ -171,7 +183,8 @@ class PrecisionStressGLTest : public QObject {
       state.transferFunction.unitDistanceMm = unit;
       harness_->setCase(scene);
       const Camera camera = obliqueCamera(scene, kVolumeSize);
-      const auto outcome = test::stress::checkAgainstReference(*harness_, "spacing-" + tag, scene, state, camera, kVolumeSize);
+      const auto outcome = test::stress::checkAgainstReference(*harness_, "spacing-" + tag, scene,
+                                                               state, camera, kVolumeSize);
       qInfo("%s", outcome.summary.c_str());
       QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
       QCOMPARE(harness_->stepMm(), unit / 2.0);
@@ -187,20 +200,24 @@ class PrecisionStressGLTest : public QObject {
       slab.visualState.renderMode = RenderMode::VolumeOnly;
       harness_->setCase(slab);
       const Camera camera = obliqueCamera(slab, kVolumeSize);
-      const auto outcome = test::stress::checkAgainstReference(*harness_, "slab-" + tag, slab, slab.visualState, camera, kVolumeSize);
+      const auto outcome = test::stress::checkAgainstReference(
+          *harness_, "slab-" + tag, slab, slab.visualState, camera, kVolumeSize);
       QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
-      const glm::dmat4 inverse = glm::inverse(GlRenderHarness::projectionFor(camera, kVolumeSize, slab) * camera.view());
+      const glm::dmat4 inverse =
+          glm::inverse(GlRenderHarness::projectionFor(camera, kVolumeSize, slab) * camera.view());
       std::vector<std::uint8_t> expected(outcome.frame.rgba.size(), 255);
       int inside = 0;
       for (int y = 0; y < kVolumeSize.y; ++y) {
         for (int x = 0; x < kVolumeSize.x; ++x) {
           const auto ray = reference::PixelRay::through({x + 0.5, y + 0.5}, kVolumeSize, inverse);
-          const auto box = reference::RayClipper::volumeBox(ray, slab.volume->patientToIndex(), slab.volume->dimensions());
+          const auto box = reference::RayClipper::volumeBox(ray, slab.volume->patientToIndex(),
+                                                            slab.volume->dimensions());
           const double length = box.empty() ? 0.0 : box.exit - box.enter;
           inside += length > 0.0 ? 1 : 0;
           const double opacity = 1.0 - std::pow(1.0 - static_cast<double>(alpha), length / unit);
           const std::size_t offset = test::stress::topDownOffset(kVolumeSize, x, y);
-          for (std::size_t channel = 0; channel < 3; ++channel) expected[offset + channel] = reference::Compositing::toByte(opacity);
+          for (std::size_t channel = 0; channel < 3; ++channel)
+            expected[offset + channel] = reference::Compositing::toByte(opacity);
         }
       }
       QVERIFY(inside > kVolumeSize.x * kVolumeSize.y / 10);
@@ -208,8 +225,9 @@ class PrecisionStressGLTest : public QObject {
       // patient coordinates carry 6e-5 mm (1/170 voxel) of error, which moves the box's
       // silhouette by a fraction of a pixel: there, the render tests' 2 LSB / 99.9 % within 1.
       const bool offOrigin = glm::length(centre) > 0.0;
-      const std::string closed = test::stress::closedFormProblems("slab-closed-form-" + tag, outcome.frame, expected, {},
-                                                                  offOrigin ? 2 : 1, offOrigin ? 0.999 : 0.0);
+      const std::string closed =
+          test::stress::closedFormProblems("slab-closed-form-" + tag, outcome.frame, expected, {},
+                                           offOrigin ? 2 : 1, offOrigin ? 0.999 : 0.0);
       QVERIFY2(closed.empty(), closed.c_str());
     }
   }

@@ -7,8 +7,8 @@
 // <build>/test-output/ (GlRenderHarness::compareAndKeep).
 #include <QtTest>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,9 +16,9 @@
 #include "GlRenderHarness.h"
 
 // In initTestCase: makes the harness, or skips the whole suite on a machine without GL 4.5.
-#define DIAPHANE_START_GL_HARNESS(harness)                                            \
-  do {                                                                                \
-    (harness) = std::make_unique<diaphane::test::GlRenderHarness>();                  \
+#define DIAPHANE_START_GL_HARNESS(harness)                                                 \
+  do {                                                                                     \
+    (harness) = std::make_unique<diaphane::test::GlRenderHarness>();                       \
     if (!(harness)->isValid()) QSKIP(("no usable GL 4.5: " + (harness)->error()).c_str()); \
   } while (false)
 
@@ -43,16 +43,20 @@ inline std::string statisticsProblems(const render::FrameStatistics& s) {
   for (const double ms : {s.depthPassMs, s.listPassMs, s.resolvePassMs, s.totalGpuMs}) {
     if (!std::isfinite(ms) || ms < 0.0) fail("pass time " + std::to_string(ms) + " ms");
   }
-  if (s.attempts == 0 && (s.fragments != 0 || s.maxListLength != 0)) fail("fragments without a list pass");
+  if (s.attempts == 0 && (s.fragments != 0 || s.maxListLength != 0))
+    fail("fragments without a list pass");
   if (s.attempts > 0 && s.fragments > s.nodeCapacity) {
-    fail(std::to_string(s.fragments) + " fragments stored in a capacity of " + std::to_string(s.nodeCapacity));
+    fail(std::to_string(s.fragments) + " fragments stored in a capacity of " +
+         std::to_string(s.nodeCapacity));
   }
   if (s.fragments > s.fragmentsNeeded) fail("more fragments stored than counted");
   if (!s.fallbackActive && s.fragments != s.fragmentsNeeded) {
     fail(std::to_string(s.fragmentsNeeded - s.fragments) + " fragments lost without the fallback");
   }
-  if (s.fallbackActive == s.omittedSegments.empty()) fail("fallback flag and omitted segments disagree");
-  if (s.pixelsPastLayerLimit != 0) fail(std::to_string(s.pixelsPastLayerLimit) + " pixels past the layer limit");
+  if (s.fallbackActive == s.omittedSegments.empty())
+    fail("fallback flag and omitted segments disagree");
+  if (s.pixelsPastLayerLimit != 0)
+    fail(std::to_string(s.pixelsPastLayerLimit) + " pixels past the layer limit");
   return problems;
 }
 
@@ -94,10 +98,12 @@ inline std::string worstPixel(glm::ivec2 size, const std::vector<std::uint8_t>& 
   }
   const auto pixel = static_cast<int>(where / 4);
   const auto rgb = [&where](const std::vector<std::uint8_t>& image) {
-    return std::to_string(image[where]) + " " + std::to_string(image[where + 1]) + " " + std::to_string(image[where + 2]);
+    return std::to_string(image[where]) + " " + std::to_string(image[where + 1]) + " " +
+           std::to_string(image[where + 2]);
   };
-  return "worst pixel (" + std::to_string(pixel % size.x) + ", " + std::to_string(size.y - 1 - pixel / size.x) +
-         ") GL " + rgb(actual) + ", expected " + rgb(expected);
+  return "worst pixel (" + std::to_string(pixel % size.x) + ", " +
+         std::to_string(size.y - 1 - pixel / size.x) + ") GL " + rgb(actual) + ", expected " +
+         rgb(expected);
 }
 
 struct Outcome {
@@ -122,7 +128,8 @@ inline Outcome checkAgainstReference(GlRenderHarness& harness, const std::string
   outcome.reference = harness.referenceAtGpuSampling(state, view, projection, size, settings);
   outcome.expected = outcome.reference.toRgba8TopDown();
   bool passed = false;
-  outcome.difference = compareAndKeep(name, outcome.frame, outcome.expected, passed, maxAbs, within1);
+  outcome.difference =
+      compareAndKeep(name, outcome.frame, outcome.expected, passed, maxAbs, within1);
   outcome.summary = name + ": " + outcome.difference.summary();
   if (!passed) {
     outcome.imageProblems = outcome.summary + ": GL vs reference beyond tolerance, " +
@@ -151,11 +158,12 @@ inline Outcome checkAgainstReference(GlRenderHarness& harness, const std::string
 // A closed-form image: `expected` is RGBA8 top-down; pixels where `skip` is set (a ray that
 // grazes an edge, whose answer depends on float vs double) take the GL value.
 inline std::string closedFormProblems(const std::string& name, const GlFrame& frame,
-                                      std::vector<std::uint8_t> expected, const std::vector<bool>& skip,
-                                      int maxAbs, double within1) {
+                                      std::vector<std::uint8_t> expected,
+                                      const std::vector<bool>& skip, int maxAbs, double within1) {
   for (std::size_t pixel = 0; pixel < skip.size(); ++pixel) {
     if (!skip[pixel]) continue;
-    for (std::size_t channel = 0; channel < 4; ++channel) expected[4 * pixel + channel] = frame.rgba[4 * pixel + channel];
+    for (std::size_t channel = 0; channel < 4; ++channel)
+      expected[4 * pixel + channel] = frame.rgba[4 * pixel + channel];
   }
   bool passed = false;
   const auto difference = compareAndKeep(name, frame, expected, passed, maxAbs, within1);

@@ -43,9 +43,8 @@ std::shared_ptr<Volume> fullRangeVolume() {
 
 // Values `low` and `low` + 1 only, in blobs, so the trilinear HU takes every value in between.
 std::shared_ptr<Volume> twoValueVolume(int low) {
-  return test::centredVolume({30, 20, 30}, 2.0, [low](glm::ivec3 i) {
-    return low + ((i.x / 3 + i.y / 4 + i.z / 2) % 2);
-  });
+  return test::centredVolume(
+      {30, 20, 30}, 2.0, [low](glm::ivec3 i) { return low + ((i.x / 3 + i.y / 4 + i.z / 2) % 2); });
 }
 
 Camera obliqueCamera() {
@@ -62,9 +61,7 @@ class TransferFunctionStressGLTest : public QObject {
   std::unique_ptr<GlRenderHarness> harness_;
 
  private slots:
-  void initTestCase() {
-    DIAPHANE_START_GL_HARNESS(harness_);
-  }
+  void initTestCase() { DIAPHANE_START_GL_HARNESS(harness_); }
 
   void wholeInt16Range() {
     Case scene = volumeCase(fullRangeVolume());
@@ -76,7 +73,8 @@ class TransferFunctionStressGLTest : public QObject {
                                      {0.0, {0.1F, 1.0F, 0.3F, 0.04F}},
                                      {32767.0, {1.0F, 0.2F, 0.1F, 0.12F}}};
     harness_->setCase(scene);
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "int16-range", scene, state, obliqueCamera(), kSize);
+    const auto outcome = test::stress::checkAgainstReference(*harness_, "int16-range", scene, state,
+                                                             obliqueCamera(), kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
   }
@@ -96,8 +94,8 @@ class TransferFunctionStressGLTest : public QObject {
     state.transferFunction.enabled = false;
     state.transferFunction.greyscaleOpacity = 0.15F;
     harness_->setCase(scene);
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "window-1hu-" + std::to_string(low), scene,
-                                                             state, obliqueCamera(), kSize);
+    const auto outcome = test::stress::checkAgainstReference(
+        *harness_, "window-1hu-" + std::to_string(low), scene, state, obliqueCamera(), kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.otherProblems.empty(), outcome.otherProblems.c_str());
     // At the bottom of int16 this needs -32768 HU read back exactly: a 16-bit normalized
@@ -109,18 +107,22 @@ class TransferFunctionStressGLTest : public QObject {
     Case scene = volumeCase(fullRangeVolume());
     VisualState& state = scene.visualState;
     state.windowing = {-0.5, 65535.0};
-    state.transferFunction.points = {{-32768.0, {1.0F, 1.0F, 1.0F, 0.0F}}, {32767.0, {1.0F, 0.5F, 0.0F, 0.0F}}};
+    state.transferFunction.points = {{-32768.0, {1.0F, 1.0F, 1.0F, 0.0F}},
+                                     {32767.0, {1.0F, 0.5F, 0.0F, 0.0F}}};
     state.background = {0.2F, 0.4F, 0.6F};
     harness_->setCase(scene);
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "opacity-0", scene, state, obliqueCamera(), kSize);
+    const auto outcome = test::stress::checkAgainstReference(*harness_, "opacity-0", scene, state,
+                                                             obliqueCamera(), kSize);
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
     std::vector<std::uint8_t> background(outcome.frame.rgba.size(), 255);
     for (std::size_t i = 0; i < background.size(); i += 4) {
       for (std::size_t channel = 0; channel < 3; ++channel) {
-        background[i + channel] = reference::Compositing::toByte(state.background[static_cast<int>(channel)]);
+        background[i + channel] =
+            reference::Compositing::toByte(state.background[static_cast<int>(channel)]);
       }
     }
-    const std::string closed = test::stress::closedFormProblems("opacity-0-closed-form", outcome.frame, background, {}, 0, 1.0);
+    const std::string closed = test::stress::closedFormProblems(
+        "opacity-0-closed-form", outcome.frame, background, {}, 0, 1.0);
     QVERIFY2(closed.empty(), closed.c_str());
   }
 
@@ -130,23 +132,28 @@ class TransferFunctionStressGLTest : public QObject {
     state.windowing = {-0.5, 65535.0};
     // Bytes 204, 115 and 51, none a rounding tie.
     const glm::vec3 colour(0.8F, 0.45F, 0.2F);
-    state.transferFunction.points = {{-32768.0, glm::vec4(colour, 1.0F)}, {32767.0, glm::vec4(colour, 1.0F)}};
+    state.transferFunction.points = {{-32768.0, glm::vec4(colour, 1.0F)},
+                                     {32767.0, glm::vec4(colour, 1.0F)}};
     harness_->setCase(scene);
     const Camera camera = obliqueCamera();
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "opacity-1", scene, state, camera, kSize);
+    const auto outcome =
+        test::stress::checkAgainstReference(*harness_, "opacity-1", scene, state, camera, kSize);
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
-    const glm::dmat4 inverse = glm::inverse(GlRenderHarness::projectionFor(camera, kSize, scene) * camera.view());
+    const glm::dmat4 inverse =
+        glm::inverse(GlRenderHarness::projectionFor(camera, kSize, scene) * camera.view());
     std::vector<std::uint8_t> expected(outcome.frame.rgba.size(), 255);
     std::vector<bool> grazing(static_cast<std::size_t>(kSize.x * kSize.y), false);
     int hits = 0;
     for (int y = 0; y < kSize.y; ++y) {
       for (int x = 0; x < kSize.x; ++x) {
         const auto ray = reference::PixelRay::through({x + 0.5, y + 0.5}, kSize, inverse);
-        const auto box = reference::RayClipper::volumeBox(ray, scene.volume->patientToIndex(), scene.volume->dimensions());
+        const auto box = reference::RayClipper::volumeBox(ray, scene.volume->patientToIndex(),
+                                                          scene.volume->dimensions());
         const double length = box.empty() ? 0.0 : box.exit - box.enter;
         const std::size_t offset = test::stress::topDownOffset(kSize, x, y);
         for (std::size_t channel = 0; channel < 3; ++channel) {
-          expected[offset + channel] = length > 0.0 ? reference::Compositing::toByte(colour[static_cast<int>(channel)]) : 0;
+          expected[offset + channel] =
+              length > 0.0 ? reference::Compositing::toByte(colour[static_cast<int>(channel)]) : 0;
         }
         hits += length > 0.0 ? 1 : 0;
         // A ray that only grazes the box may enter it in double and miss it in float.
@@ -154,11 +161,14 @@ class TransferFunctionStressGLTest : public QObject {
       }
     }
     QVERIFY(hits > kSize.x * kSize.y / 5);
-    const std::string closed = test::stress::closedFormProblems("opacity-1-closed-form", outcome.frame, expected, grazing, 0, 1.0);
+    const std::string closed = test::stress::closedFormProblems(
+        "opacity-1-closed-form", outcome.frame, expected, grazing, 0, 1.0);
     QVERIFY2(closed.empty(), closed.c_str());
     // A colour that changes with HU: the first sample's colour, as the reference finds it.
-    state.transferFunction.points = {{-32768.0, {0.0F, 0.3F, 1.0F, 1.0F}}, {32767.0, {1.0F, 0.6F, 0.0F, 1.0F}}};
-    const auto varying = test::stress::checkAgainstReference(*harness_, "opacity-1-varying", scene, state, camera, kSize);
+    state.transferFunction.points = {{-32768.0, {0.0F, 0.3F, 1.0F, 1.0F}},
+                                     {32767.0, {1.0F, 0.6F, 0.0F, 1.0F}}};
+    const auto varying = test::stress::checkAgainstReference(*harness_, "opacity-1-varying", scene,
+                                                             state, camera, kSize);
     QVERIFY2(varying.problems.empty(), varying.problems.c_str());
   }
 
@@ -175,13 +185,16 @@ class TransferFunctionStressGLTest : public QObject {
                                      {100.0, {1.0F, 0.8F, 0.2F, 0.9F}},
                                      {100.5, {1.0F, 0.8F, 0.2F, 0.0F}}};
     harness_->setCase(scene);
-    const auto outcome = test::stress::checkAgainstReference(*harness_, "spike-1hu", scene, state, obliqueCamera(), kSize);
+    const auto outcome = test::stress::checkAgainstReference(*harness_, "spike-1hu", scene, state,
+                                                             obliqueCamera(), kSize);
     qInfo("%s", outcome.summary.c_str());
     QVERIFY2(outcome.problems.empty(), outcome.problems.c_str());
     // The shell shows: a good share of the pixels is clearly not background.
     int shown = 0;
-    for (std::size_t i = 0; i < outcome.expected.size(); i += 4) shown += outcome.expected[i] > 20 ? 1 : 0;
-    QVERIFY2(shown > kSize.x * kSize.y / 10, qPrintable(QString("%1 pixels show the spike").arg(shown)));
+    for (std::size_t i = 0; i < outcome.expected.size(); i += 4)
+      shown += outcome.expected[i] > 20 ? 1 : 0;
+    QVERIFY2(shown > kSize.x * kSize.y / 10,
+             qPrintable(QString("%1 pixels show the spike").arg(shown)));
   }
 };
 

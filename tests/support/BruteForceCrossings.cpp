@@ -8,8 +8,8 @@ namespace {
 
 constexpr double kEdge = 1e-9;
 
-void addCrossings(const Mesh& mesh, std::uint32_t segment, const reference::PixelRay& ray, double tMin,
-                  double tMax, bool& ambiguous, std::vector<Crossing>& crossings) {
+void addCrossings(const Mesh& mesh, std::uint32_t segment, const reference::PixelRay& ray,
+                  double tMin, double tMax, bool& ambiguous, std::vector<Crossing>& crossings) {
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     const glm::dvec3 a(mesh.positions[mesh.indices[i]]);
     const glm::dvec3 b(mesh.positions[mesh.indices[i + 1]]);
@@ -24,8 +24,8 @@ void addCrossings(const Mesh& mesh, std::uint32_t segment, const reference::Pixe
     const double wb = glm::dot(glm::cross(c - p, a - p), n) / area;
     const double wc = 1.0 - wa - wb;
     const double smallest = std::min({wa, wb, wc});
-    const bool nearBoundary = std::abs(smallest) < kEdge || std::abs(t - tMin) < kEdge ||
-                              std::abs(t - tMax) < kEdge;
+    const bool nearBoundary =
+        std::abs(smallest) < kEdge || std::abs(t - tMin) < kEdge || std::abs(t - tMax) < kEdge;
     if (nearBoundary && smallest > -kEdge) ambiguous = true;
     if (smallest < 0.0 || t < tMin || t > tMax) continue;
     const glm::dvec3 normal = wa * glm::dvec3(mesh.normals[mesh.indices[i]]) +

@@ -7,11 +7,11 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "reference/ReferenceRenderer.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
-#include "render/StereoCompositor.h"
 #include "render/OffscreenGlContext.h"
-#include "reference/ReferenceRenderer.h"
+#include "render/StereoCompositor.h"
 
 namespace diaphane::test {
 
@@ -37,7 +37,8 @@ void GlRenderHarness::setCase(const Case& scene) {
   if (!renderer_->setCase(scene)) throw std::runtime_error(renderer_->sceneError());
 }
 
-glm::dmat4 GlRenderHarness::projectionFor(const Camera& camera, glm::ivec2 size, const Case& scene) {
+glm::dmat4 GlRenderHarness::projectionFor(const Camera& camera, glm::ivec2 size,
+                                          const Case& scene) {
   return camera.projection(static_cast<double>(size.x) / size.y, scene.sceneBounds());
 }
 
@@ -45,8 +46,9 @@ QOpenGLFunctions_4_5_Core& GlRenderHarness::gl() const {
   return *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
 }
 
-void GlRenderHarness::renderInto(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
-                                 GLuint framebuffer, glm::ivec2 size) {
+void GlRenderHarness::renderInto(const VisualState& state, const glm::dmat4& view,
+                                 const glm::dmat4& projection, GLuint framebuffer,
+                                 glm::ivec2 size) {
   applySettings({});
   renderer_->render(state, view, projection, framebuffer, size);
 }
@@ -70,9 +72,9 @@ GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view
   return frame;
 }
 
-GlFrame GlRenderHarness::renderStereo(const VisualState& state, const EyeView& left, const EyeView& right,
-                                      render::StereoMode mode, glm::ivec2 size,
-                                      const render::RendererSettings& settings) {
+GlFrame GlRenderHarness::renderStereo(const VisualState& state, const EyeView& left,
+                                      const EyeView& right, render::StereoMode mode,
+                                      glm::ivec2 size, const render::RendererSettings& settings) {
   applySettings(settings);
   auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
   render::OffscreenFramebuffer target(*gl, size);
@@ -99,7 +101,8 @@ double GlRenderHarness::stepMm() const { return renderer_->stepMm(); }
 reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
     const VisualState& state, const Camera& camera, glm::ivec2 size,
     const render::RendererSettings& settings) {
-  return referenceAtGpuSampling(state, camera.view(), projectionFor(camera, size, *case_), size, settings);
+  return referenceAtGpuSampling(state, camera.view(), projectionFor(camera, size, *case_), size,
+                                settings);
 }
 
 reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
@@ -127,7 +130,8 @@ GlRenderHarness::ReferenceCheck GlRenderHarness::compareWithReference(
     const glm::dmat4& projection, glm::ivec2 size, const render::RendererSettings& settings,
     int maxAbs, double within1) {
   const GlFrame frame = render(state, view, projection, size, settings);
-  const auto expected = referenceAtGpuSampling(state, view, projection, size, settings).toRgba8TopDown();
+  const auto expected =
+      referenceAtGpuSampling(state, view, projection, size, settings).toRgba8TopDown();
   ReferenceCheck check;
   const auto difference = compareAndKeep(name, frame, expected, check.passed, maxAbs, within1);
   check.summary = name + ": " + difference.summary();
@@ -149,7 +153,8 @@ void writePng(const std::string& path, glm::ivec2 size, const std::vector<std::u
 reference::ImageDifference compareAndKeep(const std::string& name, const GlFrame& frame,
                                           const std::vector<std::uint8_t>& expected, bool& passed,
                                           int maxAbs, double minFractionWithin1) {
-  const reference::ImageDifference difference = reference::ImageDifference::between(frame.rgba, expected);
+  const reference::ImageDifference difference =
+      reference::ImageDifference::between(frame.rgba, expected);
   passed = difference.maxAbs <= maxAbs && difference.fractionPixelsWithin1 >= minFractionWithin1;
   if (!passed) {
     const std::string base = testOutputFolder() + "/" + name;
@@ -158,7 +163,8 @@ reference::ImageDifference compareAndKeep(const std::string& name, const GlFrame
     std::vector<std::uint8_t> diff(expected.size(), 255);
     for (std::size_t i = 0; i < expected.size(); ++i) {
       if (i % 4 == 3) continue;
-      diff[i] = static_cast<std::uint8_t>(std::min(255, 32 * std::abs(int{frame.rgba[i]} - int{expected[i]})));
+      diff[i] = static_cast<std::uint8_t>(
+          std::min(255, 32 * std::abs(int{frame.rgba[i]} - int{expected[i]})));
     }
     writePng(base + "-diff.png", frame.size, diff);
     qWarning("%s: images kept in %s-{gl,expected,diff}.png", name.c_str(), base.c_str());

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "model/Camera.h"
+#include "model/Case.h"
+#include "model/StereoRig.h"
+#include "reference/ImageDifference.h"
+#include "reference/ReferenceImage.h"
 #include "render/FrameStatistics.h"
 #include "render/RendererSettings.h"
 #include "render/StereoMode.h"
-#include "model/Camera.h"
-#include "model/StereoRig.h"
-#include "model/Case.h"
-#include "reference/ImageDifference.h"
-#include "reference/ReferenceImage.h"
 
 namespace diaphane::render {
 class HybridRenderer;
@@ -52,8 +52,8 @@ class GlRenderHarness {
                                const glm::dmat4& projection, glm::ivec2 size,
                                const render::RendererSettings& settings = {});
   // Both eyes through render::StereoCompositor into one target of `size`.
-  [[nodiscard]] GlFrame renderStereo(const VisualState& state, const EyeView& left, const EyeView& right,
-                                     render::StereoMode mode, glm::ivec2 size,
+  [[nodiscard]] GlFrame renderStereo(const VisualState& state, const EyeView& left,
+                                     const EyeView& right, render::StereoMode mode, glm::ivec2 size,
                                      const render::RendererSettings& settings = {});
   // The reference at the GL renderer's sampling for `settings` (step, jitter, RGBA8 nodes).
   [[nodiscard]] reference::ReferenceImage referenceAtGpuSampling(
@@ -71,13 +71,15 @@ class GlRenderHarness {
   };
   // Renders on the GPU and at the GPU's sampling on the CPU, and compares: at most `maxAbs` LSB
   // and at least `within1` of the pixels within 1 LSB. Keeps the images on failure.
-  [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name, const VisualState& state,
-                                                    const Camera& camera, glm::ivec2 size,
+  [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name,
+                                                    const VisualState& state, const Camera& camera,
+                                                    glm::ivec2 size,
                                                     const render::RendererSettings& settings = {},
                                                     int maxAbs = 2, double within1 = 0.999);
-  [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name, const VisualState& state,
-                                                    const glm::dmat4& view, const glm::dmat4& projection,
-                                                    glm::ivec2 size,
+  [[nodiscard]] ReferenceCheck compareWithReference(const std::string& name,
+                                                    const VisualState& state,
+                                                    const glm::dmat4& view,
+                                                    const glm::dmat4& projection, glm::ivec2 size,
                                                     const render::RendererSettings& settings = {},
                                                     int maxAbs = 2, double within1 = 0.999);
 

@@ -10,7 +10,8 @@ namespace diaphane::test {
 
 Mesh quadMesh(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v) {
   Mesh mesh;
-  for (const glm::dvec3& corner : {centre - u - v, centre + u - v, centre + u + v, centre - u + v}) {
+  for (const glm::dvec3& corner :
+       {centre - u - v, centre + u - v, centre + u + v, centre - u + v}) {
     mesh.positions.emplace_back(corner);
   }
   mesh.indices = {0, 1, 2, 0, 2, 3};
@@ -24,10 +25,10 @@ Mesh sphereMesh(const glm::dvec3& centre, double radius, int subdivisions) {
                                     {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
                                     {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
   for (glm::dvec3& point : points) point = glm::normalize(point);
-  std::vector<std::uint32_t> triangles = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11,
-                                          1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
-                                          3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9,
-                                          4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+  std::vector<std::uint32_t> triangles = {0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7, 10, 0, 10, 11,
+                                          1, 5,  9, 5, 11, 4,  11, 10, 2,  10, 7, 6,  7, 1,  8,
+                                          3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6, 8,  3, 8,  9,
+                                          4, 9,  5, 2, 4,  11, 6,  2,  10, 8,  6, 7,  9, 8,  1};
   for (int level = 0; level < subdivisions; ++level) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
     const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
@@ -74,7 +75,8 @@ Mesh boxMesh(const glm::dvec3& centre, const glm::dvec3& halfSize, double degree
 
 std::shared_ptr<Volume> centredVolume(glm::ivec3 dims, double spacing,
                                       const std::function<int(glm::ivec3)>& value) {
-  std::vector<std::int16_t> voxels(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) *
+  std::vector<std::int16_t> voxels(static_cast<std::size_t>(dims.x) *
+                                   static_cast<std::size_t>(dims.y) *
                                    static_cast<std::size_t>(dims.z));
   for (int k = 0; k < dims.z; ++k) {
     for (int j = 0; j < dims.y; ++j) {
@@ -90,7 +92,8 @@ std::shared_ptr<Volume> centredVolume(glm::ivec3 dims, double spacing,
   return std::make_shared<Volume>(dims, indexToPatient, std::move(voxels));
 }
 
-void addSegment(Case& scene, const std::string& name, Mesh mesh, const glm::vec3& color, float opacity) {
+void addSegment(Case& scene, const std::string& name, Mesh mesh, const glm::vec3& color,
+                float opacity) {
   Segment segment;
   segment.name = name;
   segment.defaultColor = color;
@@ -103,7 +106,8 @@ void addSegment(Case& scene, const std::string& name, Mesh mesh, const glm::vec3
 void useConstantTransferFunction(VisualState& state, const glm::vec3& color, float alpha) {
   state.windowing = {0.0, 2000.0};
   state.transferFunction.enabled = true;
-  state.transferFunction.points = {{-1000.0, glm::vec4(color, alpha)}, {1000.0, glm::vec4(color, alpha)}};
+  state.transferFunction.points = {{-1000.0, glm::vec4(color, alpha)},
+                                   {1000.0, glm::vec4(color, alpha)}};
 }
 
 Camera frontCamera(double distance) {
@@ -127,7 +131,8 @@ Case homogeneousSlab(float alpha) {
 Case colouredPlanes(float opacity) {
   Case scene;
   scene.name = "planes";
-  const std::array<glm::vec3, 3> colours{{{1.0F, 0.0F, 0.0F}, {0.0F, 1.0F, 0.0F}, {0.0F, 0.0F, 1.0F}}};
+  const std::array<glm::vec3, 3> colours{
+      {{1.0F, 0.0F, 0.0F}, {0.0F, 1.0F, 0.0F}, {0.0F, 0.0F, 1.0F}}};
   for (int i = 0; i < 3; ++i) {
     addSegment(scene, "plane " + std::to_string(i),
                quadMesh({0.0, -10.0 + 10.0 * i, 0.0}, {30.0, 0.0, 0.0}, {0.0, 0.0, 30.0}),
@@ -164,7 +169,8 @@ Case crossingBars() {
   scene.visualState.transferFunction.points = {{0.0, {0.9F, 0.9F, 0.9F, 0.0F}},
                                                {900.0, {0.9F, 0.9F, 0.9F, 0.03F}}};
   addSegment(scene, "bar A", boxMesh({0, 0, 0}, {25.0, 3.0, 20.0}, 30.0), {1.0F, 0.3F, 0.1F}, 0.5F);
-  addSegment(scene, "bar B", boxMesh({0, 0, 0}, {25.0, 3.0, 20.0}, -30.0), {0.1F, 0.5F, 1.0F}, 0.5F);
+  addSegment(scene, "bar B", boxMesh({0, 0, 0}, {25.0, 3.0, 20.0}, -30.0), {0.1F, 0.5F, 1.0F},
+             0.5F);
   scene.visualState.renderMode = RenderMode::Hybrid;
   return scene;
 }
@@ -172,7 +178,8 @@ Case crossingBars() {
 Case meshThroughVolumeBoundary() {
   Case scene;
   scene.name = "boundary";
-  scene.volume = centredVolume({30, 20, 30}, 2.0, [](glm::ivec3 index) { return 50 * (index.x % 7); });
+  scene.volume =
+      centredVolume({30, 20, 30}, 2.0, [](glm::ivec3 index) { return 50 * (index.x % 7); });
   scene.visualState.windowing = {150.0, 400.0};
   scene.visualState.transferFunction.points = {{0.0, {0.2F, 0.9F, 0.4F, 0.0F}},
                                                {300.0, {1.0F, 1.0F, 0.6F, 0.08F}}};
@@ -188,8 +195,8 @@ Case planeStack(int count, float opacity) {
     const double y = -30.0 + 60.0 * i / std::max(count - 1, 1);
     const float hue = static_cast<float>(i) / static_cast<float>(count);
     addSegment(scene, "plane " + std::to_string(i),
-               quadMesh({0.0, y, 0.0}, {30.0, 0.0, 0.0}, {0.0, 0.0, 30.0}),
-               {hue, 1.0F - hue, 0.5F}, opacity);
+               quadMesh({0.0, y, 0.0}, {30.0, 0.0, 0.0}, {0.0, 0.0, 30.0}), {hue, 1.0F - hue, 0.5F},
+               opacity);
   }
   scene.visualState.renderMode = RenderMode::MeshesOnly;
   return scene;

@@ -17,12 +17,14 @@ namespace diaphane::test {
 [[nodiscard]] Mesh quadMesh(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v);
 [[nodiscard]] Mesh sphereMesh(const glm::dvec3& centre, double radius, int subdivisions);
 // A box of half-size `halfSize`, rotated by `degreesAboutZ`, around `centre`.
-[[nodiscard]] Mesh boxMesh(const glm::dvec3& centre, const glm::dvec3& halfSize, double degreesAboutZ);
+[[nodiscard]] Mesh boxMesh(const glm::dvec3& centre, const glm::dvec3& halfSize,
+                           double degreesAboutZ);
 // dims voxels of `spacing` mm centred on the origin, value(index) per voxel.
 [[nodiscard]] std::shared_ptr<Volume> centredVolume(glm::ivec3 dims, double spacing,
                                                     const std::function<int(glm::ivec3)>& value);
 
-void addSegment(Case& scene, const std::string& name, Mesh mesh, const glm::vec3& color, float opacity);
+void addSegment(Case& scene, const std::string& name, Mesh mesh, const glm::vec3& color,
+                float opacity);
 // A transfer function of one colour and alpha at every HU, over a window of [-1000, 1000].
 void useConstantTransferFunction(VisualState& state, const glm::vec3& color, float alpha);
 

@@ -16,7 +16,7 @@ std::string repoPath(const QString& relative);
 
 }  // namespace diaphane::test
 
-#define DIAPHANE_REQUIRE_SHARED_DATA()                                   \
-  do {                                                                   \
+#define DIAPHANE_REQUIRE_SHARED_DATA()                                                \
+  do {                                                                                \
     if (diaphane::test::sharedDataRoot().isEmpty()) QSKIP("skipped: no shared data"); \
   } while (false)

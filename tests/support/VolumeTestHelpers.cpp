@@ -17,7 +17,8 @@ std::vector<unsigned char> toBytes(const std::string& s) { return {s.begin(), s.
 
 void writeFile(const std::string& path, const std::vector<unsigned char>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 void writeFile(const std::string& path, const std::string& text) {
@@ -63,7 +64,9 @@ void compareMatrix(const glm::dmat4& actual, const glm::dmat4& expected, double 
     for (int r = 0; r < 4; ++r) {
       if (std::abs(actual[c][r] - expected[c][r]) > tolerance) {
         QFAIL(qPrintable(QString("matrix[col %1][row %2] = %3, expected %4")
-                             .arg(c).arg(r).arg(actual[c][r], 0, 'g', 12)
+                             .arg(c)
+                             .arg(r)
+                             .arg(actual[c][r], 0, 'g', 12)
                              .arg(expected[c][r], 0, 'g', 12)));
       }
     }

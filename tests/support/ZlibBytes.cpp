@@ -18,7 +18,8 @@ int windowBits(ZlibFraming framing) {
 
 }  // namespace
 
-std::vector<unsigned char> deflateBytes(const std::vector<unsigned char>& raw, ZlibFraming framing) {
+std::vector<unsigned char> deflateBytes(const std::vector<unsigned char>& raw,
+                                        ZlibFraming framing) {
   z_stream stream{};
   if (deflateInit2(&stream, 6, Z_DEFLATED, windowBits(framing), 8, Z_DEFAULT_STRATEGY) != Z_OK) {
     throw std::runtime_error("deflateInit2 failed");

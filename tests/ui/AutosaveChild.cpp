@@ -15,11 +15,11 @@
 #include <QUndoStack>
 #include <cstdio>
 
+#include "TestData.h"
+#include "io/CaseFile.h"
 #include "ui/CaseAutosave.h"
 #include "ui/MainWindow.h"
 #include "ui/RenderView.h"
-#include "TestData.h"
-#include "io/CaseFile.h"
 
 using diaphane::ui::MainWindow;
 
@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("Diaphane"));
   QApplication::setApplicationName(QStringLiteral("DiaphaneAutosaveTest"));
   const QStringList arguments = QApplication::arguments();
-  if (arguments.size() != 3) return fail("usage: ui_AutosaveChild crash|quit EXPECTED.diaphane.json");
+  if (arguments.size() != 3)
+    return fail("usage: ui_AutosaveChild crash|quit EXPECTED.diaphane.json");
   const bool quit = arguments[1] == QStringLiteral("quit");
   const std::string expected = arguments[2].toStdString();
 
@@ -80,17 +81,20 @@ int main(int argc, char** argv) {
   window.autosave()->setDelay(300);
   window.resize(900, 600);
   window.show();
-  QObject::connect(window.autosave(), &diaphane::ui::CaseAutosave::written, &window,
-                   [&window, expected, quit](const QString& path) {
-                     diaphane::CaseFile::write(*window.currentCase(), expected);
-                     std::printf("AUTOSAVED %s\n", qPrintable(path));
-                     std::fflush(stdout);
-                     if (quit) QTimer::singleShot(0, &window, [&window] { closeDiscardingChanges(window); });
-                   },
-                   Qt::SingleShotConnection);
+  QObject::connect(
+      window.autosave(), &diaphane::ui::CaseAutosave::written, &window,
+      [&window, expected, quit](const QString& path) {
+        diaphane::CaseFile::write(*window.currentCase(), expected);
+        std::printf("AUTOSAVED %s\n", qPrintable(path));
+        std::fflush(stdout);
+        if (quit) QTimer::singleShot(0, &window, [&window] { closeDiscardingChanges(window); });
+      },
+      Qt::SingleShotConnection);
   QObject::connect(&window, &MainWindow::loadFinished, &window, [&window](bool loaded) {
-    if (!loaded || !editTheCase(window)) QApplication::exit(fail("cannot open or edit the demo case"));
+    if (!loaded || !editTheCase(window))
+      QApplication::exit(fail("cannot open or edit the demo case"));
   });
-  window.openPaths({QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"))}, true);
+  window.openPaths(
+      {QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"))}, true);
   return QApplication::exec();
 }

@@ -21,11 +21,11 @@
 #include <fstream>
 #include <map>
 
-#include "ui/CaseAutosave.h"
-#include "ui/MainWindow.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"
+#include "ui/CaseAutosave.h"
+#include "ui/MainWindow.h"
 
 using diaphane::Case;
 using diaphane::CaseFile;
@@ -38,7 +38,9 @@ namespace {
 
 constexpr int kLoadTimeoutMs = 180000;
 
-QString demoCase() { return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json")); }
+QString demoCase() {
+  return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"));
+}
 
 std::string readText(const QString& path) {
   std::ifstream stream(path.toStdString(), std::ios::binary);
@@ -52,7 +54,8 @@ Case readManifest(const QString& path) {
 
 // Everything in the autosave folder, hidden temporaries and the damaged/ folder included.
 QStringList autosaveEntries() {
-  return QDir(CaseAutosave::folder()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+  return QDir(CaseAutosave::folder())
+      .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
 }
 
 // A Diaphane session in another process (see AutosaveChild.cpp).
@@ -133,7 +136,8 @@ std::map<std::string, std::pair<QByteArray, std::int64_t>> fingerprint(const fs:
   std::map<std::string, std::pair<QByteArray, std::int64_t>> result;
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
     if (!entry.is_regular_file()) continue;
-    const QByteArray bytes = QByteArray::fromStdString(readText(QString::fromStdString(entry.path().string())));
+    const QByteArray bytes =
+        QByteArray::fromStdString(readText(QString::fromStdString(entry.path().string())));
     result[entry.path().string()] = {QCryptographicHash::hash(bytes, QCryptographicHash::Sha256),
                                      entry.last_write_time().time_since_epoch().count()};
   }
@@ -190,12 +194,14 @@ class AutosaveRecoveryGLTest : public QObject {
       QSignalSpy loaded(&window, &MainWindow::loadFinished);
       QVERIFY(window.offerRecovery());
       QCOMPARE(answerer.seen().size(), 1);
-      QVERIFY2(answerer.seen().first().contains(QStringLiteral("Abdomen CT")), qPrintable(answerer.seen().first()));
+      QVERIFY2(answerer.seen().first().contains(QStringLiteral("Abdomen CT")),
+               qPrintable(answerer.seen().first()));
       QVERIFY(loaded.wait(kLoadTimeoutMs) && loaded.first().first().toBool());
 
       const VisualState& restored = window.currentCase()->visualState;
       QVERIFY(restored == expected.visualState);
-      QCOMPARE(CaseFile::toJson(*window.currentCase(), expectedPath.toStdString()), readText(expectedPath));
+      QCOMPARE(CaseFile::toJson(*window.currentCase(), expectedPath.toStdString()),
+               readText(expectedPath));
       // The child's edits, so that the two are not merely equal defaults.
       QCOMPARE(restored.renderMode, diaphane::RenderMode::VolumeOnly);
       QCOMPARE(restored.windowing.level, 150.0);
@@ -225,7 +231,8 @@ class AutosaveRecoveryGLTest : public QObject {
   void discardingRemovesTheAutosave() {
     QTemporaryDir work;
     ChildSession child;
-    QVERIFY2(child.start(QStringLiteral("crash"), work.filePath(QStringLiteral("expected.diaphane.json"))),
+    QVERIFY2(child.start(QStringLiteral("crash"),
+                         work.filePath(QStringLiteral("expected.diaphane.json"))),
              qPrintable(child.why()));
     child.killHard();
     QVERIFY(!autosaveEntries().isEmpty());
@@ -241,7 +248,8 @@ class AutosaveRecoveryGLTest : public QObject {
   void aCleanQuitLeavesNoAutosave() {
     QTemporaryDir work;
     ChildSession child;
-    QVERIFY2(child.start(QStringLiteral("quit"), work.filePath(QStringLiteral("expected.diaphane.json"))),
+    QVERIFY2(child.start(QStringLiteral("quit"),
+                         work.filePath(QStringLiteral("expected.diaphane.json"))),
              qPrintable(child.why()));
     QVERIFY(child.waitForExit());
     QCOMPARE(child.exitStatus(), QProcess::NormalExit);
@@ -269,7 +277,8 @@ class AutosaveRecoveryGLTest : public QObject {
     }
     QCOMPARE(window.currentCase(), nullptr);
     QCOMPARE(autosaveEntries(), QStringList{QStringLiteral("damaged")});
-    QCOMPARE(readText(CaseAutosave::folder() + QStringLiteral("/damaged/1-0badf00d.diaphane.json")), bytes);
+    QCOMPARE(readText(CaseAutosave::folder() + QStringLiteral("/damaged/1-0badf00d.diaphane.json")),
+             bytes);
     const DialogAnswerer answerer(QStringLiteral("restoreAutosave"));
     QVERIFY(!window.offerRecovery());  // set aside: not offered again
     QVERIFY(answerer.seen().isEmpty());
@@ -291,10 +300,12 @@ class AutosaveRecoveryGLTest : public QObject {
     QVERIFY(loaded.wait(kLoadTimeoutMs));
     QVERIFY(!loaded.first().first().toBool());
     QTRY_COMPARE(answerer.seen().size(), 2);  // the question, then why it failed
-    QVERIFY2(answerer.seen().last().contains(QStringLiteral("ct.nii.gz")), qPrintable(answerer.seen().last()));
+    QVERIFY2(answerer.seen().last().contains(QStringLiteral("ct.nii.gz")),
+             qPrintable(answerer.seen().last()));
     QCOMPARE(window.currentCase(), nullptr);
     QCOMPARE(autosaveEntries(), QStringList{QStringLiteral("damaged")});
-    QVERIFY(QFile::exists(CaseAutosave::folder() + QStringLiteral("/damaged/2-0badf00d.diaphane.json")));
+    QVERIFY(QFile::exists(CaseAutosave::folder() +
+                          QStringLiteral("/damaged/2-0badf00d.diaphane.json")));
   }
 
   // At a start that would have opened the demo case, a restore that fails must still end with
@@ -305,7 +316,8 @@ class AutosaveRecoveryGLTest : public QObject {
     lost.name = "Moved case";
     lost.volumeSource.path = gone.filePath(QStringLiteral("ct.nii.gz")).toStdString();
     QVERIFY(QDir().mkpath(CaseAutosave::folder()));
-    CaseFile::write(lost, (CaseAutosave::folder() + QStringLiteral("/3-0badf00d.diaphane.json")).toStdString());
+    CaseFile::write(
+        lost, (CaseAutosave::folder() + QStringLiteral("/3-0badf00d.diaphane.json")).toStdString());
     MainWindow window;
     window.show();
     const DialogAnswerer answerer(QStringLiteral("restoreAutosave"));
@@ -341,7 +353,8 @@ class AutosaveRecoveryGLTest : public QObject {
       drag(width, {500, 700});
       QVERIFY(autosaved.wait(10000));
       QVERIFY(QFile::exists(window.autosave()->path()));
-      QVERIFY(readManifest(window.autosave()->path()).visualState == window.currentCase()->visualState);
+      QVERIFY(readManifest(window.autosave()->path()).visualState ==
+              window.currentCase()->visualState);
       QVERIFY(window.saveCaseTo(savedElsewhere));
       QVERIFY(!QFile::exists(window.autosave()->path()));
       QVERIFY(window.close());

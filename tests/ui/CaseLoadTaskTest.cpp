@@ -6,9 +6,9 @@
 #include <QtTest>
 #include <memory>
 
-#include "ui/CaseLoadTask.h"
 #include "TestData.h"
 #include "model/Case.h"
+#include "ui/CaseLoadTask.h"
 
 using diaphane::Case;
 using diaphane::Diagnostic;
@@ -45,7 +45,8 @@ class CaseLoadTaskTest : public QObject {
     ticker.start();
     QElapsedTimer total;
     total.start();
-    while (!done && total.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    while (!done && total.elapsed() < timeoutMs)
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
     ticker.stop();
     (void)task.wait(timeoutMs);
     return watch;
@@ -58,10 +59,11 @@ class CaseLoadTaskTest : public QObject {
     bool done = false;
     std::shared_ptr<Case> loaded;
     int lastPercent = -1;
-    connect(&task, &CaseLoadTask::loaded, this, [&](std::shared_ptr<Case> result, std::vector<Diagnostic>) {
-      loaded = std::move(result);
-      done = true;
-    });
+    connect(&task, &CaseLoadTask::loaded, this,
+            [&](std::shared_ptr<Case> result, std::vector<Diagnostic>) {
+              loaded = std::move(result);
+              done = true;
+            });
     connect(&task, &CaseLoadTask::failed, this, [&](const Diagnostic&) { done = true; });
     connect(&task, &CaseLoadTask::progressed, this, [&](int percent) { lastPercent = percent; });
     QElapsedTimer clock;
@@ -73,11 +75,12 @@ class CaseLoadTaskTest : public QObject {
     QVERIFY(loaded->volume != nullptr);
     QVERIFY(lastPercent > 0);
     // A load on the GUI thread would leave one gap as long as the load itself.
-    qInfo("load %lld ms, longest gap of the GUI thread %lld ms, %d timer turns", loadMs, watch.longestGapMs,
-          watch.ticks);
-    QVERIFY2(watch.longestGapMs < std::min<qint64>(250, std::max<qint64>(loadMs / 2, 20)), qPrintable(QStringLiteral("longest gap %1 ms of a %2 ms load")
-                                                      .arg(watch.longestGapMs)
-                                                      .arg(loadMs)));
+    qInfo("load %lld ms, longest gap of the GUI thread %lld ms, %d timer turns", loadMs,
+          watch.longestGapMs, watch.ticks);
+    QVERIFY2(watch.longestGapMs < std::min<qint64>(250, std::max<qint64>(loadMs / 2, 20)),
+             qPrintable(QStringLiteral("longest gap %1 ms of a %2 ms load")
+                            .arg(watch.longestGapMs)
+                            .arg(loadMs)));
     QVERIFY(watch.ticks > 0);
   }
 
@@ -87,10 +90,11 @@ class CaseLoadTaskTest : public QObject {
     bool done = false;
     bool loaded = false;
     DiagnosticCode code = DiagnosticCode::Malformed;
-    connect(&task, &CaseLoadTask::loaded, this, [&](std::shared_ptr<Case>, std::vector<Diagnostic>) {
-      loaded = true;
-      done = true;
-    });
+    connect(&task, &CaseLoadTask::loaded, this,
+            [&](std::shared_ptr<Case>, std::vector<Diagnostic>) {
+              loaded = true;
+              done = true;
+            });
     connect(&task, &CaseLoadTask::failed, this, [&](const Diagnostic& error) {
       code = error.code;
       done = true;
@@ -109,7 +113,8 @@ class CaseLoadTaskTest : public QObject {
     QVERIFY2(!loaded, "a cancelled load still delivered a case");
     QCOMPARE(code, DiagnosticCode::Cancelled);
     QVERIFY(sinceCancel.isValid());
-    QVERIFY2(sinceCancel.elapsed() < 2000, qPrintable(QString::number(sinceCancel.elapsed()) + " ms after cancel"));
+    QVERIFY2(sinceCancel.elapsed() < 2000,
+             qPrintable(QString::number(sinceCancel.elapsed()) + " ms after cancel"));
   }
 };
 

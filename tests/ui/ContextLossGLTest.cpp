@@ -10,11 +10,11 @@
 #include <QVBoxLayout>
 #include <QtTest>
 
-#include "ui/RenderView.h"
 #include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostics.h"
+#include "ui/RenderView.h"
 
 using namespace diaphane;
 using diaphane::test::renderedFrame;

@@ -7,10 +7,10 @@
 #include <QtTest>
 #include <memory>
 
-#include "ui/ExportAnnotation.h"
-#include "ui/ExportOptions.h"
 #include "model/Case.h"
 #include "model/Volume.h"
+#include "ui/ExportAnnotation.h"
+#include "ui/ExportOptions.h"
 
 using diaphane::Case;
 using diaphane::Volume;
@@ -24,7 +24,8 @@ const std::string kBirthDate = "19610203";
 const std::string kStudyDate = "20200417";
 
 Case caseWith(bool identity) {
-  auto volume = std::make_shared<Volume>(glm::ivec3(2, 2, 2), glm::dmat4(1.0), std::vector<std::int16_t>(8, 0));
+  auto volume = std::make_shared<Volume>(glm::ivec3(2, 2, 2), glm::dmat4(1.0),
+                                         std::vector<std::int16_t>(8, 0));
   if (identity) {
     volume->info.patientName = kName;
     volume->info.patientId = kId;
@@ -60,12 +61,15 @@ class ExportPrivacyTest : public QObject {
   void patientTextIsOffByDefault() {
     const ExportOptions defaults;
     QVERIFY(!defaults.patientText);
-    const QImage withIdentity = diaphane::ui::annotateForExport(rendering(), caseWith(true), defaults);
+    const QImage withIdentity =
+        diaphane::ui::annotateForExport(rendering(), caseWith(true), defaults);
     const QImage without = diaphane::ui::annotateForExport(rendering(), caseWith(false), defaults);
     QCOMPARE(withIdentity, without);  // the identity changed no pixel
-    QVERIFY(withIdentity != rendering().convertToFormat(QImage::Format_RGB32));  // the mark is drawn
+    QVERIFY(withIdentity !=
+            rendering().convertToFormat(QImage::Format_RGB32));  // the mark is drawn
     const QByteArray file = pngBytes(withIdentity);
-    for (const std::string& value : {kName, kId, kBirthDate, kStudyDate, std::string("Doe"), std::string("Jane")}) {
+    for (const std::string& value :
+         {kName, kId, kBirthDate, kStudyDate, std::string("Doe"), std::string("Jane")}) {
       QVERIFY2(!file.contains(value.c_str()), "the PNG holds an identifying value");
     }
     QVERIFY(withIdentity.textKeys().isEmpty());
@@ -74,7 +78,8 @@ class ExportPrivacyTest : public QObject {
   void patientTextAppearsOnlyWhenTurnedOn() {
     ExportOptions options;
     options.patientText = true;
-    const QImage withIdentity = diaphane::ui::annotateForExport(rendering(), caseWith(true), options);
+    const QImage withIdentity =
+        diaphane::ui::annotateForExport(rendering(), caseWith(true), options);
     const QImage without = diaphane::ui::annotateForExport(rendering(), caseWith(false), options);
     QVERIFY(withIdentity != without);  // the caption is drawn
     // Drawn into the pixels only: still no text chunk in the file.

@@ -5,22 +5,22 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
-#include <QMessageBox>
-#include <QTimer>
-#include <QUndoStack>
-#include <QSignalSpy>
 #include <QFileInfo>
-#include <QTemporaryDir>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTimer>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <QtTest>
 #include <fstream>
 
+#include "TestData.h"
 #include "ui/FrameStatusText.h"
 #include "ui/MainWindow.h"
 #include "ui/RenderView.h"
 #include "ui/SliceView.h"
-#include "TestData.h"
 
 using diaphane::ui::MainWindow;
 
@@ -73,7 +73,8 @@ class MainWindowGLTest : public QObject {
     QVERIFY(filter != nullptr);
     filter->setText(QStringLiteral("liver"));
     int visible = 0;
-    for (int i = 0; i < list->topLevelItemCount(); ++i) visible += list->topLevelItem(i)->isHidden() ? 0 : 1;
+    for (int i = 0; i < list->topLevelItemCount(); ++i)
+      visible += list->topLevelItem(i)->isHidden() ? 0 : 1;
     QCOMPARE(visible, 1);
     auto* slices = window.findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewAxial"));
     QVERIFY(slices != nullptr);
@@ -87,7 +88,8 @@ class MainWindowGLTest : public QObject {
     window.show();
     const QString folder = QString::fromStdString(diaphane::test::repoPath("data/demo"));
     QVERIFY(loadQuietly(window, {folder}));
-    QCOMPARE(QFileInfo(window.caseFilePath()).canonicalFilePath(), QFileInfo(demoCase()).canonicalFilePath());
+    QCOMPARE(QFileInfo(window.caseFilePath()).canonicalFilePath(),
+             QFileInfo(demoCase()).canonicalFilePath());
   }
 
   void theThreeDViewRendersTheCase() {
@@ -126,7 +128,8 @@ class MainWindowGLTest : public QObject {
     listed.fragments = 85691;
     listed.maxListLength = 14;
     const auto withLists = diaphane::ui::FrameStatusText::describe(listed);
-    QVERIFY2(withLists.text.contains(QStringLiteral("85691 fragments")), qPrintable(withLists.text));
+    QVERIFY2(withLists.text.contains(QStringLiteral("85691 fragments")),
+             qPrintable(withLists.text));
     QVERIFY(!withLists.warning);
     diaphane::render::FrameStatistics opaque;
     opaque.opaqueSurfacesOnly = true;
@@ -134,7 +137,8 @@ class MainWindowGLTest : public QObject {
     opaque.depthPassMs = 45.0;
     opaque.resolvePassMs = 102.0;
     const auto surfaces = diaphane::ui::FrameStatusText::describe(opaque);
-    QVERIFY2(surfaces.text.contains(QStringLiteral("surfaces 45")) && surfaces.text.contains(QStringLiteral("no fragment lists")),
+    QVERIFY2(surfaces.text.contains(QStringLiteral("surfaces 45")) &&
+                 surfaces.text.contains(QStringLiteral("no fragment lists")),
              qPrintable(surfaces.text));
     QVERIFY(!surfaces.text.contains(QStringLiteral("fragments,")));
   }
@@ -199,7 +203,8 @@ class MainWindowGLTest : public QObject {
     std::ofstream(broken.toStdString(), std::ios::binary) << "this is not a NIfTI file";
     QVERIFY(!loadQuietly(window, {broken}));
     QCOMPARE(window.currentCase(), before);
-    QVERIFY2(window.lastError().contains(QStringLiteral("broken.nii")), qPrintable(window.lastError()));
+    QVERIFY2(window.lastError().contains(QStringLiteral("broken.nii")),
+             qPrintable(window.lastError()));
   }
 };
 

@@ -11,9 +11,9 @@
 #include <memory>
 #include <numbers>
 
+#include "model/Case.h"
 #include "ui/EditId.h"
 #include "ui/SliceView.h"
-#include "model/Case.h"
 
 using diaphane::ui::SliceView;
 using namespace diaphane;
@@ -27,7 +27,8 @@ const glm::dvec3 kBoxMin(-8.0, -6.0, -8.0);
 const glm::dvec3 kBoxMax(6.0, 8.0, 6.0);
 
 std::shared_ptr<const Volume> rampVolume(glm::ivec3 dims, const glm::dvec3& spacing) {
-  std::vector<std::int16_t> voxels(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) *
+  std::vector<std::int16_t> voxels(static_cast<std::size_t>(dims.x) *
+                                   static_cast<std::size_t>(dims.y) *
                                    static_cast<std::size_t>(dims.z));
   std::size_t n = 0;
   for (int k = 0; k < dims.z; ++k) {
@@ -49,22 +50,27 @@ std::shared_ptr<const Mesh> boxMesh(const glm::dvec3& low, const glm::dvec3& hig
   }
   const std::uint32_t quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
                                      {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  for (const auto& q : quads) mesh->indices.insert(mesh->indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+  for (const auto& q : quads)
+    mesh->indices.insert(mesh->indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
   mesh->computeNormals();
   return mesh;
 }
 
-std::shared_ptr<const Mesh> sphereMesh(const glm::dvec3& centre, double radius, int rings, int sectors) {
+std::shared_ptr<const Mesh> sphereMesh(const glm::dvec3& centre, double radius, int rings,
+                                       int sectors) {
   auto mesh = std::make_shared<Mesh>();
   for (int r = 0; r <= rings; ++r) {
     const double theta = std::numbers::pi * r / rings;
     for (int s = 0; s < sectors; ++s) {
       const double phi = 2.0 * std::numbers::pi * s / sectors;
       mesh->positions.emplace_back(centre + radius * glm::dvec3(std::sin(theta) * std::cos(phi),
-                                                                std::sin(theta) * std::sin(phi), std::cos(theta)));
+                                                                std::sin(theta) * std::sin(phi),
+                                                                std::cos(theta)));
     }
   }
-  const auto at = [sectors](int r, int s) { return static_cast<std::uint32_t>(r * sectors + s % sectors); };
+  const auto at = [sectors](int r, int s) {
+    return static_cast<std::uint32_t>(r * sectors + s % sectors);
+  };
   for (int r = 0; r < rings; ++r) {
     for (int s = 0; s < sectors; ++s) {
       mesh->indices.insert(mesh->indices.end(), {at(r, s), at(r + 1, s), at(r + 1, s + 1), at(r, s),
@@ -115,7 +121,8 @@ bool isMagenta(QRgb pixel) {
 bool magentaNear(const QImage& image, QPointF at) {
   for (int dy = -2; dy <= 2; ++dy) {
     for (int dx = -2; dx <= 2; ++dx) {
-      const QPoint p(static_cast<int>(std::lround(at.x())) + dx, static_cast<int>(std::lround(at.y())) + dy);
+      const QPoint p(static_cast<int>(std::lround(at.x())) + dx,
+                     static_cast<int>(std::lround(at.y())) + dy);
       if (image.rect().contains(p) && isMagenta(image.pixel(p))) return true;
     }
   }
@@ -172,8 +179,8 @@ class SliceViewTest : public QObject {
     for (std::size_t v = 0; v < views_.size(); ++v) {
       const SliceView& view = *views_[v];
       QCOMPARE(view.objectName(), names[static_cast<int>(v)]);
-      QCOMPARE(view.edgeLetter(Qt::LeftEdge) + view.edgeLetter(Qt::RightEdge) + view.edgeLetter(Qt::TopEdge) +
-                   view.edgeLetter(Qt::BottomEdge),
+      QCOMPARE(view.edgeLetter(Qt::LeftEdge) + view.edgeLetter(Qt::RightEdge) +
+                   view.edgeLetter(Qt::TopEdge) + view.edgeLetter(Qt::BottomEdge),
                letters[static_cast<int>(v)]);
     }
   }
@@ -191,7 +198,8 @@ class SliceViewTest : public QObject {
     for (std::size_t v = 0; v < views_.size(); ++v) {
       SliceView& view = *views_[v];
       std::vector<glm::dvec3> moves;
-      connect(&view, &SliceView::crosshairChanged, this, [&moves](const glm::dvec3& p) { moves.push_back(p); });
+      connect(&view, &SliceView::crosshairChanged, this,
+              [&moves](const glm::dvec3& p) { moves.push_back(p); });
       const glm::dvec3 before = view.crosshair();
       const int slice = view.slice();
       wheel(&view, QPointF(100, 100), 120);
@@ -209,7 +217,8 @@ class SliceViewTest : public QObject {
   void clickPutsTheCrosshairUnderTheCursor() {
     for (const auto& view : views_) {
       std::vector<glm::dvec3> moves;
-      connect(view.get(), &SliceView::crosshairChanged, this, [&moves](const glm::dvec3& p) { moves.push_back(p); });
+      connect(view.get(), &SliceView::crosshairChanged, this,
+              [&moves](const glm::dvec3& p) { moves.push_back(p); });
       const glm::dvec3 before = view->crosshair();
       const double planeBefore = view->plane().position();
       const QPoint at(150, 110);
@@ -234,7 +243,9 @@ class SliceViewTest : public QObject {
     SliceView& view = *views_[0];
     std::vector<Edit> edits;
     connect(&view, &SliceView::edited, this,
-            [&edits](const VisualState& after, const QString&, int id, int serial) { edits.push_back({after, id, serial}); });
+            [&edits](const VisualState& after, const QString&, int id, int serial) {
+              edits.push_back({after, id, serial});
+            });
     drag(&view, Qt::RightButton, QPointF(100, 100), QPointF(160, 130));
     QVERIFY(edits.size() >= 2);
     for (const Edit& edit : edits) {
@@ -242,7 +253,8 @@ class SliceViewTest : public QObject {
       QCOMPARE(edit.serial, edits.front().serial);
     }
     const Windowing& last = edits.back().after.windowing;
-    QVERIFY2(last.width > 200.0 && last.level > 80.0, qPrintable(QString("W %1 L %2").arg(last.width).arg(last.level)));
+    QVERIFY2(last.width > 200.0 && last.level > 80.0,
+             qPrintable(QString("W %1 L %2").arg(last.width).arg(last.level)));
     QVERIFY(edits.back().after.roi == case_->visualState.roi);  // nothing else changed
     const int firstSerial = edits.front().serial;
     edits.clear();
@@ -258,7 +270,9 @@ class SliceViewTest : public QObject {
       const QImage shown = view->grab().toImage();
       for (const QPointF& p : points) {
         QVERIFY2(magentaNear(shown, p), qPrintable(QString("%1: no outline at (%2, %3)")
-                                                       .arg(view->objectName()).arg(p.x()).arg(p.y())));
+                                                       .arg(view->objectName())
+                                                       .arg(p.x())
+                                                       .arg(p.y())));
       }
       // Inside the box, away from its edges, there is only the greyscale slice.
       const glm::dvec3 inside = glm::mix(kBoxMin, kBoxMax, 0.3);
@@ -290,7 +304,8 @@ class SliceViewTest : public QObject {
   void hoverReadsTheVoxelUnderTheCursor() {
     SliceView& view = *views_[1];
     QStringList readouts;
-    connect(&view, &SliceView::hovered, this, [&readouts](const QString& text) { readouts << text; });
+    connect(&view, &SliceView::hovered, this,
+            [&readouts](const QString& text) { readouts << text; });
     // Off the centre, whose coronal plane lies halfway between two rows of voxels.
     view.setCrosshair({0.3, 2.2, -0.7});
     const QPointF at(171, 143);
@@ -299,7 +314,8 @@ class SliceViewTest : public QObject {
     const glm::dvec3 p = view.toPatient(at);
     const glm::dvec3 index = (p - kOrigin) / kSpacing;
     const glm::dvec3 fraction = glm::abs(index - glm::floor(index) - 0.5);
-    QVERIFY2(glm::all(glm::greaterThan(fraction, glm::dvec3(0.05))), "pick a point off the voxel borders");
+    QVERIFY2(glm::all(glm::greaterThan(fraction, glm::dvec3(0.05))),
+             "pick a point off the voxel borders");
     const glm::ivec3 voxel(glm::round(index));
     const int value = voxel.x + 2 * voxel.y + 3 * voxel.z;
     QVERIFY2(readouts[0].startsWith(QString("HU %1 at (").arg(value)), qPrintable(readouts[0]));
@@ -321,7 +337,9 @@ class SliceViewTest : public QObject {
     std::vector<Edit> edits;
     int crosshairMoves = 0;
     connect(&view, &SliceView::edited, this,
-            [&edits](const VisualState& after, const QString&, int id, int serial) { edits.push_back({after, id, serial}); });
+            [&edits](const VisualState& after, const QString&, int id, int serial) {
+              edits.push_back({after, id, serial});
+            });
     connect(&view, &SliceView::crosshairChanged, this, [&crosshairMoves] { ++crosshairMoves; });
     // The centre handle: the region moves by the dragged distance, within the plane.
     const QPointF from = view.toWidget(roi.center);
@@ -345,13 +363,15 @@ class SliceViewTest : public QObject {
     const RegionOfInterest& resized = edits.back().after.roi;
     QVERIFY(std::abs(resized.halfSize.x - (5.0 + grown / 2.0)) < 1e-9);
     QVERIFY(std::abs(resized.center.x - (1.5 + grown / 2.0)) < 1e-9);
-    QVERIFY(std::abs((resized.center.x - resized.halfSize.x) - (roi.center.x - roi.halfSize.x)) < 1e-9);
+    QVERIFY(std::abs((resized.center.x - resized.halfSize.x) - (roi.center.x - roi.halfSize.x)) <
+            1e-9);
     QCOMPARE(crosshairMoves, 0);
   }
 
   // Rough timing of the costly paths on a CT-sized case; run with DIAPHANE_SLICE_TIMING=1.
   void timingOnALargeCase() {
-    if (qEnvironmentVariableIsEmpty("DIAPHANE_SLICE_TIMING")) QSKIP("set DIAPHANE_SLICE_TIMING=1 to time");
+    if (qEnvironmentVariableIsEmpty("DIAPHANE_SLICE_TIMING"))
+      QSKIP("set DIAPHANE_SLICE_TIMING=1 to time");
     auto large = std::make_shared<Case>();
     large->volume = rampVolume({512, 512, 200}, {0.7, 0.7, 1.25});
     for (int s = 0; s < 20; ++s) {

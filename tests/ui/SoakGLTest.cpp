@@ -7,9 +7,10 @@
 //   and each history entry costs less than a fixed amount;
 // - under scripts/run-sanitized-tests.sh, ASan and LSan add that nothing crashed or leaked.
 // The action sequence is seeded, so a failure can be replayed.
+#include <malloc.h>
 #include <QAbstractButton>
-#include <QApplication>
 #include <QAbstractSpinBox>
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -18,12 +19,11 @@
 #include <QSpinBox>
 #include <QUndoStack>
 #include <QtTest>
-#include <malloc.h>
 #include <random>
 
+#include "TestData.h"
 #include "ui/MainWindow.h"
 #include "ui/RenderView.h"
-#include "TestData.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // libasan exports it; GCC installs no header for it (clang's is sanitizer/allocator_interface.h).
@@ -55,7 +55,8 @@ std::size_t heapInUse() {
 
 bool loadDemo(MainWindow& window) {
   QSignalSpy finished(&window, &MainWindow::loadFinished);
-  window.openPaths({QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"))}, true);
+  window.openPaths(
+      {QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"))}, true);
   return finished.wait(120000) && finished.first().first().toBool();
 }
 
@@ -89,7 +90,8 @@ Controls findControls(MainWindow& window) {
   collect(volumePanel, controls.checkBoxes);
   collect(volumePanel, controls.comboBoxes);
   for (QSlider* slider : casePanel->findChildren<QSlider*>()) {
-    if (slider->objectName().startsWith(QStringLiteral("segmentOpacity"))) controls.sliders.push_back(slider);
+    if (slider->objectName().startsWith(QStringLiteral("segmentOpacity")))
+      controls.sliders.push_back(slider);
   }
   controls.comboBoxes.push_back(window.findChild<QComboBox*>(QStringLiteral("renderMode")));
   controls.checkBoxes.push_back(window.findChild<QCheckBox*>(QStringLiteral("gradientShading")));
@@ -99,7 +101,8 @@ Controls findControls(MainWindow& window) {
 class RandomActions {
  public:
   RandomActions(MainWindow& window, Controls controls)
-      : window_(window), controls_(std::move(controls)),
+      : window_(window),
+        controls_(std::move(controls)),
         view_(window.findChild<RenderView*>(QStringLiteral("renderView"))) {}
 
   void step() {
@@ -132,7 +135,9 @@ class RandomActions {
   }
 
  private:
-  int uniform(int low, int high) { return std::uniform_int_distribution<int>(low, high)(generator_); }
+  int uniform(int low, int high) {
+    return std::uniform_int_distribution<int>(low, high)(generator_);
+  }
 
   template <typename Widget>
   Widget* pick(const std::vector<Widget*>& widgets) {
@@ -141,20 +146,22 @@ class RandomActions {
 
   void dragSlider(QSlider* slider) {
     slider->setSliderDown(true);
-    for (int i = uniform(1, 4); i > 0; --i) slider->setValue(uniform(slider->minimum(), slider->maximum()));
+    for (int i = uniform(1, 4); i > 0; --i)
+      slider->setValue(uniform(slider->minimum(), slider->maximum()));
     slider->setSliderDown(false);
   }
 
   void setSpinBox(QAbstractSpinBox* box) {
     if (auto* whole = qobject_cast<QSpinBox*>(box)) {
-      whole->setValue(uniform(whole->minimum(), std::min(whole->maximum(), whole->minimum() + 100000)));
+      whole->setValue(
+          uniform(whole->minimum(), std::min(whole->maximum(), whole->minimum() + 100000)));
     } else if (auto* real = qobject_cast<QDoubleSpinBox*>(box)) {
       const double fraction = uniform(0, 1000) / 1000.0;
-      real->setValue(real->minimum() + fraction * std::min(real->maximum() - real->minimum(), 1.0e5));
+      real->setValue(real->minimum() +
+                     fraction * std::min(real->maximum() - real->minimum(), 1.0e5));
     }
     emit box->editingFinished();
   }
-
 
   MainWindow& window_;
   Controls controls_;
@@ -177,10 +184,11 @@ class SoakGLTest : public QObject {
   Frames runActions(RandomActions& actions, RenderView* view, int count) {
     Frames frames;
     const QMetaObject::Connection counting =
-        connect(view, &RenderView::frameRendered, this, [&frames](const diaphane::render::FrameStatistics& statistics) {
-          ++frames.count;
-          if (statistics.glErrors != 0) ++frames.withGlErrors;
-        });
+        connect(view, &RenderView::frameRendered, this,
+                [&frames](const diaphane::render::FrameStatistics& statistics) {
+                  ++frames.count;
+                  if (statistics.glErrors != 0) ++frames.withGlErrors;
+                });
     for (int i = 1; i <= count; ++i) {
       actions.step();
       if (i % kRenderEvery == 0) (void)renderedFrame(view);
@@ -209,8 +217,8 @@ class SoakGLTest : public QObject {
     auto* view = window.findChild<RenderView*>(QStringLiteral("renderView"));
     QVERIFY(view != nullptr);
     Controls controls = findControls(window);
-    QVERIFY(controls.sliders.size() > 5 && !controls.spinBoxes.empty() && controls.checkBoxes.size() > 1 &&
-            controls.comboBoxes.size() > 1);
+    QVERIFY(controls.sliders.size() > 5 && !controls.spinBoxes.empty() &&
+            controls.checkBoxes.size() > 1 && controls.comboBoxes.size() > 1);
     QUndoStack* history = window.undoStack();
 
     const diaphane::VisualState original = window.currentCase()->visualState;
@@ -224,7 +232,8 @@ class SoakGLTest : public QObject {
     for (int i = 0; i < kWarmUpOrbits; ++i) actions.orbit();
     runActions(actions, view, kWarmUpActions);
     history->setIndex(0);
-    QVERIFY2(window.currentCase()->visualState == original, "undoing the warm-up did not restore the state");
+    QVERIFY2(window.currentCase()->visualState == original,
+             "undoing the warm-up did not restore the state");
     history->clear();
     const std::size_t heapAtStart = settledHeap(view);
 
@@ -233,22 +242,28 @@ class SoakGLTest : public QObject {
     QCOMPARE(frames.withGlErrors, 0);
     const int entries = history->count();
     const std::size_t heapAfterActions = heapInUse();
-    qInfo("%d actions: %d history entries, %d frames; heap %.1f -> %.1f MiB", kActions, entries, frames.count,
-          static_cast<double>(heapAtStart) / 1048576.0, static_cast<double>(heapAfterActions) / 1048576.0);
+    qInfo("%d actions: %d history entries, %d frames; heap %.1f -> %.1f MiB", kActions, entries,
+          frames.count, static_cast<double>(heapAtStart) / 1048576.0,
+          static_cast<double>(heapAfterActions) / 1048576.0);
 
     history->setIndex(0);
-    QVERIFY2(window.currentCase()->visualState == original, "undoing every action did not restore the state");
+    QVERIFY2(window.currentCase()->visualState == original,
+             "undoing every action did not restore the state");
     QCOMPARE(renderedFrame(view), before);
 
     // Memory: what the history holds, and nothing more once it is cleared.
     const double perEntryKib =
-        entries > 0 ? static_cast<double>(heapAfterActions > heapAtStart ? heapAfterActions - heapAtStart : 0) /
+        entries > 0 ? static_cast<double>(
+                          heapAfterActions > heapAtStart ? heapAfterActions - heapAtStart : 0) /
                           1024.0 / entries
                     : 0.0;
     history->clear();
-    const double leftMib = (static_cast<double>(settledHeap(view)) - static_cast<double>(heapAtStart)) / 1048576.0;
-    qInfo("%.1f KiB per history entry; %.2f MiB more than after the warm-up once the history is cleared",
-          perEntryKib, leftMib);
+    const double leftMib =
+        (static_cast<double>(settledHeap(view)) - static_cast<double>(heapAtStart)) / 1048576.0;
+    qInfo(
+        "%.1f KiB per history entry; %.2f MiB more than after the warm-up once the history is "
+        "cleared",
+        perEntryKib, leftMib);
     QVERIFY2(perEntryKib < 64.0, qPrintable(QString::number(perEntryKib)));
     QVERIFY2(leftMib < 8.0, qPrintable(QString::number(leftMib)));
   }
@@ -256,7 +271,8 @@ class SoakGLTest : public QObject {
 
 // Under the sanitizers the soak takes minutes: past Qt Test's default limit of 5 per function.
 int main(int argc, char** argv) {
-  if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT")) qputenv("QTEST_FUNCTION_TIMEOUT", "1500000");
+  if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT"))
+    qputenv("QTEST_FUNCTION_TIMEOUT", "1500000");
   QApplication application(argc, argv);
   SoakGLTest test;
   return QTest::qExec(&test, argc, argv);

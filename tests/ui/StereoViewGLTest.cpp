@@ -16,14 +16,14 @@
 #include <QVBoxLayout>
 #include <QtTest>
 
-#include "ui/CrosshairOverlay.h"
-#include "ui/MainWindow.h"
-#include "ui/RenderPanel.h"
-#include "ui/RenderView.h"
 #include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostics.h"
+#include "ui/CrosshairOverlay.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderPanel.h"
+#include "ui/RenderView.h"
 
 using namespace diaphane;
 using diaphane::render::StereoMode;
@@ -111,7 +111,8 @@ class StereoViewGLTest : public QObject {
     QCOMPARE(view->interpupillaryMm(), 58.5);
     // The next window (the next session) starts as this one was left.
     ui::MainWindow next;
-    QCOMPARE(next.findChild<RenderView*>(QStringLiteral("renderView"))->stereoMode(), StereoMode::Anaglyph);
+    QCOMPARE(next.findChild<RenderView*>(QStringLiteral("renderView"))->stereoMode(),
+             StereoMode::Anaglyph);
     QCOMPARE(next.findChild<RenderView*>(QStringLiteral("renderView"))->interpupillaryMm(), 58.5);
     QVERIFY(stereoAction(next, QStringLiteral("&Anaglyph (red-cyan)"))->isChecked());
     // A settings file edited by hand: an unknown mode is off, a distance out of range clamped.
@@ -143,7 +144,8 @@ class StereoViewGLTest : public QObject {
 
     stereo.view->setStereo(StereoMode::SideBySide, 63.0);
     const QImage apart = renderedFrame(stereo.view);
-    QVERIFY(apart.copy(0, 0, half, kViewSize.height()) != apart.copy(half, 0, half, kViewSize.height()));
+    QVERIFY(apart.copy(0, 0, half, kViewSize.height()) !=
+            apart.copy(half, 0, half, kViewSize.height()));
   }
 
   void anaglyphWithNoEyeDistanceIsTheMonoFrame() {

@@ -13,9 +13,12 @@ class TranslationGLTest : public QObject {
   void menusAreTranslated_data() {
     QTest::addColumn<QString>("locale");
     QTest::addColumn<QString>("fileMenu");
-    QTest::newRow("German") << "de_DE" << "&Datei";
-    QTest::newRow("French") << "fr_FR" << "&Fichier";
-    QTest::newRow("Spanish") << "es_ES" << "&Archivo";
+    QTest::newRow("German") << "de_DE"
+                            << "&Datei";
+    QTest::newRow("French") << "fr_FR"
+                            << "&Fichier";
+    QTest::newRow("Spanish") << "es_ES"
+                             << "&Archivo";
   }
   void menusAreTranslated() {
     QFETCH(QString, locale);
@@ -30,7 +33,8 @@ class TranslationGLTest : public QObject {
   }
 
   void everyStringIsTranslated() {
-    for (const QString& language : {QStringLiteral("de"), QStringLiteral("fr"), QStringLiteral("es")}) {
+    for (const QString& language :
+         {QStringLiteral("de"), QStringLiteral("fr"), QStringLiteral("es")}) {
       QFile file(QStringLiteral(DIAPHANE_SOURCE_DIR "/translations/diaphane_%1.ts").arg(language));
       QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(file.fileName()));
       const QString text = QString::fromUtf8(file.readAll());

@@ -9,11 +9,11 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "ui/MainWindow.h"
-#include "ui/RenderView.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
 
 using diaphane::ui::MainWindow;
 
@@ -21,7 +21,8 @@ namespace {
 
 bool loadDemo(MainWindow& window) {
   QSignalSpy finished(&window, &MainWindow::loadFinished);
-  window.openPaths({QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"))}, true);
+  window.openPaths(
+      {QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"))}, true);
   return finished.wait(120000) && finished.first().first().toBool();
 }
 
@@ -104,7 +105,8 @@ class UndoGLTest : public QObject {
     diaphane::Diagnostics diagnostics;
     const diaphane::Case reopened = diaphane::CaseFile::readManifest(path, diagnostics);
     QCOMPARE(reopened.visualState.windowing.width, 700.0);
-    QVERIFY(reopened.visualState.transferFunction == window.currentCase()->visualState.transferFunction);
+    QVERIFY(reopened.visualState.transferFunction ==
+            window.currentCase()->visualState.transferFunction);
   }
 };
 

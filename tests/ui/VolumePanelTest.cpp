@@ -14,12 +14,12 @@
 #include <cmath>
 #include <memory>
 
+#include "model/Case.h"
+#include "model/Volume.h"
 #include "ui/EditId.h"
 #include "ui/TransferFunctionEditor.h"
 #include "ui/VisualStateCommand.h"
 #include "ui/VolumePanel.h"
-#include "model/Case.h"
-#include "model/Volume.h"
 
 using diaphane::ColorAdjustment;
 using diaphane::TransferFunction;
@@ -41,7 +41,8 @@ struct Emission {
 // Values -1000..1000 HU, so the editor's axis spans exactly that range.
 diaphane::Volume syntheticVolume() {
   std::vector<std::int16_t> voxels;
-  for (int value = -1000; value <= 1000; value += 125) voxels.push_back(static_cast<std::int16_t>(value));
+  for (int value = -1000; value <= 1000; value += 125)
+    voxels.push_back(static_cast<std::int16_t>(value));
   const int count = static_cast<int>(voxels.size());
   return diaphane::Volume({count, 1, 1}, glm::dmat4(1.0), std::move(voxels));
 }
@@ -56,13 +57,14 @@ struct Harness {
   diaphane::Volume volume = syntheticVolume();
 
   Harness() {
-    QObject::connect(&panel, &VolumePanel::edited, &panel,
-                     [this](const VisualState& after, const QString& description, int editId, int serial) {
-                       emissions.push_back({after, description, editId, serial});
-                       history.push(new diaphane::ui::VisualStateCommand(
-                           description, current, after, [this](const VisualState& state) { apply(state); },
-                           editId, serial));
-                     });
+    QObject::connect(
+        &panel, &VolumePanel::edited, &panel,
+        [this](const VisualState& after, const QString& description, int editId, int serial) {
+          emissions.push_back({after, description, editId, serial});
+          history.push(new diaphane::ui::VisualStateCommand(
+              description, current, after, [this](const VisualState& state) { apply(state); },
+              editId, serial));
+        });
     panel.setVolume(&volume);
     panel.showState(current);
     panel.resize(340, 1600);
@@ -96,7 +98,8 @@ void type(QAbstractSpinBox* box, const QString& text) {
 
 // HU and opacity covered by one pixel of the editor, the resolution of a mouse drag.
 double huPerPixel(const TransferFunctionEditor& editor) {
-  const int span = editor.positionOf(editor.highestHu(), 0.0).x() - editor.positionOf(editor.lowestHu(), 0.0).x();
+  const int span = editor.positionOf(editor.highestHu(), 0.0).x() -
+                   editor.positionOf(editor.lowestHu(), 0.0).x();
   return (editor.highestHu() - editor.lowestHu()) / span;
 }
 
@@ -107,7 +110,8 @@ double alphaPerPixel(const TransferFunctionEditor& editor) {
 std::shared_ptr<diaphane::Mesh> boxMesh(const glm::vec3& low, const glm::vec3& high) {
   auto mesh = std::make_shared<diaphane::Mesh>();
   for (int corner = 0; corner < 8; ++corner) {
-    mesh->positions.emplace_back((corner & 1) != 0 ? high.x : low.x, (corner & 2) != 0 ? high.y : low.y,
+    mesh->positions.emplace_back((corner & 1) != 0 ? high.x : low.x,
+                                 (corner & 2) != 0 ? high.y : low.y,
                                  (corner & 4) != 0 ? high.z : low.z);
   }
   mesh->indices = {0, 1, 3, 0, 3, 2};  // the bounds are what matters here, not closure
@@ -133,7 +137,8 @@ class VolumePanelTest : public QObject {
     QCOMPARE(harness.find<QSlider>("windowLevel")->value(), 100);
     QCOMPARE(harness.find<QSlider>("hue")->value(), 30);
     QCOMPARE(harness.find<QDoubleSpinBox>("roiCenterZ")->value(), 7.0);
-    QCOMPARE(harness.find<QComboBox>("transferFunctionPresets")->currentText(), QStringLiteral("CT bone"));
+    QCOMPARE(harness.find<QComboBox>("transferFunctionPresets")->currentText(),
+             QStringLiteral("CT bone"));
   }
 
   void windowSliderDragIsOneEntryAndPresetsApply() {
@@ -174,12 +179,14 @@ class VolumePanelTest : public QObject {
     }
     QCOMPARE(harness.history.count(), 1);
     const TransferFunctionPoint& moved = harness.points()[2];
-    QVERIFY2(std::abs(moved.hu - 100.0) <= huPerPixel(*editor), qPrintable(QString::number(moved.hu)));
+    QVERIFY2(std::abs(moved.hu - 100.0) <= huPerPixel(*editor),
+             qPrintable(QString::number(moved.hu)));
     QCOMPARE(moved.hu, std::round(moved.hu));  // whole HU
     QVERIFY2(std::abs(static_cast<double>(moved.rgba.a) - 0.5) <= alphaPerPixel(*editor),
              qPrintable(QString::number(moved.rgba.a)));
     QCOMPARE(glm::vec3(moved.rgba), glm::vec3(before[2].rgba));  // the colour stays
-    for (const std::size_t other : {0U, 1U, 3U, 4U, 5U}) QVERIFY(harness.points()[other] == before[other]);
+    for (const std::size_t other : {0U, 1U, 3U, 4U, 5U})
+      QVERIFY(harness.points()[other] == before[other]);
     QCOMPARE(editor->pointPosition(2), editor->positionOf(moved.hu, moved.rgba.a));
 
     // A second drag is a second entry; it cannot pass the next point nor leave 0..1.
@@ -226,7 +233,8 @@ class VolumePanelTest : public QObject {
     QTest::mouseClick(editor, Qt::RightButton, {}, editor->pointPosition(5));
     QVERIFY(harness.points() == before);
 
-    QTest::mouseClick(editor, Qt::LeftButton, {}, editor->pointPosition(1));  // selects, moves nothing
+    QTest::mouseClick(editor, Qt::LeftButton, {},
+                      editor->pointPosition(1));  // selects, moves nothing
     QVERIFY(harness.points() == before);
     QTest::keyClick(editor, Qt::Key_Delete);
     QCOMPARE(harness.points().size(), before.size() - 1);
@@ -249,7 +257,8 @@ class VolumePanelTest : public QObject {
     editor->setPointColor(3, QColor(0, 255, 0));
     QCOMPARE(harness.points()[3].rgba, glm::vec4(0.0F, 1.0F, 0.0F, alpha));
     QCOMPARE(harness.emissions.back().editId, int{EditId::kTransferPointColor});
-    QCOMPARE(harness.emissions.back().description, QStringLiteral("Transfer function point colour"));
+    QCOMPARE(harness.emissions.back().description,
+             QStringLiteral("Transfer function point colour"));
   }
 
   void presetsAndTheSwitch() {
@@ -264,7 +273,8 @@ class VolumePanelTest : public QObject {
     QVERIFY(harness.points() == TransferFunction::ctLung().points);
     presets->setCurrentIndex(presets->findText(QStringLiteral("MR default")));
     QVERIFY(harness.points() == TransferFunction::mrDefault().points);
-    QCOMPARE(harness.emissions.back().description, QStringLiteral("Transfer function preset MR default"));
+    QCOMPARE(harness.emissions.back().description,
+             QStringLiteral("Transfer function preset MR default"));
     QCOMPARE(harness.history.count(), 4);
 
     auto* enabled = harness.find<QCheckBox>("transferFunctionEnabled");
@@ -295,9 +305,12 @@ class VolumePanelTest : public QObject {
     QTest::addColumn<double>("brightness");
     QTest::addColumn<double>("contrast");
     QTest::newRow("hue") << "hue" << 90 << int{EditId::kHue} << 90.0 << 1.0 << 0.0 << 1.0;
-    QTest::newRow("saturation") << "saturation" << 150 << int{EditId::kSaturation} << 0.0 << 1.5 << 0.0 << 1.0;
-    QTest::newRow("brightness") << "brightness" << -25 << int{EditId::kBrightness} << 0.0 << 1.0 << -0.25 << 1.0;
-    QTest::newRow("contrast") << "contrast" << 200 << int{EditId::kContrast} << 0.0 << 1.0 << 0.0 << 2.0;
+    QTest::newRow("saturation") << "saturation" << 150 << int{EditId::kSaturation} << 0.0 << 1.5
+                                << 0.0 << 1.0;
+    QTest::newRow("brightness") << "brightness" << -25 << int{EditId::kBrightness} << 0.0 << 1.0
+                                << -0.25 << 1.0;
+    QTest::newRow("contrast") << "contrast" << 200 << int{EditId::kContrast} << 0.0 << 1.0 << 0.0
+                              << 2.0;
   }
   void eachColourSliderChangesItsField() {
     QFETCH(QString, name);
@@ -363,7 +376,8 @@ class VolumePanelTest : public QObject {
     QCOMPARE(harness.find<QDoubleSpinBox>("roiSizeX")->value(), 100.0);  // full size of 2 * 50
     QCOMPARE(harness.history.count(), 6);
     for (const Emission& emission : harness.emissions) {
-      if (emission.description.startsWith(QStringLiteral("ROI c"))) QCOMPARE(emission.editId, int{EditId::kRoiField});
+      if (emission.description.startsWith(QStringLiteral("ROI c")))
+        QCOMPARE(emission.editId, int{EditId::kRoiField});
     }
     QCOMPARE(harness.emissions.back().description, QStringLiteral("ROI rotation"));
     // Back to the first field: a new entry, not merged into its earlier typing.

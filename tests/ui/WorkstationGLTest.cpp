@@ -7,9 +7,9 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QListWidget>
-#include <QPushButton>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -18,23 +18,25 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "ui/CrosshairOverlay.h"
 #include "GlRenderHarness.h"
+#include "TestData.h"
+#include "io/CaseFile.h"
+#include "model/Diagnostics.h"
+#include "ui/CrosshairOverlay.h"
 #include "ui/ExportOptions.h"
 #include "ui/MainWindow.h"
 #include "ui/RecentFiles.h"
 #include "ui/RenderView.h"
 #include "ui/SliceView.h"
-#include "TestData.h"
-#include "io/CaseFile.h"
-#include "model/Diagnostics.h"
 
 using diaphane::ui::MainWindow;
 using diaphane::ui::RenderView;
 
 namespace {
 
-QString demoCase() { return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json")); }
+QString demoCase() {
+  return QString::fromStdString(diaphane::test::repoPath("data/demo/demo.diaphane.json"));
+}
 
 bool load(MainWindow& window, const QStringList& paths) {
   QSignalSpy finished(&window, &MainWindow::loadFinished);
@@ -61,7 +63,8 @@ QRect screenBox(RenderView* view, const diaphane::Mesh& mesh) {
   const diaphane::Bounds bounds = mesh.bounds();
   double left = 1e9, top = 1e9, right = -1e9, bottom = -1e9;
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 point((corner & 1) ? bounds.max.x : bounds.min.x, (corner & 2) ? bounds.max.y : bounds.min.y,
+    const glm::dvec3 point((corner & 1) ? bounds.max.x : bounds.min.x,
+                           (corner & 2) ? bounds.max.y : bounds.min.y,
                            (corner & 4) ? bounds.max.z : bounds.min.z);
     const auto at = view->toWidget(point);
     if (!at) return {};
@@ -137,11 +140,14 @@ class WorkstationGLTest : public QObject {
     // The visibility check of the list, clicked as a user would.
     list->scrollToItem(item);
     const QRect checkArea = list->visualItemRect(item);
-    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, QPoint(checkArea.left() + 10, checkArea.center().y()));
-    QCOMPARE(window_->currentCase()->visualState.segments[static_cast<std::size_t>(liver)].visible, false);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      QPoint(checkArea.left() + 10, checkArea.center().y()));
+    QCOMPARE(window_->currentCase()->visualState.segments[static_cast<std::size_t>(liver)].visible,
+             false);
     const QImage hidden = renderedFrame(view_);
     const Difference change = differenceAround(before, hidden, region);
-    QVERIFY2(change.inside > 500, qPrintable(QStringLiteral("%1 pixels changed").arg(change.inside)));
+    QVERIFY2(change.inside > 500,
+             qPrintable(QStringLiteral("%1 pixels changed").arg(change.inside)));
     QCOMPARE(change.outside, 0);
 
     window_->undoStack()->undo();
@@ -162,7 +168,8 @@ class WorkstationGLTest : public QObject {
     for (const int value : {80, 60, 40, 20}) slider->setValue(value);
     slider->setSliderDown(false);
     QCOMPARE(window_->undoStack()->count(), entries + 1);
-    QCOMPARE(window_->currentCase()->visualState.segments[static_cast<std::size_t>(liver)].opacity, 0.2F);
+    QCOMPARE(window_->currentCase()->visualState.segments[static_cast<std::size_t>(liver)].opacity,
+             0.2F);
     QVERIFY(renderedFrame(view_) != before);
     window_->undoStack()->undo();
     QCOMPARE(renderedFrame(view_), before);
@@ -189,7 +196,8 @@ class WorkstationGLTest : public QObject {
     const diaphane::Bounds bounds = shown.segments[static_cast<std::size_t>(liver)].mesh->bounds();
     const glm::dvec3 crosshair = window_->crosshair();
     for (int axis = 0; axis < 3; ++axis) {
-      QVERIFY(crosshair[axis] >= bounds.min[axis] - 1.0 && crosshair[axis] <= bounds.max[axis] + 1.0);
+      QVERIFY(crosshair[axis] >= bounds.min[axis] - 1.0 &&
+              crosshair[axis] <= bounds.max[axis] + 1.0);
     }
     // A click on the background picks nothing and selects nothing new.
     QTest::mouseClick(view_, Qt::LeftButton, {}, QPoint(3, 3));
@@ -251,14 +259,16 @@ class WorkstationGLTest : public QObject {
     diaphane::test::GlRenderHarness independent;
     QVERIFY2(independent.isValid(), independent.error().c_str());
     independent.setCase(*window_->currentCase());
-    const diaphane::test::GlFrame expected = independent.render(window_->currentCase()->visualState, view_->camera(),
-                                                                full, view_->rendererSettings());
+    const diaphane::test::GlFrame expected = independent.render(
+        window_->currentCase()->visualState, view_->camera(), full, view_->rendererSettings());
     int differing = 0;
     for (int y = 0; y < full.y; ++y) {
       for (int x = 0; x < full.x; ++x) {
-        const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(full.x) + static_cast<std::size_t>(x));
+        const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(full.x) +
+                                   static_cast<std::size_t>(x));
         const QRgb pixel = shown.pixel(x, y);
-        if (qRed(pixel) != expected.rgba[i] || qGreen(pixel) != expected.rgba[i + 1] || qBlue(pixel) != expected.rgba[i + 2]) {
+        if (qRed(pixel) != expected.rgba[i] || qGreen(pixel) != expected.rgba[i + 1] ||
+            qBlue(pixel) != expected.rgba[i + 2]) {
           ++differing;
         }
       }
@@ -303,7 +313,8 @@ class WorkstationGLTest : public QObject {
     auto* presets = window_->findChild<QComboBox*>(QStringLiteral("transferFunctionPresets"));
     QVERIFY(presets != nullptr && presets->count() >= 5);
     presets->setCurrentIndex(presets->findText(QStringLiteral("CT bone")));
-    QVERIFY(window_->currentCase()->visualState.transferFunction == diaphane::TransferFunction::ctBone());
+    QVERIFY(window_->currentCase()->visualState.transferFunction ==
+            diaphane::TransferFunction::ctBone());
     const QImage bone = renderedFrame(view_);
     QVERIFY(bone != start);
     // A hue drag: one entry, a new image.
@@ -323,7 +334,8 @@ class WorkstationGLTest : public QObject {
     window_->findChild<QPushButton*>(QStringLiteral("roiFitToSegment"))->click();
     const diaphane::RegionOfInterest& roi = window_->currentCase()->visualState.roi;
     QVERIFY(roi.enabled);
-    const diaphane::Bounds bounds = window_->currentCase()->segments[static_cast<std::size_t>(liver)].mesh->bounds();
+    const diaphane::Bounds bounds =
+        window_->currentCase()->segments[static_cast<std::size_t>(liver)].mesh->bounds();
     QVERIFY(std::abs(roi.center.x - (bounds.min.x + bounds.max.x) / 2.0) < 1e-6);
     QVERIFY(renderedFrame(view_) != hued);
     // Undo all three: the first image again.
@@ -335,8 +347,10 @@ class WorkstationGLTest : public QObject {
     window_->setViewLayout(1);
     QTest::qWait(50);
     auto* axial = window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewAxial"));
-    auto* coronal = window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewCoronal"));
-    auto* sagittal = window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewSagittal"));
+    auto* coronal =
+        window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewCoronal"));
+    auto* sagittal =
+        window_->findChild<diaphane::ui::SliceView*>(QStringLiteral("sliceViewSagittal"));
     const glm::dvec3 before = window_->crosshair();
     renderedFrame(view_);
     QSignalSpy frames(view_, &RenderView::frameRendered);
@@ -353,8 +367,8 @@ class WorkstationGLTest : public QObject {
     QVERIFY(glm::length(coronal->crosshair() - clicked) < 1e-6);
     QVERIFY(glm::length(sagittal->crosshair() - clicked) < 1e-6);
     // The wheel in the coronal view moves the axial view's crosshair along y.
-    QWheelEvent wheel(QPointF(50, 50), coronal->mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 120),
-                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QWheelEvent wheel(QPointF(50, 50), coronal->mapToGlobal(QPointF(50, 50)), QPoint(),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QCoreApplication::sendEvent(coronal, &wheel);
     QVERIFY(std::abs(window_->crosshair().y - clicked.y) > 1.0);
     QVERIFY(glm::length(axial->crosshair() - window_->crosshair()) < 1e-6);
@@ -430,7 +444,8 @@ class WorkstationGLTest : public QObject {
     QVERIFY(!load(*window_, {broken}));
     QCOMPARE(window_->currentCase(), before);
     QVERIFY(window_->currentCase()->visualState == state);
-    QVERIFY2(window_->lastError().contains(QStringLiteral("broken.diaphane.json")), qPrintable(window_->lastError()));
+    QVERIFY2(window_->lastError().contains(QStringLiteral("broken.diaphane.json")),
+             qPrintable(window_->lastError()));
   }
 
   void exportsAMarkedImageAtTheChosenSize() {

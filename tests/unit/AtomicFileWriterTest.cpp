@@ -43,7 +43,8 @@ std::string readBytes(const fs::path& path) {
 
 std::vector<std::string> entryNames(const fs::path& folder) {
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(folder))
+    names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -116,7 +117,8 @@ ChildResult runInChild(Body body) {
   ChildResult result;
   char buffer[512];
   ssize_t got = 0;
-  while ((got = ::read(pipeEnds[0], buffer, sizeof buffer)) > 0) result.report.append(buffer, static_cast<std::size_t>(got));
+  while ((got = ::read(pipeEnds[0], buffer, sizeof buffer)) > 0)
+    result.report.append(buffer, static_cast<std::size_t>(got));
   ::close(pipeEnds[0]);
   int status = 0;
   ::waitpid(child, &status, 0);
@@ -127,16 +129,19 @@ ChildResult runInChild(Body body) {
 // Writes `bytes` over `target` and checks, inside the calling process, that the write failed with
 // WriteFailed naming the target and giving `reason`, that the old bytes are still there and that no
 // temporary is left. Returns what went wrong, empty when all held.
-std::string expectFailedWrite(const fs::path& target, const std::string& bytes, const std::string& reason) {
+std::string expectFailedWrite(const fs::path& target, const std::string& bytes,
+                              const std::string& reason) {
   std::string problem;
   try {
     AtomicFileWriter::write(target.string(), bytes);
     problem = "the write succeeded; ";
   } catch (const LoadError& error) {
     const std::string message = describe(error.diagnostic());
-    if (error.diagnostic().code != DiagnosticCode::WriteFailed) problem += "not a WriteFailed error; ";
+    if (error.diagnostic().code != DiagnosticCode::WriteFailed)
+      problem += "not a WriteFailed error; ";
     if (error.diagnostic().file != target.string()) problem += "the error names another file; ";
-    if (message.find(reason) == std::string::npos) problem += "the message lacks '" + reason + "': " + message + "; ";
+    if (message.find(reason) == std::string::npos)
+      problem += "the message lacks '" + reason + "': " + message + "; ";
   }
   if (readBytes(target) != kOldBytes) problem += "the old bytes are gone; ";
   if (entryNames(target.parent_path()) != std::vector<std::string>{target.filename().string()}) {
@@ -192,7 +197,9 @@ class AtomicFileWriterTest : public QObject {
     QVERIFY2(interruption.killed, qPrintable(interruption.why));
     QVERIFY(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
     QVERIFY(interruption.sizeAtKill < kTotal);
-    qInfo("killed the writer with %llu of %llu bytes written", static_cast<unsigned long long>(interruption.sizeAtKill), static_cast<unsigned long long>(kTotal));
+    qInfo("killed the writer with %llu of %llu bytes written",
+          static_cast<unsigned long long>(interruption.sizeAtKill),
+          static_cast<unsigned long long>(kTotal));
     QCOMPARE(readBytes(target), kOldBytes);
     // The killed writer's temporary stays until the next write to the same target removes it.
     QVERIFY(interruption.temporary.filename().string().starts_with(".case.diaphane.json.writing-"));
@@ -207,7 +214,7 @@ class AtomicFileWriterTest : public QObject {
     const fs::path folder(dir.path().toStdString());
     const fs::path target = folder / "case.diaphane.json";
     writeBytes(target, kOldBytes);
-    const std::vector<std::string> kept{".case.diaphane.json.backup",        // the user's own
+    const std::vector<std::string> kept{".case.diaphane.json.backup",           // the user's own
                                         ".case.diaphane.json.writing-toolong",  // not mkstemp's
                                         ".other.json.writing-abc123",           // another target's
                                         ".case.diaphane.json.writing-live01"};  // a living writer's
@@ -276,7 +283,8 @@ class AtomicFileWriterTest : public QObject {
     writeBytes(target, kOldBytes);
     const PermissionsGuard guard{folder};
     fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
-                                fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+                                fs::perms::group_exec | fs::perms::others_read |
+                                fs::perms::others_exec);
     const std::string problem = expectFailedWrite(target, "new\n", "its folder is read-only");
     QVERIFY2(problem.empty(), problem.c_str());
   }

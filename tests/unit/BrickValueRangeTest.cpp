@@ -101,7 +101,8 @@ class BrickValueRangeTest : public QObject {
   }
 
   void transparentBetweenAgreesWithTheTable() {
-    const ClassificationLut table(boxTransferFunction(100.0, 200.0), reference::LutPurpose::Compositing);
+    const ClassificationLut table(boxTransferFunction(100.0, 200.0),
+                                  reference::LutPurpose::Compositing);
     QVERIFY(table.transparentBetween(-1000.0, 50.0));
     QVERIFY(table.transparentBetween(250.0, 900.0));
     QVERIFY(!table.transparentBetween(-1000.0, 150.0));
@@ -122,14 +123,16 @@ class BrickValueRangeTest : public QObject {
       ++transparentRanges;
       for (int s = 0; s <= 64; ++s) {
         const double at = low + (high - low) * s / 64.0;
-        QVERIFY2(table.sample(at).a == 0.0, qPrintable(QString("HU %1 in [%2, %3]").arg(at).arg(low).arg(high)));
+        QVERIFY2(table.sample(at).a == 0.0,
+                 qPrintable(QString("HU %1 in [%2, %3]").arg(at).arg(low).arg(high)));
       }
     }
     QVERIFY(transparentRanges > 200);
   }
 
   void maximumIntensityIsNeverTransparent() {
-    const ClassificationLut table(boxTransferFunction(100.0, 200.0), reference::LutPurpose::MaximumIntensity);
+    const ClassificationLut table(boxTransferFunction(100.0, 200.0),
+                                  reference::LutPurpose::MaximumIntensity);
     QVERIFY(!table.transparentBetween(-1000.0, 50.0));
     QVERIFY(!table.transparentEverywhere());
   }
@@ -138,7 +141,8 @@ class BrickValueRangeTest : public QObject {
     Volume air({20, 20, 20}, glm::dmat4(1.0), std::vector<std::int16_t>(8000, -1000));
     air.voxels()[static_cast<std::size_t>(10 + 20 * (10 + 20 * 10))] = 150;  // one voxel in the box
     const BrickValueRange ranges(air, 8);
-    const ClassificationLut table(boxTransferFunction(100.0, 200.0), reference::LutPurpose::Compositing);
+    const ClassificationLut table(boxTransferFunction(100.0, 200.0),
+                                  reference::LutPurpose::Compositing);
     const std::vector<std::uint8_t> flags = ranges.contributing(table);
     // Brick 0 reads voxels 0..9 on each axis, brick 1 7..17, brick 2 15..19: only brick 1 sees 10.
     QCOMPARE(std::count(flags.begin(), flags.end(), std::uint8_t{1}), std::ptrdiff_t{1});

@@ -21,8 +21,12 @@ constexpr double kHugePixels = 2147483647.0;  // the most a QPoint can carry
 
 glm::dvec3 offsetOf(const Camera& camera) { return camera.position - camera.focalPoint; }
 double distanceOf(const Camera& camera) { return glm::length(offsetOf(camera)); }
-glm::dvec3 forwardOf(const Camera& camera) { return glm::normalize(camera.focalPoint - camera.position); }
-glm::dvec3 rightOf(const Camera& camera) { return glm::normalize(glm::cross(forwardOf(camera), camera.viewUp)); }
+glm::dvec3 forwardOf(const Camera& camera) {
+  return glm::normalize(camera.focalPoint - camera.position);
+}
+glm::dvec3 rightOf(const Camera& camera) {
+  return glm::normalize(glm::cross(forwardOf(camera), camera.viewUp));
+}
 
 double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
   return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
@@ -51,7 +55,9 @@ Camera eyeOnTheFocalPoint() {
   return camera;
 }
 
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::dvec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 bool finite(const glm::dmat4& m) {
   for (int column = 0; column < 4; ++column) {
@@ -70,13 +76,18 @@ bool finite(const Camera& camera) {
 void compareVector(const glm::dvec3& actual, const glm::dvec3& expected, double tolerance) {
   QVERIFY2(glm::length(actual - expected) <= tolerance,
            qPrintable(QStringLiteral("(%1, %2, %3) vs (%4, %5, %6)")
-                          .arg(actual.x).arg(actual.y).arg(actual.z)
-                          .arg(expected.x).arg(expected.y).arg(expected.z)));
+                          .arg(actual.x)
+                          .arg(actual.y)
+                          .arg(actual.z)
+                          .arg(expected.x)
+                          .arg(expected.y)
+                          .arg(expected.z)));
 }
 
 // Where `point` appears in a viewport of `size` pixels (top-left origin, y down).
 glm::dvec2 pixelOf(const Camera& camera, const glm::dvec3& point, glm::dvec2 size) {
-  const glm::dmat4 viewProjection = camera.projection(size.x / size.y, obliqueScene()) * camera.view();
+  const glm::dmat4 viewProjection =
+      camera.projection(size.x / size.y, obliqueScene()) * camera.view();
   const glm::dvec4 clip = viewProjection * glm::dvec4(point, 1.0);
   const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
   return {(ndc.x + 1.0) * 0.5 * size.x, (1.0 - ndc.y) * 0.5 * size.y};
@@ -89,7 +100,8 @@ class CameraControllerTest : public QObject {
  private slots:
   void orbitKeepsTheDistanceToTheFocalPoint() {
     const Camera start = obliqueCamera();
-    for (const glm::dvec2 pixels : {glm::dvec2(40.0, 0.0), glm::dvec2(0.0, -75.0), glm::dvec2(-13.0, 220.0)}) {
+    for (const glm::dvec2 pixels :
+         {glm::dvec2(40.0, 0.0), glm::dvec2(0.0, -75.0), glm::dvec2(-13.0, 220.0)}) {
       const Camera turned = CameraController::orbit(start, pixels);
       QVERIFY(turned.focalPoint == start.focalPoint);
       QCOMPARE(turned.viewAngleDegrees, start.viewAngleDegrees);
@@ -164,8 +176,10 @@ class CameraControllerTest : public QObject {
   void panScalesWithTheDistance() {
     const Camera start = squareObliqueCamera();
     const Camera farther = CameraController::zoom(start, -3.0);
-    const double near = glm::length(CameraController::pan(start, {10.0, 0.0}, 500).focalPoint - start.focalPoint);
-    const double far = glm::length(CameraController::pan(farther, {10.0, 0.0}, 500).focalPoint - farther.focalPoint);
+    const double near =
+        glm::length(CameraController::pan(start, {10.0, 0.0}, 500).focalPoint - start.focalPoint);
+    const double far = glm::length(CameraController::pan(farther, {10.0, 0.0}, 500).focalPoint -
+                                   farther.focalPoint);
     QVERIFY(std::abs(far / near - distanceOf(farther) / distanceOf(start)) < 1e-9);
   }
 
@@ -175,13 +189,15 @@ class CameraControllerTest : public QObject {
     const Camera start = obliqueCamera();
     for (const double steps : {1.0, -2.0, 0.5}) {
       const Camera zoomed = CameraController::zoom(start, steps);
-      QVERIFY(std::abs(distanceOf(zoomed) - distanceOf(start) * std::pow(0.9, steps)) < 1e-9);  // 0.9 a step
+      QVERIFY(std::abs(distanceOf(zoomed) - distanceOf(start) * std::pow(0.9, steps)) <
+              1e-9);  // 0.9 a step
       QVERIFY(zoomed.focalPoint == start.focalPoint);
       QVERIFY(zoomed.viewUp == start.viewUp);
       QCOMPARE(zoomed.viewAngleDegrees, start.viewAngleDegrees);
       compareVector(forwardOf(zoomed), forwardOf(start), 1e-12);
     }
-    QVERIFY(distanceOf(CameraController::zoom(start, 1.0)) < distanceOf(start));  // a step in comes nearer
+    QVERIFY(distanceOf(CameraController::zoom(start, 1.0)) <
+            distanceOf(start));  // a step in comes nearer
     const Camera back = CameraController::zoom(CameraController::zoom(start, 4.0), -4.0);
     compareVector(back.position, start.position, 1e-9);
   }
@@ -203,8 +219,9 @@ class CameraControllerTest : public QObject {
 
   void zeroDeltasLeaveTheCamera() {
     const Camera start = obliqueCamera();
-    for (const Camera& same : {CameraController::orbit(start, {0.0, 0.0}), CameraController::pan(start, {0.0, 0.0}, 600),
-                               CameraController::zoom(start, 0.0)}) {
+    for (const Camera& same :
+         {CameraController::orbit(start, {0.0, 0.0}), CameraController::pan(start, {0.0, 0.0}, 600),
+          CameraController::zoom(start, 0.0)}) {
       compareVector(same.position, start.position, 1e-12);
       compareVector(same.focalPoint, start.focalPoint, 1e-12);
       compareVector(same.viewUp, start.viewUp, 1e-12);
@@ -212,7 +229,8 @@ class CameraControllerTest : public QObject {
   }
 
   void hugeDeltasGiveFiniteCameras() {
-    const std::array<Camera, 3> starts{obliqueCamera(), CameraController::zoom(obliqueCamera(), -1e6),
+    const std::array<Camera, 3> starts{obliqueCamera(),
+                                       CameraController::zoom(obliqueCamera(), -1e6),
                                        CameraController::zoom(obliqueCamera(), 1e6)};
     for (const Camera& start : starts) {
       for (const double pixels : {kHugePixels, -kHugePixels}) {
@@ -233,7 +251,8 @@ class CameraControllerTest : public QObject {
   // leaves a camera whose view-up is square to its view direction again.
   void degenerateCamerasGiveFiniteCameras() {
     for (const Camera& start : {lookingAlongTheViewUp(), eyeOnTheFocalPoint()}) {
-      for (const glm::dvec2 pixels : {glm::dvec2(0.0, 0.0), glm::dvec2(30.0, -40.0), glm::dvec2(kHugePixels, kHugePixels)}) {
+      for (const glm::dvec2 pixels :
+           {glm::dvec2(0.0, 0.0), glm::dvec2(30.0, -40.0), glm::dvec2(kHugePixels, kHugePixels)}) {
         QVERIFY(finite(CameraController::orbit(start, pixels)));
         QVERIFY(finite(CameraController::pan(start, pixels, 600)));
         QVERIFY(finite(CameraController::zoom(start, pixels.x)));

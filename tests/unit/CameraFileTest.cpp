@@ -60,21 +60,32 @@ class CameraFileTest : public QObject {
   void refusesBadCamerasNamingTheFile_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("expected");  // in the message, beside the file name
-    QTest::newRow("not json") << "{ nope" << "parse error";
-    QTest::newRow("not an object") << "[1, 2, 3]" << "\"camera\" must be an object";
-    QTest::newRow("short vector") << R"({"position": [1, 2]})" << "camera.position";
-    QTest::newRow("string component") << R"({"focalPoint": [0, "1", 2]})" << "camera.focalPoint[1]";
-    QTest::newRow("overflow") << R"({"position": [0, -1e999, 0]})" << "overflow";
-    QTest::newRow("angle text") << R"({"viewAngle": "wide"})" << "camera.viewAngle";
-    QTest::newRow("angle zero") << R"({"viewAngle": 0})" << "camera.viewAngle";
-    QTest::newRow("angle negative") << R"({"viewAngle": -30})" << "camera.viewAngle";
-    QTest::newRow("angle 180") << R"({"viewAngle": 180})" << "camera.viewAngle";
-    QTest::newRow("at the focal point")
-        << R"({"position": [5, 5, 5], "focalPoint": [5, 5, 5]})" << "camera.position";
+    QTest::newRow("not json") << "{ nope"
+                              << "parse error";
+    QTest::newRow("not an object") << "[1, 2, 3]"
+                                   << "\"camera\" must be an object";
+    QTest::newRow("short vector") << R"({"position": [1, 2]})"
+                                  << "camera.position";
+    QTest::newRow("string component") << R"({"focalPoint": [0, "1", 2]})"
+                                      << "camera.focalPoint[1]";
+    QTest::newRow("overflow") << R"({"position": [0, -1e999, 0]})"
+                              << "overflow";
+    QTest::newRow("angle text") << R"({"viewAngle": "wide"})"
+                                << "camera.viewAngle";
+    QTest::newRow("angle zero") << R"({"viewAngle": 0})"
+                                << "camera.viewAngle";
+    QTest::newRow("angle negative") << R"({"viewAngle": -30})"
+                                    << "camera.viewAngle";
+    QTest::newRow("angle 180") << R"({"viewAngle": 180})"
+                               << "camera.viewAngle";
+    QTest::newRow("at the focal point") << R"({"position": [5, 5, 5], "focalPoint": [5, 5, 5]})"
+                                        << "camera.position";
     QTest::newRow("too far") << R"({"position": [0, -1.5e308, 0], "focalPoint": [0, 1.5e308, 0]})"
                              << "camera.position";
-    QTest::newRow("up along the view") << R"({"viewUp": [0, -2, 0]})" << "camera.viewUp";
-    QTest::newRow("up zero") << R"({"viewUp": [0, 0, 0]})" << "camera.viewUp";
+    QTest::newRow("up along the view") << R"({"viewUp": [0, -2, 0]})"
+                                       << "camera.viewUp";
+    QTest::newRow("up zero") << R"({"viewUp": [0, 0, 0]})"
+                             << "camera.viewUp";
   }
   void refusesBadCamerasNamingTheFile() {
     QFETCH(QString, text);

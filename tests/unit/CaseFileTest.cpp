@@ -19,11 +19,13 @@ Case sampleCase(const fs::path& folder) {
   sample.volumeSource = VolumeSource{(folder / "ct" / "series").string(), "1.2.3#2"};
   Segment liver;
   liver.name = "Liver";
-  liver.source = SegmentSource{SegmentSourceKind::MeshFile, (folder / "meshes/liver.vtp").string(), 0, "RAS"};
+  liver.source =
+      SegmentSource{SegmentSourceKind::MeshFile, (folder / "meshes/liver.vtp").string(), 0, "RAS"};
   liver.terminologyCode = "SCT:10200004";
   Segment spleen;
   spleen.name = "Spleen";
-  spleen.source = SegmentSource{SegmentSourceKind::LabelMap, (folder / "labels.nii.gz").string(), 1, ""};
+  spleen.source =
+      SegmentSource{SegmentSourceKind::LabelMap, (folder / "labels.nii.gz").string(), 1, ""};
   sample.segments = {liver, spleen};
   sample.visualState.windowing = Windowing{55.5, 321.25};
   sample.visualState.renderMode = RenderMode::MaximumIntensity;
@@ -54,14 +56,16 @@ VisualState everyFieldSet() {
                                    {0.1, {0.1F, 1.0F / 3.0F, 0.7F, 0.03F}},
                                    {0.1, {1.0F, 0.9F, 0.8F, 1.0F}},  // a tie: a step
                                    {3071.0, {1.0F, 1.0F, 1.0F, 1.0F}}};
-  state.roi = RegionOfInterest{true, RoiShape::Sphere, {10.25, -3.0, 1e-3}, {20.0, 30.5, 0.1},
-                               {15.0, -30.0, 1.0 / 7.0}, true};
+  state.roi = RegionOfInterest{
+      true, RoiShape::Sphere, {10.25, -3.0, 1e-3}, {20.0, 30.5, 0.1}, {15.0, -30.0, 1.0 / 7.0},
+      true};
   state.gradientShading = true;
   state.renderMode = RenderMode::VolumeOnly;
   state.background = {0.1F, 0.2F, 1.0F / 3.0F};
   state.camera = Camera{{100.0, -400.0, 50.5}, {1.0, 2.0, 3.0}, {0.0, 0.1, 1.0}, 42.5};
-  state.cameraBookmarks = {{"Tumour from the left", Camera{{300.0, 0.0, 0.0}, {}, {0.0, 0.0, 1.0}, 25.0}},
-                           {"Überblick", Camera{}}};
+  state.cameraBookmarks = {
+      {"Tumour from the left", Camera{{300.0, 0.0, 0.0}, {}, {0.0, 0.0, 1.0}, 25.0}},
+      {"Überblick", Camera{}}};
   return state;
 }
 
@@ -254,7 +258,8 @@ class CaseFileTest : public QObject {
     fs::create_directory(moved);
     fs::copy_file(path, moved / "review.diaphane.json");
     Diagnostics diagnostics;
-    const Case loaded = CaseFile::readManifest((moved / "review.diaphane.json").string(), diagnostics);
+    const Case loaded =
+        CaseFile::readManifest((moved / "review.diaphane.json").string(), diagnostics);
     QCOMPARE(loaded.segments[0].source.path, (moved / "meshes/liver.vtp").string());
   }
 
@@ -303,7 +308,8 @@ class CaseFileTest : public QObject {
     const fs::path path = fs::path(dir.path().toStdString()) / "locked.diaphane.json";
     writeText(path, "old contents");
     fs::permissions(path, fs::perms::owner_read | fs::perms::group_read);
-    QVERIFY_THROWS_EXCEPTION(LoadError, CaseFile::write(sampleCase(path.parent_path()), path.string()));
+    QVERIFY_THROWS_EXCEPTION(LoadError,
+                             CaseFile::write(sampleCase(path.parent_path()), path.string()));
     QCOMPARE(readText(path), std::string("old contents"));
     // No temporary file is left behind.
     int entries = 0;

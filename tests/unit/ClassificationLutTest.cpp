@@ -20,7 +20,8 @@ namespace {
 
 using test::Mismatches;
 
-VisualState stateWith(const Windowing& windowing, const std::vector<TransferFunctionPoint>& points) {
+VisualState stateWith(const Windowing& windowing,
+                      const std::vector<TransferFunctionPoint>& points) {
   VisualState state;
   state.windowing = windowing;
   state.transferFunction.enabled = true;
@@ -54,12 +55,14 @@ class ClassificationLutTest : public QObject {
     QVERIFY(std::abs(lut.firstHu() - -160.0) < 1e-9);
     QVERIFY(std::abs(lut.lastHu() - 240.0) < 1e-9);
     for (const double hu : {-1e6, -1000.0, -160.001, 240.001, 1000.0, 1e6}) {
-      QVERIFY2(lut.sample(hu) == glm::dvec4(0.0), test::numberText("HU %g is outside the window", hu).c_str());
+      QVERIFY2(lut.sample(hu) == glm::dvec4(0.0),
+               test::numberText("HU %g is outside the window", hu).c_str());
     }
     // Inside (ends included): the TF's colour, premultiplied; float table, so 1e-6.
     const glm::dvec4 expected{1.0 * 0.4, 0.5 * 0.4, 0.2 * 0.4, 0.4};
     for (const double hu : {-160.0, -100.3, 40.0, 239.99, 240.0}) {
-      QVERIFY2(test::largestDifference(lut.sample(hu), expected) < 1e-6, test::numberText("HU %g is inside the window", hu).c_str());
+      QVERIFY2(test::largestDifference(lut.sample(hu), expected) < 1e-6,
+               test::numberText("HU %g is inside the window", hu).c_str());
     }
   }
 
@@ -77,9 +80,13 @@ class ClassificationLutTest : public QObject {
       const glm::dvec4 straight = transferFunctionAt(points, hu);
       const glm::dvec4 expected{glm::dvec3(straight) * straight.a, straight.a};
       const glm::dvec4 entry(lut.entries()[static_cast<std::size_t>(i)]);
-      mismatches.require(test::largestDifference(entry, expected) < 1e-6 && entry.r <= entry.a + 1e-7 &&
-                             entry.g <= entry.a + 1e-7 && entry.b <= entry.a + 1e-7,
-                         [&] { return test::numberText("entry at HU %g: alpha %g, expected %g", hu, entry.a, expected.a); });
+      mismatches.require(test::largestDifference(entry, expected) < 1e-6 &&
+                             entry.r <= entry.a + 1e-7 && entry.g <= entry.a + 1e-7 &&
+                             entry.b <= entry.a + 1e-7,
+                         [&] {
+                           return test::numberText("entry at HU %g: alpha %g, expected %g", hu,
+                                                   entry.a, expected.a);
+                         });
       if (i + 1 < lut.entryCount()) {
         const glm::dvec4 next(lut.entries()[static_cast<std::size_t>(i + 1)]);
         const glm::dvec4 between = lut.sample(hu + 0.3 * lut.spacingHu());
@@ -96,7 +103,8 @@ class ClassificationLutTest : public QObject {
     for (const double width : {1.0, 2.5, 333.3, 400.0, 2000.0, 4000.0, 4095.75}) {
       const VisualState state = stateWith({40.0, width}, {{0.0, {1.0F, 1.0F, 1.0F, 0.5F}}});
       const ClassificationLut lut(state, LutPurpose::Compositing);
-      QVERIFY2(lut.spacingHu() <= 0.25 + 1e-12, test::numberText("width %g: spacing %g", width, lut.spacingHu()).c_str());
+      QVERIFY2(lut.spacingHu() <= 0.25 + 1e-12,
+               test::numberText("width %g: spacing %g", width, lut.spacingHu()).c_str());
       QCOMPARE(lut.entryCount(), static_cast<int>(std::ceil(width / 0.25 - 1e-9)) + 1);
       QVERIFY(std::abs(lut.lastHu() - (40.0 + 0.5 * width)) < 1e-9);
     }
@@ -104,7 +112,8 @@ class ClassificationLutTest : public QObject {
       const VisualState state = stateWith({40.0, width}, {{0.0, {1.0F, 1.0F, 1.0F, 0.5F}}});
       const ClassificationLut lut(state, LutPurpose::Compositing);
       QCOMPARE(lut.entryCount(), ClassificationLut::kDefaultMaxEntries);
-      QVERIFY(std::abs(lut.spacingHu() - width / (ClassificationLut::kDefaultMaxEntries - 1)) < 1e-9);
+      QVERIFY(std::abs(lut.spacingHu() - width / (ClassificationLut::kDefaultMaxEntries - 1)) <
+              1e-9);
     }
   }
 
@@ -117,8 +126,9 @@ class ClassificationLutTest : public QObject {
   void lutResolvesAOneHuSpike() {
     const glm::vec4 clear{1.0F, 1.0F, 1.0F, 0.0F};
     const glm::vec4 spike{1.0F, 0.2F, 0.2F, 0.8F};
-    const VisualState state = stateWith({40.0, 333.3}, {{0.0, clear}, {57.3, clear}, {57.3, spike},
-                                                        {58.3, spike}, {58.3, clear}, {400.0, clear}});
+    const VisualState state = stateWith(
+        {40.0, 333.3},
+        {{0.0, clear}, {57.3, clear}, {57.3, spike}, {58.3, spike}, {58.3, clear}, {400.0, clear}});
     const auto peakAndWidth = [&](const ClassificationLut& lut) {
       double peak = 0.0;
       double above = 0.0;
@@ -133,10 +143,12 @@ class ClassificationLutTest : public QObject {
     const ClassificationLut lut(state, LutPurpose::Compositing);
     const auto [peak, width] = peakAndWidth(lut);
     QVERIFY2(peak >= 0.99 * 0.8, test::numberText("peak %g", peak).c_str());
-    QVERIFY2(std::abs(width - 1.0) <= lut.spacingHu(), test::numberText("width above half the peak %g HU", width).c_str());
+    QVERIFY2(std::abs(width - 1.0) <= lut.spacingHu(),
+             test::numberText("width above half the peak %g HU", width).c_str());
     const ClassificationLut coarse(state, LutPurpose::Compositing, 32);
     QVERIFY2(coarse.spacingHu() > 10.0, test::numberText("spacing %g", coarse.spacingHu()).c_str());
-    QVERIFY2(peakAndWidth(coarse).first < 0.99 * 0.8, "a coarse table resolves the spike: the check is void");
+    QVERIFY2(peakAndWidth(coarse).first < 0.99 * 0.8,
+             "a coarse table resolves the spike: the check is void");
   }
 
   // With the transfer function off: the window's greyscale ramp g = (HU - low) / width, alpha
@@ -153,7 +165,8 @@ class ClassificationLutTest : public QObject {
         const double grey = (hu + 160.0) / 400.0;
         const double alpha = grey * static_cast<double>(opacity);
         const glm::dvec4 expected{grey * alpha, grey * alpha, grey * alpha, alpha};
-        QVERIFY2(test::largestDifference(lut.sample(hu), expected) < 1e-6, test::numberText("HU %g", hu).c_str());
+        QVERIFY2(test::largestDifference(lut.sample(hu), expected) < 1e-6,
+                 test::numberText("HU %g", hu).c_str());
       }
       QVERIFY(lut.sample(-161.0) == glm::dvec4(0.0));
       QVERIFY(lut.sample(241.0) == glm::dvec4(0.0));

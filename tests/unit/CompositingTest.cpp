@@ -48,11 +48,14 @@ class CompositingTest : public QObject {
       Compositing::over(behind, c);
       glm::dvec4 right = a;
       Compositing::over(right, behind);
-      mismatches.require(test::largestDifference(left, right) <= 1e-12, [&] { return test::numberText("off by %g", test::largestDifference(left, right)); });
+      mismatches.require(test::largestDifference(left, right) <= 1e-12, [&] {
+        return test::numberText("off by %g", test::largestDifference(left, right));
+      });
       // And it is the closed form of two layers.
       glm::dvec4 two = a;
       Compositing::over(two, b);
-      mismatches.require(test::largestDifference(two, a + (1.0 - a.a) * b) <= 1e-15, [&] { return std::string("a over b"); });
+      mismatches.require(test::largestDifference(two, a + (1.0 - a.a) * b) <= 1e-15,
+                         [&] { return std::string("a over b"); });
     }
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
   }
@@ -76,16 +79,25 @@ class CompositingTest : public QObject {
         Compositing::over(accumulated, Compositing::correctOpacity(sample, piece, unitMm));
       }
       const glm::dvec4 whole = Compositing::correctOpacity(sample, length, unitMm);
-      mismatches.require(test::largestDifference(accumulated, whole) <= 1e-12, [&] { return test::numberText("%g pieces off by %g", pieces, test::largestDifference(accumulated, whole)); });
+      mismatches.require(test::largestDifference(accumulated, whole) <= 1e-12, [&] {
+        return test::numberText("%g pieces off by %g", pieces,
+                                test::largestDifference(accumulated, whole));
+      });
       const double expectedAlpha = 1.0 - std::pow(1.0 - sample.a, length / unitMm);
-      mismatches.require(std::abs(whole.a - expectedAlpha) <= 1e-14 &&
-                             test::largestDifference(glm::dvec3(whole), glm::dvec3(sample) * (expectedAlpha / sample.a)) <= 1e-12,
-                         [&] { return test::numberText("closed form for alpha %g, length %g", sample.a, length); });
+      mismatches.require(
+          std::abs(whole.a - expectedAlpha) <= 1e-14 &&
+              test::largestDifference(glm::dvec3(whole),
+                                      glm::dvec3(sample) * (expectedAlpha / sample.a)) <= 1e-12,
+          [&] {
+            return test::numberText("closed form for alpha %g, length %g", sample.a, length);
+          });
     }
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
     QVERIFY(Compositing::correctOpacity({0.0, 0.0, 0.0, 0.0}, 3.0, 1.0) == glm::dvec4(0.0));
-    QVERIFY(Compositing::correctOpacity({0.2, 0.4, 0.6, 1.0}, 0.1, 1.0) == glm::dvec4(0.2, 0.4, 0.6, 1.0));
-    QVERIFY(test::largestDifference(Compositing::correctOpacity({0.1, 0.2, 0.3, 0.5}, 1.0, 1.0), {0.1, 0.2, 0.3, 0.5}) < 1e-15);
+    QVERIFY(Compositing::correctOpacity({0.2, 0.4, 0.6, 1.0}, 0.1, 1.0) ==
+            glm::dvec4(0.2, 0.4, 0.6, 1.0));
+    QVERIFY(test::largestDifference(Compositing::correctOpacity({0.1, 0.2, 0.3, 0.5}, 1.0, 1.0),
+                                    {0.1, 0.2, 0.3, 0.5}) < 1e-15);
   }
 
   // restCannotChange8Bit may say "stop" only when nothing behind can change the 8-bit image:
@@ -110,7 +122,8 @@ class CompositingTest : public QObject {
         accumulated.a = 1.0 - rest;
         for (int channel = 0; channel < 3; ++channel) {
           const double boundary = (std::floor(unit(random) * 254.0) + 0.5) / 255.0;
-          accumulated[channel] = std::clamp(boundary - 2.0 * rest * unit(random), 0.0, accumulated.a);
+          accumulated[channel] =
+              std::clamp(boundary - 2.0 * rest * unit(random), 0.0, accumulated.a);
         }
       }
       const double rest = 1.0 - accumulated.a;
@@ -123,7 +136,8 @@ class CompositingTest : public QObject {
           for (int trial = 0; trial <= 200; ++trial) {
             const double r = trial == 200 ? rest : (trial == 0 ? 0.0 : rest * unit(random));
             mismatches.require(byte(value + r) == byte(value), [&] {
-              return test::numberText("stopped at C %.17g, A %.17g, but r %g changes the byte", value, accumulated.a, r);
+              return test::numberText("stopped at C %.17g, A %.17g, but r %g changes the byte",
+                                      value, accumulated.a, r);
             });
           }
         }
@@ -134,7 +148,9 @@ class CompositingTest : public QObject {
         for (int channel = 0; channel < 3; ++channel) {
           changes = changes || byte(accumulated[channel] + rest) != byte(accumulated[channel]);
         }
-        mismatches.require(changes, [&] { return test::numberText("went on at A %.17g though nothing can change", accumulated.a); });
+        mismatches.require(changes, [&] {
+          return test::numberText("went on at A %.17g though nothing can change", accumulated.a);
+        });
       }
     }
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
@@ -162,13 +178,15 @@ class CompositingTest : public QObject {
       }
     }
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
-    for (const int count : bins) QVERIFY2(std::abs(count - 4096) < 410, test::numberText("bin of %g", count).c_str());
+    for (const int count : bins)
+      QVERIFY2(std::abs(count - 4096) < 410, test::numberText("bin of %g", count).c_str());
     QVERIFY(std::abs(sum / 65536.0 - 0.5) < 0.01);
     QVERIFY(sameAcrossSeeds < 16);
     // Neighbouring pixels are not correlated along a row.
     double correlation = 0.0;
     for (std::uint32_t x = 0; x + 1 < 4096; ++x) {
-      correlation += (Compositing::jitter(x, 3, 7) - 0.5) * (Compositing::jitter(x + 1, 3, 7) - 0.5);
+      correlation +=
+          (Compositing::jitter(x, 3, 7) - 0.5) * (Compositing::jitter(x + 1, 3, 7) - 0.5);
     }
     QVERIFY(std::abs(correlation / 4095.0) < 0.01);  // 1/12 for identical neighbours
   }

@@ -20,7 +20,8 @@ Diagnostic wrongName(const std::string& degrees) {
 
 #ifdef DIAPHANE_MISSING_VALUE
 Diagnostic missingValue() {
-  return Diagnostic::of<DiagnosticCode::Truncated>("a.dcm", {"what", "pixel data"}, {"expected", "1 KiB"});
+  return Diagnostic::of<DiagnosticCode::Truncated>("a.dcm", {"what", "pixel data"},
+                                                   {"expected", "1 KiB"});
 }
 #endif
 

@@ -35,9 +35,10 @@ std::string sampleValue(std::string_view name) { return "<" + std::string(name) 
 // A diagnostic of `Code` made the way call sites make them, every parameter given.
 template <DiagnosticCode Code, std::size_t... Index>
 Diagnostic sampleOf(std::index_sequence<Index...>) {
-  return Diagnostic::of<Code>(
-      "sample.dcm", DiagnosticParameter<Code, Index>{DiagnosticParameterName<Code, Index>(parameterNames(Code)[Index]),
-                                                     sampleValue(parameterNames(Code)[Index])}...);
+  return Diagnostic::of<Code>("sample.dcm",
+                              DiagnosticParameter<Code, Index>{
+                                  DiagnosticParameterName<Code, Index>(parameterNames(Code)[Index]),
+                                  sampleValue(parameterNames(Code)[Index])}...);
 }
 
 template <std::size_t... K>
@@ -81,25 +82,29 @@ class DiagnosticTest : public QObject {
 
   void templateNamesTheTableParameters_data() {
     QTest::addColumn<int>("code");
-    for (const DiagnosticCode code : kAllDiagnosticCodes) QTest::newRow(codeName(code)) << static_cast<int>(code);
+    for (const DiagnosticCode code : kAllDiagnosticCodes)
+      QTest::newRow(codeName(code)) << static_cast<int>(code);
   }
   void templateNamesTheTableParameters() {
     QFETCH(int, code);
     const auto diagnosticCode = static_cast<DiagnosticCode>(code);
-    const std::vector<std::string> placeholders = templatePlaceholders(messageTemplate(diagnosticCode));
+    const std::vector<std::string> placeholders =
+        templatePlaceholders(messageTemplate(diagnosticCode));
     QVERIFY2(placeholders == tableNames(diagnosticCode),
              qPrintable(QStringLiteral("template \"%1\" has {%2}, parameterNames has {%3}")
-                            .arg(QString::fromUtf8(messageTemplate(diagnosticCode)), joined(placeholders),
-                                 joined(tableNames(diagnosticCode)))));
+                            .arg(QString::fromUtf8(messageTemplate(diagnosticCode)),
+                                 joined(placeholders), joined(tableNames(diagnosticCode)))));
   }
 
   // The mistake this guards against: the gantry-tilt warning passed "angle" to a template that
   // wants {degrees}, and read "gantry tilt of  degrees".
   void placeholdersAreFoundInOrderOnce() {
-    QCOMPARE(templatePlaceholders("gantry tilt of {degrees} degrees"), std::vector<std::string>{"degrees"});
+    QCOMPARE(templatePlaceholders("gantry tilt of {degrees} degrees"),
+             std::vector<std::string>{"degrees"});
     QCOMPARE(templatePlaceholders("{a} and {b}, then {a}"), (std::vector<std::string>{"a", "b"}));
     QVERIFY(templatePlaceholders("no placeholder").empty());
-    QVERIFY(templatePlaceholders("gantry tilt of {degrees} degrees") != std::vector<std::string>{"angle"});
+    QVERIFY(templatePlaceholders("gantry tilt of {degrees} degrees") !=
+            std::vector<std::string>{"angle"});
   }
 
   void everyCodeFillsEveryPlaceholder() {
@@ -108,9 +113,11 @@ class DiagnosticTest : public QObject {
     QCOMPARE(samples.size(), kAllDiagnosticCodes.size());
     for (const Diagnostic& sample : samples) {
       const std::string text = problemText(sample);
-      QVERIFY2(text.find('{') == std::string::npos && text.find('}') == std::string::npos, text.c_str());
+      QVERIFY2(text.find('{') == std::string::npos && text.find('}') == std::string::npos,
+               text.c_str());
       for (const std::string& name : tableNames(sample.code)) {
-        QVERIFY2(text.find(sampleValue(name)) != std::string::npos, (text + ": no " + name).c_str());
+        QVERIFY2(text.find(sampleValue(name)) != std::string::npos,
+                 (text + ": no " + name).c_str());
       }
       QCOMPARE(sample.params.size(), parameterNames(sample.code).count);
       QCOMPARE(describe(sample), "error: sample.dcm: " + text);
@@ -119,7 +126,8 @@ class DiagnosticTest : public QObject {
 
   void gantryTiltReadsItsDegrees() {
     const Diagnostic tilt = Diagnostic::of<DiagnosticCode::GantryTilt>("a.dcm", {"degrees", "15"});
-    QCOMPARE(problemText(tilt), std::string("gantry tilt of 15 degrees; the sheared geometry is kept"));
+    QCOMPARE(problemText(tilt),
+             std::string("gantry tilt of 15 degrees; the sheared geometry is kept"));
     QCOMPARE(tilt.param("degrees"), std::string("15"));
   }
 
@@ -136,25 +144,30 @@ class DiagnosticTest : public QObject {
   }
 
   void reasonCodesCarryTheReason() {
-    const LoadError error(Diagnostic::withReason(DiagnosticCode::CaseFileInvalid, "c.diaphane.json", "bad"));
+    const LoadError error(
+        Diagnostic::withReason(DiagnosticCode::CaseFileInvalid, "c.diaphane.json", "bad"));
     QCOMPARE(error.diagnostic().code, DiagnosticCode::CaseFileInvalid);
-    QCOMPARE(std::string(error.what()), std::string("error: c.diaphane.json: invalid case file: bad"));
+    QCOMPARE(std::string(error.what()),
+             std::string("error: c.diaphane.json: invalid case file: bad"));
   }
 
   // A translation that dropped or renamed a placeholder would show a blank in the UI.
   void translationsKeepThePlaceholders_data() {
     QTest::addColumn<QString>("language");
-    for (const char* language : {"de", "fr", "es"}) QTest::newRow(language) << QString::fromLatin1(language);
+    for (const char* language : {"de", "fr", "es"})
+      QTest::newRow(language) << QString::fromLatin1(language);
   }
   void translationsKeepThePlaceholders() {
     QFETCH(QString, language);
-    const QString path = QStringLiteral(DIAPHANE_SOURCE_DIR "/translations/diaphane_%1.ts").arg(language);
+    const QString path =
+        QStringLiteral(DIAPHANE_SOURCE_DIR "/translations/diaphane_%1.ts").arg(language);
     const std::map<QString, QString> translations = diagnosticTranslations(path);
     QVERIFY2(!translations.empty(), qPrintable(path));
     for (const DiagnosticCode code : kAllDiagnosticCodes) {
       const QString source = QString::fromUtf8(messageTemplate(code));
       const auto found = translations.find(source);
-      QVERIFY2(found != translations.end(), qPrintable(language + QStringLiteral(": no translation of ") + source));
+      QVERIFY2(found != translations.end(),
+               qPrintable(language + QStringLiteral(": no translation of ") + source));
       std::vector<std::string> translated = templatePlaceholders(found->second.toStdString());
       std::vector<std::string> expected = tableNames(code);
       std::sort(translated.begin(), translated.end());  // word order may differ between languages

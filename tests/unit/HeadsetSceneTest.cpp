@@ -5,15 +5,14 @@
 #include <QtTest>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "model/HeadsetScene.h"
 #include "ObliqueView.h"
+#include "model/HeadsetScene.h"
 
 using namespace diaphane;
 using diaphane::test::obliqueCamera;
 using diaphane::test::obliqueScene;
 
 namespace {
-
 
 // A standing head 1.7 m up, 0.3 m to the side, looking along -z.
 HeadsetPose standingHead() {
@@ -27,8 +26,12 @@ glm::dvec3 ndc(const EyeView& eye, const glm::dvec3& point) {
   return glm::dvec3(clip) / clip.w;
 }
 
-glm::dvec3 forwardOf(const Camera& camera) { return glm::normalize(camera.focalPoint - camera.position); }
-glm::dvec3 rightOf(const Camera& camera) { return glm::normalize(glm::cross(forwardOf(camera), camera.viewUp)); }
+glm::dvec3 forwardOf(const Camera& camera) {
+  return glm::normalize(camera.focalPoint - camera.position);
+}
+glm::dvec3 rightOf(const Camera& camera) {
+  return glm::normalize(glm::cross(forwardOf(camera), camera.viewUp));
+}
 // The camera's up made perpendicular to its forward axis.
 glm::dvec3 upOf(const Camera& camera) { return glm::cross(rightOf(camera), forwardOf(camera)); }
 
@@ -93,13 +96,15 @@ class HeadsetSceneTest : public QObject {
   void aTiltedHeadStillGetsAnUprightCase() {
     const Camera desktop = obliqueCamera();
     HeadsetPose tilted = standingHead();
-    tilted.orientation = glm::angleAxis(0.5, glm::dvec3(1.0, 0.0, 0.0)) * glm::angleAxis(0.3, glm::dvec3(0.0, 0.0, 1.0));
+    tilted.orientation = glm::angleAxis(0.5, glm::dvec3(1.0, 0.0, 0.0)) *
+                         glm::angleAxis(0.3, glm::dvec3(0.0, 0.0, 1.0));
     const HeadsetScene placed = HeadsetScene::placeInFront(desktop, tilted);
     // Desktop up is the room's +y, wherever the head looked.
     const glm::dvec3 roomUp = glm::dvec3(placed.roomFromPatient() * glm::dvec4(upOf(desktop), 0.0));
     QVERIFY(glm::distance(roomUp, glm::dvec3(0.0, 1.0, 0.0)) < 1e-9);
     // The focal point is at head height, 0.6 m away horizontally.
-    const glm::dvec3 focal = glm::dvec3(placed.roomFromPatient() * glm::dvec4(desktop.focalPoint, 1.0));
+    const glm::dvec3 focal =
+        glm::dvec3(placed.roomFromPatient() * glm::dvec4(desktop.focalPoint, 1.0));
     const glm::dvec3 headMm = tilted.positionMetres * 1000.0;
     QVERIFY(std::abs(focal.y - headMm.y) < 1e-9);
     QVERIFY(std::abs(glm::distance(focal, headMm) - 600.0) < 1e-9);

@@ -37,8 +37,9 @@ class MemoryBudgetTest : public QObject {
       MemoryBudget::require(429483622500000ULL, "huge.dcm", "pixel data");
       QFAIL("no error");
     } catch (const LoadError& error) {
-      QCOMPARE(std::string(error.what()),
-               std::string("error: huge.dcm: pixel data needs 390.6 TiB, over the limit of 16 GiB"));
+      QCOMPARE(
+          std::string(error.what()),
+          std::string("error: huge.dcm: pixel data needs 390.6 TiB, over the limit of 16 GiB"));
     }
     MemoryBudget::setLimitBytes(saved);
   }

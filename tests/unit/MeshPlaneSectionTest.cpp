@@ -51,7 +51,9 @@ bool isExactlyThePolygon(const Segments& segments, const std::vector<glm::dvec2>
     for (std::size_t e = 0; e < corners.size() && !matched; ++e) {
       const glm::dvec2& p = corners[e];
       const glm::dvec2& q = corners[(e + 1) % corners.size()];
-      if (used[e] || !((same(segment.a, p) && same(segment.b, q)) || (same(segment.a, q) && same(segment.b, p)))) continue;
+      if (used[e] || !((same(segment.a, p) && same(segment.b, q)) ||
+                       (same(segment.a, q) && same(segment.b, p))))
+        continue;
       used[e] = matched = true;
     }
     if (!matched) return false;
@@ -84,7 +86,8 @@ class MeshPlaneSectionTest : public QObject {
   Q_OBJECT
  private slots:
   void cubeCutThroughItsMiddleIsItsSquare() {
-    const Segments segments = MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Axial, {0, 0, 3.7}));
+    const Segments segments =
+        MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Axial, {0, 0, 3.7}));
     QCOMPARE(segments.size(), std::size_t{8});  // two triangles per side face
     QVERIFY(isClosed(segments));
     QCOMPARE(totalLength(segments), 40.0);
@@ -96,7 +99,8 @@ class MeshPlaneSectionTest : public QObject {
       }
     }
     // Coronal: x to the right, inferior downwards.
-    const Segments coronal = MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Coronal, {0, 2.5, 0}));
+    const Segments coronal =
+        MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Coronal, {0, 2.5, 0}));
     QVERIFY(isClosed(coronal));
     QCOMPARE(totalLength(coronal), 40.0);
     for (const auto& segment : coronal) QVERIFY(segment.a.y <= 0.0 && segment.a.y >= -10.0);
@@ -104,35 +108,46 @@ class MeshPlaneSectionTest : public QObject {
 
   void planeThroughAFaceGivesItsOutlineOnce() {
     // The top face lies in the plane: its four edges, each once, and nothing from the face.
-    const Segments top = MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Axial, {0, 0, 10}));
+    const Segments top =
+        MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Axial, {0, 0, 10}));
     QVERIFY(isExactlyThePolygon(top, {{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
     // The bottom face: the plane counts as just below it, so it misses the cube.
-    QVERIFY(MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Axial, {0, 0, 0})).empty());
+    QVERIFY(
+        MeshPlaneSection::compute(cube(), SlicePlane(SliceOrientation::Axial, {0, 0, 0})).empty());
   }
 
   void tetrahedronCutIsATriangle() {
     const Mesh mesh = tetrahedron({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1});
-    const Segments segments = MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Axial, {0, 0, 0.5}));
+    const Segments segments =
+        MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Axial, {0, 0, 0.5}));
     QVERIFY(isExactlyThePolygon(segments, {{0, 0}, {0.5, 0}, {0, 0.5}}));
   }
 
   void vertexOnThePlaneIsACornerWithoutDuplicates() {
     // A on the plane, B and C below, D above.
     const Mesh mesh = tetrahedron({0, 0, 0}, {2, 0, -1}, {0, 2, -1}, {0, 0, 1});
-    const Segments segments = MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Axial, {0, 0, 0}));
+    const Segments segments =
+        MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Axial, {0, 0, 0}));
     QVERIFY(isExactlyThePolygon(segments, {{0, 0}, {1, 0}, {0, 1}}));
     // All four equatorial vertices of an octahedron on the plane: exactly its square.
-    const Segments square = MeshPlaneSection::compute(octahedron(), SlicePlane(SliceOrientation::Axial, {0, 0, 0}));
+    const Segments square =
+        MeshPlaneSection::compute(octahedron(), SlicePlane(SliceOrientation::Axial, {0, 0, 0}));
     QVERIFY(isExactlyThePolygon(square, {{1, 0}, {0, 1}, {-1, 0}, {0, -1}}));
   }
 
   void meshesThePlaneMissesGiveNothing() {
     const Mesh mesh = cube();
     const Bounds bounds = mesh.bounds();
-    QVERIFY(MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Axial, {0, 0, 20}), &bounds).empty());
-    QVERIFY(MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Sagittal, {-0.5, 0, 0}), &bounds).empty());
-    QCOMPARE(MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Sagittal, {5, 0, 0}), &bounds).size(),
-             std::size_t{8});
+    QVERIFY(
+        MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Axial, {0, 0, 20}), &bounds)
+            .empty());
+    QVERIFY(MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Sagittal, {-0.5, 0, 0}),
+                                      &bounds)
+                .empty());
+    QCOMPARE(
+        MeshPlaneSection::compute(mesh, SlicePlane(SliceOrientation::Sagittal, {5, 0, 0}), &bounds)
+            .size(),
+        std::size_t{8});
   }
 };
 

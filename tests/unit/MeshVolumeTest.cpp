@@ -15,7 +15,8 @@ namespace {
 Mesh box(const glm::vec3& size) {
   Mesh mesh;
   for (int corner = 0; corner < 8; ++corner) {
-    mesh.positions.emplace_back((corner & 1) != 0 ? size.x : 0.0F, (corner & 2) != 0 ? size.y : 0.0F,
+    mesh.positions.emplace_back((corner & 1) != 0 ? size.x : 0.0F,
+                                (corner & 2) != 0 ? size.y : 0.0F,
                                 (corner & 4) != 0 ? size.z : 0.0F);
   }
   mesh.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
@@ -25,7 +26,8 @@ Mesh box(const glm::vec3& size) {
 }
 
 Mesh inverted(Mesh mesh) {
-  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
   return mesh;
 }
 

@@ -28,7 +28,8 @@ PixelRay makeRay(const glm::dvec3& origin, const glm::dvec3& direction, double f
 }
 
 bool near(const RayInterval& interval, double enter, double exit, double tolerance = 1e-9) {
-  return std::abs(interval.enter - enter) <= tolerance && std::abs(interval.exit - exit) <= tolerance;
+  return std::abs(interval.enter - enter) <= tolerance &&
+         std::abs(interval.exit - exit) <= tolerance;
 }
 
 std::string describe(const RayInterval& interval) {
@@ -79,7 +80,8 @@ class RayClipperTest : public QObject {
     QVERIFY(i.enter == -kInfinity && i.exit == kInfinity);
     QVERIFY(RayClipper::insideRoi({1e6, 0, 0}, roi));
     // A ball of radius 10 at (5, 0, 0).
-    roi = RegionOfInterest{true, RoiShape::Sphere, {5.0, 0.0, 0.0}, glm::dvec3(10.0), glm::dvec3(0.0), false};
+    roi = RegionOfInterest{
+        true, RoiShape::Sphere, {5.0, 0.0, 0.0}, glm::dvec3(10.0), glm::dvec3(0.0), false};
     i = RayClipper::roi(makeRay({-20, 0, 0}, {1, 0, 0}), roi);
     QVERIFY2(near(i, 15.0, 35.0), describe(i).c_str());
     i = RayClipper::roi(makeRay({-20, 6, 0}, {1, 0, 0}), roi);  // half-chord sqrt(100 - 36) = 8
@@ -97,7 +99,8 @@ class RayClipperTest : public QObject {
     i = RayClipper::roi(makeRay({-20, 3, 0}, {1, 0, 0}), roi);
     QVERIFY2(near(i, 17.0, 33.0), describe(i).c_str());
     // A box, half-size (10, 20, 30) at the origin.
-    roi = RegionOfInterest{true, RoiShape::Box, glm::dvec3(0.0), {10.0, 20.0, 30.0}, glm::dvec3(0.0), false};
+    roi = RegionOfInterest{
+        true, RoiShape::Box, glm::dvec3(0.0), {10.0, 20.0, 30.0}, glm::dvec3(0.0), false};
     i = RayClipper::roi(makeRay({-50, 0, 0}, {1, 0, 0}), roi);
     QVERIFY2(near(i, 40.0, 60.0), describe(i).c_str());
     i = RayClipper::roi(makeRay({0, -50, 0}, {0, 1, 0}), roi);
@@ -116,14 +119,16 @@ class RayClipperTest : public QObject {
   // The ROI's rotation: about x, then y, then z, all about the patient axes.
   void rotatedRoi() {
     // A bar 20 x 4 x 4 turned 90 degrees about z lies along y.
-    RegionOfInterest roi{true, RoiShape::Box, glm::dvec3(0.0), {10.0, 2.0, 2.0}, {0.0, 0.0, 90.0}, false};
+    RegionOfInterest roi{true, RoiShape::Box, glm::dvec3(0.0), {10.0, 2.0, 2.0}, {0.0, 0.0, 90.0},
+                         false};
     RayInterval i = RayClipper::roi(makeRay({0, -50, 0}, {0, 1, 0}), roi);
     QVERIFY2(near(i, 40.0, 60.0), describe(i).c_str());
     i = RayClipper::roi(makeRay({-50, 0, 0}, {1, 0, 0}), roi);
     QVERIFY2(near(i, 48.0, 52.0), describe(i).c_str());
     // A cube turned 45 degrees about z is a diamond in x-y: a ray along x through the centre
     // enters and leaves at the vertical edges, 10 sqrt 2 from it.
-    roi = RegionOfInterest{true, RoiShape::Box, glm::dvec3(0.0), glm::dvec3(10.0), {0.0, 0.0, 45.0}, false};
+    roi = RegionOfInterest{true, RoiShape::Box, glm::dvec3(0.0), glm::dvec3(10.0), {0.0, 0.0, 45.0},
+                           false};
     i = RayClipper::roi(makeRay({-50, 0, 0}, {1, 0, 0}), roi);
     QVERIFY2(near(i, 50.0 - 10.0 * kSqrt2, 50.0 + 10.0 * kSqrt2), describe(i).c_str());
     QVERIFY(RayClipper::insideRoi({13.0, 0.0, 0.0}, roi));
@@ -133,13 +138,15 @@ class RayClipperTest : public QObject {
     QVERIFY(RayClipper::insideRoi({9.0, 9.0, 0.0}, roi));
     // The order: 90 about y takes the bar's x axis to -z, then 90 about z leaves it on z. (Were
     // z applied first, the bar would lie along y.)
-    roi = RegionOfInterest{true, RoiShape::Box, glm::dvec3(0.0), {10.0, 1.0, 1.0}, {0.0, 90.0, 90.0}, false};
+    roi = RegionOfInterest{
+        true, RoiShape::Box, glm::dvec3(0.0), {10.0, 1.0, 1.0}, {0.0, 90.0, 90.0}, false};
     i = RayClipper::roi(makeRay({0, 0, -50}, {0, 0, 1}), roi);
     QVERIFY2(near(i, 40.0, 60.0), describe(i).c_str());
     i = RayClipper::roi(makeRay({0, -50, 0}, {0, 1, 0}), roi);
     QVERIFY2(near(i, 49.0, 51.0), describe(i).c_str());
     // And about its own centre: an ellipsoid (10, 5, 5) at (0, 7, 0) turned 90 about z.
-    roi = RegionOfInterest{true, RoiShape::Sphere, {0.0, 7.0, 0.0}, {10.0, 5.0, 5.0}, {0.0, 0.0, 90.0}, false};
+    roi = RegionOfInterest{
+        true, RoiShape::Sphere, {0.0, 7.0, 0.0}, {10.0, 5.0, 5.0}, {0.0, 0.0, 90.0}, false};
     i = RayClipper::roi(makeRay({0, -50, 0}, {0, 1, 0}), roi);
     QVERIFY2(near(i, 47.0, 67.0), describe(i).c_str());
     i = RayClipper::roi(makeRay({-50, 7, 0}, {1, 0, 0}), roi);

@@ -76,16 +76,19 @@ double maxAbs(const glm::dvec3& a, const glm::dvec3& b) {
   return std::max({d.x, d.y, d.z});
 }
 
-std::string describe(const char* what, int x, int y, const glm::dvec3& got, const glm::dvec3& expected) {
+std::string describe(const char* what, int x, int y, const glm::dvec3& got,
+                     const glm::dvec3& expected) {
   char text[320];
-  std::snprintf(text, sizeof text, "%s at pixel (%d, %d): got (%.15g, %.15g, %.15g), expected (%.15g, %.15g, %.15g)",
+  std::snprintf(text, sizeof text,
+                "%s at pixel (%d, %d): got (%.15g, %.15g, %.15g), expected (%.15g, %.15g, %.15g)",
                 what, x, y, got.x, got.y, got.z, expected.x, expected.y, expected.z);
   return text;
 }
 
-std::string describeCount(const char* what, int x, int y, std::uint32_t got, std::uint32_t expected) {
-  return std::string(what) + " at pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): " +
-         std::to_string(got) + " fragments, expected " + std::to_string(expected);
+std::string describeCount(const char* what, int x, int y, std::uint32_t got,
+                          std::uint32_t expected) {
+  return std::string(what) + " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+         "): " + std::to_string(got) + " fragments, expected " + std::to_string(expected);
 }
 
 using test::Mismatches;
@@ -117,8 +120,10 @@ Chord boxChord(const PixelRay& ray, const glm::dvec3& low, const glm::dvec3& hig
         continue;
       }
       const double t = q / p;
-      if (p < 0.0) chord.enter = std::max(chord.enter, t);
-      else chord.exit = std::min(chord.exit, t);
+      if (p < 0.0)
+        chord.enter = std::max(chord.enter, t);
+      else
+        chord.exit = std::min(chord.exit, t);
     }
   }
   return chord;
@@ -151,8 +156,9 @@ std::pair<glm::dvec3, glm::dvec3> volumeBox(const Volume& volume) {
 // straight colour is colour (ambient + diffuse c) + specular c^shininess (white), at most 1,
 // premultiplied by the opacity.
 glm::dvec4 headlit(const glm::vec3& colour, float opacity, double c) {
-  const glm::dvec3 straight = glm::dvec3(colour) * (SurfaceShading::kAmbient + SurfaceShading::kDiffuse * c) +
-                              SurfaceShading::kSpecular * std::pow(c, SurfaceShading::kShininess);
+  const glm::dvec3 straight =
+      glm::dvec3(colour) * (SurfaceShading::kAmbient + SurfaceShading::kDiffuse * c) +
+      SurfaceShading::kSpecular * std::pow(c, SurfaceShading::kShininess);
   const double a = static_cast<double>(opacity);
   return {glm::clamp(straight, 0.0, 1.0) * a, a};
 }
@@ -200,7 +206,8 @@ std::vector<TestFragment> shadeCrossings(const VisualState& state, const PixelRa
   for (const Crossing& crossing : crossings) {
     const SegmentAppearance& look = state.segments[crossing.segment];
     const double c = std::abs(glm::dot(glm::normalize(crossing.normal), ray.direction));
-    fragments.push_back({crossing.t, headlit(look.color, look.opacity, c), crossing.segment, crossing.point});
+    fragments.push_back(
+        {crossing.t, headlit(look.color, look.opacity, c), crossing.segment, crossing.point});
   }
   return fragments;
 }
@@ -218,14 +225,15 @@ double trilinear(const Volume& volume, const glm::dvec3& index) {
   for (int corner = 0; corner < 8; ++corner) {
     const glm::ivec3 o((corner & 1) != 0, (corner & 2) != 0, (corner & 4) != 0);
     const glm::ivec3 i = glm::min(i0 + o, n - 1);
-    const double w = (o.x != 0 ? f.x : 1.0 - f.x) * (o.y != 0 ? f.y : 1.0 - f.y) * (o.z != 0 ? f.z : 1.0 - f.z);
+    const double w =
+        (o.x != 0 ? f.x : 1.0 - f.x) * (o.y != 0 ? f.y : 1.0 - f.y) * (o.z != 0 ? f.z : 1.0 - f.z);
     sum += w * volume.at(i.x, i.y, i.z);
   }
   return sum;
 }
 
-// Windowing, then the transfer function (piecewise linear, constant beyond the ends), premultiplied.
-// Only for states without colour adjustment.
+// Windowing, then the transfer function (piecewise linear, constant beyond the ends),
+// premultiplied. Only for states without colour adjustment.
 glm::dvec4 classify(const VisualState& state, double hu) {
   const double low = state.windowing.level - 0.5 * state.windowing.width;
   if (hu < low || hu > low + state.windowing.width) return glm::dvec4(0.0);
@@ -254,7 +262,8 @@ glm::dvec4 marchIndependently(const Case& scene, const VisualState& state, const
   glm::dvec4 accumulated(0.0);
   std::size_t next = 0;
   if (chord.length() > 0.0) {
-    while (next < fragments.size() && fragments[next].t < chord.enter) over(accumulated, fragments[next++].premultiplied);
+    while (next < fragments.size() && fragments[next].t < chord.enter)
+      over(accumulated, fragments[next++].premultiplied);
     const auto pieces = static_cast<long>(std::ceil((chord.exit - chord.enter) / step));
     for (long k = 0; k < pieces; ++k) {
       const double end = std::min(chord.enter + static_cast<double>(k + 1) * step, chord.exit);
@@ -295,9 +304,13 @@ class ReferenceRendererTest : public QObject {
     const View v = viewOf(scene, test::frontCamera(150.0), kSize);
     // The slab's float alpha is exact in the float table, so a0 is exactly that float.
     const double a0 = static_cast<double>(alpha);
-    struct Config { double step; bool jitter; double unit; };
-    const Config configs[] = {{0.0, false, 1.0},  {1.0, false, 1.0}, {3.7, false, 1.0},
-                              {0.0, true, 1.0},   {1.0, true, 1.0},  {3.7, true, 1.0},
+    struct Config {
+      double step;
+      bool jitter;
+      double unit;
+    };
+    const Config configs[] = {{0.0, false, 1.0}, {1.0, false, 1.0}, {3.7, false, 1.0},
+                              {0.0, true, 1.0},  {1.0, true, 1.0},  {3.7, true, 1.0},
                               {3.7, true, 2.5}};
     for (const Config& config : configs) {
       state.transferFunction.unitDistanceMm = config.unit;
@@ -311,7 +324,8 @@ class ReferenceRendererTest : public QObject {
       int oblique = 0;  // rays leaving through a side face: L not the 40 mm depth
       int inside = 0;
       forEachPixel(v, [&](int x, int y) {
-        const double length = boxChord(v.ray(x, y), {-30.0, -20.0, -30.0}, {30.0, 20.0, 30.0}).length();
+        const double length =
+            boxChord(v.ray(x, y), {-30.0, -20.0, -30.0}, {30.0, 20.0, 30.0}).length();
         if (length > 0.0) ++inside;
         if (length > 0.0 && std::abs(length - 40.0) > 0.5) ++oblique;
         const double a = 1.0 - std::pow(1.0 - a0, length / config.unit);
@@ -322,8 +336,9 @@ class ReferenceRendererTest : public QObject {
           where = describe("slab", x, y, got, expected);
         }
       });
-      QVERIFY2(worst <= 1e-9, (where + " step " + std::to_string(config.step) +
-                               (config.jitter ? " jittered" : "")).c_str());
+      QVERIFY2(worst <= 1e-9,
+               (where + " step " + std::to_string(config.step) + (config.jitter ? " jittered" : ""))
+                   .c_str());
       QVERIFY(inside > 1000);
       QVERIFY(oblique > 100);
     }
@@ -356,17 +371,22 @@ class ReferenceRendererTest : public QObject {
         if (i == 0 && x == y + 8 && std::abs(p.x - p.z) < 1e-9) ++onDiagonal;
         if (margin < 0.0) continue;
         ++count;
-        over(accumulated, headlit(state.segments[i].color, state.segments[i].opacity, std::abs(ray.direction.y)));
+        over(accumulated, headlit(state.segments[i].color, state.segments[i].opacity,
+                                  std::abs(ray.direction.y)));
       }
       const std::size_t i = v.index(x, y);
-      mismatches.require(image.fragmentCounts[i] == count,
-                         [&] { return describeCount("planes", x, y, image.fragmentCounts[i], count); });
+      mismatches.require(image.fragmentCounts[i] == count, [&] {
+        return describeCount("planes", x, y, image.fragmentCounts[i], count);
+      });
       const glm::dvec3 expected = onBackground(accumulated, state.background);
       mismatches.require(maxAbs(image.color[i], expected) <= 1e-12,
                          [&] { return describe("planes", x, y, image.color[i], expected); });
-      if (count == 3) ++threes;
-      else if (count == 0) ++zeros;
-      else ++partial;
+      if (count == 3)
+        ++threes;
+      else if (count == 0)
+        ++zeros;
+      else
+        ++partial;
     });
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
     QVERIFY(threes > 200);
@@ -406,8 +426,9 @@ class ReferenceRendererTest : public QObject {
       inradius[s] = radii[s];
       for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         const glm::dvec3 a(mesh.positions[mesh.indices[i]]);
-        const glm::dvec3 n = glm::normalize(glm::cross(glm::dvec3(mesh.positions[mesh.indices[i + 1]]) - a,
-                                                       glm::dvec3(mesh.positions[mesh.indices[i + 2]]) - a));
+        const glm::dvec3 n =
+            glm::normalize(glm::cross(glm::dvec3(mesh.positions[mesh.indices[i + 1]]) - a,
+                                      glm::dvec3(mesh.positions[mesh.indices[i + 2]]) - a));
         inradius[s] = std::min(inradius[s], std::abs(glm::dot(n, a)));
       }
       QVERIFY(inradius[s] > 0.99 * radii[s]);  // a fine tessellation: sagitta < 1 %
@@ -419,11 +440,13 @@ class ReferenceRendererTest : public QObject {
       const double distance = glm::length(glm::cross(-ray.origin, ray.direction));
       std::uint32_t count = 0;
       for (std::size_t s = 0; s < 3; ++s) {
-        if (distance >= inradius[s] - 1e-6 && distance <= radii[s] + 1e-6) return;  // in the facets' band
+        if (distance >= inradius[s] - 1e-6 && distance <= radii[s] + 1e-6)
+          return;  // in the facets' band
         if (distance < inradius[s]) count += 2;
       }
-      mismatches.require(image.fragmentCounts[v.index(x, y)] == count,
-                         [&] { return describeCount("spheres", x, y, image.fragmentCounts[v.index(x, y)], count); });
+      mismatches.require(image.fragmentCounts[v.index(x, y)] == count, [&] {
+        return describeCount("spheres", x, y, image.fragmentCounts[v.index(x, y)], count);
+      });
       ++checked;
     });
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
@@ -455,8 +478,9 @@ class ReferenceRendererTest : public QObject {
         }
         const std::size_t i = v.index(x, y);
         const auto count = static_cast<std::uint32_t>(crossings.size());
-        mismatches.require(image.fragmentCounts[i] == count,
-                           [&] { return describeCount("bars", x, y, image.fragmentCounts[i], count); });
+        mismatches.require(image.fragmentCounts[i] == count, [&] {
+          return describeCount("bars", x, y, image.fragmentCounts[i], count);
+        });
         if (crossings.empty()) return;
         const std::vector<TestFragment> fragments = shadeCrossings(state, ray, crossings);
         const glm::dvec3& got = image.color[i];
@@ -464,19 +488,22 @@ class ReferenceRendererTest : public QObject {
           glm::dvec4 accumulated(0.0);
           for (const TestFragment& fragment : fragments) over(accumulated, fragment.premultiplied);
           const glm::dvec3 expected = onBackground(accumulated, state.background);
-          mismatches.require(maxAbs(got, expected) <= 1e-10, [&] { return describe("bars", x, y, got, expected); });
+          mismatches.require(maxAbs(got, expected) <= 1e-10,
+                             [&] { return describe("bars", x, y, got, expected); });
           ++compared;
         }
         // Where the bars are apart in depth (|x| > 6 mm) all of the front one comes first, and
         // its colour (A reddish, B bluish) dominates, with or without the volume.
         const double frontX = crossings.front().point.x;
         if (crossings.size() == 4 && frontX < -8.0) {
-          mismatches.require(crossings.front().segment == 0 && got.r > got.b,
-                             [&] { return describe("left, A in front and redder", x, y, got, got); });
+          mismatches.require(crossings.front().segment == 0 && got.r > got.b, [&] {
+            return describe("left, A in front and redder", x, y, got, got);
+          });
           ++leftA;
         } else if (crossings.size() == 4 && frontX > 8.0) {
-          mismatches.require(crossings.front().segment == 1 && got.b > got.r,
-                             [&] { return describe("right, B in front and bluer", x, y, got, got); });
+          mismatches.require(crossings.front().segment == 1 && got.b > got.r, [&] {
+            return describe("right, B in front and bluer", x, y, got, got);
+          });
           ++rightB;
         }
       });
@@ -518,7 +545,8 @@ class ReferenceRendererTest : public QObject {
     const glm::dvec3 expected = onBackground(accumulated, state.background);
     const glm::dvec3& centre = hybrid.color[v.index(kCentre.x, kCentre.y)];
     QCOMPARE(hybrid.fragmentCounts[v.index(kCentre.x, kCentre.y)], 2U);
-    QVERIFY2(maxAbs(centre, expected) <= 1e-6, describe("centre", kCentre.x, kCentre.y, centre, expected).c_str());
+    QVERIFY2(maxAbs(centre, expected) <= 1e-6,
+             describe("centre", kCentre.x, kCentre.y, centre, expected).c_str());
     glm::dvec4 volumeFirst(0.0);
     over(volumeFirst, slab(sample, 15.0, 1.0));
     over(volumeFirst, surface);
@@ -533,7 +561,8 @@ class ReferenceRendererTest : public QObject {
     // crosses a voxel column, that is well under 1e-5 (measured: ~1e-7). Tolerance 1e-5; an
     // order or split error moves these pixels by > 1e-3, as (1) shows.
     int marched = 0;
-    for (const glm::ivec2 offset : {glm::ivec2{2, 1}, glm::ivec2{-3, 2}, glm::ivec2{1, -3}, glm::ivec2{-2, -2}}) {
+    for (const glm::ivec2 offset :
+         {glm::ivec2{2, 1}, glm::ivec2{-3, 2}, glm::ivec2{1, -3}, glm::ivec2{-2, -2}}) {
       const int x = kCentre.x + offset.x;
       const int y = kCentre.y + offset.y;
       const PixelRay ray = v.ray(x, y);
@@ -546,9 +575,11 @@ class ReferenceRendererTest : public QObject {
       const Chord chord = boxChord(ray, low, high);
       QVERIFY(fragments[0].t < chord.enter);  // the front crossing is in front of the volume
       QVERIFY(fragments[1].t > chord.enter && fragments[1].t < chord.exit);
-      const glm::dvec3 independent = onBackground(marchIndependently(scene, state, ray, fragments, 0.002), state.background);
+      const glm::dvec3 independent =
+          onBackground(marchIndependently(scene, state, ray, fragments, 0.002), state.background);
       const glm::dvec3& got = hybrid.color[v.index(x, y)];
-      QVERIFY2(maxAbs(got, independent) <= 2e-6, describe("oblique", x, y, got, independent).c_str());
+      QVERIFY2(maxAbs(got, independent) <= 2e-6,
+               describe("oblique", x, y, got, independent).c_str());
       ++marched;
     }
     QVERIFY(marched >= 3);
@@ -564,12 +595,14 @@ class ReferenceRendererTest : public QObject {
       const double length = boxChord(v.ray(x, y), low, high).length();
       const std::size_t i = v.index(x, y);
       if (length == 0.0) {
-        mismatches.require(hybrid.color[i] == meshes.color[i],
-                           [&] { return describe("off the volume", x, y, hybrid.color[i], meshes.color[i]); });
+        mismatches.require(hybrid.color[i] == meshes.color[i], [&] {
+          return describe("off the volume", x, y, hybrid.color[i], meshes.color[i]);
+        });
         ++outside;
       } else if (length > 1.0) {
-        mismatches.require(maxAbs(hybrid.color[i], meshes.color[i]) > 1e-4,
-                           [&] { return describe("through the volume", x, y, hybrid.color[i], meshes.color[i]); });
+        mismatches.require(maxAbs(hybrid.color[i], meshes.color[i]) > 1e-4, [&] {
+          return describe("through the volume", x, y, hybrid.color[i], meshes.color[i]);
+        });
         ++through;
       }
     });
@@ -596,7 +629,8 @@ class ReferenceRendererTest : public QObject {
     VisualState& state = scene.visualState;
     state.renderMode = RenderMode::VolumeOnly;
     state.windowing = {150.0, 500.0};
-    state.transferFunction.points = {{0.0, {0.9F, 0.5F, 0.3F, 0.0F}}, {300.0, {1.0F, 0.9F, 0.6F, 0.15F}}};
+    state.transferFunction.points = {{0.0, {0.9F, 0.5F, 0.3F, 0.0F}},
+                                     {300.0, {1.0F, 0.9F, 0.6F, 0.15F}}};
     const View v = viewOf(scene, test::frontCamera(250.0), {48, 36});
     ReferenceSettings settings;
     settings.stepMm = 1.0 / 32.0;
@@ -607,12 +641,14 @@ class ReferenceRendererTest : public QObject {
       settings.stepMm = step;
       const ReferenceImage image = renderScene(scene, state, v, settings);
       double worst = 0.0;
-      for (std::size_t i = 0; i < image.pixelCount(); ++i) worst = std::max(worst, maxAbs(image.color[i], fine.color[i]));
+      for (std::size_t i = 0; i < image.pixelCount(); ++i)
+        worst = std::max(worst, maxAbs(image.color[i], fine.color[i]));
       errors.push_back(worst);
       text += " " + std::to_string(worst);
     }
     QVERIFY2(errors[0] > 1e-5, text.c_str());
-    for (std::size_t i = 1; i < errors.size(); ++i) QVERIFY2(errors[i] < 0.5 * errors[i - 1], text.c_str());
+    for (std::size_t i = 1; i < errors.size(); ++i)
+      QVERIFY2(errors[i] < 0.5 * errors[i - 1], text.c_str());
   }
 
   // MIP of nestedSpheres: voxel (i, j, k) holds round(400 - 8 r), r = 2 |(i, j, k) - 19.5| mm.
@@ -635,17 +671,22 @@ class ReferenceRendererTest : public QObject {
       const ReferenceImage scenesWindow = renderScene(scene, state, v, settings);
       const double grey = (386.0 + 400.0) / 800.0;
       QVERIFY2(maxAbs(scenesWindow.color[centre], glm::dvec3(grey)) <= 1e-6,
-               describe("MIP", kCentre.x, kCentre.y, scenesWindow.color[centre], glm::dvec3(grey)).c_str());
+               describe("MIP", kCentre.x, kCentre.y, scenesWindow.color[centre], glm::dvec3(grey))
+                   .c_str());
       // The corner ray misses the volume box: background.
       QVERIFY(maxAbs(scenesWindow.color[0], glm::dvec3(state.background)) == 0.0);
       state.windowing = {386.0 - 150.0, 300.0};
       const ReferenceImage topWindow = renderScene(scene, state, v, settings);
-      QVERIFY2(maxAbs(topWindow.color[centre], glm::dvec3(1.0)) <= 1e-6,
-               describe("MIP, top 386", kCentre.x, kCentre.y, topWindow.color[centre], glm::dvec3(1.0)).c_str());
+      QVERIFY2(
+          maxAbs(topWindow.color[centre], glm::dvec3(1.0)) <= 1e-6,
+          describe("MIP, top 386", kCentre.x, kCentre.y, topWindow.color[centre], glm::dvec3(1.0))
+              .c_str());
       state.windowing = {387.0 - 150.0, 300.0};  // one HU higher: no longer white
       const ReferenceImage higherWindow = renderScene(scene, state, v, settings);
       QVERIFY2(maxAbs(higherWindow.color[centre], glm::dvec3(299.0 / 300.0)) <= 1e-6,
-               describe("MIP, top 387", kCentre.x, kCentre.y, higherWindow.color[centre], glm::dvec3(299.0 / 300.0)).c_str());
+               describe("MIP, top 387", kCentre.x, kCentre.y, higherWindow.color[centre],
+                        glm::dvec3(299.0 / 300.0))
+                   .c_str());
     }
   }
 
@@ -672,10 +713,13 @@ class ReferenceRendererTest : public QObject {
         if (margin > 0.0) ++count;
       }
       const std::size_t i = v.index(x, y);
-      mismatches.require(image.fragmentCounts[i] == count,
-                         [&] { return describeCount("heat", x, y, image.fragmentCounts[i], count); });
-      const glm::dvec3 expected = count == 0 ? glm::dvec3(state.background) : HeatColorScale::color(count, 3);
-      mismatches.require(image.color[i] == expected, [&] { return describe("heat", x, y, image.color[i], expected); });
+      mismatches.require(image.fragmentCounts[i] == count, [&] {
+        return describeCount("heat", x, y, image.fragmentCounts[i], count);
+      });
+      const glm::dvec3 expected =
+          count == 0 ? glm::dvec3(state.background) : HeatColorScale::color(count, 3);
+      mismatches.require(image.color[i] == expected,
+                         [&] { return describe("heat", x, y, image.color[i], expected); });
       ++counted[count];
     });
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
@@ -691,7 +735,11 @@ class ReferenceRendererTest : public QObject {
     const float alpha = 0.05F;
     const Case scene = test::homogeneousSlab(alpha);
     const View v = viewOf(scene, test::frontCamera(150.0), kSize);
-    struct Region { RoiShape shape; glm::dvec3 centre; glm::dvec3 halfSize; };
+    struct Region {
+      RoiShape shape;
+      glm::dvec3 centre;
+      glm::dvec3 halfSize;
+    };
     const Region regions[] = {{RoiShape::Box, {5.0, 0.0, -3.0}, {12.0, 50.0, 8.0}},
                               {RoiShape::Box, {-10.0, 12.0, 4.0}, {15.0, 5.0, 20.0}},
                               {RoiShape::Sphere, {0.0, 0.0, 0.0}, {15.0, 15.0, 15.0}},
@@ -699,23 +747,28 @@ class ReferenceRendererTest : public QObject {
     for (const Region& region : regions) {
       VisualState state = scene.visualState;
       state.background = {0.25F, 0.5F, 0.125F};
-      state.roi = RegionOfInterest{true, region.shape, region.centre, region.halfSize, glm::dvec3(0.0), false};
+      state.roi = RegionOfInterest{
+          true, region.shape, region.centre, region.halfSize, glm::dvec3(0.0), false};
       const ReferenceImage image = renderScene(scene, state, v);
       Mismatches mismatches;
       int missing = 0, hitting = 0;
       forEachPixel(v, [&](int x, int y) {
         const PixelRay ray = v.ray(x, y);
-        const Chord roi = region.shape == RoiShape::Box
-                              ? boxChord(ray, region.centre - region.halfSize, region.centre + region.halfSize)
-                              : ellipsoidChord(ray, region.centre, region.halfSize);
-        const double length = intersect(boxChord(ray, {-30.0, -20.0, -30.0}, {30.0, 20.0, 30.0}), roi).length();
+        const Chord roi =
+            region.shape == RoiShape::Box
+                ? boxChord(ray, region.centre - region.halfSize, region.centre + region.halfSize)
+                : ellipsoidChord(ray, region.centre, region.halfSize);
+        const double length =
+            intersect(boxChord(ray, {-30.0, -20.0, -30.0}, {30.0, 20.0, 30.0}), roi).length();
         const double a = 1.0 - std::pow(1.0 - static_cast<double>(alpha), length);
         const glm::dvec3 expected = onBackground({a, a, a, a}, state.background);
         const glm::dvec3& got = image.color[v.index(x, y)];
-        mismatches.require(maxAbs(got, expected) <= 1e-9, [&] { return describe("ROI", x, y, got, expected); });
+        mismatches.require(maxAbs(got, expected) <= 1e-9,
+                           [&] { return describe("ROI", x, y, got, expected); });
         if (roi.length() == 0.0) {
-          mismatches.require(got == glm::dvec3(state.background),
-                             [&] { return describe("off the ROI", x, y, got, glm::dvec3(state.background)); });
+          mismatches.require(got == glm::dvec3(state.background), [&] {
+            return describe("off the ROI", x, y, got, glm::dvec3(state.background));
+          });
           ++missing;
         } else if (length > 0.0) {
           ++hitting;
@@ -733,12 +786,17 @@ class ReferenceRendererTest : public QObject {
   void roiClipsMeshesOnlyWhenAsked() {
     const Case scene = test::colouredPlanes(0.4F);
     const View v = viewOf(scene, test::frontCamera(150.0), kSize);
-    struct Region { RoiShape shape; glm::dvec3 halfSize; };
-    for (const Region region : {Region{RoiShape::Box, {50.0, 5.0, 50.0}}, Region{RoiShape::Sphere, {15.0, 15.0, 15.0}}}) {
+    struct Region {
+      RoiShape shape;
+      glm::dvec3 halfSize;
+    };
+    for (const Region region :
+         {Region{RoiShape::Box, {50.0, 5.0, 50.0}}, Region{RoiShape::Sphere, {15.0, 15.0, 15.0}}}) {
       for (const bool clip : {true, false}) {
         VisualState state = scene.visualState;
         state.background = {0.1F, 0.2F, 0.3F};
-        state.roi = RegionOfInterest{true, region.shape, glm::dvec3(0.0), region.halfSize, glm::dvec3(0.0), clip};
+        state.roi = RegionOfInterest{
+            true, region.shape, glm::dvec3(0.0), region.halfSize, glm::dvec3(0.0), clip};
         const ReferenceImage image = renderScene(scene, state, v);
         Mismatches mismatches;
         int clipped = 0;
@@ -752,9 +810,10 @@ class ReferenceRendererTest : public QObject {
             const glm::dvec3 p = ray.at((planeY - ray.origin.y) / ray.direction.y);
             const double margin = 30.0 - std::max(std::abs(p.x), std::abs(p.z));
             const glm::dvec3 unit = p / region.halfSize;
-            const double roiMargin = region.shape == RoiShape::Box
-                                         ? 1.0 - std::max({std::abs(unit.x), std::abs(unit.y), std::abs(unit.z)})
-                                         : 1.0 - glm::dot(unit, unit);
+            const double roiMargin =
+                region.shape == RoiShape::Box
+                    ? 1.0 - std::max({std::abs(unit.x), std::abs(unit.y), std::abs(unit.z)})
+                    : 1.0 - glm::dot(unit, unit);
             if (std::abs(margin) < 1e-6 || (clip && std::abs(roiMargin) < 1e-9)) return;
             if (margin < 0.0) continue;
             if (clip && roiMargin < 0.0) {
@@ -762,11 +821,13 @@ class ReferenceRendererTest : public QObject {
               continue;
             }
             ++count;
-            over(accumulated, headlit(state.segments[i].color, state.segments[i].opacity, std::abs(ray.direction.y)));
+            over(accumulated, headlit(state.segments[i].color, state.segments[i].opacity,
+                                      std::abs(ray.direction.y)));
           }
           const std::size_t i = v.index(x, y);
-          mismatches.require(image.fragmentCounts[i] == count,
-                             [&] { return describeCount("clip", x, y, image.fragmentCounts[i], count); });
+          mismatches.require(image.fragmentCounts[i] == count, [&] {
+            return describeCount("clip", x, y, image.fragmentCounts[i], count);
+          });
           const glm::dvec3 expected = onBackground(accumulated, state.background);
           mismatches.require(maxAbs(image.color[i], expected) <= 1e-12,
                              [&] { return describe("clip", x, y, image.color[i], expected); });
@@ -792,7 +853,9 @@ class ReferenceRendererTest : public QObject {
       Case scene;
       scene.name = "coincident";
       for (const glm::vec3& colour : {first, second}) {
-        test::addSegment(scene, "quad", test::quadMesh({0.0, 0.0, 0.0}, {30.0, 0.0, 0.0}, {0.0, 0.0, 30.0}), colour, 0.5F);
+        test::addSegment(scene, "quad",
+                         test::quadMesh({0.0, 0.0, 0.0}, {30.0, 0.0, 0.0}, {0.0, 0.0, 30.0}),
+                         colour, 0.5F);
       }
       scene.visualState.renderMode = RenderMode::MeshesOnly;
       return scene;
@@ -817,10 +880,12 @@ class ReferenceRendererTest : public QObject {
       const double margin = 30.0 - std::max(std::abs(p.x), std::abs(p.z));
       if (std::abs(margin) < 1e-6) return;
       const std::size_t i = v.index(x, y);
-      mismatches.require(a.color[i] == b.color[i], [&] { return describe("draw order", x, y, a.color[i], b.color[i]); });
+      mismatches.require(a.color[i] == b.color[i],
+                         [&] { return describe("draw order", x, y, a.color[i], b.color[i]); });
       const std::uint32_t count = margin > 0.0 ? 2U : 0U;
-      mismatches.require(a.fragmentCounts[i] == count && b.fragmentCounts[i] == count,
-                         [&] { return describeCount("coincident", x, y, a.fragmentCounts[i], count); });
+      mismatches.require(a.fragmentCounts[i] == count && b.fragmentCounts[i] == count, [&] {
+        return describeCount("coincident", x, y, a.fragmentCounts[i], count);
+      });
       if (margin < 0.0) return;
       ++inside;
       const double c = std::abs(ray.direction.y);
@@ -831,7 +896,8 @@ class ReferenceRendererTest : public QObject {
       over(accumulated, front);
       over(accumulated, back);
       const glm::dvec3 expected = onBackground(accumulated, redFirst.visualState.background);
-      mismatches.require(maxAbs(a.color[i], expected) <= 1e-12, [&] { return describe("key order", x, y, a.color[i], expected); });
+      mismatches.require(maxAbs(a.color[i], expected) <= 1e-12,
+                         [&] { return describe("key order", x, y, a.color[i], expected); });
     });
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
     QVERIFY(inside > 500);

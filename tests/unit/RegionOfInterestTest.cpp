@@ -32,8 +32,8 @@ class RegionOfInterestTest : public QObject {
       QVERIFY(!roi.mayOverlap(box({0.0, 6.0, 0.0}, {10.0, 9.0, 1.0})));
       QVERIFY(roi.mayOverlap(box({14.0, -1.0, -1.0}, {20.0, 1.0, 1.0})));
       QVERIFY(roi.mayOverlap(box({-100.0, -100.0, -100.0}, {100.0, 100.0, 100.0})));  // around it
-      QVERIFY(roi.mayOverlap(box({15.0, 0.0, 0.0}, {16.0, 1.0, 1.0})));                // touching
-      QVERIFY(!roi.mayOverlap(Bounds{}));                                              // empty
+      QVERIFY(roi.mayOverlap(box({15.0, 0.0, 0.0}, {16.0, 1.0, 1.0})));               // touching
+      QVERIFY(!roi.mayOverlap(Bounds{}));                                             // empty
     }
   }
   void rotationIsTakenIntoAccount() {

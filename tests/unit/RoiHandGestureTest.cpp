@@ -51,12 +51,14 @@ class RoiHandGestureTest : public QObject {
     QVERIFY(first && near(first->center, box().center));
     QVERIFY(gesture.active());
     // 5 cm to the room's right: the desktop camera's right, patient +x here (looking along +y).
-    const auto moved = gesture.update(scene, {grabbingAt(start + glm::dvec3(0.05, 0.0, 0.0)), HeadsetHand{}}, box());
+    const auto moved = gesture.update(
+        scene, {grabbingAt(start + glm::dvec3(0.05, 0.0, 0.0)), HeadsetHand{}}, box());
     QVERIFY(moved.has_value());
     QVERIFY(near(moved->center, box().center + glm::dvec3(50.0, 0.0, 0.0)));
     QVERIFY(near(moved->halfSize, box().halfSize));
     // 2 cm up in the room: the desktop's up, patient +z.
-    const auto raised = gesture.update(scene, {grabbingAt(start + glm::dvec3(0.05, 0.02, 0.0)), HeadsetHand{}}, box());
+    const auto raised = gesture.update(
+        scene, {grabbingAt(start + glm::dvec3(0.05, 0.02, 0.0)), HeadsetHand{}}, box());
     QVERIFY(near(raised->center, box().center + glm::dvec3(50.0, 0.0, 20.0)));
   }
 
@@ -67,14 +69,22 @@ class RoiHandGestureTest : public QObject {
     const glm::dvec3 right(0.1, 1.4, -0.4);
     const auto first = gesture.update(scene, {grabbingAt(left), grabbingAt(right)}, box());
     QVERIFY(first && near(first->halfSize, box().halfSize));
-    const auto wider = gesture.update(scene, {grabbingAt(left - glm::dvec3(0.05, 0, 0)), grabbingAt(right + glm::dvec3(0.05, 0, 0))}, box());
+    const auto wider = gesture.update(
+        scene,
+        {grabbingAt(left - glm::dvec3(0.05, 0, 0)), grabbingAt(right + glm::dvec3(0.05, 0, 0))},
+        box());
     QVERIFY(wider.has_value());
     QVERIFY(near(wider->halfSize, box().halfSize * 1.5));
     QVERIFY(near(wider->center, box().center));  // the midpoint did not move
     // Pulled far apart or pushed together, the size stays within its bounds.
-    const auto huge = gesture.update(scene, {grabbingAt(left - glm::dvec3(500, 0, 0)), grabbingAt(right + glm::dvec3(500, 0, 0))}, box());
+    const auto huge = gesture.update(
+        scene,
+        {grabbingAt(left - glm::dvec3(500, 0, 0)), grabbingAt(right + glm::dvec3(500, 0, 0))},
+        box());
     QCOMPARE(huge->halfSize.x, RoiHandGesture::kMaxHalfSizeMm);
-    const auto tiny = gesture.update(scene, {grabbingAt(glm::dvec3(0.0, 1.4, -0.4)), grabbingAt(glm::dvec3(1e-6, 1.4, -0.4))}, box());
+    const auto tiny = gesture.update(
+        scene, {grabbingAt(glm::dvec3(0.0, 1.4, -0.4)), grabbingAt(glm::dvec3(1e-6, 1.4, -0.4))},
+        box());
     QCOMPARE(tiny->halfSize.z, RoiHandGesture::kMinHalfSizeMm);
   }
 
@@ -83,9 +93,13 @@ class RoiHandGestureTest : public QObject {
     RoiHandGesture gesture;
     const glm::dvec3 right(0.1, 1.4, -0.4);
     const auto moved = gesture.update(scene, {HeadsetHand{}, grabbingAt(right)}, box());
-    const auto further = gesture.update(scene, {HeadsetHand{}, grabbingAt(right + glm::dvec3(0.03, 0, 0))}, *moved);
+    const auto further =
+        gesture.update(scene, {HeadsetHand{}, grabbingAt(right + glm::dvec3(0.03, 0, 0))}, *moved);
     // The window applies each frame's ROI, so the next frame starts from it.
-    const auto joined = gesture.update(scene, {grabbingAt(glm::dvec3(-0.1, 1.4, -0.4)), grabbingAt(right + glm::dvec3(0.03, 0, 0))}, *further);
+    const auto joined = gesture.update(
+        scene,
+        {grabbingAt(glm::dvec3(-0.1, 1.4, -0.4)), grabbingAt(right + glm::dvec3(0.03, 0, 0))},
+        *further);
     QVERIFY(near(joined->center, further->center));
     QVERIFY(near(joined->halfSize, further->halfSize));
   }

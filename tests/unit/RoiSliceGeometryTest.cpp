@@ -28,19 +28,23 @@ class RoiSliceGeometryTest : public QObject {
   Q_OBJECT
  private slots:
   void boxSectionIsItsRectangle() {
-    const auto outline = RoiSliceGeometry::outline(box(), SlicePlane(SliceOrientation::Axial, {0, 0, 33}));
+    const auto outline =
+        RoiSliceGeometry::outline(box(), SlicePlane(SliceOrientation::Axial, {0, 0, 33}));
     QCOMPARE(outline.size(), std::size_t{4});
-    for (const glm::dvec2 corner : {glm::dvec2(6, 14), glm::dvec2(14, 14), glm::dvec2(14, 26), glm::dvec2(6, 26)}) {
+    for (const glm::dvec2 corner :
+         {glm::dvec2(6, 14), glm::dvec2(14, 14), glm::dvec2(14, 26), glm::dvec2(6, 26)}) {
       QVERIFY(contains(outline, corner));
     }
-    QVERIFY(RoiSliceGeometry::outline(box(), SlicePlane(SliceOrientation::Axial, {0, 0, 38.5})).empty());
+    QVERIFY(RoiSliceGeometry::outline(box(), SlicePlane(SliceOrientation::Axial, {0, 0, 38.5}))
+                .empty());
   }
 
   void rotatedBoxSectionIsADiamond() {
     RegionOfInterest roi = box();
     roi.halfSize = {5.0, 5.0, 5.0};
     roi.rotationDegrees = {0.0, 0.0, 45.0};
-    const auto outline = RoiSliceGeometry::outline(roi, SlicePlane(SliceOrientation::Axial, roi.center));
+    const auto outline =
+        RoiSliceGeometry::outline(roi, SlicePlane(SliceOrientation::Axial, roi.center));
     QCOMPARE(outline.size(), std::size_t{4});
     const double r = 5.0 * std::sqrt(2.0);
     QVERIFY(contains(outline, {10.0 + r, 20.0}));
@@ -51,14 +55,16 @@ class RoiSliceGeometryTest : public QObject {
     RegionOfInterest roi = box();
     roi.shape = RoiShape::Sphere;
     // Cut at half the z radius: the ellipse has the x and y radii times sqrt(3)/2.
-    const auto outline = RoiSliceGeometry::outline(roi, SlicePlane(SliceOrientation::Axial, {0, 0, 34}), 64);
+    const auto outline =
+        RoiSliceGeometry::outline(roi, SlicePlane(SliceOrientation::Axial, {0, 0, 34}), 64);
     QCOMPARE(outline.size(), std::size_t{64});
     for (const glm::dvec2& p : outline) {
       const double u = (p.x - 10.0) / (4.0 * std::sqrt(0.75));
       const double v = (p.y - 20.0) / (6.0 * std::sqrt(0.75));
       QVERIFY(std::abs(u * u + v * v - 1.0) < 1e-9);
     }
-    QVERIFY(RoiSliceGeometry::outline(roi, SlicePlane(SliceOrientation::Axial, {0, 0, 39})).empty());
+    QVERIFY(
+        RoiSliceGeometry::outline(roi, SlicePlane(SliceOrientation::Axial, {0, 0, 39})).empty());
   }
 
   void handlesAndDrags() {

@@ -30,10 +30,9 @@ class SlicePlaneTest : public QObject {
     QFETCH(SliceOrientation, orientation);
     QFETCH(QString, letters);
     const SlicePlane plane(orientation, {1.0, 2.0, 3.0});
-    const QString shown = QString::fromStdString(plane.edgeLetter(ScreenEdge::Left) +
-                                                 plane.edgeLetter(ScreenEdge::Right) +
-                                                 plane.edgeLetter(ScreenEdge::Top) +
-                                                 plane.edgeLetter(ScreenEdge::Bottom));
+    const QString shown = QString::fromStdString(
+        plane.edgeLetter(ScreenEdge::Left) + plane.edgeLetter(ScreenEdge::Right) +
+        plane.edgeLetter(ScreenEdge::Top) + plane.edgeLetter(ScreenEdge::Bottom));
     QCOMPARE(shown, letters);
   }
 

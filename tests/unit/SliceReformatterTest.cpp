@@ -15,13 +15,16 @@ namespace {
 
 const glm::ivec3 kDims(12, 10, 8);
 
-double ramp(const glm::dvec3& index) { return 3.0 * index.x + 5.0 * index.y + 7.0 * index.z - 200.0; }
+double ramp(const glm::dvec3& index) {
+  return 3.0 * index.x + 5.0 * index.y + 7.0 * index.z - 200.0;
+}
 
 Volume rampVolume(const glm::dmat4& indexToPatient) {
   std::vector<std::int16_t> voxels;
   for (int k = 0; k < kDims.z; ++k) {
     for (int j = 0; j < kDims.y; ++j) {
-      for (int i = 0; i < kDims.x; ++i) voxels.push_back(static_cast<std::int16_t>(ramp({i, j, k})));
+      for (int i = 0; i < kDims.x; ++i)
+        voxels.push_back(static_cast<std::int16_t>(ramp({i, j, k})));
     }
   }
   return Volume(kDims, indexToPatient, std::move(voxels));
@@ -29,7 +32,8 @@ Volume rampVolume(const glm::dmat4& indexToPatient) {
 
 glm::dmat4 fromColumns(const glm::dvec3& x, const glm::dvec3& y, const glm::dvec3& z,
                        const glm::dvec3& origin) {
-  return glm::dmat4(glm::dvec4(x, 0.0), glm::dvec4(y, 0.0), glm::dvec4(z, 0.0), glm::dvec4(origin, 1.0));
+  return glm::dmat4(glm::dvec4(x, 0.0), glm::dvec4(y, 0.0), glm::dvec4(z, 0.0),
+                    glm::dvec4(origin, 1.0));
 }
 
 glm::dmat4 axisAligned() { return fromColumns({0.8, 0, 0}, {0, 1.2, 0}, {0, 0, 2.5}, {-5, 3, 10}); }
@@ -74,13 +78,17 @@ class SliceReformatterTest : public QObject {
       int exact = 0;
       for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
-          const glm::dvec3 index(toIndex * glm::dvec4(plane.toPatient(image.pixelCentre(x, y)), 1.0));
+          const glm::dvec3 index(toIndex *
+                                 glm::dvec4(plane.toPatient(image.pixelCentre(x, y)), 1.0));
           const float value = image.at(x, y);
           if (within(index, 0.0, 0.0)) {
             QVERIFY2(std::abs(static_cast<double>(value) - ramp(index)) < 1e-3,
                      qPrintable(QString("%1 at (%2, %3): %4 instead of %5")
-                                    .arg(sliceOrientationName(orientation)).arg(x).arg(y)
-                                    .arg(static_cast<double>(value)).arg(ramp(index))));
+                                    .arg(sliceOrientationName(orientation))
+                                    .arg(x)
+                                    .arg(y)
+                                    .arg(static_cast<double>(value))
+                                    .arg(ramp(index))));
             ++exact;
           } else if (!within(index, -0.5 - 1e-9, 0.5 + 1e-9)) {
             QVERIFY2(std::isnan(value), qPrintable(QString("(%1, %2) outside").arg(x).arg(y)));
@@ -105,8 +113,8 @@ class SliceReformatterTest : public QObject {
   void pointSamples() {
     const Volume volume = rampVolume(rotated());
     const SliceReformatter reformatter(volume);
-    QVERIFY(std::abs(reformatter.sample(volume.toPatient({2.25, 3.5, 4.75})) - ramp({2.25, 3.5, 4.75})) <
-            1e-3);
+    QVERIFY(std::abs(reformatter.sample(volume.toPatient({2.25, 3.5, 4.75})) -
+                     ramp({2.25, 3.5, 4.75})) < 1e-3);
     QVERIFY(std::isnan(reformatter.sample(volume.toPatient({-0.6, 3.0, 3.0}))));
     QCOMPARE(reformatter.voxelValue(volume.toPatient({3.2, 4.4, 5.1})).value_or(0),
              volume.at(3, 4, 5));
@@ -133,7 +141,8 @@ class SliceReformatterTest : public QObject {
     const Volume tilted = rampVolume(sheared());
     QCOMPARE(SliceReformatter(tilted).sliceStep({0.0, 0.0, 1.0}), 2.0);
     // Rotated 30 degrees about z: the x index axis is the closest to a sagittal normal.
-    const Volume turned = rampVolume(glm::rotate(glm::dmat4(1.0), glm::radians(30.0), {0.0, 0.0, 1.0}));
+    const Volume turned =
+        rampVolume(glm::rotate(glm::dmat4(1.0), glm::radians(30.0), {0.0, 0.0, 1.0}));
     QCOMPARE(SliceReformatter(turned).sliceStep({-1.0, 0.0, 0.0}), std::cos(glm::radians(30.0)));
     QCOMPARE(SliceReformatter(turned).sliceRange({0.0, 0.0, 1.0}).count, kDims.z);
   }

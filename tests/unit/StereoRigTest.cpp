@@ -5,16 +5,15 @@
 #include <QtTest>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "ObliqueView.h"
 #include "VolumeTestHelpers.h"
 #include "model/StereoRig.h"
-#include "ObliqueView.h"
 
 using namespace diaphane;
 using diaphane::test::obliqueCamera;
 using diaphane::test::obliqueScene;
 
 namespace {
-
 
 constexpr double kAspect = 0.8;  // one half of a 1.6:1 side-by-side view
 
@@ -23,7 +22,9 @@ glm::dvec2 ndc(const EyeView& eye, const glm::dvec3& point) {
   return glm::dvec2(clip) / clip.w;
 }
 
-glm::dvec3 forwardOf(const Camera& camera) { return glm::normalize(camera.focalPoint - camera.position); }
+glm::dvec3 forwardOf(const Camera& camera) {
+  return glm::normalize(camera.focalPoint - camera.position);
+}
 
 }  // namespace
 
@@ -80,8 +81,9 @@ class StereoRigTest : public QObject {
     for (const double depth : {0.6 * focal, focal, 1.3 * focal}) {
       const glm::dvec3 point = camera.position + forwardOf(camera) * depth;
       const double disparity = ndc(right, point).x - ndc(left, point).x;
-      const double expected = ipd * (1.0 / focal - 1.0 / depth) / (tangent * kAspect) ;
-      QVERIFY2(std::abs(disparity - expected) < 1e-9, qPrintable(QString::number(disparity - expected)));
+      const double expected = ipd * (1.0 / focal - 1.0 / depth) / (tangent * kAspect);
+      QVERIFY2(std::abs(disparity - expected) < 1e-9,
+               qPrintable(QString::number(disparity - expected)));
     }
   }
 

@@ -32,8 +32,9 @@ PixelRay makeRay(const glm::dvec3& origin, const glm::dvec3& direction, double f
 
 using test::Crossing;
 
-std::vector<Crossing> bruteForce(const std::vector<const Mesh*>& meshes, const std::vector<bool>& drawn,
-                                 const PixelRay& ray, double tMin, double tMax, bool& ambiguous) {
+std::vector<Crossing> bruteForce(const std::vector<const Mesh*>& meshes,
+                                 const std::vector<bool>& drawn, const PixelRay& ray, double tMin,
+                                 double tMax, bool& ambiguous) {
   return test::bruteForceCrossings(meshes, drawn, ray, tMin, tMax, ambiguous);
 }
 
@@ -53,7 +54,8 @@ class TriangleBvhTest : public QObject {
     const Mesh quad = test::quadMesh({0.0, 3.0, 0.0}, {25.0, 0.0, 0.0}, {0.0, 4.0, 25.0});
     const std::vector<const Mesh*> meshes{&big, &small, &quad};
     const TriangleBvh bvh(meshes);
-    QCOMPARE(bvh.triangleCount(), big.triangleCount() + small.triangleCount() + quad.triangleCount());
+    QCOMPARE(bvh.triangleCount(),
+             big.triangleCount() + small.triangleCount() + quad.triangleCount());
     std::mt19937_64 random(5);
     std::uniform_real_distribution<double> coordinate(-40.0, 40.0);
     std::normal_distribution<double> gaussian;
@@ -66,7 +68,8 @@ class TriangleBvhTest : public QObject {
         direction = glm::dvec3(0.0);
         direction[r / 10 % 3] = (r / 30) % 2 == 0 ? 1.0 : -1.0;
       } else if (r % 3 == 0) {  // roughly at the centre, so that most of these hit
-        direction = -origin + glm::dvec3(gaussian(random), gaussian(random), gaussian(random)) * 5.0;
+        direction =
+            -origin + glm::dvec3(gaussian(random), gaussian(random), gaussian(random)) * 5.0;
       }
       const PixelRay ray = makeRay(origin, direction, 200.0);
       std::vector<bool> drawn{true, r % 4 != 0, true};
@@ -82,13 +85,21 @@ class TriangleBvhTest : public QObject {
       std::vector<RayHit> hits;
       bvh.intersectAll(ray, tMin, tMax, drawn, hits);
       if (!hits.empty()) ++hitting;
-      mismatches.require(hits.size() == expected.size(),
-                         [&] { return test::numberText("ray %g: %g hits, brute force %g", r, static_cast<double>(hits.size()), static_cast<double>(expected.size())); });
+      mismatches.require(hits.size() == expected.size(), [&] {
+        return test::numberText("ray %g: %g hits, brute force %g", r,
+                                static_cast<double>(hits.size()),
+                                static_cast<double>(expected.size()));
+      });
       for (std::size_t k = 0; k < std::min(hits.size(), expected.size()); ++k) {
-        mismatches.require(std::abs(hits[k].t - expected[k].t) <= 1e-9 && hits[k].segment == expected[k].segment &&
-                               test::largestDifference(hits[k].normal, expected[k].normal) <= 1e-9,
-                           [&] { return test::numberText("ray %g hit %g: t %.15g, expected %.15g", r, static_cast<double>(k), hits[k].t, expected[k].t); });
-        mismatches.require(k == 0 || hits[k - 1].t <= hits[k].t, [&] { return test::numberText("ray %g: hits out of order", r); });
+        mismatches.require(
+            std::abs(hits[k].t - expected[k].t) <= 1e-9 && hits[k].segment == expected[k].segment &&
+                test::largestDifference(hits[k].normal, expected[k].normal) <= 1e-9,
+            [&] {
+              return test::numberText("ray %g hit %g: t %.15g, expected %.15g", r,
+                                      static_cast<double>(k), hits[k].t, expected[k].t);
+            });
+        mismatches.require(k == 0 || hits[k - 1].t <= hits[k].t,
+                           [&] { return test::numberText("ray %g: hits out of order", r); });
       }
     }
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
@@ -106,11 +117,14 @@ class TriangleBvhTest : public QObject {
     const TriangleBvh single({&quad});
     for (const double f : {0.1, 0.25, 0.5, 0.77}) {
       const glm::dvec3 onDiagonal = glm::dvec3(-30.0, 0.0, -30.0) + f * glm::dvec3(60.0, 0.0, 60.0);
-      for (const glm::dvec3& from : {glm::dvec3(0, -100, 0), glm::dvec3(13, -100, -7), glm::dvec3(-40, 80, 25)}) {
+      for (const glm::dvec3& from :
+           {glm::dvec3(0, -100, 0), glm::dvec3(13, -100, -7), glm::dvec3(-40, 80, 25)}) {
         const glm::dvec3 origin = onDiagonal + from;
         std::vector<RayHit> hits;
         single.intersectAll(makeRay(origin, onDiagonal - origin), 0.0, 1000.0, {true}, hits);
-        QVERIFY2(hits.size() == 1, test::numberText("%g hits on the diagonal at %g", static_cast<double>(hits.size()), f).c_str());
+        QVERIFY2(hits.size() == 1, test::numberText("%g hits on the diagonal at %g",
+                                                    static_cast<double>(hits.size()), f)
+                                       .c_str());
       }
     }
     const Mesh sphere = test::sphereMesh({0.0, 0.0, 0.0}, 12.0, 3);
@@ -123,11 +137,14 @@ class TriangleBvhTest : public QObject {
     for (std::size_t t = 0; t < 60; t += 3) {
       for (int e = 0; e < 3; ++e) {
         const glm::dvec3 a(sphere.positions[sphere.indices[t + static_cast<std::size_t>(e)]]);
-        const glm::dvec3 b(sphere.positions[sphere.indices[t + static_cast<std::size_t>((e + 1) % 3)]]);
+        const glm::dvec3 b(
+            sphere.positions[sphere.indices[t + static_cast<std::size_t>((e + 1) % 3)]]);
         const glm::dvec3 midpoint = 0.5 * (a + b);
         hits.clear();
         ball.intersectAll(makeRay(midpoint * 5.0, -midpoint), 0.0, 1000.0, {true}, hits);
-        QVERIFY2(hits.size() == 2, test::numberText("%g hits through an edge midpoint", static_cast<double>(hits.size())).c_str());
+        QVERIFY2(hits.size() == 2, test::numberText("%g hits through an edge midpoint",
+                                                    static_cast<double>(hits.size()))
+                                       .c_str());
       }
     }
     // Two segments with the same tilted quad: along its diagonal every ray meets both triangles
@@ -141,11 +158,16 @@ class TriangleBvhTest : public QObject {
     Mismatches mismatches;
     for (int r = 0; r < 500; ++r) {
       const glm::dvec3 onDiagonal = corner0 + unit(random) * (corner2 - corner0);
-      const glm::dvec3 origin = onDiagonal + glm::dvec3(40.0 * unit(random) - 20.0, -100.0, 40.0 * unit(random) - 20.0);
+      const glm::dvec3 origin =
+          onDiagonal + glm::dvec3(40.0 * unit(random) - 20.0, -100.0, 40.0 * unit(random) - 20.0);
       hits.clear();
-      coincident.intersectAll(makeRay(origin, onDiagonal - origin), 0.0, 1000.0, {true, true}, hits);
+      coincident.intersectAll(makeRay(origin, onDiagonal - origin), 0.0, 1000.0, {true, true},
+                              hits);
       const bool ok = hits.size() == 2 && hits[0].segment != hits[1].segment;
-      mismatches.require(ok, [&] { return test::numberText("%g hits on the coincident diagonal (ray %g)", static_cast<double>(hits.size()), r); });
+      mismatches.require(ok, [&] {
+        return test::numberText("%g hits on the coincident diagonal (ray %g)",
+                                static_cast<double>(hits.size()), r);
+      });
     }
     QVERIFY2(mismatches.none(), mismatches.summary().c_str());
   }

@@ -15,11 +15,11 @@
 #include <QUndoStack>
 #include <QtTest>
 
-#include "ui/MainWindow.h"
-#include "ui/RenderView.h"
 #include "TestData.h"
 #include "XrTestRuntime.h"
 #include "model/FrameBudget.h"
+#include "ui/MainWindow.h"
+#include "ui/RenderView.h"
 
 using namespace diaphane;
 using diaphane::ui::MainWindow;
@@ -30,7 +30,8 @@ namespace {
 // Lets the session run `count` more frames.
 bool runFrames(const TestXrRuntimeControl& runtime, int count) {
   const int target = runtime.framesSubmitted + count;
-  for (int waited = 0; waited < 600 && runtime.framesSubmitted < target; ++waited) QTest::qWait(100);
+  for (int waited = 0; waited < 600 && runtime.framesSubmitted < target; ++waited)
+    QTest::qWait(100);
   return runtime.framesSubmitted >= target;
 }
 
@@ -59,7 +60,8 @@ class HeadsetViewGLTest : public QObject {
     auto* headset = window.findChild<QAction*>(QStringLiteral("headsetAction"));
     QVERIFY(headset != nullptr);
     QVERIFY(!headset->isEnabled());
-    QVERIFY2(headset->toolTip().contains(QStringLiteral("No OpenXR runtime")), qPrintable(headset->toolTip()));
+    QVERIFY2(headset->toolTip().contains(QStringLiteral("No OpenXR runtime")),
+             qPrintable(headset->toolTip()));
     QVERIFY(headset->toolTip().contains(QStringLiteral("XR_ERROR_RUNTIME_UNAVAILABLE")));
   }
 
@@ -106,7 +108,8 @@ class HeadsetViewGLTest : public QObject {
 
     // The right controller squeezes, moves 10 cm to the right in two steps, and lets go.
     const RegionOfInterest roiBefore = window.currentCase()->visualState.roi;
-    const glm::dvec3 desktopRight = glm::normalize(glm::cross(before.focalPoint - before.position, before.viewUp));
+    const glm::dvec3 desktopRight =
+        glm::normalize(glm::cross(before.focalPoint - before.position, before.viewUp));
     TestXrHand& right = runtime->hands[1];
     right.tracked = true;
     right.pose = {{0.0F, 0.0F, 0.0F, 1.0F}, {0.1F, 1.4F, -0.4F}};
@@ -166,7 +169,8 @@ class HeadsetViewGLTest : public QObject {
     QCOMPARE(window.undoStack()->text(edits + 1), QStringLiteral("Headset view"));
     window.undoStack()->undo();
     QVERIFY(glm::distance(view->camera().position, before.position) < 1e-9);
-    QVERIFY2(runtime->violations.empty(), runtime->violations.empty() ? "" : runtime->violations.front().c_str());
+    QVERIFY2(runtime->violations.empty(),
+             runtime->violations.empty() ? "" : runtime->violations.front().c_str());
   }
 };
 

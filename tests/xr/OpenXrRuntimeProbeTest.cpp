@@ -2,13 +2,13 @@
 // - with no runtime installed it answers NoRuntime with XR_ERROR_RUNTIME_UNAVAILABLE, and the
 //   loader, which prints its errors to stderr by default, prints nothing;
 // - with the test double of a runtime it answers Available.
+#include <unistd.h>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cstdio>
-#include <unistd.h>
 
-#include "xr/OpenXrRuntimeProbe.h"
 #include "XrTestRuntime.h"
+#include "xr/OpenXrRuntimeProbe.h"
 
 using namespace diaphane;
 using diaphane::xr::XrAvailability;
@@ -30,7 +30,8 @@ QByteArray stderrOf(Work&& work) {
   QByteArray written;
   char buffer[4096];
   std::size_t count = 0;
-  while ((count = std::fread(buffer, 1, sizeof buffer, capture)) > 0) written.append(buffer, static_cast<qsizetype>(count));
+  while ((count = std::fread(buffer, 1, sizeof buffer, capture)) > 0)
+    written.append(buffer, static_cast<qsizetype>(count));
   std::fclose(capture);
   return written;
 }
@@ -53,7 +54,8 @@ class OpenXrRuntimeProbeTest : public QObject {
     XrAvailability availability;
     const QByteArray printed = stderrOf([&] { availability = xr::OpenXrRuntimeProbe::probe(); });
     QCOMPARE(availability.state, XrAvailability::State::NoRuntime);
-    QCOMPARE(QString::fromStdString(availability.detail), QStringLiteral("XR_ERROR_RUNTIME_UNAVAILABLE"));
+    QCOMPARE(QString::fromStdString(availability.detail),
+             QStringLiteral("XR_ERROR_RUNTIME_UNAVAILABLE"));
     QVERIFY2(printed.isEmpty(), printed.constData());
     // Asked again (the View menu asks again while no runtime was found), the same, and still quiet.
     const QByteArray again = stderrOf([&] { availability = xr::OpenXrRuntimeProbe::probe(); });

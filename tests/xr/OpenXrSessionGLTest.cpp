@@ -11,11 +11,11 @@
 
 #include "DemoCase.h"
 #include "GlRenderHarness.h"
+#include "XrTestRuntime.h"
+#include "model/HeadsetScene.h"
 #include "render/OffscreenFramebuffer.h"
 #include "xr/OpenXrSession.h"
 #include "xr/XrFailure.h"
-#include "XrTestRuntime.h"
-#include "model/HeadsetScene.h"
 
 using namespace diaphane;
 
@@ -39,12 +39,14 @@ class OpenXrSessionGLTest : public QObject {
     std::array<EyeView, 2> views{};
   };
   xr::OpenXrSession::EyeRenderer rendererFor(EyeRendering& rendering) {
-    return [this, &rendering](const xr::HeadsetFrame& frame, int eye, GLuint framebuffer, glm::ivec2 size) {
+    return [this, &rendering](const xr::HeadsetFrame& frame, int eye, GLuint framebuffer,
+                              glm::ivec2 size) {
       if (!rendering.scene) rendering.scene = HeadsetScene::placeInFront(desktop_, frame.head);
       const auto index = static_cast<std::size_t>(eye);
-      rendering.views[index] = rendering.scene->eye(frame.eyes[index], frame.fovs[index], demo_.sceneBounds());
-      harness_->renderInto(demo_.visualState, rendering.views[index].view, rendering.views[index].projection,
-                           framebuffer, size);
+      rendering.views[index] =
+          rendering.scene->eye(frame.eyes[index], frame.fovs[index], demo_.sceneBounds());
+      harness_->renderInto(demo_.visualState, rendering.views[index].view,
+                           rendering.views[index].projection, framebuffer, size);
     };
   }
 
@@ -63,7 +65,8 @@ class OpenXrSessionGLTest : public QObject {
   void eachEyeIsTheMonoFrameOfItsPose() {
     runtime_->reset();
     xr::OpenXrSession session(harness_->gl());
-    QCOMPARE(QString::fromStdString(session.runtimeName()), QStringLiteral("Diaphane test runtime (test double) 0.1.0"));
+    QCOMPARE(QString::fromStdString(session.runtimeName()),
+             QStringLiteral("Diaphane test runtime (test double) 0.1.0"));
     QCOMPARE(QString::fromStdString(runtime_->applicationName), QStringLiteral("Diaphane"));
     EyeRendering rendering;
     int frames = 0;
@@ -72,7 +75,8 @@ class OpenXrSessionGLTest : public QObject {
     QVERIFY(session.running());
     QCOMPARE(runtime_->framesSubmitted, 1);
     QCOMPARE(runtime_->lastViews.size(), std::size_t{2});
-    const glm::ivec2 size(static_cast<int>(runtime_->eyeWidth), static_cast<int>(runtime_->eyeHeight));
+    const glm::ivec2 size(static_cast<int>(runtime_->eyeWidth),
+                          static_cast<int>(runtime_->eyeHeight));
     for (std::size_t eye = 0; eye < 2; ++eye) {
       const TestXrSubmittedView& submitted = runtime_->lastViews[eye];
       QCOMPARE(submitted.width, size.x);
@@ -84,7 +88,8 @@ class OpenXrSessionGLTest : public QObject {
       const test::GlFrame mono = harness_->render(demo_.visualState, rendering.views[eye].view,
                                                   rendering.views[eye].projection, size);
       QCOMPARE(mono.statistics.glErrors, 0U);
-      QVERIFY2(submitted.rgbaTopDown == mono.rgba, "the headset's eye differs from the mono frame of that eye");
+      QVERIFY2(submitted.rgbaTopDown == mono.rgba,
+               "the headset's eye differs from the mono frame of that eye");
       QVERIFY2(session.eyeFrame(static_cast<int>(eye))->readRgba8TopDown() == mono.rgba,
                "the mirror's copy differs from the eye submitted");
     }
@@ -94,18 +99,19 @@ class OpenXrSessionGLTest : public QObject {
     QVERIFY(std::any_of(left.begin(), left.end(), [](std::uint8_t value) { return value > 40; }));
 
     session.requestEnd();
-    for (int i = 0; i < kMostFramesToStart && !session.ended(); ++i) session.frame(rendererFor(rendering));
+    for (int i = 0; i < kMostFramesToStart && !session.ended(); ++i)
+      session.frame(rendererFor(rendering));
     QVERIFY(session.ended());
     QVERIFY(!session.running());
-    QVERIFY2(runtime_->violations.empty(), runtime_->violations.empty() ? "" : runtime_->violations.front().c_str());
+    QVERIFY2(runtime_->violations.empty(),
+             runtime_->violations.empty() ? "" : runtime_->violations.front().c_str());
   }
 
   void theHeadMovesTheEyes() {
     runtime_->reset();
     xr::OpenXrSession session(harness_->gl());
     EyeRendering rendering;
-    for (int i = 0; i < kMostFramesToStart && !session.frame(rendererFor(rendering)); ++i) {
-    }
+    for (int i = 0; i < kMostFramesToStart && !session.frame(rendererFor(rendering)); ++i) {}
     const std::vector<std::uint8_t> before = runtime_->lastViews.at(0).rgbaTopDown;
     // A step of 5 cm to the left: the case stays where it was placed, the eyes see it move.
     runtime_->head.position.x -= 0.05F;
@@ -115,8 +121,8 @@ class OpenXrSessionGLTest : public QObject {
     QVERIFY(runtime_->lastViews.at(0).rgbaTopDown != before);
     const HeadsetPose head = session.lastFrame().head;
     const Camera followed = rendering.scene->headCamera(head, desktop_.viewAngleDegrees);
-    const Camera start = rendering.scene->headCamera(HeadsetPose{{1.0, 0.0, 0.0, 0.0}, {0.0, 1.6, 0.0}},
-                                                     desktop_.viewAngleDegrees);
+    const Camera start = rendering.scene->headCamera(
+        HeadsetPose{{1.0, 0.0, 0.0, 0.0}, {0.0, 1.6, 0.0}}, desktop_.viewAngleDegrees);
     QVERIFY(std::abs(glm::distance(followed.position, start.position) - 50.0) < 1e-3);
     QVERIFY(runtime_->violations.empty());
   }
@@ -127,14 +133,16 @@ class OpenXrSessionGLTest : public QObject {
     runtime_->reset();
     xr::OpenXrSession session(harness_->gl());
     EyeRendering rendering;
-    for (int i = 0; i < kMostFramesToStart && !session.frame(rendererFor(rendering)); ++i) {
-    }
+    for (int i = 0; i < kMostFramesToStart && !session.frame(rendererFor(rendering)); ++i) {}
     QCOMPARE(runtime_->framesSubmitted, 1);
-    const auto failing = [](const xr::HeadsetFrame&, int, GLuint, glm::ivec2) { throw std::runtime_error("eye failed"); };
+    const auto failing = [](const xr::HeadsetFrame&, int, GLuint, glm::ivec2) {
+      throw std::runtime_error("eye failed");
+    };
     QVERIFY_THROWS_EXCEPTION(std::runtime_error, session.frame(failing));
     QVERIFY(session.frame(rendererFor(rendering)));
     QCOMPARE(runtime_->framesSubmitted, 2);
-    QVERIFY2(runtime_->violations.empty(), runtime_->violations.empty() ? "" : runtime_->violations.front().c_str());
+    QVERIFY2(runtime_->violations.empty(),
+             runtime_->violations.empty() ? "" : runtime_->violations.front().c_str());
   }
 
   void aRuntimeWithoutAHeadsetIsAClearError() {
@@ -144,7 +152,9 @@ class OpenXrSessionGLTest : public QObject {
       xr::OpenXrSession session(harness_->gl());
       QFAIL("a session started without a headset");
     } catch (const xr::XrFailure& failure) {
-      QVERIFY2(QString::fromUtf8(failure.what()).contains(QStringLiteral("no headset is connected")), failure.what());
+      QVERIFY2(
+          QString::fromUtf8(failure.what()).contains(QStringLiteral("no headset is connected")),
+          failure.what());
     }
     QVERIFY(runtime_->violations.empty());
   }

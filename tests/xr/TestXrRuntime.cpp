@@ -166,20 +166,24 @@ XrVector3f rotate(const XrQuaternionf& q, const XrVector3f& v) {
 XrPosef eyePose(int eye) {
   const TestXrRuntimeControl& state = control();
   const float side = eye == 0 ? -0.5F : 0.5F;
-  const XrVector3f offset = rotate(state.head.orientation, {side * state.eyeSeparationMetres, 0.0F, 0.0F});
+  const XrVector3f offset =
+      rotate(state.head.orientation, {side * state.eyeSeparationMetres, 0.0F, 0.0F});
   XrPosef pose = state.head;
-  pose.position = {pose.position.x + offset.x, pose.position.y + offset.y, pose.position.z + offset.z};
+  pose.position = {pose.position.x + offset.x, pose.position.y + offset.y,
+                   pose.position.z + offset.z};
   return pose;
 }
 
 // --- instance ----------------------------------------------------------------------------------
 
-XrResult XRAPI_CALL enumerateInstanceExtensionProperties(const char*, std::uint32_t capacity, std::uint32_t* count,
+XrResult XRAPI_CALL enumerateInstanceExtensionProperties(const char*, std::uint32_t capacity,
+                                                         std::uint32_t* count,
                                                          XrExtensionProperties* properties) {
   *count = 1;
   if (capacity == 0) return XR_SUCCESS;
   if (capacity < 1) return XR_ERROR_SIZE_INSUFFICIENT;
-  std::strncpy(properties[0].extensionName, XR_KHR_OPENGL_ENABLE_EXTENSION_NAME, XR_MAX_EXTENSION_NAME_SIZE - 1);
+  std::strncpy(properties[0].extensionName, XR_KHR_OPENGL_ENABLE_EXTENSION_NAME,
+               XR_MAX_EXTENSION_NAME_SIZE - 1);
   properties[0].extensionVersion = XR_KHR_opengl_enable_SPEC_VERSION;
   return XR_SUCCESS;
 }
@@ -187,10 +191,13 @@ XrResult XRAPI_CALL enumerateInstanceExtensionProperties(const char*, std::uint3
 XrResult XRAPI_CALL createInstance(const XrInstanceCreateInfo* info, XrInstance* instance) {
   bool openGl = false;
   for (std::uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
-    if (std::strcmp(info->enabledExtensionNames[i], XR_KHR_OPENGL_ENABLE_EXTENSION_NAME) == 0) openGl = true;
-    else return XR_ERROR_EXTENSION_NOT_PRESENT;
+    if (std::strcmp(info->enabledExtensionNames[i], XR_KHR_OPENGL_ENABLE_EXTENSION_NAME) == 0)
+      openGl = true;
+    else
+      return XR_ERROR_EXTENSION_NOT_PRESENT;
   }
-  if (!openGl) return violation("xrCreateInstance without XR_KHR_opengl_enable", XR_ERROR_VALIDATION_FAILURE);
+  if (!openGl)
+    return violation("xrCreateInstance without XR_KHR_opengl_enable", XR_ERROR_VALIDATION_FAILURE);
   control().applicationName = info->applicationInfo.applicationName;
   *instance = handleOf<XrInstance>(new TestInstance);
   return XR_SUCCESS;
@@ -203,7 +210,8 @@ XrResult XRAPI_CALL destroyInstance(XrInstance instance) {
 
 XrResult XRAPI_CALL getInstanceProperties(XrInstance, XrInstanceProperties* properties) {
   properties->runtimeVersion = XR_MAKE_VERSION(0, 1, 0);
-  std::strncpy(properties->runtimeName, "Diaphane test runtime (test double)", XR_MAX_RUNTIME_NAME_SIZE - 1);
+  std::strncpy(properties->runtimeName, "Diaphane test runtime (test double)",
+               XR_MAX_RUNTIME_NAME_SIZE - 1);
   return XR_SUCCESS;
 }
 
@@ -221,12 +229,14 @@ XrResult XRAPI_CALL pollEvent(XrInstance handle, XrEventDataBuffer* buffer) {
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL resultToString(XrInstance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
+XrResult XRAPI_CALL resultToString(XrInstance, XrResult value,
+                                   char buffer[XR_MAX_RESULT_STRING_SIZE]) {
   std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XrResult %d", static_cast<int>(value));
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL structureTypeToString(XrInstance, XrStructureType value, char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
+XrResult XRAPI_CALL structureTypeToString(XrInstance, XrStructureType value,
+                                          char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
   std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XrStructureType %d", static_cast<int>(value));
   return XR_SUCCESS;
 }
@@ -241,7 +251,8 @@ XrResult XRAPI_CALL getSystem(XrInstance, const XrSystemGetInfo* info, XrSystemI
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL getSystemProperties(XrInstance, XrSystemId system, XrSystemProperties* properties) {
+XrResult XRAPI_CALL getSystemProperties(XrInstance, XrSystemId system,
+                                        XrSystemProperties* properties) {
   if (system != kSystem) return XR_ERROR_SYSTEM_INVALID;
   properties->systemId = kSystem;
   std::strncpy(properties->systemName, "Test headset", XR_MAX_SYSTEM_NAME_SIZE - 1);
@@ -253,17 +264,20 @@ XrResult XRAPI_CALL getSystemProperties(XrInstance, XrSystemId system, XrSystemP
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL enumerateViewConfigurations(XrInstance, XrSystemId, std::uint32_t capacity, std::uint32_t* count,
+XrResult XRAPI_CALL enumerateViewConfigurations(XrInstance, XrSystemId, std::uint32_t capacity,
+                                                std::uint32_t* count,
                                                 XrViewConfigurationType* types) {
   *count = 1;
   if (capacity >= 1) types[0] = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL enumerateViewConfigurationViews(XrInstance, XrSystemId, XrViewConfigurationType type,
+XrResult XRAPI_CALL enumerateViewConfigurationViews(XrInstance, XrSystemId,
+                                                    XrViewConfigurationType type,
                                                     std::uint32_t capacity, std::uint32_t* count,
                                                     XrViewConfigurationView* views) {
-  if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
+  if (type != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO)
+    return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
   *count = 2;
   if (capacity == 0) return XR_SUCCESS;
   if (capacity < 2) return XR_ERROR_SIZE_INSUFFICIENT;
@@ -275,14 +289,16 @@ XrResult XRAPI_CALL enumerateViewConfigurationViews(XrInstance, XrSystemId, XrVi
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL enumerateEnvironmentBlendModes(XrInstance, XrSystemId, XrViewConfigurationType, std::uint32_t capacity,
-                                                   std::uint32_t* count, XrEnvironmentBlendMode* modes) {
+XrResult XRAPI_CALL enumerateEnvironmentBlendModes(XrInstance, XrSystemId, XrViewConfigurationType,
+                                                   std::uint32_t capacity, std::uint32_t* count,
+                                                   XrEnvironmentBlendMode* modes) {
   *count = 1;
   if (capacity >= 1) modes[0] = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL getOpenGlGraphicsRequirements(XrInstance handle, XrSystemId, XrGraphicsRequirementsOpenGLKHR* requirements) {
+XrResult XRAPI_CALL getOpenGlGraphicsRequirements(XrInstance handle, XrSystemId,
+                                                  XrGraphicsRequirementsOpenGLKHR* requirements) {
   object<TestInstance>(handle)->askedGraphicsRequirements = true;
   requirements->minApiVersionSupported = XR_MAKE_VERSION(4, 5, 0);
   requirements->maxApiVersionSupported = XR_MAKE_VERSION(4, 6, 0);
@@ -291,18 +307,22 @@ XrResult XRAPI_CALL getOpenGlGraphicsRequirements(XrInstance handle, XrSystemId,
 
 // --- session -------------------------------------------------------------------------------------
 
-XrResult XRAPI_CALL createSession(XrInstance handle, const XrSessionCreateInfo* info, XrSession* session) {
+XrResult XRAPI_CALL createSession(XrInstance handle, const XrSessionCreateInfo* info,
+                                  XrSession* session) {
   TestInstance* instance = object<TestInstance>(handle);
   if (!instance->askedGraphicsRequirements) {
-    return violation("xrCreateSession before xrGetOpenGLGraphicsRequirementsKHR", XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING);
+    return violation("xrCreateSession before xrGetOpenGLGraphicsRequirementsKHR",
+                     XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING);
   }
   const auto* binding = static_cast<const XrGraphicsBindingOpenGLXlibKHR*>(info->next);
   if (binding == nullptr || binding->type != XR_TYPE_GRAPHICS_BINDING_OPENGL_XLIB_KHR) {
-    return violation("xrCreateSession without an Xlib OpenGL binding", XR_ERROR_GRAPHICS_DEVICE_INVALID);
+    return violation("xrCreateSession without an Xlib OpenGL binding",
+                     XR_ERROR_GRAPHICS_DEVICE_INVALID);
   }
-  if (binding->glxContext == nullptr || binding->glxContext != glXGetCurrentContext() || binding->xDisplay == nullptr ||
-      binding->glxFBConfig == nullptr) {
-    return violation("xrCreateSession with a binding that is not the current GLX context", XR_ERROR_GRAPHICS_DEVICE_INVALID);
+  if (binding->glxContext == nullptr || binding->glxContext != glXGetCurrentContext() ||
+      binding->xDisplay == nullptr || binding->glxFBConfig == nullptr) {
+    return violation("xrCreateSession with a binding that is not the current GLX context",
+                     XR_ERROR_GRAPHICS_DEVICE_INVALID);
   }
   auto created = std::make_unique<TestSession>();
   created->instance = instance;
@@ -330,8 +350,10 @@ XrResult XRAPI_CALL destroySession(XrSession handle) {
 
 XrResult XRAPI_CALL beginSession(XrSession handle, const XrSessionBeginInfo* info) {
   TestSession* session = object<TestSession>(handle);
-  if (session->running) return violation("xrBeginSession on a running session", XR_ERROR_SESSION_RUNNING);
-  if (session->state != XR_SESSION_STATE_READY) return violation("xrBeginSession before READY", XR_ERROR_SESSION_NOT_READY);
+  if (session->running)
+    return violation("xrBeginSession on a running session", XR_ERROR_SESSION_RUNNING);
+  if (session->state != XR_SESSION_STATE_READY)
+    return violation("xrBeginSession before READY", XR_ERROR_SESSION_NOT_READY);
   if (info->primaryViewConfigurationType != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) {
     return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
   }
@@ -344,7 +366,8 @@ XrResult XRAPI_CALL beginSession(XrSession handle, const XrSessionBeginInfo* inf
 
 XrResult XRAPI_CALL requestExitSession(XrSession handle) {
   TestSession* session = object<TestSession>(handle);
-  if (!session->running) return violation("xrRequestExitSession on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
+  if (!session->running)
+    return violation("xrRequestExitSession on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
   queue(*session, XR_SESSION_STATE_VISIBLE);
   queue(*session, XR_SESSION_STATE_SYNCHRONIZED);
   queue(*session, XR_SESSION_STATE_STOPPING);
@@ -353,8 +376,10 @@ XrResult XRAPI_CALL requestExitSession(XrSession handle) {
 
 XrResult XRAPI_CALL endSession(XrSession handle) {
   TestSession* session = object<TestSession>(handle);
-  if (!session->running) return violation("xrEndSession on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
-  if (session->state != XR_SESSION_STATE_STOPPING) return violation("xrEndSession before STOPPING", XR_ERROR_SESSION_NOT_STOPPING);
+  if (!session->running)
+    return violation("xrEndSession on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
+  if (session->state != XR_SESSION_STATE_STOPPING)
+    return violation("xrEndSession before STOPPING", XR_ERROR_SESSION_NOT_STOPPING);
   session->running = false;
   queue(*session, XR_SESSION_STATE_IDLE);
   queue(*session, XR_SESSION_STATE_EXITING);
@@ -363,8 +388,8 @@ XrResult XRAPI_CALL endSession(XrSession handle) {
 
 // --- spaces --------------------------------------------------------------------------------------
 
-XrResult XRAPI_CALL enumerateReferenceSpaces(XrSession, std::uint32_t capacity, std::uint32_t* count,
-                                             XrReferenceSpaceType* spaces) {
+XrResult XRAPI_CALL enumerateReferenceSpaces(XrSession, std::uint32_t capacity,
+                                             std::uint32_t* count, XrReferenceSpaceType* spaces) {
   *count = 2;
   if (capacity == 0) return XR_SUCCESS;
   if (capacity < 2) return XR_ERROR_SIZE_INSUFFICIENT;
@@ -373,9 +398,11 @@ XrResult XRAPI_CALL enumerateReferenceSpaces(XrSession, std::uint32_t capacity, 
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL createReferenceSpace(XrSession, const XrReferenceSpaceCreateInfo* info, XrSpace* space) {
+XrResult XRAPI_CALL createReferenceSpace(XrSession, const XrReferenceSpaceCreateInfo* info,
+                                         XrSpace* space) {
   auto* created = new TestSpace;
-  if (info->referenceSpaceType == XR_REFERENCE_SPACE_TYPE_VIEW) created->kind = TestSpaceKind::View;
+  if (info->referenceSpaceType == XR_REFERENCE_SPACE_TYPE_VIEW)
+    created->kind = TestSpaceKind::View;
   else if (info->referenceSpaceType != XR_REFERENCE_SPACE_TYPE_LOCAL) {
     delete created;
     return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
@@ -395,23 +422,29 @@ XrResult XRAPI_CALL locateSpace(XrSpace space, XrSpace base, XrTime, XrSpaceLoca
   const TestSpace* located = object<TestSpace>(space);
   if (located->kind == TestSpaceKind::Action) {
     const TestXrHand* hand = boundHand(*located->action, located->hand, "/pose");
-    const bool valid = hand != nullptr && hand->tracked && object<TestSpace>(base)->kind == TestSpaceKind::Local;
-    location->locationFlags = valid ? (XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT) : 0;
+    const bool valid =
+        hand != nullptr && hand->tracked && object<TestSpace>(base)->kind == TestSpaceKind::Local;
+    location->locationFlags =
+        valid ? (XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT)
+              : 0;
     location->pose = valid ? hand->pose : XrPosef{{0.0F, 0.0F, 0.0F, 1.0F}, {0.0F, 0.0F, 0.0F}};
     return XR_SUCCESS;
   }
   const bool headInLocal = object<TestSpace>(space)->kind == TestSpaceKind::View &&
                            object<TestSpace>(base)->kind == TestSpaceKind::Local;
-  location->locationFlags = headInLocal ? (XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT |
-                                           XR_SPACE_LOCATION_POSITION_TRACKED_BIT | XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT)
-                                        : 0;
+  location->locationFlags =
+      headInLocal
+          ? (XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT |
+             XR_SPACE_LOCATION_POSITION_TRACKED_BIT | XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT)
+          : 0;
   location->pose = control().head;
   return XR_SUCCESS;
 }
 
 // --- swapchains ----------------------------------------------------------------------------------
 
-XrResult XRAPI_CALL enumerateSwapchainFormats(XrSession, std::uint32_t capacity, std::uint32_t* count, std::int64_t* formats) {
+XrResult XRAPI_CALL enumerateSwapchainFormats(XrSession, std::uint32_t capacity,
+                                              std::uint32_t* count, std::int64_t* formats) {
   *count = 2;
   if (capacity == 0) return XR_SUCCESS;
   if (capacity < 2) return XR_ERROR_SIZE_INSUFFICIENT;
@@ -420,11 +453,14 @@ XrResult XRAPI_CALL enumerateSwapchainFormats(XrSession, std::uint32_t capacity,
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL createSwapchain(XrSession handle, const XrSwapchainCreateInfo* info, XrSwapchain* swapchain) {
+XrResult XRAPI_CALL createSwapchain(XrSession handle, const XrSwapchainCreateInfo* info,
+                                    XrSwapchain* swapchain) {
   TestSession* session = object<TestSession>(handle);
-  if (info->format != kSrgb8Alpha8 && info->format != kRgba8) return XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED;
+  if (info->format != kSrgb8Alpha8 && info->format != kRgba8)
+    return XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED;
   if (glXGetCurrentContext() != session->context) {
-    return violation("xrCreateSwapchain without the session's GL context current", XR_ERROR_GRAPHICS_DEVICE_INVALID);
+    return violation("xrCreateSwapchain without the session's GL context current",
+                     XR_ERROR_GRAPHICS_DEVICE_INVALID);
   }
   auto* created = new TestSwapchain;
   created->session = session;
@@ -434,7 +470,8 @@ XrResult XRAPI_CALL createSwapchain(XrSession handle, const XrSwapchainCreateInf
   created->images.resize(kImagesPerSwapchain);
   session->gl.createTextures(GL_TEXTURE_2D, kImagesPerSwapchain, created->images.data());
   for (GLuint image : created->images) {
-    session->gl.textureStorage2D(image, 1, static_cast<GLenum>(info->format), created->width, created->height);
+    session->gl.textureStorage2D(image, 1, static_cast<GLenum>(info->format), created->width,
+                                 created->height);
   }
   *swapchain = handleOf<XrSwapchain>(created);
   return XR_SUCCESS;
@@ -442,12 +479,14 @@ XrResult XRAPI_CALL createSwapchain(XrSession handle, const XrSwapchainCreateInf
 
 XrResult XRAPI_CALL destroySwapchain(XrSwapchain handle) {
   TestSwapchain* swapchain = object<TestSwapchain>(handle);
-  swapchain->session->gl.deleteTextures(static_cast<GLsizei>(swapchain->images.size()), swapchain->images.data());
+  swapchain->session->gl.deleteTextures(static_cast<GLsizei>(swapchain->images.size()),
+                                        swapchain->images.data());
   delete swapchain;
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL enumerateSwapchainImages(XrSwapchain handle, std::uint32_t capacity, std::uint32_t* count,
+XrResult XRAPI_CALL enumerateSwapchainImages(XrSwapchain handle, std::uint32_t capacity,
+                                             std::uint32_t* count,
                                              XrSwapchainImageBaseHeader* images) {
   TestSwapchain* swapchain = object<TestSwapchain>(handle);
   *count = static_cast<std::uint32_t>(swapchain->images.size());
@@ -461,10 +500,12 @@ XrResult XRAPI_CALL enumerateSwapchainImages(XrSwapchain handle, std::uint32_t c
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL acquireSwapchainImage(XrSwapchain handle, const XrSwapchainImageAcquireInfo*, std::uint32_t* index) {
+XrResult XRAPI_CALL acquireSwapchainImage(XrSwapchain handle, const XrSwapchainImageAcquireInfo*,
+                                          std::uint32_t* index) {
   TestSwapchain* swapchain = object<TestSwapchain>(handle);
   if (swapchain->acquired.size() >= swapchain->images.size()) {
-    return violation("xrAcquireSwapchainImage with every image acquired", XR_ERROR_CALL_ORDER_INVALID);
+    return violation("xrAcquireSwapchainImage with every image acquired",
+                     XR_ERROR_CALL_ORDER_INVALID);
   }
   *index = swapchain->next;
   swapchain->acquired.push_back(swapchain->next);
@@ -483,23 +524,29 @@ XrResult XRAPI_CALL waitSwapchainImage(XrSwapchain handle, const XrSwapchainImag
 
 XrResult XRAPI_CALL releaseSwapchainImage(XrSwapchain handle, const XrSwapchainImageReleaseInfo*) {
   TestSwapchain* swapchain = object<TestSwapchain>(handle);
-  if (!swapchain->waited) return violation("xrReleaseSwapchainImage before xrWaitSwapchainImage", XR_ERROR_CALL_ORDER_INVALID);
+  if (!swapchain->waited)
+    return violation("xrReleaseSwapchainImage before xrWaitSwapchainImage",
+                     XR_ERROR_CALL_ORDER_INVALID);
   swapchain->lastReleased = static_cast<std::int32_t>(swapchain->acquired.front());
   swapchain->acquired.pop_front();
   swapchain->waited = false;
   return XR_SUCCESS;
 }
 
-// --- paths and actions -----------------------------------------------------------------------------
+// --- paths and actions
+// -----------------------------------------------------------------------------
 
-TestInstance* instanceOfSession(XrSession session) { return object<TestSession>(session)->instance; }
+TestInstance* instanceOfSession(XrSession session) {
+  return object<TestSession>(session)->instance;
+}
 
 XrResult XRAPI_CALL stringToPath(XrInstance handle, const char* text, XrPath* path) {
   TestInstance* instance = object<TestInstance>(handle);
   if (text == nullptr || text[0] != '/') return XR_ERROR_PATH_FORMAT_INVALID;
   const auto found = std::find(instance->paths.begin(), instance->paths.end(), text);
   if (found == instance->paths.end()) instance->paths.emplace_back(text);
-  *path = static_cast<XrPath>(std::find(instance->paths.begin(), instance->paths.end(), text) - instance->paths.begin() + 1);
+  *path = static_cast<XrPath>(std::find(instance->paths.begin(), instance->paths.end(), text) -
+                              instance->paths.begin() + 1);
   return XR_SUCCESS;
 }
 
@@ -508,7 +555,8 @@ const std::string* pathText(const TestInstance& instance, XrPath path) {
   return &instance.paths[path - 1];
 }
 
-XrResult XRAPI_CALL pathToString(XrInstance handle, XrPath path, std::uint32_t capacity, std::uint32_t* count, char* buffer) {
+XrResult XRAPI_CALL pathToString(XrInstance handle, XrPath path, std::uint32_t capacity,
+                                 std::uint32_t* count, char* buffer) {
   const std::string* text = pathText(*object<TestInstance>(handle), path);
   if (text == nullptr) return XR_ERROR_PATH_INVALID;
   *count = static_cast<std::uint32_t>(text->size() + 1);
@@ -518,9 +566,11 @@ XrResult XRAPI_CALL pathToString(XrInstance handle, XrPath path, std::uint32_t c
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL createActionSet(XrInstance handle, const XrActionSetCreateInfo*, XrActionSet* set) {
+XrResult XRAPI_CALL createActionSet(XrInstance handle, const XrActionSetCreateInfo*,
+                                    XrActionSet* set) {
   TestInstance* instance = object<TestInstance>(handle);
-  if (instance->actionSetsAttached) return violation("xrCreateActionSet after attaching", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+  if (instance->actionSetsAttached)
+    return violation("xrCreateActionSet after attaching", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
   auto* created = new TestActionSet;
   created->instance = instance;
   *set = handleOf<XrActionSet>(created);
@@ -535,7 +585,8 @@ XrResult XRAPI_CALL destroyActionSet(XrActionSet handle) {
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL createAction(XrActionSet set, const XrActionCreateInfo* info, XrAction* action) {
+XrResult XRAPI_CALL createAction(XrActionSet set, const XrActionCreateInfo* info,
+                                 XrAction* action) {
   auto* created = new TestAction;
   created->set = object<TestActionSet>(set);
   created->name = info->actionName;
@@ -554,10 +605,12 @@ XrResult XRAPI_CALL destroyAction(XrAction handle) {
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL suggestBindings(XrInstance handle, const XrInteractionProfileSuggestedBinding* suggested) {
+XrResult XRAPI_CALL suggestBindings(XrInstance handle,
+                                    const XrInteractionProfileSuggestedBinding* suggested) {
   TestInstance* instance = object<TestInstance>(handle);
   if (instance->actionSetsAttached) {
-    return violation("xrSuggestInteractionProfileBindings after attaching", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+    return violation("xrSuggestInteractionProfileBindings after attaching",
+                     XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
   }
   const std::string* profile = pathText(*instance, suggested->interactionProfile);
   if (profile == nullptr) return XR_ERROR_PATH_INVALID;
@@ -574,12 +627,14 @@ XrResult XRAPI_CALL suggestBindings(XrInstance handle, const XrInteractionProfil
 
 XrResult XRAPI_CALL attachActionSets(XrSession session, const XrSessionActionSetsAttachInfo*) {
   TestInstance* instance = instanceOfSession(session);
-  if (instance->actionSetsAttached) return violation("xrAttachSessionActionSets twice", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+  if (instance->actionSetsAttached)
+    return violation("xrAttachSessionActionSets twice", XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
   instance->actionSetsAttached = true;
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL createActionSpace(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* space) {
+XrResult XRAPI_CALL createActionSpace(XrSession session, const XrActionSpaceCreateInfo* info,
+                                      XrSpace* space) {
   if (!instanceOfSession(session)->actionSetsAttached) {
     return violation("xrCreateActionSpace before attaching", XR_ERROR_ACTIONSET_NOT_ATTACHED);
   }
@@ -614,20 +669,26 @@ const TestXrHand* boundHand(const TestAction& action, XrPath hand, const char* c
 
 XrResult XRAPI_CALL syncActions(XrSession handle, const XrActionsSyncInfo*) {
   TestSession* session = object<TestSession>(handle);
-  if (!session->instance->actionSetsAttached) return violation("xrSyncActions before attaching", XR_ERROR_ACTIONSET_NOT_ATTACHED);
+  if (!session->instance->actionSetsAttached)
+    return violation("xrSyncActions before attaching", XR_ERROR_ACTIONSET_NOT_ATTACHED);
   return session->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
 }
 
-XrResult XRAPI_CALL getActionStateBoolean(XrSession, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+XrResult XRAPI_CALL getActionStateBoolean(XrSession, const XrActionStateGetInfo* info,
+                                          XrActionStateBoolean* state) {
   const TestAction& action = *object<TestAction>(info->action);
   if (action.type != XR_ACTION_TYPE_BOOLEAN_INPUT) return XR_ERROR_ACTION_TYPE_MISMATCH;
   const std::string input = boundInput(action, info->subactionPath);
   const std::size_t index = input.rfind("/user/hand/left/", 0) == 0 ? 0 : 1;
   const TestXrHand& hand = control().hands[index];
   bool value = false;
-  if (input.find("/squeeze/") != std::string::npos) value = hand.squeeze;
-  else if (input.find("/trigger/") != std::string::npos || input.find("/select/") != std::string::npos) value = hand.trigger;
-  else value = hand.button;
+  if (input.find("/squeeze/") != std::string::npos)
+    value = hand.squeeze;
+  else if (input.find("/trigger/") != std::string::npos ||
+           input.find("/select/") != std::string::npos)
+    value = hand.trigger;
+  else
+    value = hand.button;
   state->isActive = !input.empty() && hand.tracked ? XR_TRUE : XR_FALSE;
   state->currentState = state->isActive == XR_TRUE && value ? XR_TRUE : XR_FALSE;
   state->changedSinceLastSync = XR_FALSE;
@@ -643,7 +704,8 @@ bool showsFrames(const TestSession& session) {
 
 XrResult XRAPI_CALL waitFrame(XrSession handle, const XrFrameWaitInfo*, XrFrameState* state) {
   TestSession* session = object<TestSession>(handle);
-  if (!session->running) return violation("xrWaitFrame on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
+  if (!session->running)
+    return violation("xrWaitFrame on a session not running", XR_ERROR_SESSION_NOT_RUNNING);
   session->time += control().displayPeriodNanoseconds;
   session->frameWaited = true;
   state->predictedDisplayTime = session->time;
@@ -654,21 +716,25 @@ XrResult XRAPI_CALL waitFrame(XrSession handle, const XrFrameWaitInfo*, XrFrameS
 
 XrResult XRAPI_CALL beginFrame(XrSession handle, const XrFrameBeginInfo*) {
   TestSession* session = object<TestSession>(handle);
-  if (!session->frameWaited) return violation("xrBeginFrame without xrWaitFrame", XR_ERROR_CALL_ORDER_INVALID);
-  if (session->frameBegun) violation("xrBeginFrame with the previous frame not ended", XR_FRAME_DISCARDED);
+  if (!session->frameWaited)
+    return violation("xrBeginFrame without xrWaitFrame", XR_ERROR_CALL_ORDER_INVALID);
+  if (session->frameBegun)
+    violation("xrBeginFrame with the previous frame not ended", XR_FRAME_DISCARDED);
   session->frameWaited = false;
   session->frameBegun = true;
   return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL locateViews(XrSession, const XrViewLocateInfo* info, XrViewState* state, std::uint32_t capacity,
-                                std::uint32_t* count, XrView* views) {
+XrResult XRAPI_CALL locateViews(XrSession, const XrViewLocateInfo* info, XrViewState* state,
+                                std::uint32_t capacity, std::uint32_t* count, XrView* views) {
   *count = 2;
   if (capacity == 0) return XR_SUCCESS;
   if (capacity < 2) return XR_ERROR_SIZE_INSUFFICIENT;
-  if (object<TestSpace>(info->space)->kind != TestSpaceKind::Local) return XR_ERROR_VALIDATION_FAILURE;
+  if (object<TestSpace>(info->space)->kind != TestSpaceKind::Local)
+    return XR_ERROR_VALIDATION_FAILURE;
   state->viewStateFlags = XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT |
-                          XR_VIEW_STATE_POSITION_TRACKED_BIT | XR_VIEW_STATE_ORIENTATION_TRACKED_BIT;
+                          XR_VIEW_STATE_POSITION_TRACKED_BIT |
+                          XR_VIEW_STATE_ORIENTATION_TRACKED_BIT;
   for (int eye = 0; eye < 2; ++eye) {
     views[eye].pose = eyePose(eye);
     views[eye].fov = control().fov[static_cast<std::size_t>(eye)];
@@ -686,32 +752,41 @@ TestXrSubmittedView readBack(const XrCompositionLayerProjectionView& view) {
   const auto rowBytes = static_cast<std::size_t>(swapchain->width) * 4;
   std::vector<std::uint8_t> bottomUp(rowBytes * static_cast<std::size_t>(swapchain->height));
   const GLuint image = swapchain->images[static_cast<std::size_t>(swapchain->lastReleased)];
-  swapchain->session->gl.getTextureImage(image, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(bottomUp.size()),
-                                         bottomUp.data());
+  swapchain->session->gl.getTextureImage(image, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                                         static_cast<GLsizei>(bottomUp.size()), bottomUp.data());
   submitted.rgbaTopDown.resize(bottomUp.size());
   for (std::int32_t row = 0; row < swapchain->height; ++row) {
-    std::copy_n(bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * static_cast<std::size_t>(swapchain->height - 1 - row)),
-                rowBytes, submitted.rgbaTopDown.begin() + static_cast<std::ptrdiff_t>(rowBytes * static_cast<std::size_t>(row)));
+    std::copy_n(
+        bottomUp.begin() + static_cast<std::ptrdiff_t>(
+                               rowBytes * static_cast<std::size_t>(swapchain->height - 1 - row)),
+        rowBytes,
+        submitted.rgbaTopDown.begin() +
+            static_cast<std::ptrdiff_t>(rowBytes * static_cast<std::size_t>(row)));
   }
   return submitted;
 }
 
 XrResult XRAPI_CALL endFrame(XrSession handle, const XrFrameEndInfo* info) {
   TestSession* session = object<TestSession>(handle);
-  if (!session->frameBegun) return violation("xrEndFrame without xrBeginFrame", XR_ERROR_CALL_ORDER_INVALID);
+  if (!session->frameBegun)
+    return violation("xrEndFrame without xrBeginFrame", XR_ERROR_CALL_ORDER_INVALID);
   session->frameBegun = false;
-  if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE) return XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
+  if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE)
+    return XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
   if (info->layerCount == 0) return XR_SUCCESS;
   if (info->layerCount != 1 || info->layers[0]->type != XR_TYPE_COMPOSITION_LAYER_PROJECTION) {
-    return violation("xrEndFrame with layers other than one projection layer", XR_ERROR_LAYER_INVALID);
+    return violation("xrEndFrame with layers other than one projection layer",
+                     XR_ERROR_LAYER_INVALID);
   }
   const auto* layer = reinterpret_cast<const XrCompositionLayerProjection*>(info->layers[0]);
-  if (layer->viewCount != 2) return violation("a projection layer without two views", XR_ERROR_VALIDATION_FAILURE);
+  if (layer->viewCount != 2)
+    return violation("a projection layer without two views", XR_ERROR_VALIDATION_FAILURE);
   std::vector<TestXrSubmittedView> views;
   for (std::uint32_t i = 0; i < 2; ++i) {
     const TestSwapchain* swapchain = object<TestSwapchain>(layer->views[i].subImage.swapchain);
     if (swapchain == nullptr || swapchain->lastReleased < 0 || !swapchain->acquired.empty()) {
-      return violation("a projection view whose swapchain image was not released", XR_ERROR_LAYER_INVALID);
+      return violation("a projection view whose swapchain image was not released",
+                       XR_ERROR_LAYER_INVALID);
     }
     views.push_back(readBack(layer->views[i]));
   }
@@ -722,7 +797,8 @@ XrResult XRAPI_CALL endFrame(XrSession handle, const XrFrameEndInfo* info) {
 
 // --- dispatch ------------------------------------------------------------------------------------
 
-XrResult XRAPI_CALL getInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoidFunction* function);
+XrResult XRAPI_CALL getInstanceProcAddr(XrInstance instance, const char* name,
+                                        PFN_xrVoidFunction* function);
 
 struct TestEntry {
   const char* name;
@@ -738,7 +814,8 @@ PFN_xrVoidFunction entry(Function function) {
 const std::vector<TestEntry>& entries() {
   static const std::vector<TestEntry> all{
       {"xrGetInstanceProcAddr", entry(&getInstanceProcAddr), true},
-      {"xrEnumerateInstanceExtensionProperties", entry(&enumerateInstanceExtensionProperties), true},
+      {"xrEnumerateInstanceExtensionProperties", entry(&enumerateInstanceExtensionProperties),
+       true},
       {"xrCreateInstance", entry(&createInstance), true},
       {"xrDestroyInstance", entry(&destroyInstance), false},
       {"xrGetInstanceProperties", entry(&getInstanceProperties), false},
@@ -786,7 +863,8 @@ const std::vector<TestEntry>& entries() {
   return all;
 }
 
-XrResult XRAPI_CALL getInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoidFunction* function) {
+XrResult XRAPI_CALL getInstanceProcAddr(XrInstance instance, const char* name,
+                                        PFN_xrVoidFunction* function) {
   for (const TestEntry& candidate : entries()) {
     if (std::strcmp(candidate.name, name) != 0) continue;
     if (instance == XR_NULL_HANDLE && !candidate.withoutInstance) break;
@@ -799,12 +877,16 @@ XrResult XRAPI_CALL getInstanceProcAddr(XrInstance instance, const char* name, P
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) TestXrRuntimeControl* diaphaneTestXrRuntimeControl() { return &control(); }
+extern "C" __attribute__((visibility("default"))) TestXrRuntimeControl*
+diaphaneTestXrRuntimeControl() {
+  return &control();
+}
 
 extern "C" __attribute__((visibility("default"))) XrResult xrNegotiateLoaderRuntimeInterface(
     const TestNegotiateLoaderInfo* loaderInfo, TestNegotiateRuntimeRequest* request) {
   if (loaderInfo == nullptr || request == nullptr || loaderInfo->structType != kLoaderInfo ||
-      request->structType != kRuntimeRequest || loaderInfo->minInterfaceVersion > 1 || loaderInfo->maxInterfaceVersion < 1) {
+      request->structType != kRuntimeRequest || loaderInfo->minInterfaceVersion > 1 ||
+      loaderInfo->maxInterfaceVersion < 1) {
     return XR_ERROR_INITIALIZATION_FAILED;
   }
   request->runtimeInterfaceVersion = 1;

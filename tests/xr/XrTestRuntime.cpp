@@ -23,7 +23,8 @@ TestXrRuntimeControl* selectTestXrRuntime(QString& error) {
 }
 
 void selectNoXrRuntime(const QTemporaryDir& folder) {
-  qputenv("XR_RUNTIME_JSON", folder.filePath(QStringLiteral("no-runtime-installed.json")).toLocal8Bit());
+  qputenv("XR_RUNTIME_JSON",
+          folder.filePath(QStringLiteral("no-runtime-installed.json")).toLocal8Bit());
 }
 
 }  // namespace diaphane::test

@@ -23,7 +23,8 @@ void DicomCodecRegistry::ensureReady() {
     DcmRLEDecoderRegistration::registerCodecs();
   });
   if (!dcmDataDict.isDictionaryLoaded()) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>("DCMTK data dictionary",
+    throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(
+        "DCMTK data dictionary",
         {"reason", "the DICOM data dictionary is not loaded (check DCMDICTPATH)"}));
   }
 }

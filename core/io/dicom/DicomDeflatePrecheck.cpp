@@ -32,15 +32,16 @@ std::uint16_t little16(const unsigned char* bytes) {
 
 std::uint32_t little32(const unsigned char* bytes) {
   return static_cast<std::uint32_t>(bytes[0]) | (static_cast<std::uint32_t>(bytes[1]) << 8U) |
-         (static_cast<std::uint32_t>(bytes[2]) << 16U) | (static_cast<std::uint32_t>(bytes[3]) << 24U);
+         (static_cast<std::uint32_t>(bytes[2]) << 16U) |
+         (static_cast<std::uint32_t>(bytes[3]) << 24U);
 }
 
 // Explicit VRs with a 2-byte length field (PS3.5 7.1.2). DCMTK reads any other VR of two
 // capital letters as a future VR with a 4-byte length after 2 reserved bytes.
 bool hasShortLength(const char* vr) {
   static constexpr std::array<const char*, 21> kShort{"AE", "AS", "AT", "CS", "DA", "DS", "DT",
-                                                       "FD", "FL", "IS", "LO", "LT", "PN", "SH",
-                                                       "SL", "SS", "ST", "TM", "UI", "UL", "US"};
+                                                      "FD", "FL", "IS", "LO", "LT", "PN", "SH",
+                                                      "SL", "SS", "ST", "TM", "UI", "UL", "US"};
   return std::any_of(kShort.begin(), kShort.end(),
                      [vr](const char* name) { return vr[0] == name[0] && vr[1] == name[1]; });
 }
@@ -71,7 +72,8 @@ MetaInformation readMetaInformation(const std::vector<unsigned char>& bytes) {
     const unsigned char* element = bytes.data() + position;
     if (little16(element) != 0x0002) break;
     const bool explicitVr = isVrText(element + 4);
-    const bool longLength = !explicitVr || !hasShortLength(reinterpret_cast<const char*>(element + 4));
+    const bool longLength =
+        !explicitVr || !hasShortLength(reinterpret_cast<const char*>(element + 4));
     std::size_t header = 8;
     std::uint64_t length = little16(element + 6);
     if (longLength) {
@@ -177,8 +179,8 @@ class DeflatedDatasetWalker {
 
   // An undefined length opens a sequence, or the fragments of encapsulated pixel data. DCMTK
   // reads an explicit UN of undefined length as a sequence in implicit VR.
-  void undefinedLengthElement(std::uint16_t group, std::uint16_t element, bool implicit, bool sequence,
-                              const std::array<char, 2>& vr) {
+  void undefinedLengthElement(std::uint16_t group, std::uint16_t element, bool implicit,
+                              bool sequence, const std::array<char, 2>& vr) {
     const bool pixelData = group == 0x7FE0 && element == 0x0010;
     const bool unknown = !implicit && vr[0] == 'U' && vr[1] == 'N';
     if (sequence || unknown || (implicit && !pixelData)) {
@@ -267,9 +269,11 @@ class DeflatedDatasetWalker {
     MemoryBudget::require(bytes, path_, "inflated DICOM dataset");
   }
 
-  [[noreturn]] void truncated(const std::string& what, std::uint64_t expected, std::uint64_t actual) const {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path_,
-        {"what", what}, {"expected", ByteSize::text(expected)}, {"actual", ByteSize::text(actual)}));
+  [[noreturn]] void truncated(const std::string& what, std::uint64_t expected,
+                              std::uint64_t actual) const {
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        path_, {"what", what}, {"expected", ByteSize::text(expected)},
+        {"actual", ByteSize::text(actual)}));
   }
   [[noreturn]] void malformed(const std::string& reason) const {
     throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path_, {"reason", reason}));
@@ -297,8 +301,8 @@ void DicomDeflatePrecheck::check(const std::string& path) {
   }
   if (!isDeflated(meta.transferSyntaxUid)) return;
   if (meta.datasetOffset > fileSize) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
-        {"what", "file meta information"}, {"expected", ByteSize::text(meta.datasetOffset)},
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        path, {"what", "file meta information"}, {"expected", ByteSize::text(meta.datasetOffset)},
         {"actual", ByteSize::text(fileSize)}));
   }
   const std::vector<unsigned char> compressed =

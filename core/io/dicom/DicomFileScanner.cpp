@@ -50,8 +50,8 @@ DicomScanResult DicomFileScanner::scan(const std::string& path, Diagnostics& dia
   const bool single = !fs::is_directory(path, error);
   if (single && isDicomdir(path)) {
     // We do not trust DICOMDIR records (often stale or partial): scan the folder it indexes.
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::DicomdirFallback>(path,
-        {"reason", "its records are often stale or partial"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::DicomdirFallback>(
+        path, {"reason", "its records are often stale or partial"}));
     files = filesUnder(fs::path(path).parent_path().string());
   } else {
     files = single ? std::vector<std::string>{path} : filesUnder(path);
@@ -64,9 +64,11 @@ DicomScanResult DicomFileScanner::scan(const std::string& path, Diagnostics& dia
         try {
           DicomHeaderResult header = DicomHeaderReader::read(files[index], diagnostics);
           if (header.kind == DicomFileKind::NotImage) {
-            diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(files[index],
-                {"reason", header.sopClassUid.empty() ? std::string("not an image")
-                                                      : "not an image (SOP class " + header.sopClassUid + ")"}));
+            diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(
+                files[index],
+                {"reason", header.sopClassUid.empty()
+                               ? std::string("not an image")
+                               : "not an image (SOP class " + header.sopClassUid + ")"}));
           }
           perFile[index] = std::move(header.frames);
         } catch (const LoadError& loadError) {
@@ -84,8 +86,8 @@ DicomScanResult DicomFileScanner::scan(const std::string& path, Diagnostics& dia
         result.singleFileError = errors[index];  // the caller's error: no warning besides it
       } else {
         // Unknown formats in a folder are README files and the like: skipped, still said.
-        diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(files[index],
-            {"reason", problemText(errors[index]->diagnostic())}));
+        diagnostics.warn(Diagnostic::of<DiagnosticCode::FileSkipped>(
+            files[index], {"reason", problemText(errors[index]->diagnostic())}));
       }
     }
     for (auto& frame : perFile[index]) result.frames.push_back(std::move(frame));

@@ -13,7 +13,7 @@
 namespace diaphane {
 
 struct DicomScanResult {
-  std::vector<DicomFrameHeader> frames;  // by file path, then frame
+  std::vector<DicomFrameHeader> frames;      // by file path, then frame
   std::optional<LoadError> singleFileError;  // when the path is one unusable file
   std::size_t skipped = 0;
 };

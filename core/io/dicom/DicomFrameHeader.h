@@ -36,7 +36,7 @@ struct DicomFileHeader {
 
 struct DicomFrameHeader {
   std::shared_ptr<const DicomFileHeader> file;
-  int frame = 0;  // index inside the file
+  int frame = 0;                           // index inside the file
   glm::dvec3 rowCosine{1.0, 0.0, 0.0};     // ImageOrientationPatient[0..2]: along a row (i)
   glm::dvec3 columnCosine{0.0, 1.0, 0.0};  // ImageOrientationPatient[3..5]: down a column (j)
   glm::dvec3 position{0.0};                // ImagePositionPatient, LPS mm

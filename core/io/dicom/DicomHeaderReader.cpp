@@ -79,8 +79,8 @@ Diagnostic loadFailure(const std::string& path, const OFCondition& condition) {
   if (!truncated) return Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", reason});
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);
-  return Diagnostic::of<DiagnosticCode::Truncated>(path,
-      {"what", "DICOM dataset"}, {"expected", "more data"},
+  return Diagnostic::of<DiagnosticCode::Truncated>(
+      path, {"what", "DICOM dataset"}, {"expected", "more data"},
       {"actual", error ? std::string("less") : ByteSize::text(size)});
 }
 
@@ -115,18 +115,20 @@ void checkGeometry(DicomFrameHeader& frame) {
                             std::isfinite(frame.pixelSpacing.y) && frame.pixelSpacing.x > 0.0 &&
                             frame.pixelSpacing.y > 0.0;
   if (!spacingValid) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "PixelSpacing not positive"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "PixelSpacing not positive"}));
   }
   if (!finite(frame.rowCosine) || !finite(frame.columnCosine) || !finite(frame.position) ||
       glm::length(frame.normal()) < 1e-3) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", "ImageOrientationPatient or ImagePositionPatient invalid"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "ImageOrientationPatient or ImagePositionPatient invalid"}));
   }
   frame.rowCosine = glm::normalize(frame.rowCosine);
   frame.columnCosine = glm::normalize(frame.columnCosine);
   if (!std::isfinite(frame.sliceSpacingHint)) frame.sliceSpacingHint = 0.0;
   if (!std::isfinite(frame.rescaleSlope) || !std::isfinite(frame.rescaleIntercept)) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "rescale not finite"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "rescale not finite"}));
   }
 }
 
@@ -138,7 +140,8 @@ void DicomHeaderReader::load(DcmFileFormat& fileFormat, const std::string& path)
   if (!std::filesystem::is_regular_file(path, error)) {
     throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   }
-  if (!DicomFileProbe::mayBeDicom(path)) throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
+  if (!DicomFileProbe::mayBeDicom(path))
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
   DicomDeflatePrecheck::check(path);
   const OFCondition condition = fileFormat.loadFile(path.c_str(), EXS_Unknown, EGL_noChange,
                                                     DCM_MaxReadLength, ERM_autoDetect);
@@ -177,8 +180,8 @@ std::shared_ptr<DicomFileHeader> DicomHeaderReader::fileHeader(DcmFileFormat& fi
   }
   const DicomDecoderKind decoder = DicomTransferSyntax::decoderFor(header->transferSyntaxUid);
   if (decoder == DicomDecoderKind::Unsupported) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedTransferSyntax>(path,
-        {"uid", header->transferSyntaxUid},
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedTransferSyntax>(
+        path, {"uid", header->transferSyntaxUid},
         {"name", DicomTransferSyntax::nameOf(header->transferSyntaxUid)}));
   }
   checkPixelFormat(dataset, *header);
@@ -201,8 +204,8 @@ std::shared_ptr<DicomFileHeader> DicomHeaderReader::fileHeader(DcmFileFormat& fi
   info.transferSyntax = header->transferSyntaxUid;
   info.sourceFormat = "DICOM";
   if (text.lossy()) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::CharacterSetConverted>(path,
-        {"reason", "text in '" + text.declared() + "' is not convertible to UTF-8"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::CharacterSetConverted>(
+        path, {"reason", "text in '" + text.declared() + "' is not convertible to UTF-8"}));
   }
   header->sopClassUid = stringOf(dataset, DCM_SOPClassUID);
   header->modalityLut = modalityLut(dataset);
@@ -214,7 +217,8 @@ void DicomHeaderReader::checkPixelFormat(DcmItem& dataset, DicomFileHeader& head
   const long samples = integerOf(dataset, DCM_SamplesPerPixel, 1);
   const std::string photometric = stringOf(dataset, DCM_PhotometricInterpretation);
   if (samples != 1 || (!photometric.empty() && photometric.rfind("MONOCHROME", 0) != 0)) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path,
         {"reason", photometric.empty() ? std::string("colour images are not volumes")
                                        : "colour images (" + photometric + ") are not volumes"}));
   }
@@ -226,19 +230,19 @@ void DicomHeaderReader::checkPixelFormat(DcmItem& dataset, DicomFileHeader& head
   header.pixelRepresentation = static_cast<int>(integerOf(dataset, DCM_PixelRepresentation, 0));
   const long frames = integerOf(dataset, DCM_NumberOfFrames, 1);
   if (header.rows <= 0 || header.columns <= 0 || frames <= 0 || frames > 0x7fffffffL) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", "rows, columns or number of frames missing or not positive"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "rows, columns or number of frames missing or not positive"}));
   }
   header.numberOfFrames = static_cast<int>(frames);
   const int allocated = header.bitsAllocated;
   if (allocated != 8 && allocated != 16 && allocated != 32) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", "BitsAllocated " + std::to_string(allocated)}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", "BitsAllocated " + std::to_string(allocated)}));
   }
   if (header.bitsStored < 1 || header.bitsStored > allocated || header.highBit >= allocated ||
       header.highBit + 1 < header.bitsStored) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", "inconsistent BitsStored/HighBit"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "inconsistent BitsStored/HighBit"}));
   }
 }
 
@@ -254,7 +258,8 @@ void DicomHeaderReader::checkPixelSizes(DcmItem& dataset, const DicomFileHeader&
   (void)MemoryBudget::checkedProduct({rows, columns, frames, 2}, header.path, "volume");
   DcmElement* element = nullptr;
   if (dataset.findAndGetElement(DCM_PixelData, element).bad() || element == nullptr) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(header.path, {"reason", "no pixel data"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(header.path, {"reason", "no pixel data"}));
   }
   std::error_code error;
   const std::uint64_t fileSize = std::filesystem::file_size(header.path, error);
@@ -284,17 +289,16 @@ std::vector<DicomFrameHeader> DicomHeaderReader::frameHeaders(
   const bool hasBasePosition = numbersOf(&dataset, DCM_ImagePositionPatient, 3, basePosition);
   // RT Dose grids give their frame positions as offsets along the normal.
   std::vector<double> frameOffsets(static_cast<std::size_t>(file->numberOfFrames));
-  const bool hasOffsets = file->numberOfFrames > 1 &&
-                          numbersOf(&dataset, DCM_GridFrameOffsetVector, file->numberOfFrames,
-                                    frameOffsets.data());
+  const bool hasOffsets =
+      file->numberOfFrames > 1 &&
+      numbersOf(&dataset, DCM_GridFrameOffsetVector, file->numberOfFrames, frameOffsets.data());
   for (int index = 0; index < file->numberOfFrames; ++index) {
     lookup.perFrame = sequenceItem(&dataset, DCM_PerFrameFunctionalGroupsSequence, index);
     DicomFrameHeader frame;
     frame.file = file;
     frame.frame = index;
     double orientation[6] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0};
-    if (lookup.numbers(DCM_PlaneOrientationSequence, DCM_ImageOrientationPatient, 6,
-                       orientation)) {
+    if (lookup.numbers(DCM_PlaneOrientationSequence, DCM_ImageOrientationPatient, 6, orientation)) {
       frame.rowCosine = glm::dvec3(orientation[0], orientation[1], orientation[2]);
       frame.columnCosine = glm::dvec3(orientation[3], orientation[4], orientation[5]);
     }
@@ -315,18 +319,18 @@ std::vector<DicomFrameHeader> DicomHeaderReader::frameHeaders(
     } else {
       // A classic multi-frame without per-frame positions: frames stacked along the normal.
       const glm::dvec3 base = hasBasePosition
-          ? glm::dvec3(basePosition[0], basePosition[1], basePosition[2]) : glm::dvec3(0.0);
+                                  ? glm::dvec3(basePosition[0], basePosition[1], basePosition[2])
+                                  : glm::dvec3(0.0);
       const double step = frame.sliceSpacingHint > 0.0 ? frame.sliceSpacingHint : 1.0;
-      const double offset = hasOffsets
-          ? frameOffsets[static_cast<std::size_t>(index)] - frameOffsets.front()
-          : static_cast<double>(index) * step;
+      const double offset =
+          hasOffsets ? frameOffsets[static_cast<std::size_t>(index)] - frameOffsets.front()
+                     : static_cast<double>(index) * step;
       frame.position = base + offset * frame.normal();
     }
     double slope = 1.0;
     double intercept = 0.0;
     if (lookup.numbers(DCM_PixelValueTransformationSequence, DCM_RescaleSlope, 1, &slope) &&
-        lookup.numbers(DCM_PixelValueTransformationSequence, DCM_RescaleIntercept, 1,
-                       &intercept)) {
+        lookup.numbers(DCM_PixelValueTransformationSequence, DCM_RescaleIntercept, 1, &intercept)) {
       frame.hasRescale = true;
       frame.rescaleSlope = slope;
       frame.rescaleIntercept = intercept;

@@ -32,8 +32,8 @@ void DicomParallelFor::run(std::size_t count, unsigned threads,
       }
     }
   };
-  const std::size_t helpers = std::min<std::size_t>(threads > 0 ? threads - 1 : 0,
-                                                    count > 0 ? count - 1 : 0);
+  const std::size_t helpers =
+      std::min<std::size_t>(threads > 0 ? threads - 1 : 0, count > 0 ? count - 1 : 0);
   std::vector<std::thread> pool;
   pool.reserve(helpers);
   for (std::size_t index = 0; index < helpers; ++index) pool.emplace_back(loop, false);

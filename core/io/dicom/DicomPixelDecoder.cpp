@@ -127,8 +127,7 @@ std::uint64_t DicomPixelDecoder::decode(const DicomFileHeader& file,
   DicomHeaderReader::load(fileFormat, file.path);
   DcmDataset& dataset = *fileFormat.getDataset();
   switch (DicomTransferSyntax::decoderFor(file.transferSyntaxUid)) {
-    case DicomDecoderKind::Native:
-      return decodeUncompressed(dataset, file, targets);
+    case DicomDecoderKind::Native: return decodeUncompressed(dataset, file, targets);
     case DicomDecoderKind::DcmtkCodec: {
       const OFCondition condition = dataset.chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
       if (condition.bad() || !dataset.canWriteXfer(EXS_LittleEndianExplicit)) {
@@ -136,13 +135,11 @@ std::uint64_t DicomPixelDecoder::decode(const DicomFileHeader& file,
       }
       return decodeUncompressed(dataset, file, targets);
     }
-    case DicomDecoderKind::OpenJpeg:
-      return decodeJpeg2000(dataset, file, targets);
-    case DicomDecoderKind::Unsupported:
-      break;
+    case DicomDecoderKind::OpenJpeg: return decodeJpeg2000(dataset, file, targets);
+    case DicomDecoderKind::Unsupported: break;
   }
-  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedTransferSyntax>(file.path,
-      {"uid", file.transferSyntaxUid},
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedTransferSyntax>(
+      file.path, {"uid", file.transferSyntaxUid},
       {"name", DicomTransferSyntax::nameOf(file.transferSyntaxUid)}));
 }
 

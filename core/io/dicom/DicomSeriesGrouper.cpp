@@ -42,8 +42,8 @@ void DicomSeriesGrouper::describe(DicomSeries& series) {
     Diagnostics ignored;
     series.entry.dimensions = DicomSliceGeometry(series.frames, ignored).dimensions();
   } catch (const LoadError&) {
-    series.entry.dimensions = glm::ivec3(first.file->columns, first.file->rows,
-                                         static_cast<int>(series.frames.size()));
+    series.entry.dimensions =
+        glm::ivec3(first.file->columns, first.file->rows, static_cast<int>(series.frames.size()));
   }
 }
 
@@ -53,8 +53,8 @@ std::vector<DicomSeries> DicomSeriesGrouper::group(std::vector<DicomFrameHeader>
   std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> byUid;
   std::vector<std::pair<std::string, std::string>> uidOrder;
   for (auto& frame : frames) {
-    const auto uid = std::make_pair(frame.file->info.studyInstanceUid,
-                                    frame.file->info.seriesInstanceUid);
+    const auto uid =
+        std::make_pair(frame.file->info.studyInstanceUid, frame.file->info.seriesInstanceUid);
     auto& splits = byUid[uid];
     if (splits.empty()) uidOrder.push_back(uid);
     auto target = std::find_if(splits.begin(), splits.end(), [&](std::size_t index) {
@@ -85,7 +85,8 @@ std::vector<DicomSeries> DicomSeriesGrouper::group(std::vector<DicomFrameHeader>
       ordered.push_back(std::move(series));
     }
     if (splits.size() > 1) {
-      diagnostics.warn(Diagnostic::of<DiagnosticCode::SeriesSplit>(ordered.back().frames.front().file->path,
+      diagnostics.warn(Diagnostic::of<DiagnosticCode::SeriesSplit>(
+          ordered.back().frames.front().file->path,
           {"reason", "series " + UidLabel::of(uid.second) + " in " + std::to_string(splits.size()) +
                          " parts, as orientation, matrix or pixel spacing changes"}));
     }

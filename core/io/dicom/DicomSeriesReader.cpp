@@ -45,11 +45,13 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
     }
     return *found;
   }
-  const auto largest = std::max_element(series.begin(), series.end(),
+  const auto largest = std::max_element(
+      series.begin(), series.end(),
       [](const DicomSeries& a, const DicomSeries& b) { return a.frames.size() < b.frames.size(); });
   if (series.size() > 1) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::MultipleSeries>(path,
-        {"count", std::to_string(series.size())}, {"chosen", UidLabel::of(largest->entry.key)}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::MultipleSeries>(
+        path, {"count", std::to_string(series.size())},
+        {"chosen", UidLabel::of(largest->entry.key)}));
   }
   return *largest;
 }
@@ -57,9 +59,9 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
 void requireBefore(std::chrono::steady_clock::time_point deadline, std::chrono::milliseconds limit,
                    const std::string& file) {
   if (std::chrono::steady_clock::now() < deadline) return;
-  throw LoadError(Diagnostic::of<DiagnosticCode::DecompressionLimit>(file,
-      {"reason", "decoding the series took longer than " +
-                     std::to_string(limit.count()) + " ms"}));
+  throw LoadError(Diagnostic::of<DiagnosticCode::DecompressionLimit>(
+      file,
+      {"reason", "decoding the series took longer than " + std::to_string(limit.count()) + " ms"}));
 }
 
 VolumeInfo volumeInfo(const DicomSeries& series, const DicomFrameHeader& first) {
@@ -109,8 +111,8 @@ Volume DicomSeriesReader::read(const std::string& path, const std::string& serie
     const DicomFrameHeader& frame = series.frames[order[k]];
     byFile[frame.file.get()].push_back(DicomFrameTarget{&frame, sorted.data() + k * sliceSize});
   }
-  std::vector<std::pair<const DicomFileHeader*, std::vector<DicomFrameTarget>>> work(
-      byFile.begin(), byFile.end());
+  std::vector<std::pair<const DicomFileHeader*, std::vector<DicomFrameTarget>>> work(byFile.begin(),
+                                                                                     byFile.end());
   std::atomic<std::uint64_t> clamped{0};
   const auto deadline = std::chrono::steady_clock::now() + options_.decodeTimeLimit;
   DicomParallelFor::run(
@@ -125,13 +127,13 @@ Volume DicomSeriesReader::read(const std::string& path, const std::string& serie
                         path);
       });
   if (clamped > 0) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::ValuesClamped>(first.file->path,
-        {"count", std::to_string(clamped.load())}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::ValuesClamped>(
+        first.file->path, {"count", std::to_string(clamped.load())}));
   }
   std::vector<std::int16_t> voxels =
-      geometry.resampled() ? DicomSliceResampler::resample(sorted, sliceSize,
-                                                           geometry.outputSlices())
-                           : std::move(sorted);
+      geometry.resampled()
+          ? DicomSliceResampler::resample(sorted, sliceSize, geometry.outputSlices())
+          : std::move(sorted);
   Volume volume(size, geometry.indexToPatient(), std::move(voxels));
   volume.info = volumeInfo(series, first);
   return volume;

@@ -13,7 +13,7 @@ namespace {
 constexpr double kDuplicateTolerance = 1e-3;  // mm along the normal
 constexpr double kSpacingTolerance = 0.01;    // mm: gaps varying less are one spacing
 constexpr double kTiltThresholdDegrees = 0.01;
-constexpr double kExactWeight = 1e-6;         // fraction of a gap: take the frame as is
+constexpr double kExactWeight = 1e-6;  // fraction of a gap: take the frame as is
 
 std::string number(double value) {
   char text[32];
@@ -46,7 +46,8 @@ MissingSlices findMissingSlices(const std::vector<double>& distances, double typ
   for (std::size_t k = 1; k < distances.size(); ++k) {
     const double gap = distances[k] - distances[k - 1];
     const double multiple = std::round(gap / typical);
-    if (gap >= 1.5 * typical && std::abs(gap - multiple * typical) <= kSpacingTolerance * multiple) {
+    if (gap >= 1.5 * typical &&
+        std::abs(gap - multiple * typical) <= kSpacingTolerance * multiple) {
       if (missing.count == 0) missing.position = distances[k - 1] + typical;
       missing.count += static_cast<int>(multiple) - 1;
     }
@@ -86,8 +87,8 @@ void DicomSliceGeometry::checkDuplicates(const std::vector<DicomFrameHeader>& fr
   for (std::size_t k = 1; k < order_.size(); ++k) {
     if (distances_[k] - distances_[k - 1] < kDuplicateTolerance) {
       const DicomFrameHeader& second = frames[order_[k]];
-      throw LoadError(Diagnostic::of<DiagnosticCode::DuplicateSlicePosition>(second.file->path,
-          {"position", number(distances_[k])}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::DuplicateSlicePosition>(
+          second.file->path, {"position", number(distances_[k])}));
     }
   }
 }
@@ -110,8 +111,8 @@ double DicomSliceGeometry::planSpacing(const std::string& file, Diagnostics& dia
   }
   const MissingSlices missing = findMissingSlices(distances_, median(gaps));
   if (missing.count > 0) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::MissingSlices>(file,
-        {"count", std::to_string(missing.count)}, {"position", number(missing.position)}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::MissingSlices>(
+        file, {"count", std::to_string(missing.count)}, {"position", number(missing.position)}));
   }
   // The Volume holds a regular grid only. Rather than pretend the slices are evenly spaced
   // (which misplaces anatomy), resample along the normal at the smallest gap, so no slice loses
@@ -119,14 +120,15 @@ double DicomSliceGeometry::planSpacing(const std::string& file, Diagnostics& dia
   // exactly on the first and last slice.
   constexpr double kMaxResampledSlices = 100000.0;  // far beyond any scanner; stops hostile gaps
   if (length / *minGap > kMaxResampledSlices) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
-        {"what", "resampling the uneven slices"}, {"size", wholeCount(length / *minGap) + " slices"},
+    throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
+        file, {"what", "resampling the uneven slices"},
+        {"size", wholeCount(length / *minGap) + " slices"},
         {"limit", wholeCount(kMaxResampledSlices) + " slices"}));
   }
   const auto slices = static_cast<std::size_t>(std::llround(length / *minGap)) + 1;
   const double step = length / static_cast<double>(slices - 1);
-  diagnostics.warn(Diagnostic::of<DiagnosticCode::UnevenSliceSpacing>(file,
-      {"min", number(*minGap)}, {"max", number(*maxGap)}));
+  diagnostics.warn(Diagnostic::of<DiagnosticCode::UnevenSliceSpacing>(
+      file, {"min", number(*minGap)}, {"max", number(*maxGap)}));
   planResampling(step);
   resampled_ = true;
   return step;
@@ -163,11 +165,11 @@ void DicomSliceGeometry::buildMatrix(const std::vector<DicomFrameHeader>& frames
   glm::dvec3 direction = normal;
   if (order_.size() > 1) {
     direction = (last.position - first.position) / (distances_.back() - distances_.front());
-    const double angle = glm::degrees(std::acos(std::clamp(
-        glm::dot(glm::normalize(direction), normal), -1.0, 1.0)));
+    const double angle =
+        glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(direction), normal), -1.0, 1.0)));
     if (angle > kTiltThresholdDegrees) {
-      diagnostics.warn(Diagnostic::of<DiagnosticCode::GantryTilt>(first.file->path,
-          {"degrees", number(angle)}));
+      diagnostics.warn(
+          Diagnostic::of<DiagnosticCode::GantryTilt>(first.file->path, {"degrees", number(angle)}));
     }
   } else {
     step = first.sliceSpacingHint > 0.0 ? first.sliceSpacingHint : 1.0;

@@ -61,8 +61,7 @@ void DicomValueMapper::buildTable(std::uint32_t patterns) {
   clamped_ = before;  // only voxels that really hold a clamped value count
 }
 
-void DicomValueMapper::mapRaw(const std::uint8_t* source, std::size_t count,
-                              std::int16_t* target) {
+void DicomValueMapper::mapRaw(const std::uint8_t* source, std::size_t count, std::int16_t* target) {
   buildTable(256);
   for (std::size_t index = 0; index < count; ++index) {
     target[index] = table_[source[index]];

@@ -33,7 +33,7 @@ class DicomValueMapper {
   double slope_ = 1.0;
   double intercept_ = 0.0;
   bool useLut_ = false;
-  std::vector<std::int16_t> table_;      // by raw bit pattern
+  std::vector<std::int16_t> table_;  // by raw bit pattern
   std::vector<std::uint8_t> tableClamped_;
   std::uint64_t clamped_ = 0;
 };

@@ -71,14 +71,14 @@ OPJ_CODEC_FORMAT formatOf(std::span<const std::uint8_t> data) {
 }
 
 [[noreturn]] void fail(const std::string& file, const std::string& reason) {
-  throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(file,
-      {"reason", "JPEG 2000: " + (reason.empty() ? "invalid codestream" : reason)}));
+  throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(
+      file, {"reason", "JPEG 2000: " + (reason.empty() ? "invalid codestream" : reason)}));
 }
 
 void checkHeader(const opj_image_t& image, int width, int height, const std::string& file) {
   if (image.numcomps != 1) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-        {"reason", "colour images are not volumes"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        file, {"reason", "colour images are not volumes"}));
   }
   const std::uint64_t imageWidth = image.x1 - image.x0;
   const std::uint64_t imageHeight = image.y1 - image.y0;
@@ -88,10 +88,10 @@ void checkHeader(const opj_image_t& image, int width, int height, const std::str
   if (component.w != imageWidth || component.h != imageHeight || component.prec > 32 ||
       imageWidth != static_cast<std::uint64_t>(width) ||
       imageHeight != static_cast<std::uint64_t>(height)) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::SizeMismatch>(file,
-        {"reason", "JPEG 2000 image is " + std::to_string(imageWidth) + "x" +
-                       std::to_string(imageHeight) + ", header says " +
-                       std::to_string(width) + "x" + std::to_string(height)}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::SizeMismatch>(
+        file, {"reason", "JPEG 2000 image is " + std::to_string(imageWidth) + "x" +
+                             std::to_string(imageHeight) + ", header says " +
+                             std::to_string(width) + "x" + std::to_string(height)}));
   }
 }
 

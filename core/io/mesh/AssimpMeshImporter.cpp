@@ -1,8 +1,8 @@
 #include "io/mesh/AssimpMeshImporter.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "model/LoadError.h"
 
@@ -12,7 +12,8 @@ namespace {
 
 glm::dmat4 toGlm(const aiMatrix4x4& m) {
   // Assimp is row-major (a1..a4 is the first row); glm is column-major.
-  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
+  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4,
+                    m.b4, m.c4, m.d4);
 }
 
 struct MergeState {
@@ -44,18 +45,23 @@ void appendMesh(const aiMesh& source, const glm::dmat4& transform, MergeState& s
 
 void visit(const aiScene& scene, const aiNode& node, const glm::dmat4& parent, MergeState& state) {
   const glm::dmat4 transform = parent * toGlm(node.mTransformation);
-  for (unsigned i = 0; i < node.mNumMeshes; ++i) appendMesh(*scene.mMeshes[node.mMeshes[i]], transform, state);
-  for (unsigned i = 0; i < node.mNumChildren; ++i) visit(scene, *node.mChildren[i], transform, state);
+  for (unsigned i = 0; i < node.mNumMeshes; ++i)
+    appendMesh(*scene.mMeshes[node.mMeshes[i]], transform, state);
+  for (unsigned i = 0; i < node.mNumChildren; ++i)
+    visit(scene, *node.mChildren[i], transform, state);
 }
 
 }  // namespace
 
 Mesh AssimpMeshImporter::import(const std::string& path) {
   Assimp::Importer importer;
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+  const unsigned flags =
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFile(path, flags);
-  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", importer.GetErrorString()}));
+  if (scene == nullptr || scene->mRootNode == nullptr ||
+      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", importer.GetErrorString()}));
   }
   MergeState state;
   visit(*scene, *scene->mRootNode, glm::dmat4(1.0), state);

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <vector>
 
+#include "io/mesh/MeshPrecheckFailure.h"
 #include "io/mesh/PlyFilePrecheck.h"
 #include "io/mesh/VtkLegacyPrecheck.h"
-#include "io/mesh/MeshPrecheckFailure.h"
 
 namespace diaphane {
 
@@ -46,9 +46,12 @@ void checkStl(const std::string& path) {
   const std::uint64_t expected = 84U + 50ULL * count;
   if (size == expected) return;
   if (ascii) return;
-  if (size < expected) MeshPrecheckFailure::truncated(path, std::to_string(count) + " binary STL triangles", expected, size);
-  MeshPrecheckFailure::malformed(path, "binary STL declares " + std::to_string(count) + " triangles but has " + std::to_string(size) +
-                      " bytes, expected " + std::to_string(expected));
+  if (size < expected)
+    MeshPrecheckFailure::truncated(path, std::to_string(count) + " binary STL triangles", expected,
+                                   size);
+  MeshPrecheckFailure::malformed(path, "binary STL declares " + std::to_string(count) +
+                                           " triangles but has " + std::to_string(size) +
+                                           " bytes, expected " + std::to_string(expected));
 }
 
 }  // namespace

@@ -42,17 +42,21 @@ const glm::dmat4 kRasToLps = glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, -1.0, 
 
 // glTF (metres, +Y up, +Z forward, +X the model's left) -> LPS millimetres:
 // x_L = x, y_P = -z, z_S = y, times 1000. Columns are the images of the glTF axes.
-const glm::dmat4 kGltfToLps = glm::dmat4(glm::dvec4(1000.0, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, 1000.0, 0.0),
-                                         glm::dvec4(0.0, -1000.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, 0.0, 1.0));
+const glm::dmat4 kGltfToLps =
+    glm::dmat4(glm::dvec4(1000.0, 0.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, 1000.0, 0.0),
+               glm::dvec4(0.0, -1000.0, 0.0, 0.0), glm::dvec4(0.0, 0.0, 0.0, 1.0));
 
 void checkFile(const std::string& path) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
+  if (!fs::is_regular_file(path, error))
+    throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   const auto size = fs::file_size(path, error);
-  if (error) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
+  if (error)
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
   if (size == 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
-        {"what", "mesh"}, {"expected", "at least one triangle"}, {"actual", "0 bytes"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        path, {"what", "mesh"}, {"expected", "at least one triangle"}, {"actual", "0 bytes"}));
   }
   // A reader holds at most a few times the file in memory (text formats expand less than that).
   MemoryBudget::require(static_cast<std::uint64_t>(size) * 4U, path, "mesh");
@@ -60,7 +64,8 @@ void checkFile(const std::string& path) {
 
 MeshSpace resolveSpace(const std::string& path, MeshFormat format, const MeshReadOptions& options) {
   if (options.space != MeshSpace::FromFile) return options.space;
-  const MeshSpace declared = format == MeshFormat::Gltf ? MeshSpace::FromFile : MeshFileReader::declaredSpace(path);
+  const MeshSpace declared =
+      format == MeshFormat::Gltf ? MeshSpace::FromFile : MeshFileReader::declaredSpace(path);
   return declared == MeshSpace::Ras ? MeshSpace::Ras : MeshSpace::Lps;
 }
 
@@ -81,30 +86,36 @@ MeshSpace MeshFileReader::declaredSpace(const std::string& path) {
   return MeshSpace::FromFile;
 }
 
-Mesh MeshFileReader::read(const std::string& path, Diagnostics& diagnostics, const MeshReadOptions& options) {
+Mesh MeshFileReader::read(const std::string& path, Diagnostics& diagnostics,
+                          const MeshReadOptions& options) {
   const MeshFormat format = MeshFormatDetector::fromPath(path);
-  if (format == MeshFormat::Unknown) throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
+  if (format == MeshFormat::Unknown)
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(path));
   checkFile(path);
   MeshFilePrecheck::check(path, format);
   const bool assimp = format == MeshFormat::Obj || format == MeshFormat::Gltf;
-  Mesh mesh = assimp ? AssimpMeshImporter::import(path) : VtkMeshImporter::import(path, format, diagnostics);
+  Mesh mesh = assimp ? AssimpMeshImporter::import(path)
+                     : VtkMeshImporter::import(path, format, diagnostics);
   if (mesh.triangleCount() == 0) throw LoadError(Diagnostic::of<DiagnosticCode::MeshEmpty>(path));
   for (const std::uint32_t index : mesh.indices) {
     if (index >= mesh.positions.size()) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "vertex index out of range"}));
+      throw LoadError(
+          Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "vertex index out of range"}));
     }
   }
   if (format == MeshFormat::Gltf) {
     mesh.transform(kGltfToLps);
-    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshUnits>(path,
-        {"reason", "glTF metres converted to millimetres"}));
-    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshCoordinateSystem>(path,
-        {"reason", "glTF +Y up, +Z forward mapped to superior, anterior (LPS x = x, y = -z, z = y)"}));
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshUnits>(
+        path, {"reason", "glTF metres converted to millimetres"}));
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshCoordinateSystem>(
+        path, {"reason",
+               "glTF +Y up, +Z forward mapped to superior, anterior (LPS x = x, y = -z, z = y)"}));
   }
   const MeshSpace space = resolveSpace(path, format, options);
   if (space == MeshSpace::Ras) {
     mesh.transform(kRasToLps);
-    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshCoordinateSystem>(path, {"reason", "RAS converted to LPS"}));
+    diagnostics.inform(Diagnostic::of<DiagnosticCode::MeshCoordinateSystem>(
+        path, {"reason", "RAS converted to LPS"}));
   }
   if (mesh.normals.size() != mesh.positions.size()) {
     mesh.computeNormals();

@@ -27,7 +27,8 @@ struct MeshReadOptions {
 
 class MeshFileReader {
  public:
-  static Mesh read(const std::string& path, Diagnostics& diagnostics, const MeshReadOptions& options = {});
+  static Mesh read(const std::string& path, Diagnostics& diagnostics,
+                   const MeshReadOptions& options = {});
   // By extension; never throws.
   static bool canRead(const std::string& path);
   // Which space the file declares (for showing and overriding in the UI): Lps, Ras, or FromFile

@@ -54,7 +54,8 @@ void MeshFileWriter::writeVtp(const Mesh& mesh, const std::string& path) {
   writer->SetCompressorTypeToZLib();
   writer->WriteToOutputStringOn();
   if (writer->Write() != 1) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::WriteFailed>(path, {"reason", "VTK could not encode the mesh"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::WriteFailed>(
+        path, {"reason", "VTK could not encode the mesh"}));
   }
   AtomicFileWriter::write(path, writer->GetOutputString());
 }

@@ -9,10 +9,11 @@ void MeshPrecheckFailure::malformed(const std::string& path, const std::string& 
   throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", reason}));
 }
 
-void MeshPrecheckFailure::truncated(const std::string& path, const std::string& what, std::uint64_t expected,
-                                    std::uint64_t actual) {
-  throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
-      {"what", what}, {"expected", ByteSize::text(expected)}, {"actual", ByteSize::text(actual)}));
+void MeshPrecheckFailure::truncated(const std::string& path, const std::string& what,
+                                    std::uint64_t expected, std::uint64_t actual) {
+  throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path, {"what", what},
+                                                            {"expected", ByteSize::text(expected)},
+                                                            {"actual", ByteSize::text(actual)}));
 }
 
 }  // namespace diaphane

@@ -10,8 +10,8 @@ namespace diaphane {
 class MeshPrecheckFailure {
  public:
   [[noreturn]] static void malformed(const std::string& path, const std::string& reason);
-  [[noreturn]] static void truncated(const std::string& path, const std::string& what, std::uint64_t expected,
-                                     std::uint64_t actual);
+  [[noreturn]] static void truncated(const std::string& path, const std::string& what,
+                                     std::uint64_t expected, std::uint64_t actual);
 };
 
 }  // namespace diaphane

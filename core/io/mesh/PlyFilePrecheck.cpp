@@ -81,7 +81,8 @@ std::vector<std::string> vtkWords(std::string line) {
 
 PlyType propertyType(const std::string& name, const std::string& path) {
   PlyType type;
-  if (!lookupType(name, type)) MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + name + "'");
+  if (!lookupType(name, type))
+    MeshPrecheckFailure::malformed(path, "unknown PLY property type '" + name + "'");
   return type;
 }
 
@@ -91,10 +92,12 @@ PlyProperty parseProperty(const std::vector<std::string>& words, const std::stri
   PlyProperty property;
   property.list = words.size() > 1 && words[1] == "list";
   const std::size_t nameAt = property.list ? 4 : 2;
-  if (words.size() <= nameAt) MeshPrecheckFailure::malformed(path, "PLY property line has too few words");
+  if (words.size() <= nameAt)
+    MeshPrecheckFailure::malformed(path, "PLY property line has too few words");
   if (property.list) {
     if (!lookupType(words[2], property.countType) || !property.countType.integer) {
-      MeshPrecheckFailure::malformed(path, "PLY list count type '" + words[2] + "' is not an integer type");
+      MeshPrecheckFailure::malformed(
+          path, "PLY list count type '" + words[2] + "' is not an integer type");
     }
   }
   property.itemType = propertyType(words[nameAt - 1], path);
@@ -105,12 +108,14 @@ PlyProperty parseProperty(const std::vector<std::string>& words, const std::stri
 PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
   std::istringstream stream(bytes);
   std::string line;
-  if (!std::getline(stream, line) || line.rfind("ply", 0) != 0) MeshPrecheckFailure::malformed(path, "no PLY signature");
+  if (!std::getline(stream, line) || line.rfind("ply", 0) != 0)
+    MeshPrecheckFailure::malformed(path, "no PLY signature");
   PlyHeader header;
   std::string format;
   bool ended = false;
   for (int lines = 0; lines < 10000 && std::getline(stream, line); ++lines) {
-    if (line.size() >= kVtkLineLimit) MeshPrecheckFailure::malformed(path, "PLY header line longer than VTK reads");
+    if (line.size() >= kVtkLineLimit)
+      MeshPrecheckFailure::malformed(path, "PLY header line longer than VTK reads");
     // VTK's C strings end at a NUL, which would make it see other names than this walk.
     const bool text = std::all_of(line.begin(), line.end(), [](char c) {
       return static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\r';
@@ -123,14 +128,15 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
       break;
     }
     // VTK's header parser gives up, leaking what it built, on any other line.
-    if (keyword != "format" && keyword != "element" && keyword != "property" && keyword != "comment" &&
-        keyword != "obj_info") {
+    if (keyword != "format" && keyword != "element" && keyword != "property" &&
+        keyword != "comment" && keyword != "obj_info") {
       MeshPrecheckFailure::malformed(path, "unknown PLY header line '" + keyword + "'");
     }
     // VTK leaks what it parsed when a format line has other than three words or comes twice.
     if (keyword == "format") {
       if (!format.empty() || words.size() != 3) {
-        MeshPrecheckFailure::malformed(path, "PLY header needs exactly one 'format TYPE VERSION' line");
+        MeshPrecheckFailure::malformed(path,
+                                       "PLY header needs exactly one 'format TYPE VERSION' line");
       }
       format = words[1];
     }
@@ -145,11 +151,13 @@ PlyHeader parseHeader(const std::string& bytes, const std::string& path) {
       header.elements.push_back(element);
     }
     if (keyword == "property") {
-      if (header.elements.empty()) MeshPrecheckFailure::malformed(path, "property before any element");
+      if (header.elements.empty())
+        MeshPrecheckFailure::malformed(path, "property before any element");
       header.elements.back().properties.push_back(parseProperty(words, path));
     }
   }
-  if (!ended) MeshPrecheckFailure::malformed(path, "PLY header does not end with an end_header line");
+  if (!ended)
+    MeshPrecheckFailure::malformed(path, "PLY header does not end with an end_header line");
   if (format == "ascii") {
     header.format = PlyFormat::Ascii;
   } else if (format == "binary_little_endian") {
@@ -170,10 +178,12 @@ bool isVertexIndexList(const PlyElement& element, const PlyProperty& property) {
 const PlyElement& vertexElement(const PlyHeader& header, const std::string& path) {
   const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
                                    [](const PlyElement& e) { return e.name == "vertex"; });
-  if (vertex == header.elements.end()) MeshPrecheckFailure::malformed(path, "PLY has no vertex element");
+  if (vertex == header.elements.end())
+    MeshPrecheckFailure::malformed(path, "PLY has no vertex element");
   for (const char* axis : {"x", "y", "z"}) {
-    const bool found = std::any_of(vertex->properties.begin(), vertex->properties.end(),
-                                   [axis](const PlyProperty& p) { return !p.list && p.name == axis; });
+    const bool found =
+        std::any_of(vertex->properties.begin(), vertex->properties.end(),
+                    [axis](const PlyProperty& p) { return !p.list && p.name == axis; });
     if (!found) MeshPrecheckFailure::malformed(path, std::string("PLY vertex has no ") + axis);
   }
   // VTK 9.1 writes through a pointer it never set for a list property of the vertex element
@@ -191,10 +201,12 @@ void requireFaceIndexList(const PlyHeader& header, const std::string& path) {
                                  [](const PlyElement& e) { return e.name == "face"; });
   if (!faces) MeshPrecheckFailure::malformed(path, "PLY has no face element");
   for (const PlyElement& element : header.elements) {
-    if (element.properties.empty()) MeshPrecheckFailure::malformed(path, "PLY element " + element.name + " has no properties");
+    if (element.properties.empty())
+      MeshPrecheckFailure::malformed(path, "PLY element " + element.name + " has no properties");
     if (element.name != "face") continue;
-    const bool found = std::any_of(element.properties.begin(), element.properties.end(),
-                                   [&element](const PlyProperty& p) { return isVertexIndexList(element, p); });
+    const bool found =
+        std::any_of(element.properties.begin(), element.properties.end(),
+                    [&element](const PlyProperty& p) { return isVertexIndexList(element, p); });
     if (!found) MeshPrecheckFailure::malformed(path, "PLY face element has no vertex_indices list");
   }
 }
@@ -212,10 +224,12 @@ void requireVtkElementLayout(const PlyHeader& header, const std::string& path) {
     } else if (element.name == "face") {
       ++faces;
     } else if (vertices == 0 || faces == 0) {
-      MeshPrecheckFailure::malformed(path, "PLY element " + element.name + " comes before the vertex and face elements");
+      MeshPrecheckFailure::malformed(
+          path, "PLY element " + element.name + " comes before the vertex and face elements");
     }
   }
-  if (vertices != 1 || faces != 1) MeshPrecheckFailure::malformed(path, "PLY needs exactly one vertex and one face element");
+  if (vertices != 1 || faces != 1)
+    MeshPrecheckFailure::malformed(path, "PLY needs exactly one vertex and one face element");
 }
 
 // Reads the body element by element, checking that it is all there and that faces name vertices.
@@ -223,14 +237,19 @@ class PlyBodyWalker {
  public:
   PlyBodyWalker(const std::string& bytes, const PlyHeader& header, std::uint64_t vertexCount,
                 const std::string& path)
-      : bytes_(bytes), header_(header), vertexCount_(vertexCount), path_(path), position_(header.bodyStart) {}
+      : bytes_(bytes),
+        header_(header),
+        vertexCount_(vertexCount),
+        path_(path),
+        position_(header.bodyStart) {}
 
   void walk() {
     for (const PlyElement& element : header_.elements) {
       // Each instance takes at least one byte: a count beyond the bytes left cannot be there.
       if (element.count > bytes_.size() - std::min(position_, bytes_.size())) {
-        MeshPrecheckFailure::truncated(path_, std::to_string(element.count) + " PLY " + element.name + " elements", element.count,
-                  bytes_.size() - std::min(position_, bytes_.size()));
+        MeshPrecheckFailure::truncated(
+            path_, std::to_string(element.count) + " PLY " + element.name + " elements",
+            element.count, bytes_.size() - std::min(position_, bytes_.size()));
       }
       for (std::uint64_t i = 0; i < element.count; ++i) {
         if (header_.format == PlyFormat::Ascii) {
@@ -245,39 +264,48 @@ class PlyBodyWalker {
  private:
   void checkIndex(double index) const {
     if (!(index >= 0.0 && index < static_cast<double>(vertexCount_))) {
-      MeshPrecheckFailure::malformed(path_, "PLY face names vertex " + std::to_string(static_cast<long long>(index)) + " of " +
-                           std::to_string(vertexCount_));
+      MeshPrecheckFailure::malformed(path_, "PLY face names vertex " +
+                                                std::to_string(static_cast<long long>(index)) +
+                                                " of " + std::to_string(vertexCount_));
     }
   }
 
   // VTK's reader takes one line per element and reads as many words as the properties need,
   // without looking at how many the line has.
   void asciiInstance(const PlyElement& element) {
-    if (position_ >= bytes_.size()) MeshPrecheckFailure::malformed(path_, "PLY body ends before its " + element.name + " elements");
+    if (position_ >= bytes_.size())
+      MeshPrecheckFailure::malformed(path_,
+                                     "PLY body ends before its " + element.name + " elements");
     const std::size_t end = bytes_.find('\n', position_);
     // VTK ends its scan of a word only at a space, which the newline becomes: in a last line
     // without one it reads on past the string into an earlier line's bytes (a double free).
-    if (end == std::string::npos) MeshPrecheckFailure::malformed(path_, "PLY ASCII line does not end with a newline");
-    if (end - position_ >= kVtkLineLimit) MeshPrecheckFailure::malformed(path_, "PLY line longer than VTK reads");
+    if (end == std::string::npos)
+      MeshPrecheckFailure::malformed(path_, "PLY ASCII line does not end with a newline");
+    if (end - position_ >= kVtkLineLimit)
+      MeshPrecheckFailure::malformed(path_, "PLY line longer than VTK reads");
     // VTK splits the line as a C string: a NUL would end it early (strtod on a missing word).
-    if (bytes_.find('\0', position_) < end) MeshPrecheckFailure::malformed(path_, "PLY ASCII line holds a NUL byte");
+    if (bytes_.find('\0', position_) < end)
+      MeshPrecheckFailure::malformed(path_, "PLY ASCII line holds a NUL byte");
     const std::vector<std::string> words = vtkWords(bytes_.substr(position_, end - position_));
     position_ = end + 1;
     std::size_t next = 0;
     const auto word = [&]() -> const std::string& {
-      if (next >= words.size()) MeshPrecheckFailure::malformed(path_, "PLY " + element.name + " line has too few values");
+      if (next >= words.size())
+        MeshPrecheckFailure::malformed(path_, "PLY " + element.name + " line has too few values");
       return words[next++];
     };
     for (const PlyProperty& property : element.properties) {
       std::uint64_t items = 1;
       if (property.list) {
         const long long count = vtkAsciiInteger(word(), property.countType);
-        if (count < 0 || count > 1000000000) MeshPrecheckFailure::malformed(path_, "bad PLY list count");
+        if (count < 0 || count > 1000000000)
+          MeshPrecheckFailure::malformed(path_, "bad PLY list count");
         items = static_cast<std::uint64_t>(count);
       }
       for (std::uint64_t k = 0; k < items; ++k) {
         const std::string& value = word();
-        if (isVertexIndexList(element, property)) checkIndex(static_cast<double>(vtkAsciiInteger(value, property.itemType)));
+        if (isVertexIndexList(element, property))
+          checkIndex(static_cast<double>(vtkAsciiInteger(value, property.itemType)));
       }
     }
   }
@@ -288,19 +316,22 @@ class PlyBodyWalker {
   long long vtkAsciiInteger(const std::string& word, const PlyType& type) const {
     if (!type.integer) {
       const double value = std::atof(word.c_str());
-      if (!(value > -2147483649.0 && value < 2147483648.0)) MeshPrecheckFailure::malformed(path_, "PLY value '" + word + "' is out of range");
+      if (!(value > -2147483649.0 && value < 2147483648.0))
+        MeshPrecheckFailure::malformed(path_, "PLY value '" + word + "' is out of range");
       return static_cast<int>(value);
     }
     if (type.bytes == 4 && !type.isSigned) {
       return static_cast<int>(static_cast<unsigned int>(std::strtoul(word.c_str(), nullptr, 10)));
     }
     const long long value = std::strtoll(word.c_str(), nullptr, 10);
-    if (value < INT32_MIN || value > INT32_MAX) MeshPrecheckFailure::malformed(path_, "PLY value '" + word + "' is out of range");
+    if (value < INT32_MIN || value > INT32_MAX)
+      MeshPrecheckFailure::malformed(path_, "PLY value '" + word + "' is out of range");
     return value;
   }
 
   double binaryValue(const PlyType& type) {
-    if (bytes_.size() - position_ < type.bytes) MeshPrecheckFailure::malformed(path_, "PLY body is truncated");
+    if (bytes_.size() - position_ < type.bytes)
+      MeshPrecheckFailure::malformed(path_, "PLY body is truncated");
     unsigned char raw[8] = {};
     std::memcpy(raw, bytes_.data() + position_, type.bytes);
     position_ += type.bytes;
@@ -318,7 +349,8 @@ class PlyBodyWalker {
     std::uint64_t bits = 0;
     for (std::size_t b = type.bytes; b-- > 0;) bits = (bits << 8U) | raw[b];
     if (type.isSigned && type.bytes < 8 && (bits >> (8U * type.bytes - 1U)) != 0) {
-      return static_cast<double>(static_cast<std::int64_t>(bits) - (std::int64_t{1} << (8U * type.bytes)));
+      return static_cast<double>(static_cast<std::int64_t>(bits) -
+                                 (std::int64_t{1} << (8U * type.bytes)));
     }
     return static_cast<double>(bits);
   }
@@ -330,7 +362,8 @@ class PlyBodyWalker {
         const double count = binaryValue(property.countType);
         if (!(count >= 0.0)) MeshPrecheckFailure::malformed(path_, "negative PLY list count");
         items = static_cast<std::uint64_t>(count);
-        if (items > (bytes_.size() - position_) / property.itemType.bytes) MeshPrecheckFailure::malformed(path_, "PLY body is truncated");
+        if (items > (bytes_.size() - position_) / property.itemType.bytes)
+          MeshPrecheckFailure::malformed(path_, "PLY body is truncated");
       }
       for (std::uint64_t k = 0; k < items; ++k) {
         const double value = binaryValue(property.itemType);
@@ -350,7 +383,8 @@ class PlyBodyWalker {
 
 void PlyFilePrecheck::check(const std::string& path) {
   std::ifstream stream(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(stream)),
+                          std::istreambuf_iterator<char>());
   const PlyHeader header = parseHeader(bytes, path);
   const PlyElement& vertex = vertexElement(header, path);
   requireFaceIndexList(header, path);

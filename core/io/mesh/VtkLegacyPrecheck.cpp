@@ -18,7 +18,9 @@ namespace diaphane {
 namespace {
 
 // VTK compares keywords by prefix, lower-cased (strncmp(line, "polygons", 8)).
-bool startsWith(const std::string& word, const char* keyword) { return word.rfind(keyword, 0) == 0; }
+bool startsWith(const std::string& word, const char* keyword) {
+  return word.rfind(keyword, 0) == 0;
+}
 
 // Section keywords: a METADATA block holding one would be read differently by VTK and by us.
 bool sectionKeyword(const std::string& word) {
@@ -66,12 +68,24 @@ using ValueType = PrecheckValueType;
 // Fixed-size numeric types of the legacy format; false for bit, string, variant and the like.
 bool lookupType(const std::string& name, ValueType& type) {
   static const std::map<std::string, ValueType> types{
-      {"char", {1, true, true}},           {"signed_char", {1, true, true}},     {"unsigned_char", {1, true, false}},
-      {"short", {2, true, true}},          {"unsigned_short", {2, true, false}}, {"int", {4, true, true}},
-      {"unsigned_int", {4, true, false}},  {"long", {8, true, true}},            {"unsigned_long", {8, true, false}},
-      {"vtktypeint8", {1, true, true}},    {"vtktypeuint8", {1, true, false}},   {"vtktypeint16", {2, true, true}},
-      {"vtktypeuint16", {2, true, false}}, {"vtktypeint32", {4, true, true}},    {"vtktypeuint32", {4, true, false}},
-      {"vtktypeint64", {8, true, true}},   {"vtktypeuint64", {8, true, false}},  {"float", {4, false, true}},
+      {"char", {1, true, true}},
+      {"signed_char", {1, true, true}},
+      {"unsigned_char", {1, true, false}},
+      {"short", {2, true, true}},
+      {"unsigned_short", {2, true, false}},
+      {"int", {4, true, true}},
+      {"unsigned_int", {4, true, false}},
+      {"long", {8, true, true}},
+      {"unsigned_long", {8, true, false}},
+      {"vtktypeint8", {1, true, true}},
+      {"vtktypeuint8", {1, true, false}},
+      {"vtktypeint16", {2, true, true}},
+      {"vtktypeuint16", {2, true, false}},
+      {"vtktypeint32", {4, true, true}},
+      {"vtktypeuint32", {4, true, false}},
+      {"vtktypeint64", {8, true, true}},
+      {"vtktypeuint64", {8, true, false}},
+      {"float", {4, false, true}},
       {"double", {8, false, true}},
       {"vtkidtype", {4, true, true}}};  // VTK writes and reads vtkIdType as int32
   const auto found = types.find(lower(name));
@@ -115,7 +129,9 @@ class Walker {
 
  private:
   void skipSpace() {
-    while (position_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[position_])) != 0) ++position_;
+    while (position_ < bytes_.size() &&
+           std::isspace(static_cast<unsigned char>(bytes_[position_])) != 0)
+      ++position_;
   }
 
   // VTK reads words and lines into 256-byte buffers: a longer one would be split where this walk
@@ -123,14 +139,18 @@ class Walker {
   std::string token() {
     skipSpace();
     const std::size_t start = position_;
-    while (position_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[position_])) == 0) ++position_;
-    if (position_ - start >= kVtkWordLimit) MeshPrecheckFailure::malformed(path_, "a word longer than VTK reads");
+    while (position_ < bytes_.size() &&
+           std::isspace(static_cast<unsigned char>(bytes_[position_])) == 0)
+      ++position_;
+    if (position_ - start >= kVtkWordLimit)
+      MeshPrecheckFailure::malformed(path_, "a word longer than VTK reads");
     return bytes_.substr(start, position_ - start);
   }
 
   std::string line() {
     const std::size_t end = std::min(bytes_.find('\n', position_), bytes_.size());
-    if (end - position_ >= kVtkWordLimit) MeshPrecheckFailure::malformed(path_, "a line longer than VTK reads");
+    if (end - position_ >= kVtkWordLimit)
+      MeshPrecheckFailure::malformed(path_, "a line longer than VTK reads");
     std::string text = bytes_.substr(position_, end - position_);
     position_ = std::min(end + 1, bytes_.size());
     return text;
@@ -139,15 +159,18 @@ class Walker {
   // Counts are read into an int; when that read fails VTK goes on with a null array.
   std::uint64_t count(const std::string& what) {
     const std::string word = token();
-    const long long value = plainNumber(word, true) && word.size() < 12 ? std::strtoll(word.c_str(), nullptr, 10) : -1;
-    if (value < 0 || value > std::numeric_limits<int>::max()) MeshPrecheckFailure::malformed(path_, "bad " + what + " count");
+    const long long value =
+        plainNumber(word, true) && word.size() < 12 ? std::strtoll(word.c_str(), nullptr, 10) : -1;
+    if (value < 0 || value > std::numeric_limits<int>::max())
+      MeshPrecheckFailure::malformed(path_, "bad " + what + " count");
     return static_cast<std::uint64_t>(value);
   }
 
   ValueType type(const std::string& what) {
     const std::string name = token();
     ValueType result;
-    if (!lookupType(name, result)) MeshPrecheckFailure::malformed(path_, what + " has unsupported type '" + name + "'");
+    if (!lookupType(name, result))
+      MeshPrecheckFailure::malformed(path_, what + " has unsupported type '" + name + "'");
     return result;
   }
 
@@ -156,9 +179,11 @@ class Walker {
     if (binary_) (void)line();
   }
 
-  void requireBytes(std::uint64_t values, const ValueType& valueType, const std::string& what) const {
+  void requireBytes(std::uint64_t values, const ValueType& valueType,
+                    const std::string& what) const {
     const std::uint64_t left = bytes_.size() - position_;
-    if (values > left / valueType.bytes) MeshPrecheckFailure::truncated(path_, what, values * valueType.bytes, left);
+    if (values > left / valueType.bytes)
+      MeshPrecheckFailure::truncated(path_, what, values * valueType.bytes, left);
   }
 
   // The next value of `valueType` (integers exactly; floating point only to be skipped).
@@ -166,7 +191,8 @@ class Walker {
     if (!binary_) {
       const std::string word = token();
       if (word.empty()) MeshPrecheckFailure::malformed(path_, what + " is truncated");
-      if (!plainNumber(word, valueType.integer)) MeshPrecheckFailure::malformed(path_, what + " holds '" + word + "', not a number");
+      if (!plainNumber(word, valueType.integer))
+        MeshPrecheckFailure::malformed(path_, what + " holds '" + word + "', not a number");
       return valueType.integer ? std::strtoll(word.c_str(), nullptr, 10) : 0;
     }
     requireBytes(1, valueType, what);
@@ -205,7 +231,8 @@ class Walker {
       if (text.find_first_not_of(" \t\r") == std::string::npos) break;
       std::string first = text.substr(text.find_first_not_of(" \t"));
       first = lower(first.substr(0, first.find_first_of(" \t\r")));
-      if (sectionKeyword(first)) MeshPrecheckFailure::malformed(path_, "METADATA block holds a " + first + " section");
+      if (sectionKeyword(first))
+        MeshPrecheckFailure::malformed(path_, "METADATA block holds a " + first + " section");
     }
   }
 
@@ -223,10 +250,14 @@ class Walker {
       ValueType valueType;
       if (!lookupType(typeName, valueType)) {
         // String, bit and variant arrays are not modelled: VTK reads the rest on its own.
-        if (typeName == "string" || typeName == "utf8_string" || typeName == "bit" || typeName == "variant") return false;
-        MeshPrecheckFailure::malformed(path_, "FIELD array " + name + " has unsupported type '" + typeName + "'");
+        if (typeName == "string" || typeName == "utf8_string" || typeName == "bit" ||
+            typeName == "variant")
+          return false;
+        MeshPrecheckFailure::malformed(
+            path_, "FIELD array " + name + " has unsupported type '" + typeName + "'");
       }
-      if (components != 0 && tuples > UINT64_MAX / components) MeshPrecheckFailure::malformed(path_, "FIELD array too large");
+      if (components != 0 && tuples > UINT64_MAX / components)
+        MeshPrecheckFailure::malformed(path_, "FIELD array too large");
       startData();
       skipValues(components * tuples, valueType, "FIELD array " + name);
       skipMetadata();
@@ -245,7 +276,8 @@ class Walker {
 
   void requirePoint(long long id, const std::string& section) const {
     if (id < 0 || static_cast<std::uint64_t>(id) >= points_) {
-      MeshPrecheckFailure::malformed(path_, section + " names point " + std::to_string(id) + " of " + std::to_string(points_));
+      MeshPrecheckFailure::malformed(
+          path_, section + " names point " + std::to_string(id) + " of " + std::to_string(points_));
     }
   }
 
@@ -267,43 +299,57 @@ class Walker {
     if (binary_) requireBytes(size, int32, section);
     std::uint64_t used = 0;
     for (std::uint64_t c = 0; c < cellCount; ++c) {
-      if (used >= size) MeshPrecheckFailure::malformed(path_, section + " holds fewer cells than it declares");
+      if (used >= size)
+        MeshPrecheckFailure::malformed(path_, section + " holds fewer cells than it declares");
       const long long points = value(int32, section);
       ++used;
       if (points < 0 || static_cast<std::uint64_t>(points) > size - used) {
-        MeshPrecheckFailure::malformed(path_, section + " cell of " + std::to_string(points) + " points runs past the section");
+        MeshPrecheckFailure::malformed(path_, section + " cell of " + std::to_string(points) +
+                                                  " points runs past the section");
       }
       for (long long p = 0; p < points; ++p) requirePoint(value(int32, section), section);
       used += static_cast<std::uint64_t>(points);
     }
-    if (used != size) MeshPrecheckFailure::malformed(path_, section + " declares " + std::to_string(size) + " values but its cells use " + std::to_string(used));
+    if (used != size)
+      MeshPrecheckFailure::malformed(path_, section + " declares " + std::to_string(size) +
+                                                " values but its cells use " +
+                                                std::to_string(used));
     skipMetadata();
   }
 
   // From version 5: OFFSETS type (offsetCount values from 0 up to connectivitySize), then
   // CONNECTIVITY type (connectivitySize point ids).
-  void modernCells(const std::string& section, std::uint64_t offsetCount, std::uint64_t connectivitySize) {
-    if (!startsWith(lower(token()), "offsets")) MeshPrecheckFailure::malformed(path_, section + " has no OFFSETS");
+  void modernCells(const std::string& section, std::uint64_t offsetCount,
+                   std::uint64_t connectivitySize) {
+    if (!startsWith(lower(token()), "offsets"))
+      MeshPrecheckFailure::malformed(path_, section + " has no OFFSETS");
     const ValueType offsetType = type(section + " OFFSETS");
-    if (!offsetType.integer) MeshPrecheckFailure::malformed(path_, section + " OFFSETS are not integers");
+    if (!offsetType.integer)
+      MeshPrecheckFailure::malformed(path_, section + " OFFSETS are not integers");
     startData();
     if (binary_) requireBytes(offsetCount, offsetType, section + " OFFSETS");
     long long previous = 0;
     for (std::uint64_t i = 0; i < offsetCount; ++i) {
       const long long offset = value(offsetType, section + " OFFSETS");
-      if ((i == 0 && offset != 0) || offset < previous) MeshPrecheckFailure::malformed(path_, section + " OFFSETS do not rise from 0");
+      if ((i == 0 && offset != 0) || offset < previous)
+        MeshPrecheckFailure::malformed(path_, section + " OFFSETS do not rise from 0");
       previous = offset;
     }
     if (static_cast<std::uint64_t>(previous) != connectivitySize) {
-      MeshPrecheckFailure::malformed(path_, section + " OFFSETS end at " + std::to_string(previous) + ", not at " + std::to_string(connectivitySize));
+      MeshPrecheckFailure::malformed(path_, section + " OFFSETS end at " +
+                                                std::to_string(previous) + ", not at " +
+                                                std::to_string(connectivitySize));
     }
     skipMetadata();
-    if (!startsWith(lower(token()), "connectivity")) MeshPrecheckFailure::malformed(path_, section + " has no CONNECTIVITY");
+    if (!startsWith(lower(token()), "connectivity"))
+      MeshPrecheckFailure::malformed(path_, section + " has no CONNECTIVITY");
     const ValueType idType = type(section + " CONNECTIVITY");
-    if (!idType.integer) MeshPrecheckFailure::malformed(path_, section + " CONNECTIVITY is not integers");
+    if (!idType.integer)
+      MeshPrecheckFailure::malformed(path_, section + " CONNECTIVITY is not integers");
     startData();
     if (binary_) requireBytes(connectivitySize, idType, section + " CONNECTIVITY");
-    for (std::uint64_t i = 0; i < connectivitySize; ++i) requirePoint(value(idType, section), section);
+    for (std::uint64_t i = 0; i < connectivitySize; ++i)
+      requirePoint(value(idType, section), section);
     skipMetadata();
   }
 

@@ -1,6 +1,5 @@
 #include "io/mesh/VtkMeshImporter.h"
 
-#include <mutex>
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -18,6 +17,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
+#include <mutex>
 
 #include "model/LoadError.h"
 
@@ -29,8 +29,7 @@ namespace {
 class SilentOutputWindow : public vtkOutputWindow {
  public:
   static SilentOutputWindow* New();
-  vtkTypeMacro(SilentOutputWindow, vtkOutputWindow)
-  void DisplayText(const char*) override {}
+  vtkTypeMacro(SilentOutputWindow, vtkOutputWindow) void DisplayText(const char*) override {}
   void DisplayErrorText(const char*) override {}
   void DisplayWarningText(const char*) override {}
   void DisplayGenericWarningText(const char*) override {}
@@ -38,12 +37,13 @@ class SilentOutputWindow : public vtkOutputWindow {
 };
 vtkStandardNewMacro(SilentOutputWindow)
 
-void silenceVtkOutput() {
+    void silenceVtkOutput() {
   static std::once_flag once;
   std::call_once(once, [] {
     vtkNew<SilentOutputWindow> window;
     vtkOutputWindow::SetInstance(window);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);  // VTK 9 also logs errors through loguru
+    vtkLogger::SetStderrVerbosity(
+        vtkLogger::VERBOSITY_OFF);  // VTK 9 also logs errors through loguru
   });
 }
 
@@ -110,20 +110,24 @@ Mesh toMesh(vtkPolyData& data) {
   for (vtkIdType i = 0; i < pointCount; ++i) {
     double p[3];
     data.GetPoint(i, p);
-    mesh.positions.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+    mesh.positions.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]),
+                                static_cast<float>(p[2]));
   }
   vtkCellArray* polys = data.GetPolys();
   vtkNew<vtkIdList> cell;
   for (polys->InitTraversal(); polys->GetNextCell(cell) != 0;) {
     if (cell->GetNumberOfIds() != 3) continue;  // the triangle filter leaves only triangles
-    for (vtkIdType c = 0; c < 3; ++c) mesh.indices.push_back(static_cast<std::uint32_t>(cell->GetId(c)));
+    for (vtkIdType c = 0; c < 3; ++c)
+      mesh.indices.push_back(static_cast<std::uint32_t>(cell->GetId(c)));
   }
   vtkDataArray* normals = data.GetPointData()->GetNormals();
-  if (normals != nullptr && normals->GetNumberOfTuples() == pointCount && normals->GetNumberOfComponents() == 3) {
+  if (normals != nullptr && normals->GetNumberOfTuples() == pointCount &&
+      normals->GetNumberOfComponents() == 3) {
     mesh.normals.reserve(mesh.positions.size());
     for (vtkIdType i = 0; i < pointCount; ++i) {
       const double* n = normals->GetTuple3(i);
-      mesh.normals.emplace_back(static_cast<float>(n[0]), static_cast<float>(n[1]), static_cast<float>(n[2]));
+      mesh.normals.emplace_back(static_cast<float>(n[0]), static_cast<float>(n[1]),
+                                static_cast<float>(n[2]));
     }
   }
   return mesh;
@@ -137,25 +141,30 @@ Mesh VtkMeshImporter::import(const std::string& path, MeshFormat format, Diagnos
   vtkNew<ErrorObserver> errors;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->AddObserver(vtkCommand::WarningEvent, errors);
-  vtkNew<vtkTriangleFilter> triangles;  // polygons and strips to triangles; lines and vertices dropped
+  vtkNew<vtkTriangleFilter>
+      triangles;  // polygons and strips to triangles; lines and vertices dropped
   triangles->AddObserver(vtkCommand::ErrorEvent, errors);
   triangles->SetInputConnection(reader->GetOutputPort());
   triangles->PassLinesOff();
   triangles->PassVertsOff();
   triangles->Update();
   if (errors->failed || reader->GetErrorCode() != 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->message)}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->message)}));
   }
   vtkPolyData* output = triangles->GetOutput();
-  if (output == nullptr) throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "no poly data"}));
+  if (output == nullptr)
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "no poly data"}));
   Mesh mesh = toMesh(*output);
   // Reader warnings mean a mismatch between declared and present data (e.g. a truncated file):
   // fatal when nothing usable came out, else reported with what was read.
   if (errors->warned) {
     if (mesh.triangleCount() == 0) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->warning)}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+          path, {"reason", shortReason(errors->warning)}));
     }
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->warning)}));
+    diagnostics.warn(
+        Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", shortReason(errors->warning)}));
   }
   return mesh;
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <exception>
@@ -13,8 +13,8 @@
 #include <functional>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "io/segmentation/Terminology.h"
@@ -27,8 +27,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<const char*, 9> kVolumeExtensions = {".seg.nrrd", ".nii.gz", ".nii", ".nrrd", ".nhdr",
-                                                          ".mha", ".mhd", ".vti", ".img"};
+constexpr std::array<const char*, 9> kVolumeExtensions = {
+    ".seg.nrrd", ".nii.gz", ".nii", ".nrrd", ".nhdr", ".mha", ".mhd", ".vti", ".img"};
 
 std::string lowerCase(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -36,7 +36,8 @@ std::string lowerCase(std::string text) {
 }
 
 bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 bool hasVolumeExtension(const std::string& path) {
@@ -48,7 +49,8 @@ bool hasVolumeExtension(const std::string& path) {
 std::vector<std::string> maskFiles(const std::string& folder) {
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(folder)) {
-    if (entry.is_regular_file() && hasVolumeExtension(entry.path().string())) files.push_back(entry.path().string());
+    if (entry.is_regular_file() && hasVolumeExtension(entry.path().string()))
+      files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -81,14 +83,16 @@ void runJobs(std::size_t count, const LoadOptions& options, const std::string& f
     const std::lock_guard lock(mutex);
     changed.notify_all();
   };
-  const std::size_t threadCount = std::min<std::size_t>(options.threadCount(), std::max<std::size_t>(count, 1));
+  const std::size_t threadCount =
+      std::min<std::size_t>(options.threadCount(), std::max<std::size_t>(count, 1));
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < threadCount; ++t) threads.emplace_back(worker);
   {
     std::unique_lock lock(mutex);
     while (done < count && !stop) {
       changed.wait_for(lock, std::chrono::milliseconds(100));
-      const double fraction = static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(count, 1));
+      const double fraction =
+          static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(count, 1));
       lock.unlock();
       try {
         options.report(fraction, file);
@@ -110,8 +114,8 @@ void reportEmpty(Diagnostics& diagnostics, const std::string& file, const std::s
   diagnostics.inform(Diagnostic::of<DiagnosticCode::SegmentEmpty>(file, {"name", name}));
 }
 
-Segment makeSegment(const LabelDescription& description, SegmentSourceKind kind, const std::string& path,
-                    int label, Mesh mesh) {
+Segment makeSegment(const LabelDescription& description, SegmentSourceKind kind,
+                    const std::string& path, int label, Mesh mesh) {
   Segment segment;
   segment.name = description.name;
   segment.source.kind = kind;
@@ -123,8 +127,8 @@ Segment makeSegment(const LabelDescription& description, SegmentSourceKind kind,
   return segment;
 }
 
-std::vector<Segment> readMaskFolder(const std::string& folder, Diagnostics& diagnostics, const LoadOptions& options,
-                                    const SurfaceOptions& surface) {
+std::vector<Segment> readMaskFolder(const std::string& folder, Diagnostics& diagnostics,
+                                    const LoadOptions& options, const SurfaceOptions& surface) {
   const std::vector<std::string> files = maskFiles(folder);
   if (files.empty()) throw LoadError(Diagnostic::of<DiagnosticCode::UnknownFormat>(folder));
   std::vector<std::optional<Segment>> results(files.size());
@@ -138,7 +142,8 @@ std::vector<Segment> readMaskFolder(const std::string& folder, Diagnostics& diag
       reportEmpty(diagnostics, files[i], name);
       return;
     }
-    results[i] = makeSegment(Terminology::describe(name), SegmentSourceKind::MaskFile, files[i], 0, std::move(mesh));
+    results[i] = makeSegment(Terminology::describe(name), SegmentSourceKind::MaskFile, files[i], 0,
+                             std::move(mesh));
   });
   std::vector<Segment> segments;
   for (auto& result : results) {
@@ -174,7 +179,8 @@ std::map<int, VoxelBox> labelBoxes(const Volume& labels) {
 // "<stem>.json" beside the label map: {"1": "liver", ...}.
 std::map<int, std::string> sidecarNames(const std::string& path, Diagnostics& diagnostics) {
   std::map<int, std::string> names;
-  const fs::path sidecar = fs::path(path).parent_path() / (SegmentationReader::structureName(path) + ".json");
+  const fs::path sidecar =
+      fs::path(path).parent_path() / (SegmentationReader::structureName(path) + ".json");
   if (!fs::is_regular_file(sidecar)) return names;
   try {
     std::ifstream stream(sidecar);
@@ -183,14 +189,17 @@ std::map<int, std::string> sidecarNames(const std::string& path, Diagnostics& di
       if (value.is_string()) names[std::stoi(key)] = value.get<std::string>();
     }
   } catch (const std::exception& error) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(sidecar.string(), {"reason", error.what()}));
+    diagnostics.warn(
+        Diagnostic::of<DiagnosticCode::Malformed>(sidecar.string(), {"reason", error.what()}));
     names.clear();
   }
   return names;
 }
 
-// Names and colours for the values present: file descriptions, sidecar, TotalSegmentator, "Label N".
-std::map<int, LabelDescription> describeLabels(const std::string& path, const std::map<int, VoxelBox>& boxes,
+// Names and colours for the values present: file descriptions, sidecar, TotalSegmentator, "Label
+// N".
+std::map<int, LabelDescription> describeLabels(const std::string& path,
+                                               const std::map<int, VoxelBox>& boxes,
                                                Diagnostics& diagnostics) {
   std::map<int, LabelDescription> descriptions;
   for (const LabelDescription& d : VolumeFileReader::readLabelDescriptions(path, diagnostics)) {
@@ -217,8 +226,8 @@ std::map<int, LabelDescription> describeLabels(const std::string& path, const st
   return descriptions;
 }
 
-std::vector<Segment> readLabelMap(const std::string& path, Diagnostics& diagnostics, const LoadOptions& options,
-                                  const SurfaceOptions& surface) {
+std::vector<Segment> readLabelMap(const std::string& path, Diagnostics& diagnostics,
+                                  const LoadOptions& options, const SurfaceOptions& surface) {
   const Volume labels = VolumeFileReader::read(path, diagnostics, options);
   const std::map<int, VoxelBox> boxes = labelBoxes(labels);
   const std::map<int, LabelDescription> descriptions = describeLabels(path, boxes, diagnostics);
@@ -239,7 +248,8 @@ std::vector<Segment> readLabelMap(const std::string& path, Diagnostics& diagnost
 }  // namespace
 
 std::vector<Segment> SegmentationReader::read(const std::string& path, Diagnostics& diagnostics,
-                                              const LoadOptions& options, const SurfaceOptions& surface) {
+                                              const LoadOptions& options,
+                                              const SurfaceOptions& surface) {
   std::error_code error;
   if (!fs::exists(path, error)) throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   if (fs::is_directory(path, error)) return readMaskFolder(path, diagnostics, options, surface);

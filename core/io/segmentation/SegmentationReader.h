@@ -23,7 +23,8 @@ namespace diaphane {
 class SegmentationReader {
  public:
   static std::vector<Segment> read(const std::string& path, Diagnostics& diagnostics,
-                                   const LoadOptions& options = {}, const SurfaceOptions& surface = {});
+                                   const LoadOptions& options = {},
+                                   const SurfaceOptions& surface = {});
   // A mask folder, a .seg.nrrd, or a volume file whose name hints at labels (label, seg, mask).
   static bool looksLikeSegmentation(const std::string& path);
   // File name without its (possibly double) volume extension: "liver.nii.gz" -> "liver".

@@ -28,13 +28,16 @@ std::string canonicalName(const std::string& name) {
 const TerminologyRecord* findRecord(const std::string& structureName) {
   static const std::vector<std::pair<std::string, const TerminologyRecord*>> index = [] {
     std::vector<std::pair<std::string, const TerminologyRecord*>> entries;
-    for (const auto& record : TotalSegmentatorTerminology::records()) entries.emplace_back(canonicalName(record.name), &record);
-    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& record : TotalSegmentatorTerminology::records())
+      entries.emplace_back(canonicalName(record.name), &record);
+    std::sort(entries.begin(), entries.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
     return entries;
   }();
   const std::string key = canonicalName(structureName);
-  const auto it = std::lower_bound(index.begin(), index.end(), key,
-                                   [](const auto& entry, const std::string& k) { return entry.first < k; });
+  const auto it =
+      std::lower_bound(index.begin(), index.end(), key,
+                       [](const auto& entry, const std::string& k) { return entry.first < k; });
   return it != index.end() && it->first == key ? it->second : nullptr;
 }
 
@@ -60,18 +63,22 @@ glm::vec3 hsvToRgb(double hue, double saturation, double value) {
 
 std::string Terminology::totalSegmentatorName(int value) {
   const auto& labels = TotalSegmentatorTerminology::labels();
-  const auto it = std::lower_bound(labels.begin(), labels.end(), value,
-                                   [](const TotalSegmentatorLabel& l, int v) { return l.value < v; });
+  const auto it =
+      std::lower_bound(labels.begin(), labels.end(), value,
+                       [](const TotalSegmentatorLabel& l, int v) { return l.value < v; });
   return it != labels.end() && it->value == value ? it->name : "";
 }
 
-int Terminology::totalSegmentatorMaxValue() { return TotalSegmentatorTerminology::labels().back().value; }
+int Terminology::totalSegmentatorMaxValue() {
+  return TotalSegmentatorTerminology::labels().back().value;
+}
 
 std::optional<glm::vec3> Terminology::recommendedColor(const std::string& structureName) {
   const TerminologyRecord* record = findRecord(structureName);
   if (record == nullptr || !record->hasColor) return std::nullopt;
   return glm::vec3(static_cast<float>(record->red), static_cast<float>(record->green),
-                   static_cast<float>(record->blue)) / 255.0F;
+                   static_cast<float>(record->blue)) /
+         255.0F;
 }
 
 LabelDescription Terminology::describe(const std::string& structureName, int value) {
@@ -89,7 +96,8 @@ LabelDescription Terminology::describe(const std::string& structureName, int val
 std::string Terminology::displayName(const std::string& structureName) {
   std::string result = structureName;
   std::replace(result.begin(), result.end(), '_', ' ');
-  if (!result.empty()) result[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(result[0])));
+  if (!result.empty())
+    result[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(result[0])));
   return result;
 }
 

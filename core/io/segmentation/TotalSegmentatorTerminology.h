@@ -25,8 +25,8 @@ struct TerminologyRecord {
 
 class TotalSegmentatorTerminology {
  public:
-  static const std::vector<TotalSegmentatorLabel>& labels();    // by value
-  static const std::vector<TerminologyRecord>& records();       // by name
+  static const std::vector<TotalSegmentatorLabel>& labels();  // by value
+  static const std::vector<TerminologyRecord>& records();     // by name
 };
 
 }  // namespace diaphane

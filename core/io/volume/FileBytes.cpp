@@ -19,10 +19,13 @@ std::uint64_t FileBytes::size(const std::string& path) {
     throw LoadError(Diagnostic::of<DiagnosticCode::FileNotFound>(path));
   }
   if (!std::filesystem::is_regular_file(status)) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "not a regular file"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "not a regular file"}));
   }
   const auto bytes = std::filesystem::file_size(path, error);
-  if (error) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
+  if (error)
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", error.message()}));
   return bytes;
 }
 
@@ -33,14 +36,16 @@ std::vector<unsigned char> FileBytes::read(const std::string& path, std::uint64_
   const std::uint64_t available = offset <= total ? total - offset : 0;
   MemoryBudget::requireBytesPresent(count, available, path, what);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "cannot open"}));
+  if (!in)
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::FileUnreadable>(path, {"reason", "cannot open"}));
   std::vector<unsigned char> bytes(static_cast<std::size_t>(count));
   in.seekg(static_cast<std::streamoff>(offset));
   // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast): byte buffer for istream
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
   if (static_cast<std::uint64_t>(in.gcount()) != count) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
-        {"what", what}, {"expected", ByteSize::text(count)},
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        path, {"what", what}, {"expected", ByteSize::text(count)},
         {"actual", ByteSize::text(static_cast<std::uint64_t>(in.gcount()))}));
   }
   return bytes;

@@ -34,7 +34,8 @@ GzipInflater::GzipInflater(const unsigned char* data, std::size_t size, std::str
   state_->raw = framing == Framing::RawDeflate;
   // 15 + 32: maximum window, detect gzip or zlib header automatically; -15: no header.
   if (inflateInit2(&state_->stream, state_->raw ? -15 : 15 + 32) != Z_OK) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(state_->file, {"reason", "zlib init failed"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::DecodeFailed>(state_->file, {"reason", "zlib init failed"}));
   }
   state_->initialised = true;
 }
@@ -49,8 +50,8 @@ std::size_t GzipInflater::read(unsigned char* out, std::size_t count) {
   constexpr std::size_t maxChunk = std::size_t{1} << 24;  // 16 MiB per zlib call
   while (produced < count && !s.ended) {
     if (std::chrono::steady_clock::now() > s.deadline) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::DecompressionLimit>(s.file,
-          {"reason", "time limit exceeded"}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::DecompressionLimit>(
+          s.file, {"reason", "time limit exceeded"}));
     }
     if (s.stream.avail_in == 0) {
       if (s.position >= s.size) {
@@ -78,8 +79,8 @@ std::size_t GzipInflater::read(unsigned char* out, std::size_t count) {
     } else if (rc == Z_BUF_ERROR) {
       if (s.stream.avail_in == 0 && s.position >= s.size) s.ended = true;
     } else if (rc != Z_OK) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(s.file,
-          {"reason", s.stream.msg != nullptr ? s.stream.msg : "corrupt zlib data"}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(
+          s.file, {"reason", s.stream.msg != nullptr ? s.stream.msg : "corrupt zlib data"}));
     }
   }
   return produced;
@@ -88,8 +89,9 @@ std::size_t GzipInflater::read(unsigned char* out, std::size_t count) {
 void GzipInflater::readExactly(unsigned char* out, std::size_t count, const std::string& what) {
   const std::size_t got = read(out, count);
   if (got != count) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(state_->file,
-        {"what", what}, {"expected", ByteSize::text(count)}, {"actual", ByteSize::text(got)}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(state_->file, {"what", what},
+                                                              {"expected", ByteSize::text(count)},
+                                                              {"actual", ByteSize::text(got)}));
   }
 }
 
@@ -97,12 +99,14 @@ void GzipInflater::skip(std::uint64_t count, const std::string& what) {
   std::array<unsigned char, 65536> scratch{};
   std::uint64_t done = 0;
   while (done < count) {
-    const auto want = static_cast<std::size_t>(std::min<std::uint64_t>(scratch.size(), count - done));
+    const auto want =
+        static_cast<std::size_t>(std::min<std::uint64_t>(scratch.size(), count - done));
     const std::size_t got = read(scratch.data(), want);
     done += got;
     if (got != want) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(state_->file,
-          {"what", what}, {"expected", ByteSize::text(count)}, {"actual", ByteSize::text(done)}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(state_->file, {"what", what},
+                                                                {"expected", ByteSize::text(count)},
+                                                                {"actual", ByteSize::text(done)}));
     }
   }
 }
@@ -118,16 +122,15 @@ std::vector<unsigned char> GzipInflater::readVector(std::uint64_t count, const s
     const std::size_t got = read(out.data() + done, static_cast<std::size_t>(want));
     done += got;
     if (got != want) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(state_->file,
-          {"what", what}, {"expected", ByteSize::text(count)}, {"actual", ByteSize::text(done)}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(state_->file, {"what", what},
+                                                                {"expected", ByteSize::text(count)},
+                                                                {"actual", ByteSize::text(done)}));
     }
   }
   return out;
 }
 
-std::uint64_t GzipInflater::consumed() const {
-  return state_->position - state_->stream.avail_in;
-}
+std::uint64_t GzipInflater::consumed() const { return state_->position - state_->stream.avail_in; }
 
 std::uint64_t GzipInflater::maxInflatedSize(std::uint64_t compressedBytes) {
   constexpr std::uint64_t ratio = 1032;
@@ -140,9 +143,10 @@ std::uint64_t GzipInflater::maxInflatedSize(std::uint64_t compressedBytes) {
 void GzipInflater::requirePlausible(std::uint64_t declared, std::uint64_t compressedBytes,
                                     const std::string& file, const std::string& what) {
   if (declared > maxInflatedSize(compressedBytes)) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(file,
-        {"what", what}, {"expected", ByteSize::text(declared)},
-        {"actual", "at most " + ByteSize::text(maxInflatedSize(compressedBytes)) + " after decompression"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        file, {"what", what}, {"expected", ByteSize::text(declared)},
+        {"actual",
+         "at most " + ByteSize::text(maxInflatedSize(compressedBytes)) + " after decompression"}));
   }
 }
 

@@ -16,8 +16,8 @@
 #include "io/volume/ScalarType.h"
 #include "io/volume/VoxelConverter.h"
 #include "model/LoadError.h"
-#include "util/Text.h"
 #include "util/MemoryBudget.h"
+#include "util/Text.h"
 
 namespace diaphane {
 namespace {
@@ -90,16 +90,16 @@ bool isTrue(const std::string& value) {
 
 ScalarType parseType(const std::string& raw, const std::string& file) {
   static const std::map<std::string, ScalarType> types = {
-      {"MET_CHAR", ScalarType::Int8},         {"MET_UCHAR", ScalarType::UInt8},
-      {"MET_SHORT", ScalarType::Int16},       {"MET_USHORT", ScalarType::UInt16},
-      {"MET_INT", ScalarType::Int32},         {"MET_UINT", ScalarType::UInt32},
-      {"MET_LONG", ScalarType::Int32},        {"MET_ULONG", ScalarType::UInt32},
-      {"MET_LONG_LONG", ScalarType::Int64},   {"MET_ULONG_LONG", ScalarType::UInt64},
-      {"MET_FLOAT", ScalarType::Float32},     {"MET_DOUBLE", ScalarType::Float64}};
+      {"MET_CHAR", ScalarType::Int8},       {"MET_UCHAR", ScalarType::UInt8},
+      {"MET_SHORT", ScalarType::Int16},     {"MET_USHORT", ScalarType::UInt16},
+      {"MET_INT", ScalarType::Int32},       {"MET_UINT", ScalarType::UInt32},
+      {"MET_LONG", ScalarType::Int32},      {"MET_ULONG", ScalarType::UInt32},
+      {"MET_LONG_LONG", ScalarType::Int64}, {"MET_ULONG_LONG", ScalarType::UInt64},
+      {"MET_FLOAT", ScalarType::Float32},   {"MET_DOUBLE", ScalarType::Float64}};
   const auto it = types.find(raw);
   if (it == types.end()) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-        {"reason", "MetaImage ElementType '" + raw + "' is not supported"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        file, {"reason", "MetaImage ElementType '" + raw + "' is not supported"}));
   }
   return it->second;
 }
@@ -126,8 +126,8 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
   for (const double d : dimSize) {
     if (d < 1 || d != std::floor(d)) malformed(path, "DimSize entries must be positive integers");
     if (d > std::numeric_limits<int>::max()) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(path,
-          {"what", "an axis"}, {"size", std::to_string(d) + " voxels"},
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
+          path, {"what", "an axis"}, {"size", std::to_string(d) + " voxels"},
           {"limit", std::to_string(std::numeric_limits<int>::max()) + " voxels"}));
     }
     sizes.push_back(static_cast<std::uint64_t>(d));
@@ -142,9 +142,10 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
     channels = static_cast<std::uint64_t>(c[0]);
   }
   if (channels > 1 || (ndims == 4 && sizes[3] > 1)) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", "multi-channel or 4D image; only the first channel and volume "
-                   "are read"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason",
+               "multi-channel or 4D image; only the first channel and volume "
+               "are read"}));
   }
 
   // Geometry.
@@ -177,7 +178,8 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
     if (matrix.empty()) {
       direction[static_cast<int>(c)] = 1.0;
     } else {
-      for (std::size_t r = 0; r < spatial; ++r) direction[static_cast<int>(r)] = matrix[c * ndims + r];
+      for (std::size_t r = 0; r < spatial; ++r)
+        direction[static_cast<int>(r)] = matrix[c * ndims + r];
     }
     m[static_cast<int>(c)] = glm::dvec4(direction * spacing[c], 0.0);
   }
@@ -195,17 +197,17 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
   }
   const std::uint64_t totalBytes =
       MemoryBudget::checkedProduct({totalElements, elementSize}, path, "voxel data");
-  (void)MemoryBudget::checkedProduct({static_cast<std::uint64_t>(dims.x),
-                                      static_cast<std::uint64_t>(dims.y),
-                                      static_cast<std::uint64_t>(dims.z), 2},
-                                     path, "int16 volume");
-  const std::array<std::uint64_t, 3> strides{channels, channels * static_cast<std::uint64_t>(dims.x),
-                                             channels * static_cast<std::uint64_t>(dims.x) *
-                                                 static_cast<std::uint64_t>(dims.y)};
-  const std::uint64_t neededBytes =
-      (static_cast<std::uint64_t>(dims.x - 1) * strides[0] +
-       static_cast<std::uint64_t>(dims.y - 1) * strides[1] +
-       static_cast<std::uint64_t>(dims.z - 1) * strides[2] + 1) * elementSize;
+  (void)MemoryBudget::checkedProduct(
+      {static_cast<std::uint64_t>(dims.x), static_cast<std::uint64_t>(dims.y),
+       static_cast<std::uint64_t>(dims.z), 2},
+      path, "int16 volume");
+  const std::array<std::uint64_t, 3> strides{
+      channels, channels * static_cast<std::uint64_t>(dims.x),
+      channels * static_cast<std::uint64_t>(dims.x) * static_cast<std::uint64_t>(dims.y)};
+  const std::uint64_t neededBytes = (static_cast<std::uint64_t>(dims.x - 1) * strides[0] +
+                                     static_cast<std::uint64_t>(dims.y - 1) * strides[1] +
+                                     static_cast<std::uint64_t>(dims.z - 1) * strides[2] + 1) *
+                                    elementSize;
 
   // Data source.
   const std::string dataFile = h.get("elementdatafile");
@@ -214,8 +216,8 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
   if (lower(dataFile) != "local") {
     if (dataFile.rfind("LIST", 0) == 0 || dataFile.find(' ') != std::string::npos ||
         dataFile.find('%') != std::string::npos) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-          {"reason", "MetaImage data file lists and patterns are not supported"}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+          path, {"reason", "MetaImage data file lists and patterns are not supported"}));
     }
     dataPath = dataFile[0] == '/' ? dataFile : FileBytes::directoryOf(path) + dataFile;
     dataOffset = 0;
@@ -224,7 +226,8 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
   double headerSize = 0;
   if (h.has("headersize")) {
     const auto hs = numbers(h.get("headersize"), path, "HeaderSize");
-    if (hs.size() != 1 || hs[0] < -1 || hs[0] != std::floor(hs[0])) malformed(path, "bad HeaderSize");
+    if (hs.size() != 1 || hs[0] < -1 || hs[0] != std::floor(hs[0]))
+      malformed(path, "bad HeaderSize");
     headerSize = hs[0];
   }
   const bool compressed = isTrue(h.get("compresseddata"));
@@ -246,7 +249,8 @@ Volume MetaImageReader::read(const std::string& path, Diagnostics& diagnostics,
     MemoryBudget::requireBytesPresent(totalBytes, available, dataPath, "voxel data");
     data = FileBytes::read(dataPath, start, neededBytes, "voxel data");
   } else {
-    std::uint64_t start = dataOffset + (headerSize > 0 ? static_cast<std::uint64_t>(headerSize) : 0);
+    std::uint64_t start =
+        dataOffset + (headerSize > 0 ? static_cast<std::uint64_t>(headerSize) : 0);
     std::uint64_t available = dataFileSize > start ? dataFileSize - start : 0;
     if (h.has("compresseddatasize")) {
       const auto cs = numbers(h.get("compresseddatasize"), path, "CompressedDataSize");

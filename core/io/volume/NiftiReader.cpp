@@ -87,8 +87,8 @@ NiftiHeader parseHeader(const unsigned char* bytes, std::size_t size, const std:
   NiftiHeader h;
   const std::size_t headerSize = detectHeader(bytes, size, h.swap);
   if (headerSize == 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file,
-        {"reason", "sizeof_hdr is neither 348 nor 540: not a NIfTI file"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        file, {"reason", "sizeof_hdr is neither 348 nor 540: not a NIfTI file"}));
   }
   MemoryBudget::requireBytesPresent(headerSize, size, file, "NIfTI header");
   h.headerSize = headerSize;
@@ -106,7 +106,8 @@ NiftiHeader parseHeader(const unsigned char* bytes, std::size_t size, const std:
     h.sclInter = static_cast<double>(v.get<float>(116));
     h.qformCode = v.get<std::int16_t>(252);
     h.sformCode = v.get<std::int16_t>(254);
-    for (std::size_t i = 0; i < 6; ++i) h.quatern[i] = static_cast<double>(v.get<float>(256 + 4 * i));
+    for (std::size_t i = 0; i < 6; ++i)
+      h.quatern[i] = static_cast<double>(v.get<float>(256 + 4 * i));
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 4; ++c) {
         h.srow[r][c] = static_cast<double>(v.get<float>(280 + 16 * r + 4 * c));
@@ -147,9 +148,9 @@ ScalarType scalarTypeOf(int datatype, const std::string& file) {
     case 1280: return ScalarType::UInt64;
     default: break;
   }
-  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-      {"reason", "NIfTI datatype " + std::to_string(datatype) +
-                     " (complex, RGB or unknown) is not supported"}));
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+      file, {"reason", "NIfTI datatype " + std::to_string(datatype) +
+                           " (complex, RGB or unknown) is not supported"}));
 }
 
 glm::dmat4 rasToLps(glm::dmat4 m) {
@@ -223,17 +224,17 @@ glm::dmat4 geometry(const NiftiHeader& h, const std::string& file, Diagnostics& 
   if (h.sformCode > 0) {
     const glm::dmat4 m = sformMatrix(h);
     if (finite(m) && std::abs(glm::determinant(glm::dmat3(m))) > 0) return rasToLps(m);
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
-        {"reason", "sform is singular or not finite; trying qform"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(
+        file, {"reason", "sform is singular or not finite; trying qform"}));
   }
   if (h.qformCode > 0) {
     const glm::dmat4 m = qformMatrix(h);
     if (finite(m)) return rasToLps(m);
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
-        {"reason", "qform is not finite; using pixdim only"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(
+        file, {"reason", "qform is not finite; using pixdim only"}));
   } else {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
-        {"reason", "no sform or qform; orientation unknown, pixdim spacing used"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(
+        file, {"reason", "no sform or qform; orientation unknown, pixdim spacing used"}));
   }
   glm::dmat4 m(1.0);
   for (int i = 0; i < 3; ++i) {
@@ -284,30 +285,30 @@ Volume NiftiReader::read(const std::string& path, Diagnostics& diagnostics,
   const NiftiHeader h = parseHeader(headerBytes.data(), headerBytes.size(), path);
   if (h.magic != "n+1" && h.magic != "n+2") {
     const bool pair = h.magic == "ni1" || h.magic == "ni2";
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", pair ? "two-file NIfTI (.hdr/.img) is not supported"
-                        : "no NIfTI magic (plain Analyze 7.5 is not supported)"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", pair ? "two-file NIfTI (.hdr/.img) is not supported"
+                              : "no NIfTI magic (plain Analyze 7.5 is not supported)"}));
   }
 
   // Dimensions: dim[0] axes, dims beyond 3 are extra volumes/components.
   const std::int64_t rank = h.dim[0];
   if (rank < 1 || rank > 7) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", "dim[0] = " + std::to_string(rank) + " is not in 1..7"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "dim[0] = " + std::to_string(rank) + " is not in 1..7"}));
   }
   std::array<std::int64_t, 7> size{1, 1, 1, 1, 1, 1, 1};
   for (std::size_t i = 1; i <= static_cast<std::size_t>(rank); ++i) {
     if (h.dim[i] <= 0) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-          {"reason", "dim[" + std::to_string(i) + "] = " + std::to_string(h.dim[i])}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+          path, {"reason", "dim[" + std::to_string(i) + "] = " + std::to_string(h.dim[i])}));
     }
     size[i - 1] = h.dim[i];
   }
   constexpr std::int64_t maxAxis = std::numeric_limits<int>::max();
   for (std::size_t i = 0; i < 3; ++i) {
     if (size[i] > maxAxis) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(path,
-          {"what", "an axis"}, {"size", std::to_string(size[i]) + " voxels"},
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
+          path, {"what", "an axis"}, {"size", std::to_string(size[i]) + " voxels"},
           {"limit", std::to_string(maxAxis) + " voxels"}));
     }
   }
@@ -316,8 +317,8 @@ Volume NiftiReader::read(const std::string& path, Diagnostics& diagnostics,
     extraVolumes *= static_cast<std::uint64_t>(std::min<std::int64_t>(size[i], 1 << 20));
   }
   if (extraVolumes > 1) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", "image has more than 3 dimensions; only the first volume is read"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", "image has more than 3 dimensions; only the first volume is read"}));
   }
 
   const ScalarType type = scalarTypeOf(h.datatype, path);
@@ -334,8 +335,8 @@ Volume NiftiReader::read(const std::string& path, Diagnostics& diagnostics,
 
   if (!std::isfinite(h.voxOffset) || h.voxOffset < static_cast<double>(h.headerSize) ||
       h.voxOffset > 1e15) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", "vox_offset " + std::to_string(h.voxOffset) + " is invalid"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "vox_offset " + std::to_string(h.voxOffset) + " is invalid"}));
   }
   const auto voxOffset = static_cast<std::uint64_t>(h.voxOffset);
 

@@ -32,20 +32,22 @@ std::string unescape(const std::string& s) {
 NrrdHeader NrrdHeader::parse(const std::string& text, const std::string& file,
                              bool textIsWholeFile) {
   if (text.rfind("NRRD000", 0) != 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", "no NRRD000 magic"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", "no NRRD000 magic"}));
   }
   NrrdHeader header;
   std::size_t position = text.find('\n');
   if (position == std::string::npos) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", "header has no line end"}));
+    throw LoadError(
+        Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", "header has no line end"}));
   }
   ++position;
   while (true) {
     const std::size_t end = text.find('\n', position);
     if (end == std::string::npos) {
       if (!textIsWholeFile) {
-        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file,
-            {"reason", "header too long or without the empty line before the data"}));
+        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+            file, {"reason", "header too long or without the empty line before the data"}));
       }
       const std::string last = trim(text.substr(position));
       if (last.empty()) break;
@@ -69,8 +71,8 @@ NrrdHeader NrrdHeader::parse(const std::string& text, const std::string& file,
       } else if (line.back() == ':') {
         header.fields_[lower(trim(line.substr(0, line.size() - 1)))] = "";
       } else {
-        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file,
-            {"reason", "header line without ': ' or ':='"}));
+        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+            file, {"reason", "header line without ': ' or ':='"}));
       }
     }
     if (end == std::string::npos) break;
@@ -93,7 +95,7 @@ std::optional<std::string> NrrdHeader::value(const std::string& key) const {
 }
 
 std::vector<std::optional<std::vector<double>>> NrrdHeader::parseVectors(const std::string& value,
-                                                                        const std::string& file) {
+                                                                         const std::string& file) {
   std::vector<std::optional<std::vector<double>>> result;
   std::size_t i = 0;
   while (i < value.size()) {
@@ -104,7 +106,8 @@ std::vector<std::optional<std::vector<double>>> NrrdHeader::parseVectors(const s
     if (value[i] == '(') {
       const std::size_t close = value.find(')', i);
       if (close == std::string::npos) {
-        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", "vector without ')'"}));
+        throw LoadError(
+            Diagnostic::of<DiagnosticCode::Malformed>(file, {"reason", "vector without ')'"}));
       }
       std::vector<double> components;
       std::string inner = value.substr(i + 1, close - i - 1);
@@ -115,8 +118,8 @@ std::vector<std::optional<std::vector<double>>> NrrdHeader::parseVectors(const s
         char* endPtr = nullptr;
         const double number = std::strtod(word.c_str(), &endPtr);
         if (endPtr == word.c_str() || *endPtr != '\0') {
-          throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file,
-              {"reason", "bad number '" + word + "' in vector"}));
+          throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+              file, {"reason", "bad number '" + word + "' in vector"}));
         }
         components.push_back(number);
       }
@@ -127,8 +130,8 @@ std::vector<std::optional<std::vector<double>>> NrrdHeader::parseVectors(const s
       while (j < value.size() && std::isspace(static_cast<unsigned char>(value[j])) == 0) ++j;
       const std::string word = lower(value.substr(i, j - i));
       if (word != "none") {
-        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(file,
-            {"reason", "expected a vector or 'none', found '" + word + "'"}));
+        throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+            file, {"reason", "expected a vector or 'none', found '" + word + "'"}));
       }
       result.emplace_back(std::nullopt);
       i = j;

@@ -29,7 +29,7 @@ class NrrdHeader {
 
   // Splits "(1,0,0) none (0,1,0)" into vectors; an empty optional stands for "none".
   static std::vector<std::optional<std::vector<double>>> parseVectors(const std::string& value,
-                                                                     const std::string& file);
+                                                                      const std::string& file);
   // Whitespace-separated words.
   static std::vector<std::string> words(const std::string& value);
 

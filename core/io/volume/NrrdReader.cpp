@@ -18,8 +18,8 @@
 #include "io/volume/ScalarType.h"
 #include "io/volume/VoxelConverter.h"
 #include "model/LoadError.h"
-#include "util/Text.h"
 #include "util/MemoryBudget.h"
+#include "util/Text.h"
 
 namespace diaphane {
 namespace {
@@ -36,31 +36,50 @@ constexpr std::uint64_t kMaxHeaderBytes = 1 << 20;
 ScalarType parseType(const std::string& raw, const std::string& file) {
   const std::string t = lower(raw);
   static const std::map<std::string, ScalarType> types = {
-      {"signed char", ScalarType::Int8}, {"int8", ScalarType::Int8}, {"int8_t", ScalarType::Int8},
-      {"uchar", ScalarType::UInt8}, {"unsigned char", ScalarType::UInt8},
-      {"uint8", ScalarType::UInt8}, {"uint8_t", ScalarType::UInt8},
-      {"short", ScalarType::Int16}, {"short int", ScalarType::Int16},
-      {"signed short", ScalarType::Int16}, {"signed short int", ScalarType::Int16},
-      {"int16", ScalarType::Int16}, {"int16_t", ScalarType::Int16},
-      {"ushort", ScalarType::UInt16}, {"unsigned short", ScalarType::UInt16},
-      {"unsigned short int", ScalarType::UInt16}, {"uint16", ScalarType::UInt16},
+      {"signed char", ScalarType::Int8},
+      {"int8", ScalarType::Int8},
+      {"int8_t", ScalarType::Int8},
+      {"uchar", ScalarType::UInt8},
+      {"unsigned char", ScalarType::UInt8},
+      {"uint8", ScalarType::UInt8},
+      {"uint8_t", ScalarType::UInt8},
+      {"short", ScalarType::Int16},
+      {"short int", ScalarType::Int16},
+      {"signed short", ScalarType::Int16},
+      {"signed short int", ScalarType::Int16},
+      {"int16", ScalarType::Int16},
+      {"int16_t", ScalarType::Int16},
+      {"ushort", ScalarType::UInt16},
+      {"unsigned short", ScalarType::UInt16},
+      {"unsigned short int", ScalarType::UInt16},
+      {"uint16", ScalarType::UInt16},
       {"uint16_t", ScalarType::UInt16},
-      {"int", ScalarType::Int32}, {"signed int", ScalarType::Int32},
-      {"int32", ScalarType::Int32}, {"int32_t", ScalarType::Int32},
-      {"uint", ScalarType::UInt32}, {"unsigned int", ScalarType::UInt32},
-      {"uint32", ScalarType::UInt32}, {"uint32_t", ScalarType::UInt32},
-      {"longlong", ScalarType::Int64}, {"long long", ScalarType::Int64},
-      {"long long int", ScalarType::Int64}, {"signed long long", ScalarType::Int64},
-      {"signed long long int", ScalarType::Int64}, {"int64", ScalarType::Int64},
+      {"int", ScalarType::Int32},
+      {"signed int", ScalarType::Int32},
+      {"int32", ScalarType::Int32},
+      {"int32_t", ScalarType::Int32},
+      {"uint", ScalarType::UInt32},
+      {"unsigned int", ScalarType::UInt32},
+      {"uint32", ScalarType::UInt32},
+      {"uint32_t", ScalarType::UInt32},
+      {"longlong", ScalarType::Int64},
+      {"long long", ScalarType::Int64},
+      {"long long int", ScalarType::Int64},
+      {"signed long long", ScalarType::Int64},
+      {"signed long long int", ScalarType::Int64},
+      {"int64", ScalarType::Int64},
       {"int64_t", ScalarType::Int64},
-      {"ulonglong", ScalarType::UInt64}, {"unsigned long long", ScalarType::UInt64},
-      {"unsigned long long int", ScalarType::UInt64}, {"uint64", ScalarType::UInt64},
+      {"ulonglong", ScalarType::UInt64},
+      {"unsigned long long", ScalarType::UInt64},
+      {"unsigned long long int", ScalarType::UInt64},
+      {"uint64", ScalarType::UInt64},
       {"uint64_t", ScalarType::UInt64},
-      {"float", ScalarType::Float32}, {"double", ScalarType::Float64}};
+      {"float", ScalarType::Float32},
+      {"double", ScalarType::Float64}};
   const auto it = types.find(t);
   if (it == types.end()) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-        {"reason", "NRRD type '" + raw + "' is not supported"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        file, {"reason", "NRRD type '" + raw + "' is not supported"}));
   }
   return it->second;
 }
@@ -81,7 +100,8 @@ int intOr(const std::string& word, int fallback) {
   char* end = nullptr;
   errno = 0;
   const long value = std::strtol(word.c_str(), &end, 10);
-  if (end == word.c_str() || *end != '\0' || errno == ERANGE || value < INT_MIN || value > INT_MAX) {
+  if (end == word.c_str() || *end != '\0' || errno == ERANGE || value < INT_MIN ||
+      value > INT_MAX) {
     return fallback;
   }
   return static_cast<int>(value);
@@ -106,8 +126,8 @@ glm::dvec3 spaceToLps(const std::string& rawSpace, bool& anatomical, const std::
     anatomical = false;
     return {1, 1, 1};
   }
-  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-      {"reason", "NRRD space '" + rawSpace + "' is not supported"}));
+  throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+      file, {"reason", "NRRD space '" + rawSpace + "' is not supported"}));
 }
 
 // Completes the columns of an image with fewer than three spatial axes.
@@ -153,8 +173,8 @@ Layout layoutOf(const NrrdHeader& h, const std::string& file, Diagnostics& diagn
   if (h.has("space") || h.has("space dimension")) {
     toLps = spaceToLps(h.field("space"), anatomical, file);
     if (h.has("space dimension") && h.field("space dimension") != "3") {
-      throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-          {"reason", "only 3D NRRD spaces are supported"}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+          file, {"reason", "only 3D NRRD spaces are supported"}));
     }
   }
   if (h.has("space directions")) {
@@ -194,13 +214,12 @@ Layout layoutOf(const NrrdHeader& h, const std::string& file, Diagnostics& diagn
       if (spatialIndex < 3) v[static_cast<int>(spatialIndex)] = std::abs(spacing);
       columns[a] = v;
     }
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
-        {"reason", "no space directions; orientation unknown, spacings used"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(
+        file, {"reason", "no space directions; orientation unknown, spacings used"}));
   }
   if (oriented && !anatomical) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(file,
-        {"reason", "space '" + h.field("space") +
-                       "' is not anatomical; taken as LPS"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::GeometryMismatch>(
+        file, {"reason", "space '" + h.field("space") + "' is not anatomical; taken as LPS"}));
   }
 
   std::vector<std::uint64_t> strides(axisCount);
@@ -219,17 +238,18 @@ Layout layoutOf(const NrrdHeader& h, const std::string& file, Diagnostics& diagn
   layout.totalElements = stride;
   if (layout.spatialAxes.empty()) malformed(file, "no spatial axis");
   if (extra) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(file,
-        {"reason", "image has non-spatial axes (components, layers or time); only "
-                   "their first element is read"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        file, {"reason",
+               "image has non-spatial axes (components, layers or time); only "
+               "their first element is read"}));
   }
 
   std::array<glm::dvec3, 3> cols{glm::dvec3(0), glm::dvec3(0), glm::dvec3(0)};
   for (std::size_t s = 0; s < layout.spatialAxes.size(); ++s) {
     const auto a = static_cast<std::size_t>(layout.spatialAxes[s]);
     if (layout.sizes[a] > std::numeric_limits<int>::max()) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(file,
-          {"what", "an axis"}, {"size", std::to_string(layout.sizes[a]) + " voxels"},
+      throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
+          file, {"what", "an axis"}, {"size", std::to_string(layout.sizes[a]) + " voxels"},
           {"limit", std::to_string(std::numeric_limits<int>::max()) + " voxels"}));
     }
     layout.dims[static_cast<int>(s)] = static_cast<int>(layout.sizes[a]);
@@ -258,8 +278,8 @@ std::string dataFilePath(const NrrdHeader& h, const std::string& headerPath, boo
   detached = !name.empty();
   if (!detached) return headerPath;
   if (name.rfind("LIST", 0) == 0 || NrrdHeader::words(name).size() > 1) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(headerPath,
-        {"reason", "NRRD data file lists and patterns are not supported"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        headerPath, {"reason", "NRRD data file lists and patterns are not supported"}));
   }
   if (name[0] == '/') return name;
   return FileBytes::directoryOf(headerPath) + name;
@@ -279,13 +299,13 @@ std::uint64_t skipLines(const std::string& path, std::uint64_t offset, std::int6
     }
     position += chunk;
   }
-  throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(path,
-      {"what", "line skip"}, {"expected", std::to_string(lines) + " lines"},
+  throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+      path, {"what", "line skip"}, {"expected", std::to_string(lines) + " lines"},
       {"actual", std::to_string(seen) + " lines"}));
 }
 
-std::vector<unsigned char> parseAscii(const std::vector<unsigned char>& text,
-                                      std::uint64_t count, const std::string& file) {
+std::vector<unsigned char> parseAscii(const std::vector<unsigned char>& text, std::uint64_t count,
+                                      const std::string& file) {
   // At least one character per value: refuse before allocating.
   MemoryBudget::requireBytesPresent(count, text.size(), file, "ascii voxel data");
   MemoryBudget::require(count * sizeof(double), file, "ascii voxel data");
@@ -301,14 +321,16 @@ std::vector<unsigned char> parseAscii(const std::vector<unsigned char>& text,
       word += static_cast<char>(text[i++]);
     }
     const double value = parseNumber(word);
-    if (std::isnan(value) && lower(word) != "nan") malformed(file, "bad ascii value '" + word + "'");
+    if (std::isnan(value) && lower(word) != "nan")
+      malformed(file, "bad ascii value '" + word + "'");
     const auto bits = std::bit_cast<std::array<unsigned char, sizeof(double)>>(value);
-    std::copy(bits.begin(), bits.end(), out.begin() + static_cast<std::ptrdiff_t>(n * sizeof(double)));
+    std::copy(bits.begin(), bits.end(),
+              out.begin() + static_cast<std::ptrdiff_t>(n * sizeof(double)));
     ++n;
   }
   if (n < count) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(file,
-        {"what", "ascii voxel data"}, {"expected", std::to_string(count) + " values"},
+    throw LoadError(Diagnostic::of<DiagnosticCode::Truncated>(
+        file, {"what", "ascii voxel data"}, {"expected", std::to_string(count) + " values"},
         {"actual", std::to_string(n) + " values"}));
   }
   return out;
@@ -333,10 +355,10 @@ Volume NrrdReader::read(const std::string& path, Diagnostics& diagnostics,
   const std::uint64_t elementSize = scalarTypeSize(type);
   const std::uint64_t totalBytes =
       MemoryBudget::checkedProduct({layout.totalElements, elementSize}, path, "voxel data");
-  (void)MemoryBudget::checkedProduct({static_cast<std::uint64_t>(layout.dims.x),
-                                      static_cast<std::uint64_t>(layout.dims.y),
-                                      static_cast<std::uint64_t>(layout.dims.z), 2},
-                                     path, "int16 volume");
+  (void)MemoryBudget::checkedProduct(
+      {static_cast<std::uint64_t>(layout.dims.x), static_cast<std::uint64_t>(layout.dims.y),
+       static_cast<std::uint64_t>(layout.dims.z), 2},
+      path, "int16 volume");
   const std::uint64_t neededBytes = (layout.lastElement + 1) * elementSize;
 
   bool swap = false;
@@ -394,8 +416,8 @@ Volume NrrdReader::read(const std::string& path, Diagnostics& diagnostics,
     dataType = ScalarType::Float64;
     dataSwap = false;
   } else {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", "NRRD encoding '" + encoding + "' is not supported"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", "NRRD encoding '" + encoding + "' is not supported"}));
   }
   options.report(0.7, path);
 
@@ -444,9 +466,9 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
     label.value = value.empty() ? index + 1 : intOr(value, -1);
     const int layerIndex = layer.empty() ? (value.empty() ? index : 0) : intOr(layer, -1);
     if (label.value < 0) {
-      diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(path,
-          {"reason", "Segment" + std::to_string(index) + "_LabelValue '" + value +
-                         "' is not a label value"}));
+      diagnostics.warn(Diagnostic::of<DiagnosticCode::Malformed>(
+          path, {"reason", "Segment" + std::to_string(index) + "_LabelValue '" + value +
+                               "' is not a label value"}));
       continue;
     }
     const auto rgb = NrrdHeader::words(get("Color"));
@@ -474,7 +496,8 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
         const auto caret2 = caret == std::string::npos ? caret : type.find('^', caret + 1);
         if (caret != std::string::npos && caret > 0 && caret2 != std::string::npos &&
             caret2 > caret + 1) {
-          label.terminologyCode = type.substr(0, caret) + ":" + type.substr(caret + 1, caret2 - caret - 1);
+          label.terminologyCode =
+              type.substr(0, caret) + ":" + type.substr(caret + 1, caret2 - caret - 1);
         }
       }
     }
@@ -485,9 +508,9 @@ std::vector<LabelDescription> NrrdReader::readLabelDescriptions(const std::strin
     result.push_back(std::move(label));
   }
   if (skippedLayers > 0) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", std::to_string(skippedLayers) +
-                       " segment(s) on layers other than 0 were left out"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", std::to_string(skippedLayers) +
+                             " segment(s) on layers other than 0 were left out"}));
   }
   return result;
 }

@@ -4,7 +4,18 @@
 
 namespace diaphane {
 
-enum class ScalarType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
+enum class ScalarType {
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Int64,
+  UInt64,
+  Float32,
+  Float64
+};
 
 [[nodiscard]] constexpr std::size_t scalarTypeSize(ScalarType type) {
   switch (type) {

@@ -52,7 +52,7 @@ Format bySniffing(const std::string& path) {
       return Format::Unknown;
     }
     return NiftiReader::looksLikeNifti(header.data(), header.size()) ? Format::Nifti
-                                                                    : Format::Unknown;
+                                                                     : Format::Unknown;
   }
   if (NiftiReader::looksLikeNifti(head.data(), head.size())) return Format::Nifti;
   if (startsWith(head, "NRRD000")) return Format::Nrrd;

@@ -38,8 +38,7 @@ std::int16_t clampDouble(double value, std::uint64_t& clamped) {
 }
 
 template <typename T>
-std::int16_t convertOne(T raw, const VoxelScaling& scaling, bool identity,
-                        std::uint64_t& clamped) {
+std::int16_t convertOne(T raw, const VoxelScaling& scaling, bool identity, std::uint64_t& clamped) {
   if constexpr (std::is_integral_v<T>) {
     if (identity) {
       if constexpr (std::is_signed_v<T>) {
@@ -68,8 +67,8 @@ void gather(const unsigned char* bytes, bool swapBytes, glm::ivec3 dims,
   std::size_t n = 0;
   for (int k = 0; k < dims.z; ++k) {
     for (int j = 0; j < dims.y; ++j) {
-      const std::uint64_t row = static_cast<std::uint64_t>(j) * strides[1] +
-                                static_cast<std::uint64_t>(k) * strides[2];
+      const std::uint64_t row =
+          static_cast<std::uint64_t>(j) * strides[1] + static_cast<std::uint64_t>(k) * strides[2];
       for (int i = 0; i < dims.x; ++i) {
         const std::uint64_t element = row + static_cast<std::uint64_t>(i) * strides[0];
         const T raw = loadElement<T>(bytes + element * sizeof(T), swap);
@@ -93,24 +92,43 @@ std::vector<std::int16_t> VoxelConverter::toInt16(const unsigned char* bytes,
   const std::uint64_t lastElement = static_cast<std::uint64_t>(dims.x - 1) * strides[0] +
                                     static_cast<std::uint64_t>(dims.y - 1) * strides[1] +
                                     static_cast<std::uint64_t>(dims.z - 1) * strides[2];
-  MemoryBudget::requireBytesPresent((lastElement + 1) * elementSize, byteCount, file,
-                                    "voxel data");
+  MemoryBudget::requireBytesPresent((lastElement + 1) * elementSize, byteCount, file, "voxel data");
   const std::uint64_t count = MemoryBudget::checkedProduct(
       {static_cast<std::uint64_t>(dims.x), static_cast<std::uint64_t>(dims.y),
        static_cast<std::uint64_t>(dims.z), sizeof(std::int16_t)},
       file, "int16 volume");
   std::vector<std::int16_t> out(static_cast<std::size_t>(count / sizeof(std::int16_t)));
   switch (type) {
-    case ScalarType::Int8: gather<std::int8_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::UInt8: gather<std::uint8_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::Int16: gather<std::int16_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::UInt16: gather<std::uint16_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::Int32: gather<std::int32_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::UInt32: gather<std::uint32_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::Int64: gather<std::int64_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::UInt64: gather<std::uint64_t>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::Float32: gather<float>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
-    case ScalarType::Float64: gather<double>(bytes, swapBytes, dims, strides, scaling, out, clamped); break;
+    case ScalarType::Int8:
+      gather<std::int8_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::UInt8:
+      gather<std::uint8_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::Int16:
+      gather<std::int16_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::UInt16:
+      gather<std::uint16_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::Int32:
+      gather<std::int32_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::UInt32:
+      gather<std::uint32_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::Int64:
+      gather<std::int64_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::UInt64:
+      gather<std::uint64_t>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::Float32:
+      gather<float>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
+    case ScalarType::Float64:
+      gather<double>(bytes, swapBytes, dims, strides, scaling, out, clamped);
+      break;
   }
   return out;
 }
@@ -118,7 +136,8 @@ std::vector<std::int16_t> VoxelConverter::toInt16(const unsigned char* bytes,
 void VoxelConverter::reportClamped(std::uint64_t clamped, const std::string& file,
                                    Diagnostics& diagnostics) {
   if (clamped > 0) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::ValuesClamped>(file, {"count", std::to_string(clamped)}));
+    diagnostics.warn(
+        Diagnostic::of<DiagnosticCode::ValuesClamped>(file, {"count", std::to_string(clamped)}));
   }
 }
 

@@ -68,7 +68,8 @@ void precheck(const std::string& path) {
   const std::string text(prefix.begin(), prefix.end());
   if (text.find("<VTKFile") == std::string::npos ||
       text.find("type=\"ImageData\"") == std::string::npos) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "not a VTK XML ImageData file"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "not a VTK XML ImageData file"}));
   }
   static const std::regex extentPattern("WholeExtent=\"([^\"]*)\"");
   std::smatch match;
@@ -79,15 +80,16 @@ void precheck(const std::string& path) {
   std::array<long long, 6> e{};
   for (auto& v : e) {
     if (!(stream >> v)) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "bad WholeExtent"}));
+      throw LoadError(
+          Diagnostic::of<DiagnosticCode::Malformed>(path, {"reason", "bad WholeExtent"}));
     }
   }
   std::array<std::uint64_t, 3> n{};
   for (std::size_t a = 0; a < 3; ++a) {
     const long long count = e[2 * a + 1] - e[2 * a] + 1;
     if (count <= 0 || count > std::numeric_limits<int>::max()) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-          {"reason", "WholeExtent gives a non-positive or huge size"}));
+      throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+          path, {"reason", "WholeExtent gives a non-positive or huge size"}));
     }
     n[a] = static_cast<std::uint64_t>(count);
   }
@@ -114,8 +116,8 @@ Volume VtiReader::read(const std::string& path, Diagnostics& diagnostics,
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (sink.failed || image == nullptr) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(path,
-        {"reason", sink.message.empty() ? "VTK reader failed" : sink.message}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::DecodeFailed>(
+        path, {"reason", sink.message.empty() ? "VTK reader failed" : sink.message}));
   }
   options.report(0.6, path);
 
@@ -128,34 +130,33 @@ Volume VtiReader::read(const std::string& path, Diagnostics& diagnostics,
     array = image->GetPointData()->GetArray(0);
   }
   if (array == nullptr || dims.x <= 0 || dims.y <= 0 || dims.z <= 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", "no point data array in the image"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", "no point data array in the image"}));
   }
   ScalarType type = ScalarType::UInt8;
   if (!scalarTypeOf(array->GetDataType(), type)) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", std::string("VTK data type ") + array->GetDataTypeAsString()}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", std::string("VTK data type ") + array->GetDataTypeAsString()}));
   }
   const auto components = static_cast<std::uint64_t>(array->GetNumberOfComponents());
   if (components > 1) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(path,
-        {"reason", "multi-component array; only component 0 is read"}));
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::UnsupportedPixelData>(
+        path, {"reason", "multi-component array; only component 0 is read"}));
   }
   const auto nx = static_cast<std::uint64_t>(dims.x);
   const auto ny = static_cast<std::uint64_t>(dims.y);
   const auto tuples = static_cast<std::uint64_t>(array->GetNumberOfTuples());
   if (tuples != nx * ny * static_cast<std::uint64_t>(dims.z) || components == 0) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::SizeMismatch>(path,
+    throw LoadError(Diagnostic::of<DiagnosticCode::SizeMismatch>(
+        path,
         {"reason", "array has " + std::to_string(tuples) + " tuples for " +
-                       std::to_string(nx * ny * static_cast<std::uint64_t>(dims.z)) +
-                       " points"}));
+                       std::to_string(nx * ny * static_cast<std::uint64_t>(dims.z)) + " points"}));
   }
   std::uint64_t clamped = 0;
   const auto* bytes = static_cast<const unsigned char*>(array->GetVoidPointer(0));
-  auto voxels = VoxelConverter::toInt16(bytes, tuples * components * scalarTypeSize(type), type,
-                                        false, dims,
-                                        {components, components * nx, components * nx * ny}, {},
-                                        path, clamped);
+  auto voxels = VoxelConverter::toInt16(
+      bytes, tuples * components * scalarTypeSize(type), type, false, dims,
+      {components, components * nx, components * nx * ny}, {}, path, clamped);
   VoxelConverter::reportClamped(clamped, path, diagnostics);
 
   std::array<double, 3> origin{};
@@ -173,8 +174,8 @@ Volume VtiReader::read(const std::string& path, Diagnostics& diagnostics,
   const glm::dvec3 first = glm::dvec3(origin[0], origin[1], origin[2]) + glm::dmat3(m) * start;
   m[3] = glm::dvec4(first, 1.0);
   if (std::abs(glm::determinant(glm::dmat3(m))) < 1e-12) {
-    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(path,
-        {"reason", "spacing or direction is degenerate"}));
+    throw LoadError(Diagnostic::of<DiagnosticCode::Malformed>(
+        path, {"reason", "spacing or direction is degenerate"}));
   }
   Volume volume(dims, m, std::move(voxels));
   volume.info.sourceFormat = "VTI";
