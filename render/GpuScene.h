@@ -17,17 +17,11 @@
 #include "reference/ClassificationLut.h"
 #include "render/GlObject.h"
 #include "render/GpuMemoryCheck.h"
+#include "render/SegmentRange.h"
 #include "render/VolumeResampling.h"
 #include "render/VolumeTextureLimits.h"
 
 namespace diaphane::render {
-
-struct SegmentRange {
-  GLsizei indexCount = 0;
-  std::uint64_t firstIndexByte = 0;
-  GLint baseVertex = 0;
-  Bounds bounds;  // of the mesh, patient mm
-};
 
 class GpuScene {
  public:

@@ -28,6 +28,7 @@
 #include "model/RoiHandGesture.h"
 #include "render/FrameStatistics.h"
 #include "render/RendererSettings.h"
+#include "ui/HeadsetActions.h"
 
 namespace diaphane {
 class Case;
@@ -47,14 +48,6 @@ class OpenXrSession;
 }
 
 namespace diaphane::ui {
-
-// What the controllers asked for in the last frame.
-struct HeadsetActions {
-  std::optional<RegionOfInterest> roi;  // the ROI the hands hold now
-  bool roiGrabStarted = false;          // a new grab: a new history entry
-  int segmentToHide = -1;  // the segment the pointer hid, or -1 (hidden ones cannot be picked)
-  bool undo = false;
-};
 
 class HeadsetMirror {
  public:
