@@ -205,9 +205,7 @@ int renderCase(const RenderRequest& request) {
   render::RendererSettings settings;
   settings.stepMm = request.stepMm;
   renderer.setSettings(settings);
-  render::OffscreenFramebuffer target(
-      *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context.context()),
-      request.size);
+  render::OffscreenFramebuffer target(*context.functions(), request.size);
   const double aspect = static_cast<double>(request.size.x) / request.size.y;
   renderer.render(state, camera.view(), camera.projection(aspect, shownCase.sceneBounds()),
                   target.id(), request.size);

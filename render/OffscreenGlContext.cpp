@@ -50,9 +50,12 @@ OffscreenGlContext::~OffscreenGlContext() {
 
 bool OffscreenGlContext::makeCurrent() { return context_->makeCurrent(surface_.get()); }
 
+QOpenGLFunctions_4_5_Core* OffscreenGlContext::functions() const {
+  return QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_.get());
+}
+
 void OffscreenGlContext::queryLimits() {
-  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_.get());
-  if (gl != nullptr) limits_ = GlLimits::query(*gl);
+  if (auto* gl = functions()) limits_ = GlLimits::query(*gl);
 }
 
 }  // namespace diaphane::render

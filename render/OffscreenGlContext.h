@@ -3,6 +3,7 @@
 // benchmarks. Needs a platform with GL (xcb under Xvfb here; Qt's "offscreen" has none).
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions_4_5_Core>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,8 @@ class OffscreenGlContext {
   [[nodiscard]] bool makeCurrent();
   [[nodiscard]] GlLimits limits() const { return limits_; }
   [[nodiscard]] QOpenGLContext* context() const { return context_.get(); }
+  // The context's GL 4.5 core functions; null when it is not valid.
+  [[nodiscard]] QOpenGLFunctions_4_5_Core* functions() const;
 
  private:
   void queryLimits();

@@ -15,4 +15,12 @@ PixelRay PixelRay::through(glm::dvec2 pixelCentre, glm::ivec2 viewport,
   return ray;
 }
 
+PixelRay PixelRay::along(const glm::dvec3& origin, const glm::dvec3& direction, double farT) {
+  PixelRay ray;
+  ray.origin = origin;
+  ray.direction = glm::normalize(direction);
+  ray.farT = farT;
+  return ray;
+}
+
 }  // namespace diaphane::reference

@@ -15,6 +15,9 @@ struct PixelRay {
 
   [[nodiscard]] glm::dvec3 at(double t) const { return origin + direction * t; }
 
+  // The ray from `origin` along `direction` (normalised here), ending at `farT`.
+  [[nodiscard]] static PixelRay along(const glm::dvec3& origin, const glm::dvec3& direction,
+                                      double farT);
   // `inverseViewProjection` maps clip space back to patient space.
   [[nodiscard]] static PixelRay through(glm::dvec2 pixelCentre, glm::ivec2 viewport,
                                         const glm::dmat4& inverseViewProjection);

@@ -7,7 +7,6 @@
 // float rounding: at most kFloatTolerance on values in [0, 1], about 1/4000 of an 8-bit step.
 // Decisions (early stop, inside the ROI) must agree exactly except for inputs within float
 // rounding of the decision's boundary, which the tables avoid or the checks name.
-#include <QOpenGLVersionFunctionsFactory>
 #include <QtTest>
 #include <bit>
 #include <cmath>
@@ -136,7 +135,7 @@ class ShaderSnippetTwinGLTest : public QObject {
     context_ = std::make_unique<render::OffscreenGlContext>();
     if (!context_->isValid() || !context_->makeCurrent())
       QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
-    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+    gl_ = context_->functions();
     QVERIFY(gl_ != nullptr);
   }
 
@@ -302,6 +301,7 @@ class ShaderSnippetTwinGLTest : public QObject {
     int inside = 0;
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       const glm::dvec3 point(inputs[2 * i]);
+      // The direction exactly as the shader reads it, not normalised again in double.
       reference::PixelRay ray;
       ray.origin = point;
       ray.direction = glm::dvec3(inputs[2 * i + 1]);

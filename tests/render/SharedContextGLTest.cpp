@@ -1,7 +1,6 @@
 // The renderer shares its context politely: the GL state a frame changes is put back when the
 // frame ends (render/GlStateScope), in every mode, for a reused frame and for a stereo pair; and
 // two renderers drawing different cases into one context give each the images it gives alone.
-#include <QOpenGLVersionFunctionsFactory>
 #include <QtTest>
 #include <array>
 #include <memory>
@@ -159,7 +158,7 @@ class SharedContextGLTest : public QObject {
     context_ = std::make_unique<render::OffscreenGlContext>();
     if (!context_->isValid() || !context_->makeCurrent())
       QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
-    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+    gl_ = context_->functions();
     QVERIFY(gl_ != nullptr);
   }
 

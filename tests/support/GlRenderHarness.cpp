@@ -42,9 +42,7 @@ glm::dmat4 GlRenderHarness::projectionFor(const Camera& camera, glm::ivec2 size,
   return camera.projection(static_cast<double>(size.x) / size.y, scene.sceneBounds());
 }
 
-QOpenGLFunctions_4_5_Core& GlRenderHarness::gl() const {
-  return *QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
-}
+QOpenGLFunctions_4_5_Core& GlRenderHarness::gl() const { return *context_->functions(); }
 
 void GlRenderHarness::renderInto(const VisualState& state, const glm::dmat4& view,
                                  const glm::dmat4& projection, GLuint framebuffer,
@@ -62,7 +60,7 @@ GlFrame GlRenderHarness::render(const VisualState& state, const glm::dmat4& view
                                 const glm::dmat4& projection, glm::ivec2 size,
                                 const render::RendererSettings& settings) {
   applySettings(settings);
-  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+  auto* gl = context_->functions();
   render::OffscreenFramebuffer target(*gl, size);
   renderer_->render(state, view, projection, target.id(), size);
   GlFrame frame;
@@ -76,7 +74,7 @@ GlFrame GlRenderHarness::renderStereo(const VisualState& state, const EyeView& l
                                       const EyeView& right, render::StereoMode mode,
                                       glm::ivec2 size, const render::RendererSettings& settings) {
   applySettings(settings);
-  auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context_->context());
+  auto* gl = context_->functions();
   render::OffscreenFramebuffer target(*gl, size);
   render::StereoCompositor compositor(*gl);
   compositor.render(*renderer_, state, left, right, mode, target.id(), size);

@@ -20,11 +20,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 const double kSqrt2 = std::sqrt(2.0);
 
 PixelRay makeRay(const glm::dvec3& origin, const glm::dvec3& direction, double farT = 1000.0) {
-  PixelRay ray;
-  ray.origin = origin;
-  ray.direction = glm::normalize(direction);
-  ray.farT = farT;
-  return ray;
+  return PixelRay::along(origin, direction, farT);
 }
 
 bool near(const RayInterval& interval, double enter, double exit, double tolerance = 1e-9) {

@@ -23,11 +23,7 @@ namespace {
 using test::Mismatches;
 
 PixelRay makeRay(const glm::dvec3& origin, const glm::dvec3& direction, double farT = 1000.0) {
-  PixelRay ray;
-  ray.origin = origin;
-  ray.direction = glm::normalize(direction);
-  ray.farT = farT;
-  return ray;
+  return PixelRay::along(origin, direction, farT);
 }
 
 using test::Crossing;
