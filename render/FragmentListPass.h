@@ -7,24 +7,24 @@
 //     frame is rendered again; past the node budget (or after the GPU refused a buffer) whole
 //     segments are left out in a documented order (docs/rendering.md) and the statistics say so.
 // The buffer is sized from the previous frame, with headroom, so that a steady view needs one
-// attempt.
+// attempt. The triangles are drawn in pieces (`advance`), each within a slice of time, so that a
+// frame can be built across turns of the event loop; the lists are the same however it is cut.
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "model/PieceSizer.h"
 #include "render/FrameStatistics.h"
 #include "render/NodeBuffer.h"
+#include "render/PassContext.h"
 #include "render/ShaderProgram.h"
+#include "render/TriangleCursor.h"
 
 namespace diaphane::render {
 
-class FrameTargets;
 class GpuMemoryCheck;
-class GpuScene;
-class PassTimestamps;
-struct RenderFrame;
 
 class FragmentListPass {
  public:
@@ -36,29 +36,28 @@ class FragmentListPass {
   // A new case may fit where the last one did not, and sizes nothing like it.
   void forgetCase();
 
-  // Builds the lists of `drawn` into the node buffer and the frame targets' heads; fills the
-  // list figures of `statistics` (attempts, fragments, node buffer, fallback).
-  void build(const RenderFrame& frame, std::vector<std::size_t> drawn, const GpuScene& scene,
-             const FrameTargets& targets, PassTimestamps& timestamps, FrameStatistics& statistics);
+  // Starts building the lists of `drawn` for `frame`: sizes the node buffer.
+  void begin(const RenderFrame& frame, std::vector<std::size_t> drawn);
+  // Builds on for about `sliceMs` (infinite: to the end), at least one piece of triangles. True
+  // once the lists are complete in the node buffer and the frame targets' heads, with their
+  // figures in `statistics` (attempts, fragments, node buffer, fallback).
+  bool advance(const PassContext& pass, double sliceMs, FrameStatistics& statistics);
+  // How far the current build has got, 0 to 1 (by triangles, within its attempt).
+  [[nodiscard]] double progress() const;
   [[nodiscard]] const NodeBuffer& nodes() const { return *nodes_; }
 
  private:
-  struct PassContext {
-    const RenderFrame& frame;
-    const GpuScene& scene;
-    const FrameTargets& targets;
-    PassTimestamps& timestamps;
-  };
+  enum class Stage { StartAttempt, PrePass, Append, CheckCounter, StartCount, Count, Done };
 
-  void runPass(const PassContext& pass, const std::vector<std::size_t>& drawn, bool depthPrePass);
-  void drawDepthPrePass(const PassContext& pass, const std::vector<std::size_t>& drawn);
-  void appendFragments(const PassContext& pass, const std::vector<std::size_t>& drawn);
-  [[nodiscard]] std::vector<std::uint64_t> countPerSegment(const PassContext& pass,
-                                                           const std::vector<std::size_t>& drawn);
-  [[nodiscard]] std::vector<std::size_t> leaveOutUntilFits(const PassContext& pass,
-                                                           const std::vector<std::size_t>& drawn,
-                                                           std::uint64_t budget,
-                                                           FrameStatistics& statistics);
+  void runStage(const PassContext& pass, double sliceMs, FrameStatistics& statistics);
+  void startAttempt(const PassContext& pass);
+  void drawPieces(const PassContext& pass, double sliceMs);
+  void setUpPrePass(const PassContext& pass);
+  void setUpAppend(const PassContext& pass);
+  void clearForPass(const PassContext& pass);
+  void checkCounter(FrameStatistics& statistics);
+  void finishCount(const PassContext& pass, FrameStatistics& statistics);
+  [[nodiscard]] const std::vector<std::size_t>& stageSegments() const;
   void resize(std::uint64_t nodes);
   [[nodiscard]] std::uint64_t budgetNodes() const;
 
@@ -71,6 +70,20 @@ class FragmentListPass {
   // After the GPU refused a node buffer, the most nodes asked for until the next case.
   std::optional<std::uint64_t> refusedNodeLimit_;
   std::uint64_t previousFragments_ = 0;
+  int shrinkRun_ = 0;  // frames in a row that needed less than a quarter of the buffer
+  PieceSizer triangles_{4096};
+
+  // The build in progress.
+  Stage stage_ = Stage::Done;
+  std::vector<std::size_t> drawn_;   // left out ones removed by the budget fallback
+  std::vector<std::size_t> opaque_;  // the drawn segments the depth pre-pass draws
+  TriangleCursor cursor_;
+  std::uint64_t attemptTriangles_ = 0;  // the pre-pass's and the list pass's, for progress()
+  std::uint64_t attemptDrawn_ = 0;
+  // The budget fallback counts each drawn segment's fragments alone (capacity 0, no pre-pass).
+  std::vector<std::size_t> counted_;  // the one segment being counted
+  std::vector<std::uint64_t> counts_;
+  std::uint64_t capacityBeforeCount_ = 0;
 };
 
 }  // namespace diaphane::render

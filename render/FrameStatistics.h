@@ -21,6 +21,11 @@ struct FrameStatistics {
   double listPassMs = 0.0;
   double resolvePassMs = 0.0;
   double totalGpuMs = 0.0;
+  // Wall time spent in the frame's pieces on the calling thread: in the mesh pass (0 when none
+  // ran) and in the resolve. Rendered in slices, each piece is waited for, so these are what the
+  // frame cost the view; rendered whole on a GPU, they only count the calls.
+  double meshWallMs = 0.0;
+  double resolveWallMs = 0.0;
   int attempts = 0;             // list passes run; > 1 when the buffer grew
   bool fallbackActive = false;  // the node budget was too small: segments left out
   // Pixels with more than 4096 fragments, which llvmpipe's loop limit may cut short.
@@ -36,8 +41,8 @@ struct FrameStatistics {
   // and are stepped over); 1 when empty-space skipping is off or not possible.
   double sampledBrickFraction = 1.0;
   std::size_t segmentsDrawn = 0;  // rasterised into the lists this frame
-  // The previous frame's fragment lists were resolved again (the list figures above are theirs,
-  // the depth and list pass times 0).
+  // The previous frame's fragment lists (or its nearest opaque surfaces) were resolved again:
+  // the list figures above are theirs, the depth and list pass times 0.
   bool listsReused = false;
   int localSortCapacity = 0;  // the resolve variant used (RendererSettings::localSortCapacity)
   // Every drawn segment was opaque: no list, the nearest fragment per pixel by the depth test

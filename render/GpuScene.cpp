@@ -195,11 +195,12 @@ void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
   meshBytes_ = vertices.size() * sizeof(float) + indices.size() * sizeof(std::uint32_t);
 }
 
-void GpuScene::draw(std::size_t segment) const {
+void GpuScene::drawTriangles(std::size_t segment, std::uint64_t firstTriangle,
+                             std::uint64_t count) const {
   const SegmentRange& range = segments_[segment];
-  gl_.glDrawElementsBaseVertex(GL_TRIANGLES, range.indexCount, GL_UNSIGNED_INT,
-                               reinterpret_cast<const void*>(range.firstIndexByte),
-                               range.baseVertex);
+  const std::uint64_t firstByte = range.firstIndexByte + firstTriangle * 3U * sizeof(std::uint32_t);
+  gl_.glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(count * 3U), GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(firstByte), range.baseVertex);
 }
 
 }  // namespace diaphane::render

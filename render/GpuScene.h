@@ -41,8 +41,12 @@ class GpuScene {
   [[nodiscard]] glm::dvec3 spacing() const { return spacing_; }
   [[nodiscard]] const std::vector<SegmentRange>& segments() const { return segments_; }
   [[nodiscard]] GLuint vertexArray() const { return vertexArray_.id(); }
-  // Draws one segment's triangles; the vertex array must be bound.
-  void draw(std::size_t segment) const;
+  [[nodiscard]] std::uint64_t triangleCount(std::size_t segment) const {
+    return static_cast<std::uint64_t>(segments_[segment].indexCount) / 3U;
+  }
+  // Draws `count` of a segment's triangles from `firstTriangle` on; the vertex array must be
+  // bound.
+  void drawTriangles(std::size_t segment, std::uint64_t firstTriangle, std::uint64_t count) const;
   [[nodiscard]] std::uint64_t textureBytes() const { return textureBytes_; }
 
   // Marks, per brick, whether any sample in it may be visible under this table.

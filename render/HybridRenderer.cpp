@@ -4,6 +4,7 @@
 #include <QOpenGLVersionFunctionsFactory>
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <stdexcept>
 
 #include "render/ClassificationTable.h"
@@ -15,9 +16,11 @@
 #include "render/GpuScene.h"
 #include "render/ListCache.h"
 #include "render/OpaqueSurfacePass.h"
+#include "render/PassContext.h"
 #include "render/PassTimestamps.h"
 #include "render/RenderFrame.h"
 #include "render/ResolvePass.h"
+#include "util/Stopwatch.h"
 
 namespace diaphane::render {
 namespace {
@@ -54,6 +57,7 @@ HybridRenderer::HybridRenderer() : gl_(&currentFunctions()), limits_(GlLimits::q
   timestamps_ = std::make_unique<PassTimestamps>(*gl_);
   frameCache_ = std::make_unique<FrameCache>();
   listCache_ = std::make_unique<ListCache>();
+  surfaceCache_ = std::make_unique<ListCache>();
   lists_->setChunkBytes(nodeChunkBytes());
   lists_->setBudgetBytes(settings_.nodeBudgetBytes);
 }
@@ -62,6 +66,7 @@ HybridRenderer::~HybridRenderer() = default;
 
 bool HybridRenderer::setCase(const Case& shownCase) {
   const GlStateScope restoreState(*gl_);
+  abandonFrame();
   case_ = &shownCase;
   memory_->forgetFailure();
   lists_->forgetCase();
@@ -70,6 +75,7 @@ bool HybridRenderer::setCase(const Case& shownCase) {
   frameCache_->forget();      // a new case: nothing kept applies
   classification_->forget();  // its bricks need classifying
   listCache_->forget();
+  surfaceCache_->forget();
   return ok;
 }
 
@@ -97,6 +103,7 @@ std::uint64_t HybridRenderer::nodeChunkBytes() const {
 }
 
 void HybridRenderer::setSettings(const RendererSettings& settings) {
+  if (!(settings == settings_)) abandonFrame();
   const bool chunkingChanged = settings.maxChunkBytes != settings_.maxChunkBytes;
   const bool volumeLimitsChanged = !sameVolumeLimits(settings, settings_);
   settings_ = settings;
@@ -112,33 +119,85 @@ void HybridRenderer::setSettings(const RendererSettings& settings) {
 }
 
 double HybridRenderer::stepMm() const {
-  if (settings_.stepMm > 0.0) return settings_.stepMm;
+  return settings_.stepMm > 0.0 ? settings_.stepMm : automaticStepMm();
+}
+
+double HybridRenderer::automaticStepMm() const {
   const glm::dvec3 spacing = scene_->hasVolume() ? scene_->spacing() : glm::dvec3(1.0);
   return 0.5 * std::min({spacing.x, spacing.y, spacing.z});
 }
 
+// The frame being rendered in pieces: its own copy of what it draws, and how far it has got.
+struct HybridRenderer::PendingFrame {
+  enum class Stage { Meshes, Resolve, Present, Done };
+
+  PendingFrame(const VisualState& shown, const glm::dmat4& viewMatrix,
+               const glm::dmat4& projectionMatrix, GLuint target, glm::ivec2 targetSize)
+      : state(shown),
+        view(viewMatrix),
+        projection(projectionMatrix),
+        framebuffer(target),
+        frame{state, targetSize, glm::mat4(projectionMatrix * viewMatrix),
+              glm::mat4(glm::inverse(projectionMatrix * viewMatrix)),
+              shown.renderMode != RenderMode::DepthComplexity} {}
+
+  VisualState state;
+  glm::dmat4 view;
+  glm::dmat4 projection;
+  GLuint framebuffer;
+  RenderFrame frame;  // refers to `state`
+  std::vector<std::size_t> drawn;
+  bool opaqueSurfaces = false;  // OpaqueSurfacePass instead of lists
+  bool useLists = false;
+  bool meshPassRuns = false;                  // this frame draws the meshes (kept lists do not)
+  std::optional<ListCache::Inputs> building;  // the inputs of the mesh pass being drawn
+  ListCache* buildingInto = nullptr;          // the cache that keeps its result
+  Stage stage = Stage::Meshes;
+};
+
 void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
                             const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {
+  beginFrame(state, view, projection, framebuffer, size);
+  while (!advanceFrame(std::numeric_limits<double>::infinity())) {}
+}
+
+void HybridRenderer::beginFrame(const VisualState& state, const glm::dmat4& view,
+                                const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {
   const GlStateScope restoreState(*gl_);
+  prepareContext();
+  abandonFrame();
+  if (!startFrame(state, view, projection, framebuffer, size)) return;
+  collectErrors();
+}
+
+void HybridRenderer::abandonFrame() {
+  if (!pending_) return;
+  // Lists half built are no lists; lists built and half resolved are whole (the resolve leaves
+  // them as it found them), and ListCache already holds them.
+  if (pending_->building) pending_->buildingInto->forget();
+  pending_.reset();
+}
+
+bool HybridRenderer::startFrame(const VisualState& state, const glm::dmat4& view,
+                                const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {
   if (settings_.reuseUnchangedFrames &&
       frameCache_->matches(state, view, projection, size, settings_)) {
     presentKeptFrame(state, framebuffer, size);
-    return;
+    return false;
   }
   frameCache_->forget();  // kept only once this frame has completed
-  beginFrame();
+  statistics_ = FrameStatistics{};
+  frameErrors_ = 0;
+  discardEarlierErrors();
   if (!targets_->ensure(size)) {
     skipFrame(state, framebuffer);
-    return;
+    return false;
   }
   classification_->update(state, *scene_);
-  const glm::dmat4 viewProjection = projection * view;
-  const RenderFrame frame{state, size, glm::mat4(viewProjection),
-                          glm::mat4(glm::inverse(viewProjection)),
-                          state.renderMode != RenderMode::DepthComplexity};
-  renderPasses(frame, framebuffer);
-  endFrame();
-  frameCache_->remember(state, view, projection, size, settings_);
+  pending_ = std::make_unique<PendingFrame>(state, view, projection, framebuffer, size);
+  timestamps_->startFrame();
+  startMeshPass();
+  return true;
 }
 
 // Nothing the frame depends on changed: the kept result (and, for the heat map, the kept
@@ -146,6 +205,8 @@ void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
 void HybridRenderer::presentKeptFrame(const VisualState& state, GLuint framebuffer,
                                       glm::ivec2 size) {
   discardEarlierErrors();
+  frameErrors_ = 0;
+  statistics_ = completed_;
   resolve_->present(state, *targets_, framebuffer, size);
   // The figures stay those of the kept frame; no pass ran.
   statistics_.reusedPreviousFrame = true;
@@ -159,6 +220,7 @@ void HybridRenderer::presentKeptFrame(const VisualState& state, GLuint framebuff
 // What a frame shows when it cannot be rendered: the background alone.
 void HybridRenderer::skipFrame(const VisualState& state, GLuint framebuffer) {
   listCache_->forget();  // their heads are gone with the targets
+  surfaceCache_->forget();
   const std::array<GLfloat, 4> background{state.background.r, state.background.g,
                                           state.background.b, 1.0F};
   gl_->glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, background.data());
@@ -166,41 +228,47 @@ void HybridRenderer::skipFrame(const VisualState& state, GLuint framebuffer) {
   endFrame();
 }
 
-void HybridRenderer::renderPasses(const RenderFrame& frame, GLuint framebuffer) {
-  const std::vector<std::size_t> drawn = drawnSegments(frame.state);
-  statistics_.segmentsDrawn = drawn.size();
-  const bool surfacesOnly = drawsOpaqueSurfacesOnly(frame, drawn);
-  statistics_.opaqueSurfacesOnly = surfacesOnly;
-  const bool useLists = !drawn.empty() && !surfacesOnly;
-  if (surfacesOnly) surfaces_->draw(frame, drawn, *scene_, *targets_, *timestamps_);
-  const bool listsRan = useLists && provideLists(frame, drawn);
-  resolve(frame, framebuffer, useLists, surfacesOnly);
-  collectPassStatistics(listsRan || surfacesOnly, frame.size);
+void HybridRenderer::startMeshPass() {
+  PendingFrame& pending = *pending_;
+  pending.drawn = drawnSegments(pending.state);
+  statistics_.segmentsDrawn = pending.drawn.size();
+  pending.opaqueSurfaces = drawsOpaqueSurfacesOnly(pending.frame, pending.drawn);
+  statistics_.opaqueSurfacesOnly = pending.opaqueSurfaces;
+  pending.useLists = !pending.drawn.empty() && !pending.opaqueSurfaces;
+  if (pending.opaqueSurfaces || pending.useLists) {
+    ListCache& cache = pending.opaqueSurfaces ? *surfaceCache_ : *listCache_;
+    ListCache::Inputs inputs = ListCache::inputsOf(pending.frame, pending.drawn, settings_);
+    if (!(settings_.reuseUnchangedLists && cache.restore(inputs, statistics_))) {
+      cache.forget();
+      const PassContext pass{pending.frame, *scene_, *targets_, *timestamps_};
+      if (pending.opaqueSurfaces)
+        surfaces_->begin(pass, pending.drawn);
+      else
+        lists_->begin(pending.frame, pending.drawn);
+      pending.building = std::move(inputs);
+      pending.buildingInto = &cache;
+      pending.meshPassRuns = true;
+      return;
+    }
+  }
+  startResolve();
 }
 
-bool HybridRenderer::provideLists(const RenderFrame& frame, const std::vector<std::size_t>& drawn) {
-  ListCache::Inputs inputs = ListCache::inputsOf(frame, drawn, settings_);
-  if (settings_.reuseUnchangedLists && listCache_->restore(inputs, statistics_)) return false;
-  listCache_->forget();
-  lists_->build(frame, drawn, *scene_, *targets_, *timestamps_, statistics_);
-  listCache_->remember(std::move(inputs), statistics_);
-  return true;
-}
-
-void HybridRenderer::resolve(const RenderFrame& frame, GLuint framebuffer, bool useLists,
-                             bool opaqueSurfaces) {
+void HybridRenderer::startResolve() {
+  PendingFrame& pending = *pending_;
+  const VisualState& state = pending.state;
   ResolvePass::Inputs inputs;
   inputs.variant = {settings_.paperVariant, settings_.localSortCapacity > 0
                                                 ? settings_.localSortCapacity
                                                 : ResolvePass::kDefaultLocalSort};
-  inputs.useLists = useLists;
-  inputs.opaqueSurfaces = opaqueSurfaces;
+  inputs.useLists = pending.useLists;
+  inputs.opaqueSurfaces = pending.opaqueSurfaces;
   inputs.marchVolume =
-      scene_->hasVolume() && usesVolume(frame.state.renderMode) &&
+      scene_->hasVolume() && usesVolume(state.renderMode) &&
       !(settings_.skipTransparentVolume && classification_->transparentEverywhere());
   // Maximum intensity reads every sample; its table never marks a brick empty anyway.
   inputs.skipEmptyBricks = inputs.marchVolume && settings_.skipEmptyBricks &&
-                           frame.state.renderMode != RenderMode::MaximumIntensity;
+                           state.renderMode != RenderMode::MaximumIntensity;
   inputs.stepMm = static_cast<float>(stepMm());
   inputs.jitter = settings_.jitter;
   inputs.jitterSeed = settings_.jitterSeed;
@@ -209,8 +277,93 @@ void HybridRenderer::resolve(const RenderFrame& frame, GLuint framebuffer, bool 
   statistics_.volumeMarched = inputs.marchVolume;
   statistics_.sampledBrickFraction =
       inputs.skipEmptyBricks ? scene_->contributingBrickFraction() : 1.0;
-  resolve_->run(frame, inputs, *scene_, *classification_, lists_->nodes(), *targets_, framebuffer,
-                *timestamps_);
+  resolve_->begin(inputs);
+  pending.stage = PendingFrame::Stage::Resolve;
+}
+
+bool HybridRenderer::advanceFrame(double sliceMs) {
+  if (!pending_) return true;
+  const GlStateScope restoreState(*gl_);
+  prepareContext();
+  discardEarlierErrors();
+  const Stopwatch slice;
+  while (pending_->stage != PendingFrame::Stage::Done) {
+    runStage(sliceMs - slice.elapsedMs());
+    if (pending_->stage != PendingFrame::Stage::Done && slice.elapsedMs() >= sliceMs) {
+      collectErrors();
+      return false;
+    }
+  }
+  pending_.reset();
+  return true;
+}
+
+void HybridRenderer::runStage(double sliceMs) {
+  const PendingFrame::Stage stage = pending_->stage;
+  const Stopwatch watch;
+  advanceStage(sliceMs);
+  const double wallMs = watch.elapsedMs();
+  if (stage == PendingFrame::Stage::Meshes)
+    statistics_.meshWallMs += wallMs;
+  else
+    statistics_.resolveWallMs += wallMs;
+  if (stage == PendingFrame::Stage::Present) finishFrame();
+}
+
+void HybridRenderer::advanceStage(double sliceMs) {
+  PendingFrame& pending = *pending_;
+  const PassContext pass{pending.frame, *scene_, *targets_, *timestamps_};
+  switch (pending.stage) {
+    case PendingFrame::Stage::Meshes: {
+      const bool drawn = pending.opaqueSurfaces ? surfaces_->advance(pass, sliceMs)
+                                                : lists_->advance(pass, sliceMs, statistics_);
+      if (!drawn) return;
+      if (pending.building)
+        pending.buildingInto->remember(std::move(*pending.building), statistics_);
+      pending.building.reset();
+      startResolve();
+      return;
+    }
+    case PendingFrame::Stage::Resolve: {
+      const ResolvePass::Sources sources{*scene_, *classification_, lists_->nodes(), *targets_};
+      if (resolve_->advance(pending.frame, sources, *timestamps_, sliceMs)) {
+        pending.stage = PendingFrame::Stage::Present;
+      }
+      return;
+    }
+    case PendingFrame::Stage::Present: {
+      timestamps_->begin(PassTimestamps::kResolvePass);
+      resolve_->present(pending.state, *targets_, pending.framebuffer, pending.frame.size);
+      timestamps_->end(PassTimestamps::kResolvePass);
+      return;
+    }
+    case PendingFrame::Stage::Done: return;
+  }
+}
+
+void HybridRenderer::finishFrame() {
+  PendingFrame& pending = *pending_;
+  collectPassStatistics(pending.frame.size);
+  endFrame();
+  frameCache_->remember(pending.state, pending.view, pending.projection, pending.frame.size,
+                        settings_);
+  pending.stage = PendingFrame::Stage::Done;
+}
+
+double HybridRenderer::frameProgress() const {
+  if (!pending_) return 1.0;
+  // The mesh pass and the resolve weighed by what they cost in a typical hybrid frame.
+  constexpr double kMeshShare = 0.3;
+  const double meshes = pending_->opaqueSurfaces ? surfaces_->progress() : lists_->progress();
+  switch (pending_->stage) {
+    case PendingFrame::Stage::Meshes: return kMeshShare * meshes;
+    case PendingFrame::Stage::Resolve:
+      return pending_->meshPassRuns ? kMeshShare + (1.0 - kMeshShare) * resolve_->progress()
+                                    : resolve_->progress();
+    case PendingFrame::Stage::Present:
+    case PendingFrame::Stage::Done: return 1.0;
+  }
+  return 1.0;
 }
 
 std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state) const {
@@ -243,18 +396,25 @@ bool HybridRenderer::drawsOpaqueSurfacesOnly(const RenderFrame& frame,
   });
 }
 
-void HybridRenderer::beginFrame() {
-  statistics_ = FrameStatistics{};
-  discardEarlierErrors();
+// Scissor and colour mask are left to the context's other users; every pass here clears and
+// draws whole targets.
+void HybridRenderer::prepareContext() {
+  gl_->glDisable(GL_SCISSOR_TEST);
+  gl_->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-// Errors raised before this frame are not its own.
+// Errors raised outside this frame's pieces are not its own.
 void HybridRenderer::discardEarlierErrors() {
   memory_->discardPendingErrors();
   (void)memory_->takeOtherErrors();
 }
 
-void HybridRenderer::collectPassStatistics(bool meshPassRan, glm::ivec2 size) {
+void HybridRenderer::collectErrors() {
+  frameErrors_ += memory_->takeOtherErrors();
+  while (gl_->glGetError() != GL_NO_ERROR) ++frameErrors_;
+}
+
+void HybridRenderer::collectPassStatistics(glm::ivec2 size) {
   const ResolvePass::ListFigures figures = resolve_->readListFigures();
   statistics_.maxListLength = figures.maxListLength;
   statistics_.pixelsPastLayerLimit = figures.pixelsPastLayerLimit;
@@ -262,13 +422,9 @@ void HybridRenderer::collectPassStatistics(bool meshPassRan, glm::ivec2 size) {
       figures.nonEmptyPixels > 0
           ? static_cast<double>(statistics_.fragments) / figures.nonEmptyPixels
           : 0.0;
-  // Passes skipped this frame cost nothing; their queries hold an older frame's time.
-  using Point = PassTimestamps::Point;
-  statistics_.depthPassMs =
-      meshPassRan ? timestamps_->elapsedMs(Point::kDepthPassStart, Point::kListPassStart) : 0.0;
-  statistics_.listPassMs =
-      meshPassRan ? timestamps_->elapsedMs(Point::kListPassStart, Point::kListPassEnd) : 0.0;
-  statistics_.resolvePassMs = timestamps_->elapsedMs(Point::kResolveStart, Point::kResolveEnd);
+  statistics_.depthPassMs = timestamps_->elapsedMs(PassTimestamps::kDepthPass);
+  statistics_.listPassMs = timestamps_->elapsedMs(PassTimestamps::kListPass);
+  statistics_.resolvePassMs = timestamps_->elapsedMs(PassTimestamps::kResolvePass);
   statistics_.totalGpuMs =
       statistics_.depthPassMs + statistics_.listPassMs + statistics_.resolvePassMs;
   statistics_.meshBytes = scene_->meshBytes();
@@ -278,10 +434,11 @@ void HybridRenderer::collectPassStatistics(bool meshPassRan, glm::ivec2 size) {
 }
 
 void HybridRenderer::endFrame() {
-  statistics_.glErrors = memory_->takeOtherErrors();
-  while (gl_->glGetError() != GL_NO_ERROR) ++statistics_.glErrors;
+  collectErrors();
+  statistics_.glErrors = frameErrors_;
   statistics_.volumeResampled = scene_->resampling().has_value();
   statistics_.gpuMemoryFailure = memory_->latestFailure();
+  completed_ = statistics_;
 }
 
 }  // namespace diaphane::render

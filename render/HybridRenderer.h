@@ -3,7 +3,8 @@
 // volume rendering of the image in one resolve pass (the corrected algorithm of DESIGN.md; the
 // rules both it and the CPU reference follow are in docs/rendering.md).
 //
-// Protocol of a frame, `render(state, view, projection, framebuffer, size)`, one class per step:
+// Protocol of a frame, `render(state, view, projection, framebuffer, size)` or the same in pieces
+// (beginFrame, advanceFrame), one class per step:
 //  0. FrameCache: inputs equal to the last frame's show its kept result, and nothing runs;
 //  1. FrameTargets: the per-pixel images, kept while the size stays;
 //  2. ClassificationTable: the HU table, built again only when the classification changed;
@@ -12,7 +13,7 @@
 //     rendered again when the counter passed its capacity, and past the node budget whole
 //     segments are left out in a documented order (statistics().fallbackActive says so).
 //     ListCache keeps the lists when nothing they depend on changed; OpaqueSurfacePass replaces
-//     the lists when every drawn segment is opaque;
+//     the lists when every drawn segment is opaque (its image kept the same way);
 //  4. ResolvePass: one compute pass sorts each list and marches the volume, compositing each
 //     fragment exactly at its depth; the depth-complexity mode colours the counts instead.
 // Passes a scene does not need are skipped (no lists without drawn meshes, no march without a
@@ -63,10 +64,25 @@ class HybridRenderer {
   void setSettings(const RendererSettings& settings);
   [[nodiscard]] const RendererSettings& settings() const { return settings_; }
 
+  // One whole frame into `framebuffer` (of `size`): beginFrame, then advanceFrame to the end.
   void render(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
               GLuint framebuffer, glm::ivec2 size);
+  // The same frame in pieces, so that it can be spread over turns of the event loop:
+  // beginFrame starts it (a frame still in progress is dropped), and each advanceFrame runs it
+  // on for about `sliceMs` of work, at least one piece (a batch of triangles, a band of rows),
+  // and says whether it is complete: shown in `framebuffer`, its statistics final. The pieces
+  // give the image render() gives, bit for bit. `framebuffer` must stay until then; a new case
+  // or settings drop the frame in progress.
+  void beginFrame(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                  GLuint framebuffer, glm::ivec2 size);
+  bool advanceFrame(double sliceMs);
+  [[nodiscard]] bool frameInProgress() const { return pending_ != nullptr; }
+  // How far the frame in progress has got, from 0 to 1.
+  [[nodiscard]] double frameProgress() const;
+  void abandonFrame();
 
-  [[nodiscard]] const FrameStatistics& statistics() const { return statistics_; }
+  // Of the last completed frame.
+  [[nodiscard]] const FrameStatistics& statistics() const { return completed_; }
   [[nodiscard]] const std::string& sceneError() const;
   // Set while the volume is shown resampled to fit the GPU's limits (RendererSettings).
   [[nodiscard]] const std::optional<VolumeResampling>& volumeResampling() const;
@@ -78,31 +94,42 @@ class HybridRenderer {
   [[nodiscard]] const GlLimits& limits() const { return limits_; }
   // The ray step in millimetres the next frame will use.
   [[nodiscard]] double stepMm() const;
+  // The step of RendererSettings::stepMm 0: half the smallest voxel spacing of the case shown.
+  [[nodiscard]] double automaticStepMm() const;
 
  private:
+  struct PendingFrame;
+
+  // Starts the frame; false when it is already complete (a kept frame, or no frame targets).
+  bool startFrame(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
+                  GLuint framebuffer, glm::ivec2 size);
   void presentKeptFrame(const VisualState& state, GLuint framebuffer, glm::ivec2 size);
   void skipFrame(const VisualState& state, GLuint framebuffer);
-  void renderPasses(const RenderFrame& frame, GLuint framebuffer);
-  // Builds the lists, or keeps the last ones when their inputs are the same; true when the list
-  // pass ran.
-  bool provideLists(const RenderFrame& frame, const std::vector<std::size_t>& drawn);
-  void resolve(const RenderFrame& frame, GLuint framebuffer, bool useLists, bool opaqueSurfaces);
+  void startMeshPass();
+  void startResolve();
+  void runStage(double sliceMs);
+  void advanceStage(double sliceMs);
+  void finishFrame();
   [[nodiscard]] std::vector<std::size_t> drawnSegments(const VisualState& state) const;
   [[nodiscard]] bool drawsOpaqueSurfacesOnly(const RenderFrame& frame,
                                              const std::vector<std::size_t>& drawn) const;
   [[nodiscard]] VolumeTextureLimits volumeLimits() const;
   [[nodiscard]] std::uint64_t nodeChunkBytes() const;
-  void beginFrame();
+  // The GL state every piece of a frame starts from, beyond what each pass sets itself.
+  void prepareContext();
   void discardEarlierErrors();
-  void collectPassStatistics(bool meshPassRan, glm::ivec2 size);
-  // The GL errors of the frame, and the scene's state, into the statistics: every frame ends here.
+  void collectErrors();
+  void collectPassStatistics(glm::ivec2 size);
+  // The frame's errors and the scene's state into the statistics: every frame ends here.
   void endFrame();
 
   QOpenGLFunctions_4_5_Core* gl_ = nullptr;
   GlLimits limits_;
   const Case* case_ = nullptr;
   RendererSettings settings_;
-  FrameStatistics statistics_;
+  FrameStatistics statistics_;  // of the frame in progress
+  FrameStatistics completed_;
+  unsigned frameErrors_ = 0;
   std::unique_ptr<GpuMemoryCheck> memory_;
   std::unique_ptr<GpuScene> scene_;
   std::unique_ptr<FrameTargets> targets_;
@@ -113,6 +140,8 @@ class HybridRenderer {
   std::unique_ptr<PassTimestamps> timestamps_;
   std::unique_ptr<FrameCache> frameCache_;
   std::unique_ptr<ListCache> listCache_;
+  std::unique_ptr<ListCache> surfaceCache_;  // the same for OpaqueSurfacePass's image
+  std::unique_ptr<PendingFrame> pending_;
 };
 
 }  // namespace diaphane::render

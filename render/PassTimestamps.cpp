@@ -2,18 +2,35 @@
 
 namespace diaphane::render {
 
-PassTimestamps::PassTimestamps(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
-  for (GlQuery& query : queries_) query = GlQuery::create(gl_, GL_TIMESTAMP);
+PassTimestamps::PassTimestamps(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {}
+
+void PassTimestamps::startFrame() {
+  used_ = 0;
+  for (auto& pieces : pieces_) pieces.clear();
 }
 
-void PassTimestamps::mark(Point point) { gl_.glQueryCounter(queries_[point].id(), GL_TIMESTAMP); }
+GLuint PassTimestamps::query(std::size_t index) {
+  while (pool_.size() <= index) pool_.push_back(GlQuery::create(gl_, GL_TIMESTAMP));
+  return pool_[index].id();
+}
 
-double PassTimestamps::elapsedMs(Point from, Point to) {
-  GLuint64 start = 0;
-  GLuint64 end = 0;
-  gl_.glGetQueryObjectui64v(queries_[from].id(), GL_QUERY_RESULT, &start);
-  gl_.glGetQueryObjectui64v(queries_[to].id(), GL_QUERY_RESULT, &end);
-  return end > start ? static_cast<double>(end - start) * 1e-6 : 0.0;
+void PassTimestamps::begin(Pass pass) {
+  pieces_[pass].push_back(used_);
+  gl_.glQueryCounter(query(used_++), GL_TIMESTAMP);
+}
+
+void PassTimestamps::end(Pass /*pass*/) { gl_.glQueryCounter(query(used_++), GL_TIMESTAMP); }
+
+double PassTimestamps::elapsedMs(Pass pass) {
+  double total = 0.0;
+  for (const std::size_t first : pieces_[pass]) {
+    GLuint64 start = 0;
+    GLuint64 end = 0;
+    gl_.glGetQueryObjectui64v(pool_[first].id(), GL_QUERY_RESULT, &start);
+    gl_.glGetQueryObjectui64v(pool_[first + 1].id(), GL_QUERY_RESULT, &end);
+    if (end > start) total += static_cast<double>(end - start) * 1e-6;
+  }
+  return total;
 }
 
 }  // namespace diaphane::render

@@ -1,5 +1,6 @@
 #include "render/ResolvePass.h"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
@@ -10,7 +11,9 @@
 #include "render/NodeBuffer.h"
 #include "render/PassTimestamps.h"
 #include "render/RenderFrame.h"
+#include "render/ResolveTiles.h"
 #include "render/ShaderBindings.h"
+#include "util/Stopwatch.h"
 
 namespace diaphane::render {
 namespace {
@@ -19,16 +22,11 @@ namespace {
 constexpr int kModeComposite = 0;
 constexpr int kModeMaximumIntensity = 1;
 constexpr int kModeDepthComplexity = 2;
-constexpr GLuint kWorkgroupSize = 8;  // resolve.comp's local size, in x and y
 
 int shaderMode(RenderMode mode) {
   if (mode == RenderMode::MaximumIntensity) return kModeMaximumIntensity;
   if (mode == RenderMode::DepthComplexity) return kModeDepthComplexity;
   return kModeComposite;
-}
-
-GLuint workgroups(int pixels) {
-  return (static_cast<GLuint>(pixels) + kWorkgroupSize - 1) / kWorkgroupSize;
 }
 
 }  // namespace
@@ -81,13 +79,11 @@ void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& fr
   program.set("uSize", frame.size);
 }
 
-void ResolvePass::bindResources(const GpuScene& scene, const ClassificationTable& table,
-                                const NodeBuffer& nodes, const FrameTargets& targets) {
-  const ListFigures zeros;
-  gl_.glNamedBufferSubData(listFigures_.id(), 0, sizeof zeros, &zeros);
+void ResolvePass::bindResources(const Sources& sources) {
+  const FrameTargets& targets = sources.targets;
   gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ShaderBindings::kListStatisticsBuffer,
                        listFigures_.id());
-  nodes.bind();
+  sources.nodes.bind();
   gl_.glBindImageTexture(ShaderBindings::kHeadsImage, targets.heads(), 0, GL_FALSE, 0,
                          GL_READ_WRITE, GL_R32UI);
   gl_.glBindImageTexture(ShaderBindings::kCountsImage, targets.counts(), 0, GL_FALSE, 0,
@@ -96,28 +92,65 @@ void ResolvePass::bindResources(const GpuScene& scene, const ClassificationTable
                          GL_WRITE_ONLY, GL_RGBA8);
   gl_.glBindImageTexture(ShaderBindings::kSurfacesImage, targets.surfaces(), 0, GL_FALSE, 0,
                          GL_READ_ONLY, GL_RG32UI);
-  gl_.glBindTextureUnit(ShaderBindings::kVolumeTexture, scene.volumeTexture());
-  gl_.glBindTextureUnit(ShaderBindings::kClassificationTexture, table.texture());
-  gl_.glBindTextureUnit(ShaderBindings::kBrickTexture, scene.brickTexture());
+  gl_.glBindTextureUnit(ShaderBindings::kVolumeTexture, sources.scene.volumeTexture());
+  gl_.glBindTextureUnit(ShaderBindings::kClassificationTexture, sources.table.texture());
+  gl_.glBindTextureUnit(ShaderBindings::kBrickTexture, sources.scene.brickTexture());
 }
 
-void ResolvePass::run(const RenderFrame& frame, const Inputs& inputs, const GpuScene& scene,
-                      const ClassificationTable& table, const NodeBuffer& nodes,
-                      const FrameTargets& targets, GLuint framebuffer, PassTimestamps& timestamps) {
-  ShaderProgram& resolve = program(inputs.variant);
+void ResolvePass::begin(const Inputs& inputs) {
+  inputs_ = inputs;
+  (void)program(inputs.variant);  // compiled before the first band is timed
+  const ListFigures zeros;
+  gl_.glNamedBufferSubData(listFigures_.id(), 0, sizeof zeros, &zeros);
+  resolved_ = 0;
+  total_ = 0;
+}
+
+bool ResolvePass::advance(const RenderFrame& frame, const Sources& sources,
+                          PassTimestamps& timestamps, double sliceMs) {
+  const ResolveTiles tiles(frame.size);
+  total_ = tiles.count();
+  ShaderProgram& resolve = program(inputs_.variant);
   frame.applyTo(resolve);
-  table.applyTo(resolve);
-  setSceneUniforms(resolve, scene);
-  setInputUniforms(resolve, frame, inputs);
-  resolve.set("uNodesPerChunk", static_cast<unsigned>(nodes.nodesPerChunk()));
-  bindResources(scene, table, nodes, targets);
-  timestamps.mark(PassTimestamps::kResolveStart);
+  sources.table.applyTo(resolve);
+  setSceneUniforms(resolve, sources.scene);
+  setInputUniforms(resolve, frame, inputs_);
+  resolve.set("uNodesPerChunk", static_cast<unsigned>(sources.nodes.nodesPerChunk()));
+  bindResources(sources);
   resolve.use();
-  gl_.glDispatchCompute(workgroups(frame.size.x), workgroups(frame.size.y), 1);
+  const bool bounded = std::isfinite(sliceMs);
+  const Stopwatch slice;
+  while (resolved_ < total_) {
+    const Stopwatch piece;
+    const std::uint64_t count = tiles_.units(sliceMs - slice.elapsedMs(), total_ - resolved_);
+    timestamps.begin(PassTimestamps::kResolvePass);
+    if (bounded) {
+      for (std::uint64_t i = resolved_; i < resolved_ + count; ++i)
+        dispatch(resolve, tiles.tile(i));
+    } else {
+      dispatch(resolve, tiles.whole());  // one dispatch: no piece to keep short
+    }
+    timestamps.end(PassTimestamps::kResolvePass);
+    resolved_ += count;
+    if (bounded) {
+      gl_.glFinish();
+      tiles_.record(count, piece.elapsedMs());
+    }
+    if (slice.elapsedMs() >= sliceMs) break;
+  }
+  if (resolved_ < total_) return false;
   gl_.glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                       GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-  present(frame.state, targets, framebuffer, frame.size);
-  timestamps.mark(PassTimestamps::kResolveEnd);
+  return true;
+}
+
+void ResolvePass::dispatch(ShaderProgram& resolve, const ResolveTiles::Tile& tile) {
+  resolve.set("uTileOrigin", tile.origin);
+  gl_.glDispatchCompute(tile.workgroups.x, tile.workgroups.y, 1);
+}
+
+double ResolvePass::progress() const {
+  return total_ > 0 ? static_cast<double>(resolved_) / static_cast<double>(total_) : 0.0;
 }
 
 void ResolvePass::present(const VisualState& state, const FrameTargets& targets, GLuint framebuffer,

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 #include "render/GlStateScope.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
 #include "render/ShaderBindings.h"
 #include "render/ShaderProgram.h"
+#include "util/Stopwatch.h"
 
 namespace diaphane::render {
 namespace {
@@ -19,6 +21,8 @@ FrameStatistics combined(const FrameStatistics& left, const FrameStatistics& rig
   both.listPassMs += left.listPassMs;
   both.resolvePassMs += left.resolvePassMs;
   both.totalGpuMs += left.totalGpuMs;
+  both.meshWallMs += left.meshWallMs;
+  both.resolveWallMs += left.resolveWallMs;
   both.attempts += left.attempts;
   both.glErrors += left.glErrors;
   both.fragments = std::max(left.fragments, right.fragments);
@@ -48,28 +52,64 @@ glm::ivec2 StereoCompositor::eyeSize(StereoMode mode, glm::ivec2 size) {
 void StereoCompositor::render(HybridRenderer& renderer, const VisualState& state,
                               const EyeView& left, const EyeView& right, StereoMode mode,
                               GLuint framebuffer, glm::ivec2 size) {
-  const glm::ivec2 eye = eyeSize(mode, size);
-  renderEye(renderer, state, left, left_, eye);
-  const FrameStatistics leftStatistics = renderer.statistics();
-  renderEye(renderer, state, right, right_, eye);
-  statistics_ = combined(leftStatistics, renderer.statistics());
-  if (mode == StereoMode::Anaglyph) {
-    combineAnaglyph(framebuffer, size);
-    return;
-  }
-  const std::array<float, 4> background{0.0F, 0.0F, 0.0F, 1.0F};
-  gl_.glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, background.data());
-  gl_.glBlitNamedFramebuffer(left_->id(), framebuffer, 0, 0, eye.x, eye.y, 0, 0, eye.x, eye.y,
-                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl_.glBlitNamedFramebuffer(right_->id(), framebuffer, 0, 0, eye.x, eye.y, eye.x, 0, 2 * eye.x,
-                             eye.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  beginPair(renderer, state, left, right, mode, framebuffer, size);
+  while (!advancePair(std::numeric_limits<double>::infinity())) {}
 }
 
-void StereoCompositor::renderEye(HybridRenderer& renderer, const VisualState& state,
-                                 const EyeView& eye, std::unique_ptr<OffscreenFramebuffer>& target,
-                                 glm::ivec2 size) {
+void StereoCompositor::beginPair(HybridRenderer& renderer, const VisualState& state,
+                                 const EyeView& left, const EyeView& right, StereoMode mode,
+                                 GLuint framebuffer, glm::ivec2 size) {
+  abandonPair();
+  pending_ = PendingPair{&renderer, state, left, right, mode, framebuffer, size, false, {}};
+  beginEye(pending_->left, left_);
+}
+
+void StereoCompositor::beginEye(const EyeView& eye, std::unique_ptr<OffscreenFramebuffer>& target) {
+  const glm::ivec2 size = eyeSize(pending_->mode, pending_->size);
   if (!target || target->size() != size) target = std::make_unique<OffscreenFramebuffer>(gl_, size);
-  renderer.render(state, eye.view, eye.projection, target->id(), size);
+  pending_->renderer->beginFrame(pending_->state, eye.view, eye.projection, target->id(), size);
+}
+
+bool StereoCompositor::advancePair(double sliceMs) {
+  if (!pending_) return true;
+  const Stopwatch slice;
+  while (pending_->renderer->advanceFrame(sliceMs - slice.elapsedMs())) {
+    if (pending_->rightEye) {
+      statistics_ = combined(pending_->leftStatistics, pending_->renderer->statistics());
+      combine(*pending_);
+      pending_.reset();
+      return true;
+    }
+    pending_->leftStatistics = pending_->renderer->statistics();
+    pending_->rightEye = true;
+    beginEye(pending_->right, right_);
+    if (slice.elapsedMs() >= sliceMs) return false;
+  }
+  return false;
+}
+
+double StereoCompositor::pairProgress() const {
+  if (!pending_) return 1.0;
+  return 0.5 * ((pending_->rightEye ? 1.0 : 0.0) + pending_->renderer->frameProgress());
+}
+
+void StereoCompositor::abandonPair() {
+  if (pending_) pending_->renderer->abandonFrame();
+  pending_.reset();
+}
+
+void StereoCompositor::combine(const PendingPair& pair) {
+  if (pair.mode == StereoMode::Anaglyph) {
+    combineAnaglyph(pair.framebuffer, pair.size);
+    return;
+  }
+  const glm::ivec2 eye = eyeSize(pair.mode, pair.size);
+  const std::array<float, 4> background{0.0F, 0.0F, 0.0F, 1.0F};
+  gl_.glClearNamedFramebufferfv(pair.framebuffer, GL_COLOR, 0, background.data());
+  gl_.glBlitNamedFramebuffer(left_->id(), pair.framebuffer, 0, 0, eye.x, eye.y, 0, 0, eye.x, eye.y,
+                             GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.glBlitNamedFramebuffer(right_->id(), pair.framebuffer, 0, 0, eye.x, eye.y, eye.x, 0,
+                             2 * eye.x, eye.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 void StereoCompositor::combineAnaglyph(GLuint framebuffer, glm::ivec2 size) {

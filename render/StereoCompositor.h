@@ -7,6 +7,7 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 
 #include "model/StereoRig.h"
 #include "model/VisualState.h"
@@ -34,12 +35,33 @@ class StereoCompositor {
   // Renders both eyes of `state` into `framebuffer` (of `size`); `mode` must not be Off.
   void render(HybridRenderer& renderer, const VisualState& state, const EyeView& left,
               const EyeView& right, StereoMode mode, GLuint framebuffer, glm::ivec2 size);
+  // The same in pieces (HybridRenderer::beginFrame and advanceFrame for each eye, then the
+  // combination): true once the pair is in `framebuffer`. The renderer, `framebuffer` and this
+  // compositor must stay until then; the pair is the one render() gives.
+  void beginPair(HybridRenderer& renderer, const VisualState& state, const EyeView& left,
+                 const EyeView& right, StereoMode mode, GLuint framebuffer, glm::ivec2 size);
+  bool advancePair(double sliceMs);
+  [[nodiscard]] bool pairInProgress() const { return pending_.has_value(); }
+  [[nodiscard]] double pairProgress() const;
+  void abandonPair();
   // The frame statistics of both eyes: times added, counts of the larger.
   [[nodiscard]] const FrameStatistics& statistics() const { return statistics_; }
 
  private:
-  void renderEye(HybridRenderer& renderer, const VisualState& state, const EyeView& eye,
-                 std::unique_ptr<OffscreenFramebuffer>& target, glm::ivec2 size);
+  struct PendingPair {
+    HybridRenderer* renderer;
+    VisualState state;
+    EyeView left;
+    EyeView right;
+    StereoMode mode;
+    GLuint framebuffer;
+    glm::ivec2 size;
+    bool rightEye = false;  // the left eye is done
+    FrameStatistics leftStatistics;
+  };
+
+  void beginEye(const EyeView& eye, std::unique_ptr<OffscreenFramebuffer>& target);
+  void combine(const PendingPair& pair);
   void combineAnaglyph(GLuint framebuffer, glm::ivec2 size);
 
   QOpenGLFunctions_4_5_Core& gl_;
@@ -48,6 +70,7 @@ class StereoCompositor {
   std::unique_ptr<ShaderProgram> anaglyph_;
   GlVertexArray emptyVertexArray_;
   FrameStatistics statistics_;
+  std::optional<PendingPair> pending_;
 };
 
 }  // namespace diaphane::render

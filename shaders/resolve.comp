@@ -50,6 +50,7 @@ layout(std430, binding = SSBO_LIST_STATISTICS) buffer ListStatistics {
 layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D uOutput;
 layout(rg32ui, binding = IMAGE_SURFACES) uniform readonly uimage2D uSurfaces;
 uniform ivec2 uSize;
+uniform ivec2 uTileOrigin;  // the first pixel of this dispatch (the frame is resolved in bands)
 
 IndexRay toIndexRay(Ray ray) {
   return IndexRay((uPatientToIndex * vec4(ray.origin, 1.0)).xyz, (uPatientToIndex * vec4(ray.direction, 0.0)).xyz);
@@ -206,7 +207,7 @@ vec4 paperComposite(Ray ray, float jitter, inout FragmentCursor fragment) {
 layout(local_size_x = 8, local_size_y = 8) in;
 
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 pixel = uTileOrigin + ivec2(gl_GlobalInvocationID.xy);
   if (all(lessThan(pixel, uSize))) {
     Ray ray = pixelRay(vec2(pixel) + 0.5);
     FragmentCursor fragment = uOpaqueSurfaces ? singleFragment(imageLoad(uSurfaces, pixel).xy)

@@ -136,13 +136,25 @@ class HybridRendererBehaviourGLTest : public QObject {
   // function, colour adjustment, shading, background, step) resolves the kept lists again, and
   // the image is bit-identical to building them anew; a change of anything the lists depend on
   // builds them again.
+  // With every segment opaque, the nearest surfaces (OpaqueSurfacePass) are kept the same way.
+  void listsAreKeptWhenOnlyTheVolumeChanges_data() {
+    QTest::addColumn<bool>("opaque");
+    QTest::newRow("lists") << false;
+    QTest::newRow("opaque surfaces") << true;
+  }
   void listsAreKeptWhenOnlyTheVolumeChanges() {
+    QFETCH(bool, opaque);
     const Case scene = test::nestedSpheres();
     harness_->setCase(scene);
     harness_->allowListReuse(true);
-    const VisualState state = scene.visualState;
+    VisualState state = scene.visualState;
+    if (opaque) {  // the innermost sphere alone, opaque, in the volume that shows around it
+      for (SegmentAppearance& look : state.segments) look.visible = false;
+      state.segments[0] = {state.segments[0].color, 1.0F, true};
+    }
     const test::GlFrame first = harness_->render(state, test::frontCamera(), kSize);
     QVERIFY(!first.statistics.listsReused);
+    QCOMPARE(first.statistics.opaqueSurfacesOnly, opaque);
     render::RendererSettings rebuild;
     rebuild.reuseUnchangedLists = false;
     const auto expectKeptAndIdentical = [&](const char* what, const VisualState& changed,
@@ -172,6 +184,12 @@ class HybridRendererBehaviourGLTest : public QObject {
     render::RendererSettings finer;
     finer.stepMm = 0.3;
     expectKeptAndIdentical("step", state, finer);
+    if (opaque) {  // built again from the same inputs as the lists (below): the camera, say
+      (void)harness_->render(state, test::frontCamera(), kSize);
+      const test::GlFrame moved = harness_->render(state, test::frontCamera(301.0), kSize);
+      QVERIFY(!moved.statistics.listsReused && moved.statistics.opaqueSurfacesOnly);
+      return;
+    }
     // Each input of the lists, changed alone, builds them again.
     const auto expectBuilt = [&](const char* what, const VisualState& changedLists,
                                  const Camera& camera, glm::ivec2 size) {
