@@ -108,8 +108,8 @@ int runMakeCaseCommand(int argc, char** argv) {
   return runMakeCase(output, inputs, name);
 }
 
-// Saves the window to `path` once the case has loaded and the 3D view has shown its first frame
-// (and the status bar its report), then quits: for docs and smoke tests.
+// Saves the window to `path` once the case has loaded and the 3D view shows its full-quality
+// frame (and the status bar its report), then quits: for docs and smoke tests.
 void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
   const auto save = [&window, path](bool ok) {
     QTimer::singleShot(500, &window, [&window, path, ok] {
@@ -126,7 +126,7 @@ void screenshotWhenLoaded(ui::MainWindow& window, const QString& path) {
     }
     auto connection = std::make_shared<QMetaObject::Connection>();
     *connection =
-        QObject::connect(view, &ui::RenderView::frameRendered, &window, [connection, save] {
+        QObject::connect(view, &ui::RenderView::frameConverged, &window, [connection, save] {
           QObject::disconnect(*connection);
           save(true);
         });

@@ -61,3 +61,16 @@ target_link_libraries(diaphane_bench PRIVATE diaphane_benchsupport diaphane_vtk_
 target_compile_definitions(diaphane_bench PRIVATE
   DIAPHANE_DEMO_CASE_DEFAULT="${PROJECT_SOURCE_DIR}/data/demo/demo.diaphane.json"
   DIAPHANE_SHARED_DATA_DEFAULT="${DIAPHANE_SHARED_DATA}")
+
+# diaphane-bench-ui: scripted orbit and window-slider drags through the real widgets of the
+# workstation: frames per second, input delay, the longest GUI stall, the time to the
+# full-quality frame. Needs X.
+add_executable(diaphane_bench_ui UiBenchmark.cpp UiDragRecorder.cpp UiDragRecorder.h SkullCase.cpp
+  SkullCase.h)
+set_target_properties(diaphane_bench_ui PROPERTIES OUTPUT_NAME diaphane-bench-ui AUTOMOC ON)
+diaphane_set_warnings(diaphane_bench_ui)
+target_link_libraries(diaphane_bench_ui PRIVATE diaphane_ui diaphane_benchsupport
+  nlohmann_json::nlohmann_json Qt6::Widgets Qt6::Test)
+target_compile_definitions(diaphane_bench_ui PRIVATE
+  DIAPHANE_DEMO_CASE_DEFAULT="${PROJECT_SOURCE_DIR}/data/demo/demo.diaphane.json"
+  DIAPHANE_SHARED_DATA_DEFAULT="${DIAPHANE_SHARED_DATA}")

@@ -1,5 +1,8 @@
 #include "ui/FrameStatusText.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/NodeBuffer.h"
 
 namespace diaphane::ui {
@@ -40,6 +43,16 @@ FrameStatusText FrameStatusText::describe(const render::FrameStatistics& statist
                            .arg(megabytes(statistics.fragments * render::NodeBuffer::kNodeBytes))
                            .arg(megabytes(statistics.nodeBytes));
   return {text, false};
+}
+
+FrameStatusText FrameStatusText::refinement(double progress, const FrameQuality& shown) {
+  const int percent = static_cast<int>(std::lround(std::clamp(progress, 0.0, 1.0) * 100.0));
+  const int resolution = static_cast<int>(std::lround(shown.resolutionScale * 100.0));
+  return {tr("Refining to full quality: %1 % (showing %2 % resolution, step × %3)")
+              .arg(percent)
+              .arg(resolution)
+              .arg(shown.stepFactor, 0, 'g', 2),
+          false};
 }
 
 }  // namespace diaphane::ui

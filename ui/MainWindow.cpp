@@ -115,6 +115,7 @@ MainWindow::~MainWindow() {
 void MainWindow::createViews() {
   renderView_ = new RenderView(this);
   connect(renderView_, &RenderView::frameRendered, this, &MainWindow::showFrameStatistics);
+  connect(renderView_, &RenderView::refining, this, &MainWindow::showRefinement);
   connect(renderView_, &RenderView::cameraEdited, this, &MainWindow::pushCameraEdit);
   // The view's own label stays over the frame; the status bar repeats a new warning once.
   connect(renderView_, &RenderView::gpuWarningChanged, this, [this](const QString& warning) {
@@ -399,7 +400,7 @@ void MainWindow::retranslate() {
   casePanel_->setSelectedSegment(selected);
   volumePanel_->setSelectedSegment(selected);
   updateTitle();
-  renderView_->update();
+  renderView_->refresh();
   for (SliceView* view : sliceViews_) view->update();
 }
 
@@ -496,7 +497,7 @@ void MainWindow::applyVisualState(const VisualState& state) {
   if (before.camera != state.camera)
     renderView_->showCamera(state.camera);
   else
-    renderView_->update();
+    renderView_->refresh();
 }
 
 // Before unsaved changes would be lost, asks whether to save them (`question` says what they are
@@ -730,7 +731,17 @@ void MainWindow::setRenderStep(double stepMm) {
 
 void MainWindow::showFrameStatistics(const render::FrameStatistics& statistics) {
   if (statistics.reusedPreviousFrame) return;  // the shown frame's report still holds
-  const FrameStatusText status = FrameStatusText::describe(statistics);
+  const FrameStatusText status =
+      renderView_->isConverged() ? FrameStatusText::describe(statistics)
+                                 : FrameStatusText::refinement(0.0, renderView_->shownQuality());
+  showFrameStatus(status);
+}
+
+void MainWindow::showRefinement(double progress, const FrameQuality& shown) {
+  showFrameStatus(FrameStatusText::refinement(progress, shown));
+}
+
+void MainWindow::showFrameStatus(const FrameStatusText& status) {
   // A long report must not widen the window: it is elided, and complete in the tooltip.
   frameLabel_->setText(
       frameLabel_->fontMetrics().elidedText(status.text, Qt::ElideRight, kFrameLabelWidth));

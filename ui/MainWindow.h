@@ -18,9 +18,11 @@
 
 #include "model/Case.h"
 #include "model/Diagnostic.h"
+#include "model/FrameQuality.h"
 #include "render/FrameStatistics.h"
 #include "render/StereoMode.h"
 #include "ui/ExportOptions.h"
+#include "ui/FrameStatusText.h"
 
 class QLabel;
 class QMenu;
@@ -112,6 +114,8 @@ class MainWindow : public QMainWindow {
   void finishRecovery(std::shared_ptr<Case> loadedCase);
   void failRecovery(const Diagnostic& error);
   void showFrameStatistics(const render::FrameStatistics& statistics);
+  void showRefinement(double progress, const FrameQuality& shown);
+  void showFrameStatus(const FrameStatusText& status);
   void setRenderStep(double stepMm);
   void pushEdit(const VisualState& after, const QString& description, int editId, int editSerial);
   void pushEdit(const VisualState& after, const QString& description);  // one-off: never merges

@@ -14,7 +14,6 @@
 
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
-#include "render/StereoCompositor.h"
 #include "ui/CrosshairOverlay.h"
 #include "ui/EditId.h"
 #ifdef DIAPHANE_WITH_OPENXR
@@ -32,7 +31,10 @@ class HeadsetMirror {};  // never made: a build without OpenXR has no headset se
 namespace diaphane::ui {
 namespace {
 
-constexpr int kInteractiveDivisor = 2;
+// Each slice of a frame: short enough that input is handled well within the 50 ms a user
+// notices, long enough that the turns of the event loop cost little.
+constexpr double kSliceMs = 8.0;
+constexpr double kRefinementReportMs = 250.0;
 constexpr int kClickTolerancePixels = 3;
 constexpr int kWheelRunMs = 300;
 constexpr double kCrosshairArmPixels = 14.0;
@@ -76,7 +78,9 @@ RenderView::RenderView(QWidget* parent) : QOpenGLWidget(parent) {
   warningLabel_->hide();
   wheelTimer_.setSingleShot(true);
   wheelTimer_.setInterval(kWheelRunMs);
-  connect(&wheelTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+  frameTimer_.setSingleShot(true);
+  frameTimer_.setInterval(0);
+  connect(&frameTimer_, &QTimer::timeout, this, &RenderView::advanceFrames);
   headsetTimer_.setSingleShot(true);
   headsetTimer_.setInterval(0);
   connect(&headsetTimer_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
@@ -90,13 +94,12 @@ RenderView::~RenderView() {
 }
 
 void RenderView::releaseGl() {
-  if (!renderer_ && !interactiveTarget_ && !stereo_ && !headset_) return;
+  if (!renderer_ && !frames_ && !headset_) return;
   makeCurrent();
   // Its swapchains and frames live in this context.
   if (headset_)
     dropHeadset(tr("The 3D view's OpenGL context was replaced; the headset session ended."));
-  interactiveTarget_.reset();
-  stereo_.reset();
+  frames_.reset();
   renderer_.reset();
   doneCurrent();
 }
@@ -119,20 +122,20 @@ void RenderView::setCase(const Case* shownCase) {
 void RenderView::showCamera(const std::optional<Camera>& camera) {
   followsDefault_ = !camera.has_value();
   camera_ = camera ? *camera : defaultCamera();
-  update();
+  refresh();
 }
 
 void RenderView::setRendererSettings(const render::RendererSettings& settings) {
   settings_ = settings;
   if (renderer_) renderer_->setSettings(settings_);
-  update();
+  refresh();
 }
 
 void RenderView::setStereo(render::StereoMode mode, double interpupillaryMm) {
   if (mode == stereoMode_ && interpupillaryMm == interpupillaryMm_) return;
   stereoMode_ = mode;
   interpupillaryMm_ = interpupillaryMm;
-  update();
+  refresh();
 }
 
 // Only the overlay moves: the frame itself does not change, so it is not rendered again.
@@ -160,7 +163,7 @@ void RenderView::goToStandardView(const QString& name, const QString& label) {
   const auto named = Camera::named(name.toStdString(), case_->sceneBounds(), framingAspect());
   if (!named) return;
   camera_ = *named;
-  update();
+  refresh();
   emit cameraEdited(camera_, tr("View from %1").arg(label), EditId::kNone, 0);
 }
 
@@ -190,6 +193,7 @@ void RenderView::buildGl() {
   try {
     renderer_ = std::make_unique<render::HybridRenderer>();
     renderer_->setSettings(settings_);
+    frames_ = std::make_unique<ProgressiveFrames>(*functions(context()), *renderer_);
     error_.clear();
   } catch (const std::exception& failure) {
     error_ = tr("The 3D view needs OpenGL 4.5: %1").arg(QString::fromUtf8(failure.what()));
@@ -211,11 +215,12 @@ void RenderView::recreateContext() {
   // visible widget initialises a new one at once (initializeGL: buildGl).
   QEvent windowChanged(QEvent::WindowChangeInternal);
   QCoreApplication::sendEvent(this, &windowChanged);
-  update();
+  refresh();
 }
 
 void RenderView::uploadIfNeeded() {
   if (uploaded_ || !renderer_ || case_ == nullptr) return;
+  frames_->reset();  // the frame shown is of what was uploaded before
   if (!renderer_->setCase(*case_) && !renderer_->gpuMemoryFailure()) {
     error_ =
         tr("The volume cannot be shown: %1").arg(QString::fromStdString(renderer_->sceneError()));
@@ -223,28 +228,101 @@ void RenderView::uploadIfNeeded() {
   uploaded_ = true;
 }
 
+glm::ivec2 RenderView::deviceSize() const {
+  const qreal ratio = devicePixelRatioF();
+  return {std::max(1, static_cast<int>(std::lround(width() * ratio))),
+          std::max(1, static_cast<int>(std::lround(height() * ratio)))};
+}
+
+// Shows the frame there is, and sets the frames going when what the view shows has changed;
+// the frames themselves are rendered outside paintGL, in slices (advanceFrames).
 void RenderView::paintGL() {
   auto* gl = functions(context());
   gl->glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
   gl->glClear(GL_COLOR_BUFFER_BIT);
   if (!renderer_ || case_ == nullptr) return;
-  uploadIfNeeded();
   if (followsDefault_) camera_ = defaultCamera();
-  const qreal ratio = devicePixelRatioF();
-  const glm::ivec2 size(std::max(1, static_cast<int>(std::lround(width() * ratio))),
-                        std::max(1, static_cast<int>(std::lround(height() * ratio))));
   if (headset_) {
-    paintHeadsetFrame(size);
+    uploadIfNeeded();
+    paintHeadsetFrame(deviceSize());
+    updateGpuWarning();
     return;
   }
-  renderScaled(size, isInteracting() ? kInteractiveDivisor : 1);
-  if (renderer_->contextWasReset()) {
+  frames_->present(defaultFramebufferObject(), deviceSize());
+  refresh();  // a resize, or the first paint
+}
+
+void RenderView::refresh() {
+  if (headset_) {
+    update();  // headset frames are painted
+    return;
+  }
+  if (!frameTimer_.isActive()) frameTimer_.start();
+}
+
+ProgressiveFrames::Inputs RenderView::frameInputs() const {
+  ProgressiveFrames::Inputs inputs;
+  inputs.state = case_->visualState;
+  inputs.camera = followsDefault_ ? defaultCamera() : camera_;
+  inputs.scene = case_->sceneBounds();
+  inputs.viewSize = deviceSize();
+  inputs.settings = settings_;
+  inputs.stereo = stereoMode_;
+  inputs.interpupillaryMm = interpupillaryMm_;
+  return inputs;
+}
+
+// One slice of the frames; the next follows on the next turn of the event loop until the frame
+// shown is the full-quality frame of what the view shows.
+void RenderView::advanceFrames() {
+  if (!renderer_ || !frames_ || case_ == nullptr || headset_ || !isVisible()) return;
+  makeCurrent();
+  uploadIfNeeded();
+  const ProgressiveFrames::Inputs inputs = frameInputs();
+  const ProgressiveFrames::Step step = frames_->advance(inputs, kSliceMs);
+  const bool reset = renderer_->contextWasReset();
+  doneCurrent();
+  if (reset) {
     recoverFromReset();
     return;
   }
+  if (step == ProgressiveFrames::Step::Idle) return;
+  frameTimer_.start();
+  if (step == ProgressiveFrames::Step::Working) {
+    reportRefinement();
+    return;
+  }
+  statistics_ = frames_->statistics();
+  lastFrameSize_ = frames_->shownSize();
+  // The overlay moves in the same repaint as the frame: each repaint of the window composes the
+  // 3D view into it again.
   placeCrosshair();
+  update();
   updateGpuWarning();
+  const bool converged = frames_->converged(inputs);
   emit frameRendered(statistics_);
+  emit frameShown(frames_->shownInputsAtMs(), converged);
+  if (converged) emit frameConverged();
+}
+
+// Each report repaints the status bar, and every repaint of the window composes the 3D view
+// into it again: reported a few times a second, and not for the short interactive frames.
+void RenderView::reportRefinement() {
+  if (!frames_->refining() || refinementReport_.elapsedMs() < kRefinementReportMs) return;
+  refinementReport_.restart();
+  emit refining(frames_->progress(), frames_->shownQuality());
+}
+
+FrameQuality RenderView::shownQuality() const {
+  return frames_ ? frames_->shownQuality() : FrameQuality{};
+}
+
+bool RenderView::isConverged() const {
+  return frames_ != nullptr && case_ != nullptr && frames_->converged(frameInputs());
+}
+
+void RenderView::setFrameBudget(double milliseconds) {
+  if (frames_) frames_->quality().setBudget(milliseconds);
 }
 
 #ifdef DIAPHANE_WITH_OPENXR
@@ -252,6 +330,7 @@ QString RenderView::startHeadset() {
   if (headset_) return {};
   if (!renderer_ || case_ == nullptr) return tr("Open a case first.");
   makeCurrent();
+  frames_->drop();  // the headset renders with the view's renderer now
   try {
     headset_ = std::make_unique<HeadsetMirror>(*functions(context()));
   } catch (const std::exception& failure) {
@@ -398,43 +477,6 @@ QString RenderView::describeGpuLimits() const {
   return lines.join(QLatin1Char('\n'));
 }
 
-// Renders at size / divisor and scales the frame up to the widget's framebuffer.
-void RenderView::renderScaled(glm::ivec2 fullSize, int divisor) {
-  if (divisor == 1) {
-    renderFrame(defaultFramebufferObject(), fullSize);
-    lastFrameSize_ = fullSize;
-    return;
-  }
-  const glm::ivec2 small = glm::max(fullSize / divisor, glm::ivec2(1));
-  lastFrameSize_ = small;
-  auto* gl = functions(context());
-  if (!interactiveTarget_ || interactiveTarget_->size() != small) {
-    interactiveTarget_ = std::make_unique<render::OffscreenFramebuffer>(*gl, small);
-  }
-  renderFrame(interactiveTarget_->id(), small);
-  gl->glBlitNamedFramebuffer(interactiveTarget_->id(), defaultFramebufferObject(), 0, 0, small.x,
-                             small.y, 0, 0, fullSize.x, fullSize.y, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-}
-
-// One mono frame, or the stereo pair of the camera, into `framebuffer` of `size`.
-void RenderView::renderFrame(GLuint framebuffer, glm::ivec2 size) {
-  const Bounds scene = case_->sceneBounds();
-  if (stereoMode_ == render::StereoMode::Off) {
-    const double frameAspect = static_cast<double>(size.x) / size.y;
-    renderer_->render(case_->visualState, camera_.view(), camera_.projection(frameAspect, scene),
-                      framebuffer, size);
-    statistics_ = renderer_->statistics();
-    return;
-  }
-  if (!stereo_) stereo_ = std::make_unique<render::StereoCompositor>(*functions(context()));
-  const glm::ivec2 eye = render::StereoCompositor::eyeSize(stereoMode_, size);
-  const double eyeAspect = static_cast<double>(eye.x) / eye.y;
-  const EyeView left = StereoRig::eye(camera_, Eye::Left, interpupillaryMm_, eyeAspect, scene);
-  const EyeView right = StereoRig::eye(camera_, Eye::Right, interpupillaryMm_, eyeAspect, scene);
-  stereo_->render(*renderer_, case_->visualState, left, right, stereoMode_, framebuffer, size);
-  statistics_ = stereo_->statistics();
-}
-
 // The crosshair point as a small cross of the three patient axes, over the frame (over each
 // eye's half side by side).
 void RenderView::placeCrosshair() {
@@ -517,6 +559,7 @@ QImage RenderView::renderImage(QSize size) {
     return {};
   }
   uploadIfNeeded();
+  frames_->drop();  // the renderer draws the export; the frames start their frame again
   const glm::ivec2 extent(size.width(), size.height());
   render::OffscreenFramebuffer target(*functions(context()), extent);
   const glm::dmat4 projection =
@@ -524,6 +567,7 @@ QImage RenderView::renderImage(QSize size) {
   renderer_->render(case_->visualState, camera_.view(), projection, target.id(), extent);
   const std::vector<std::uint8_t> pixels = target.readRgba8TopDown();
   doneCurrent();
+  refresh();
   return QImage(pixels.data(), extent.x, extent.y, extent.x * 4, QImage::Format_RGBA8888)
       .convertedTo(QImage::Format_RGB32);
 }
@@ -551,7 +595,7 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
   camera_ = drag_ == Drag::Orbit ? CameraController::orbit(camera_, pixels)
                                  : CameraController::pan(camera_, pixels, height());
   dragFrom_ = now;
-  update();
+  refresh();
 }
 
 void RenderView::mouseReleaseEvent(QMouseEvent* event) {
@@ -561,7 +605,7 @@ void RenderView::mouseReleaseEvent(QMouseEvent* event) {
     finishClick(event);
     return;
   }
-  update();  // the full-resolution frame
+  refresh();  // the refinement to full quality follows
   const bool orbiting = drag_ == Drag::Orbit;
   emit cameraEdited(camera_, orbiting ? tr("Rotate view") : tr("Pan view"),
                     orbiting ? EditId::kCameraOrbit : EditId::kCameraPan, EditId::nextEditSerial());
@@ -597,7 +641,7 @@ void RenderView::wheelEvent(QWheelEvent* event) {
   wheelTimer_.start();
   followsDefault_ = false;
   camera_ = CameraController::zoom(camera_, steps);
-  update();
+  refresh();
   emit cameraEdited(camera_, tr("Zoom view"), EditId::kCameraZoom, editSerial_);
 }
 

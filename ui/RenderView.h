@@ -6,9 +6,12 @@
 //   window makes undoable; undo comes back through showCamera().
 // - A left click (no drag) picks the nearest drawn segment under the cursor; a right click on a
 //   segment offers to hide it.
-// - While the user interacts the frame is rendered at half resolution and scaled up, so that the
-//   view follows the mouse on software GL; the full frame follows when the interaction stops.
-// - It renders only when asked (update()), that is when something it shows has changed.
+// - No frame holds the window: frames are rendered in slices of a few milliseconds between turns
+//   of the event loop (ProgressiveFrames). When what the view shows changes (drag, wheel, a
+//   panel's slider, a resize), the next frame keeps to the frame budget, at the resolution and
+//   step the cost of earlier frames allows, shown scaled up; better frames follow until the full
+//   quality frame, which is the frame an uninterrupted render gives, byte for byte.
+// - It renders only when something it shows has changed (update() asks it to look).
 // - The linked crosshair of the slice views is drawn as a small 3D cross (CrosshairOverlay).
 // - When the GPU cannot hold everything (a volume resampled to fit, an allocation refused) the
 //   view says so in a label over the frame, and gpuWarningChanged() carries the same text.
@@ -32,10 +35,13 @@
 #include <vector>
 
 #include "model/Camera.h"
+#include "model/FrameQuality.h"
 #include "model/RegionOfInterest.h"
 #include "render/FrameStatistics.h"
 #include "render/RendererSettings.h"
 #include "render/StereoMode.h"
+#include "ui/ProgressiveFrames.h"
+#include "util/Stopwatch.h"
 
 namespace diaphane {
 class Case;
@@ -64,6 +70,9 @@ class RenderView : public QOpenGLWidget {
 
   // The case stays owned by the caller and must outlive the view or be replaced first.
   void setCase(const Case* shownCase);
+  // What the view shows may have changed (the case's visual state, above all): the frames
+  // follow, without repainting until a new frame is ready.
+  void refresh();
   // Shows a camera of the visual state (after undo, redo or loading); empty frames the case.
   void showCamera(const std::optional<Camera>& camera);
   void setRendererSettings(const render::RendererSettings& settings);
@@ -82,10 +91,18 @@ class RenderView : public QOpenGLWidget {
   // is the translated name for the history.
   void goToStandardView(const QString& name, const QString& label);
 
+  // Of the frame shown.
   [[nodiscard]] const render::FrameStatistics& statistics() const { return statistics_; }
   [[nodiscard]] const render::RendererSettings& rendererSettings() const { return settings_; }
-  // The size the last frame was rendered at: half the view's while the user interacts.
+  // The size the frame shown was rendered at: smaller than the view's while the user interacts
+  // and until the refinement reaches full quality.
   [[nodiscard]] glm::ivec2 lastFrameSize() const { return lastFrameSize_; }
+  // The quality of the frame shown, and whether it is the full-quality frame of what the view
+  // shows now (no better frame will follow until something changes).
+  [[nodiscard]] FrameQuality shownQuality() const;
+  [[nodiscard]] bool isConverged() const;
+  // The frame budget of interactive frames (ProgressiveQuality::kDefaultBudgetMs by default).
+  void setFrameBudget(double milliseconds);
   // Empty when the renderer works; otherwise why the view cannot draw.
   [[nodiscard]] QString rendererError() const { return error_; }
   // Empty when the GPU holds everything; otherwise what the view shows differently (translated).
@@ -113,7 +130,14 @@ class RenderView : public QOpenGLWidget {
   [[nodiscard]] QImage renderImage(QSize size);
 
  signals:
+  // A new frame is shown. `inputsAtMs` is when what it shows was taken (Stopwatch::nowMs), so
+  // the time from an input to the frame that shows it can be measured.
   void frameRendered(const diaphane::render::FrameStatistics& statistics);
+  void frameShown(double inputsAtMs, bool converged);
+  // The full-quality frame of what the view shows is on screen.
+  void frameConverged();
+  // A better frame is on its way: how far it has got (0 to 1), and the quality shown meanwhile.
+  void refining(double progress, const diaphane::FrameQuality& shown);
   void cameraEdited(const diaphane::Camera& after, const QString& description, int editId,
                     int editSerial);
   // -1 when the click hit no segment.
@@ -145,8 +169,10 @@ class RenderView : public QOpenGLWidget {
   };
 
   void uploadIfNeeded();
-  void renderScaled(glm::ivec2 fullSize, int divisor);
-  void renderFrame(GLuint framebuffer, glm::ivec2 size);
+  void advanceFrames();
+  void reportRefinement();
+  [[nodiscard]] ProgressiveFrames::Inputs frameInputs() const;
+  [[nodiscard]] glm::ivec2 deviceSize() const;
   void paintHeadsetFrame(glm::ivec2 size);
   void endHeadset(const QString& error);
   void dropHeadset(const QString& why);
@@ -168,8 +194,9 @@ class RenderView : public QOpenGLWidget {
   const Case* case_ = nullptr;
   bool uploaded_ = false;
   std::unique_ptr<render::HybridRenderer> renderer_;
-  std::unique_ptr<render::OffscreenFramebuffer> interactiveTarget_;
-  std::unique_ptr<render::StereoCompositor> stereo_;  // made at the first stereo frame
+  std::unique_ptr<ProgressiveFrames> frames_;
+  QTimer frameTimer_;  // runs the next slice of the frames
+  Stopwatch refinementReport_;
   std::unique_ptr<HeadsetMirror> headset_;
   QTimer headsetTimer_;  // asks for the next headset frame; the runtime's xrWaitFrame paces it
   render::StereoMode stereoMode_ = render::StereoMode::Off;
@@ -185,7 +212,7 @@ class RenderView : public QOpenGLWidget {
   Drag drag_ = Drag::Orbit;
   bool dragged_ = false;
   int editSerial_ = 0;
-  QTimer wheelTimer_;  // the wheel run ends, and the full frame follows, when it fires
+  QTimer wheelTimer_;  // the wheel run (one history entry) ends when it fires
   std::optional<glm::dvec3> crosshair_;
   CrosshairOverlay* overlay_ = nullptr;
   QString error_;

@@ -16,6 +16,7 @@
 #include <QtTest>
 #include <fstream>
 
+#include "RenderedFrame.h"
 #include "TestData.h"
 #include "ui/FrameStatusText.h"
 #include "ui/MainWindow.h"
@@ -100,9 +101,7 @@ class MainWindowGLTest : public QObject {
     QVERIFY(loadQuietly(window, {demoCase()}));
     auto* view = window.findChild<diaphane::ui::RenderView*>(QStringLiteral("renderView"));
     QVERIFY(view != nullptr);
-    QSignalSpy rendered(view, &diaphane::ui::RenderView::frameRendered);
-    view->update();
-    QVERIFY(rendered.wait(60000));
+    QVERIFY(diaphane::test::waitForConvergedFrame(view));
     QVERIFY2(view->rendererError().isEmpty(), qPrintable(view->rendererError()));
     QCOMPARE(view->statistics().glErrors, 0U);
     QVERIFY(view->statistics().fragments > 0);

@@ -1,6 +1,6 @@
 #pragma once
-// The next frame the 3D view renders, as the widget shows it (header-only: the ui tests link ui,
-// the support libraries do not).
+// The full-quality frame of what the 3D view shows now, as the widget shows it, once the view
+// has refined to it (header-only: the ui tests link ui, the support libraries do not).
 #include <QImage>
 #include <QSignalSpy>
 
@@ -8,10 +8,17 @@
 
 namespace diaphane::test {
 
-inline QImage renderedFrame(ui::RenderView* view) {
-  QSignalSpy rendered(view, &ui::RenderView::frameRendered);
+inline bool waitForConvergedFrame(ui::RenderView* view, int timeoutMs = 120000) {
+  QSignalSpy converged(view, &ui::RenderView::frameConverged);
   view->update();
-  if (!rendered.wait(60000)) return {};
+  while (!view->isConverged()) {
+    if (!converged.wait(timeoutMs)) return false;
+  }
+  return true;
+}
+
+inline QImage renderedFrame(ui::RenderView* view) {
+  if (!waitForConvergedFrame(view)) return {};
   return view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
 }
 

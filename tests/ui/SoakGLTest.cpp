@@ -21,6 +21,7 @@
 #include <QtTest>
 #include <random>
 
+#include "RenderedFrame.h"
 #include "TestData.h"
 #include "ui/MainWindow.h"
 #include "ui/RenderView.h"
@@ -60,12 +61,7 @@ bool loadDemo(MainWindow& window) {
   return finished.wait(120000) && finished.first().first().toBool();
 }
 
-QImage renderedFrame(RenderView* view) {
-  QSignalSpy rendered(view, &RenderView::frameRendered);
-  view->update();
-  rendered.wait(60000);
-  return view->grabFramebuffer();
-}
+using diaphane::test::renderedFrame;
 
 // The controls whose changes are undoable visual-state edits.
 struct Controls {

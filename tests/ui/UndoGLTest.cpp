@@ -9,6 +9,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"
@@ -26,12 +27,7 @@ bool loadDemo(MainWindow& window) {
   return finished.wait(120000) && finished.first().first().toBool();
 }
 
-QImage renderedFrame(diaphane::ui::RenderView* view) {
-  QSignalSpy rendered(view, &diaphane::ui::RenderView::frameRendered);
-  view->update();
-  rendered.wait(60000);
-  return view->grabFramebuffer();
-}
+using diaphane::test::renderedFrame;
 
 // A drag: press, several values, release.
 void drag(QSlider* slider, const std::vector<int>& values) {

@@ -19,9 +19,11 @@
 #include <QtTest>
 
 #include "GlRenderHarness.h"
+#include "RenderedFrame.h"
 #include "TestData.h"
 #include "io/CaseFile.h"
 #include "model/Diagnostics.h"
+#include "model/ProgressiveQuality.h"
 #include "ui/CrosshairOverlay.h"
 #include "ui/ExportOptions.h"
 #include "ui/MainWindow.h"
@@ -44,12 +46,7 @@ bool load(MainWindow& window, const QStringList& paths) {
   return finished.wait(120000) && finished.first().first().toBool();
 }
 
-QImage renderedFrame(RenderView* view) {
-  QSignalSpy rendered(view, &RenderView::frameRendered);
-  view->update();
-  rendered.wait(60000);
-  return view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
-}
+using diaphane::test::renderedFrame;
 
 int segmentNamed(const diaphane::Case& shown, const std::string& name) {
   for (std::size_t i = 0; i < shown.segments.size(); ++i) {
@@ -238,23 +235,32 @@ class WorkstationGLTest : public QObject {
     QCOMPARE(renderedFrame(view_), front);
   }
 
-  // While the user drags, frames are rendered at half size; when the drag ends, the view shows
-  // a frame identical, byte for byte, to a full-quality render of the same state and camera by
-  // an independent renderer in its own context.
+  // While the user drags, the frames keep to the frame budget (here a budget nothing meets, so
+  // the cheapest quality: a fraction of the size, a longer step), each rendered in slices
+  // between turns of the event loop; when the drag ends, the view refines to a frame identical,
+  // byte for byte, to a full-quality render of the same state and camera by an independent
+  // renderer in its own context.
   void anInteractionEndsInTheFullQualityFrame() {
     (void)renderedFrame(view_);
     const glm::ivec2 full = view_->lastFrameSize();
-    QSignalSpy frames(view_, &RenderView::frameRendered);
+    view_->setFrameBudget(1.0);
+    QSignalSpy shown(view_, &RenderView::frameShown);
+    QSignalSpy refining(view_, &RenderView::refining);
     QTest::mousePress(view_, Qt::LeftButton, {}, QPoint(300, 300));
     QTest::mouseMove(view_, QPoint(330, 310));
-    QVERIFY(frames.wait(60000));
+    QVERIFY(shown.wait(60000));
     QVERIFY(view_->isInteracting());
-    QCOMPARE(view_->lastFrameSize(), full / 2);
+    const diaphane::FrameQuality cheapest = diaphane::ProgressiveQuality::ladder().back();
+    QVERIFY(view_->shownQuality() == cheapest);
+    QVERIFY(view_->lastFrameSize().x < full.x && view_->lastFrameSize().y < full.y);
     QTest::mouseMove(view_, QPoint(380, 330));
     QTest::mouseRelease(view_, Qt::LeftButton, {}, QPoint(380, 330));
-    const QImage shown = renderedFrame(view_);
+    const QImage converged = renderedFrame(view_);
+    view_->setFrameBudget(diaphane::ProgressiveQuality::kDefaultBudgetMs);
+    QVERIFY2(refining.count() > 2, "the refinement was not spread over several slices");
+    QVERIFY(view_->shownQuality().full());
     QCOMPARE(view_->lastFrameSize(), full);
-    QCOMPARE(shown.size(), QSize(full.x, full.y));
+    QCOMPARE(converged.size(), QSize(full.x, full.y));
 
     diaphane::test::GlRenderHarness independent;
     QVERIFY2(independent.isValid(), independent.error().c_str());
@@ -266,7 +272,7 @@ class WorkstationGLTest : public QObject {
       for (int x = 0; x < full.x; ++x) {
         const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(full.x) +
                                    static_cast<std::size_t>(x));
-        const QRgb pixel = shown.pixel(x, y);
+        const QRgb pixel = converged.pixel(x, y);
         if (qRed(pixel) != expected.rgba[i] || qGreen(pixel) != expected.rgba[i + 1] ||
             qBlue(pixel) != expected.rgba[i + 2]) {
           ++differing;
