@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
+#include "geometry/MeshLevels.h"
 #include "io/CameraFile.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostic.h"
@@ -29,6 +31,7 @@ struct RenderRequest {
   glm::ivec2 size{640, 360};
   std::optional<RenderMode> mode;
   double stepMm = 0.0;
+  double meshDetailPixels = 0.0;  // RendererSettings::meshDetailPixels; 0: the full meshes
   std::string camera;  // a named view or a camera JSON file; empty: the case's, else anterior
   std::string statsPath;
 };
@@ -53,6 +56,15 @@ double parseStep(const std::string& text) {
   return step;
 }
 
+double parseMeshDetail(const std::string& text) {
+  char* end = nullptr;
+  const double pixels = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(pixels >= 0.0 && pixels <= 16.0)) {
+    throw UsageError("--mesh-detail takes pixels between 0 (the full meshes) and 16");
+  }
+  return pixels;
+}
+
 RenderRequest parseArguments(const std::vector<std::string>& arguments) {
   RenderRequest request;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
@@ -67,6 +79,8 @@ RenderRequest parseArguments(const std::vector<std::string>& arguments) {
       request.size = parseSize(value());
     else if (argument == "--step")
       request.stepMm = parseStep(value());
+    else if (argument == "--mesh-detail")
+      request.meshDetailPixels = parseMeshDetail(value());
     else if (argument == "--camera")
       request.camera = value();
     else if (argument == "--stats")
@@ -133,6 +147,8 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
       {"glErrors", s.glErrors},
       {"volumeMarched", s.volumeMarched},
       {"segmentsDrawn", s.segmentsDrawn},
+      {"trianglesDrawn", s.trianglesDrawn},
+      {"segmentsCoarser", s.segmentsCoarser},
       {"sampledBrickFraction", s.sampledBrickFraction},
       {"listsReused", s.listsReused},
       {"opaqueSurfacesOnly", s.opaqueSurfacesOnly},
@@ -178,6 +194,8 @@ int renderCase(const RenderRequest& request) {
   Diagnostics diagnostics;
   Case shownCase = CaseLoader::open({request.input}, diagnostics);
   shownCase.syncAppearances();
+  if (request.meshDetailPixels > 0.0)
+    MeshLevels::buildFor(shownCase, std::thread::hardware_concurrency());
   VisualState state = shownCase.visualState;
   if (request.mode) state.renderMode = *request.mode;
   if (!hasWhatTheModeShows(state.renderMode, shownCase)) {
@@ -204,6 +222,7 @@ int renderCase(const RenderRequest& request) {
   }
   render::RendererSettings settings;
   settings.stepMm = request.stepMm;
+  settings.meshDetailPixels = request.meshDetailPixels;
   renderer.setSettings(settings);
   render::OffscreenFramebuffer target(*context.functions(), request.size);
   const double aspect = static_cast<double>(request.size.x) / request.size.y;

@@ -18,7 +18,8 @@ diaphane_set_warnings(diaphane_benchsupport)
 target_include_directories(diaphane_benchsupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(diaphane_benchsupport PUBLIC diaphane_render Qt6::Gui)
 
-add_executable(diaphane_bench_render RenderBenchmark.cpp OccupancyScaling.cpp OccupancyScaling.h)
+add_executable(diaphane_bench_render RenderBenchmark.cpp OccupancyScaling.cpp OccupancyScaling.h
+               MeshDetailTable.cpp MeshDetailTable.h)
 set_target_properties(diaphane_bench_render PROPERTIES OUTPUT_NAME diaphane-bench-render)
 diaphane_set_warnings(diaphane_bench_render)
 target_link_libraries(diaphane_bench_render PRIVATE diaphane_benchsupport)

@@ -11,7 +11,8 @@
 //     (jitter on), each 8-bit image against the CPU fine reference (fineStepMm, no jitter,
 //     unquantised fragments); and the implementation error: the corrected renderer against the
 //     reference at the GPU's exact sampling (same step and jitter seed, RGBA8 fragments).
-//  3. Frame time against the occupied part of a generated volume, empty-space skipping on and
+//  3. The mesh level of detail on the error axis (MeshDetailTable).
+//  4. Frame time against the occupied part of a generated volume, empty-space skipping on and
 //     off (OccupancyScaling).
 //
 // The configurations of a table are rendered in turn, one frame each per round, each mode and
@@ -20,6 +21,7 @@
 // Usage: diaphane-bench-render [--case PATH] [--size WxH] [--frames N] [--warmup N]
 //                              [--error-size WxH] [--csv OUT.csv] [--images DIR]
 //                              [--diagonal-band PX] [--no-timing] [--no-error] [--no-occupancy]
+//                              [--no-mesh-detail]
 // Needs a GL 4.5 context: QT_QPA_PLATFORM=xcb xvfb-run -a build/bench/diaphane-bench-render
 #include <QDir>
 #include <QGuiApplication>
@@ -46,7 +48,9 @@
 
 #include "BenchCommandLine.h"
 #include "GlFrameTimer.h"
+#include "MeshDetailTable.h"
 #include "OccupancyScaling.h"
+#include "geometry/MeshLevels.h"
 #include "io/CaseLoader.h"
 #include "model/Camera.h"
 #include "model/Diagnostic.h"
@@ -88,6 +92,7 @@ struct Options {
   bool timing = true;
   bool error = true;
   bool occupancy = true;
+  bool meshDetail = true;
 };
 
 Options parseOptions(int argc, char** argv) {
@@ -116,6 +121,8 @@ Options parseOptions(int argc, char** argv) {
                              options.error = false;
                            else if (argument == "--no-occupancy")
                              options.occupancy = false;
+                           else if (argument == "--no-mesh-detail")
+                             options.meshDetail = false;
                            else
                              throw bench::UsageError("unknown option " + argument);
                          });
@@ -627,6 +634,9 @@ int run(const Options& options) {
   Diagnostics diagnostics;
   Case shownCase = CaseLoader::open({options.casePath}, diagnostics);
   shownCase.syncAppearances();
+  const Clock::time_point levelsStart = Clock::now();
+  MeshLevels::buildFor(shownCase, std::thread::hardware_concurrency());
+  const double levelsBuiltMs = millisecondsSince(levelsStart);
   bench::GlFrameTimer bench(shownCase);
   const render::GlLimits limits = bench.limits();
 
@@ -659,6 +669,9 @@ int run(const Options& options) {
     else
       std::printf("\n(no volume: no error measurement)\n");
   }
+  if (options.meshDetail)
+    bench::MeshDetailTable(options.size, options.warmup, options.frames)
+        .run(bench, shownCase, levelsBuiltMs);
   // Each frame of its full-volume rows takes about 2 s on llvmpipe: a shorter run.
   if (options.occupancy)
     bench::OccupancyScaling(options.size, std::min(options.warmup, 1), std::min(options.frames, 5))

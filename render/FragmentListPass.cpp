@@ -194,7 +194,8 @@ void FragmentListPass::clearForPass(const PassContext& pass) {
 void FragmentListPass::startAttempt(const PassContext& pass) {
   clearForPass(pass);
   cursor_.restart();
-  attemptTriangles_ = cursor_.left(pass.scene, opaque_) + cursor_.left(pass.scene, drawn_);
+  attemptTriangles_ =
+      cursor_.left(pass.scene, pass.frame, opaque_) + cursor_.left(pass.scene, pass.frame, drawn_);
   attemptDrawn_ = 0;
   stage_ = opaque_.empty() ? Stage::Append : Stage::PrePass;
 }
@@ -260,10 +261,10 @@ void FragmentListPass::drawPieces(const PassContext& pass, double sliceMs) {
   const Stopwatch slice;
   do {
     const Stopwatch piece;
-    const std::uint64_t wanted =
-        triangles_.units(sliceMs - slice.elapsedMs(), cursor_.left(pass.scene, segments));
+    const std::uint64_t wanted = triangles_.units(sliceMs - slice.elapsedMs(),
+                                                  cursor_.left(pass.scene, pass.frame, segments));
     pass.timestamps.begin(timed);
-    const std::uint64_t drawn = cursor_.draw(pass.scene, segments, wanted, setColor);
+    const std::uint64_t drawn = cursor_.draw(pass.scene, pass.frame, segments, wanted, setColor);
     pass.timestamps.end(timed);
     if (bounded) {
       gl_.glFinish();

@@ -41,6 +41,10 @@ struct FrameStatistics {
   // and are stepped over); 1 when empty-space skipping is off or not possible.
   double sampledBrickFraction = 1.0;
   std::size_t segmentsDrawn = 0;  // rasterised into the lists this frame
+  // The triangles of the drawn segments at the levels drawn (RendererSettings::meshDetailPixels),
+  // and how many of the segments were drawn at a coarser level than their full mesh.
+  std::uint64_t trianglesDrawn = 0;
+  std::size_t segmentsCoarser = 0;
   // The previous frame's fragment lists (or its nearest opaque surfaces) were resolved again:
   // the list figures above are theirs, the depth and list pass times 0.
   bool listsReused = false;

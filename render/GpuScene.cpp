@@ -151,23 +151,39 @@ void GpuScene::uploadSlabs(const Volume& volume) {
   }
 }
 
+namespace {
+
+// Appends `mesh` to the shared buffers (position and normal per vertex) and returns its range.
+MeshRange appendMesh(const Mesh& mesh, double errorMm, std::vector<float>& vertices,
+                     std::vector<std::uint32_t>& indices) {
+  MeshRange range;
+  range.baseVertex = static_cast<GLint>(vertices.size() / 6);
+  range.firstIndexByte = indices.size() * sizeof(std::uint32_t);
+  range.indexCount = static_cast<GLsizei>(mesh.indices.size());
+  range.errorMm = errorMm;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::vec3 normal = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0F);
+    vertices.insert(vertices.end(), {mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z,
+                                     normal.x, normal.y, normal.z});
+  }
+  indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+  return range;
+}
+
+}  // namespace
+
 void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
   std::vector<float> vertices;
   std::vector<std::uint32_t> indices;
   for (const Segment& segment : segments) {
     SegmentRange range;
     if (segment.mesh) {
-      const Mesh& mesh = *segment.mesh;
-      range.baseVertex = static_cast<GLint>(vertices.size() / 6);
-      range.firstIndexByte = indices.size() * sizeof(std::uint32_t);
-      range.indexCount = static_cast<GLsizei>(mesh.indices.size());
-      range.bounds = mesh.bounds();
-      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-        const glm::vec3 normal = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0F);
-        vertices.insert(vertices.end(), {mesh.positions[v].x, mesh.positions[v].y,
-                                         mesh.positions[v].z, normal.x, normal.y, normal.z});
+      range.bounds = segment.mesh->bounds();
+      range.levels.push_back(appendMesh(*segment.mesh, 0.0, vertices, indices));
+      for (const MeshLevel& level : segment.levels) {
+        if (level.mesh)
+          range.levels.push_back(appendMesh(*level.mesh, level.errorMm, vertices, indices));
       }
-      indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
     }
     segments_.push_back(range);
   }
@@ -195,9 +211,9 @@ void GpuScene::uploadMeshes(const std::vector<Segment>& segments) {
   meshBytes_ = vertices.size() * sizeof(float) + indices.size() * sizeof(std::uint32_t);
 }
 
-void GpuScene::drawTriangles(std::size_t segment, std::uint64_t firstTriangle,
+void GpuScene::drawTriangles(std::size_t segment, std::size_t level, std::uint64_t firstTriangle,
                              std::uint64_t count) const {
-  const SegmentRange& range = segments_[segment];
+  const MeshRange& range = segments_[segment].levels[level];
   const std::uint64_t firstByte = range.firstIndexByte + firstTriangle * 3U * sizeof(std::uint32_t);
   gl_.glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(count * 3U), GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(firstByte), range.baseVertex);

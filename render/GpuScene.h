@@ -1,10 +1,10 @@
 #pragma once
 // The case's data on the GPU, uploaded once by `upload` and never again for a change of the
 // visual state: the volume as a 3D texture holding HU exactly (R32F), and all
-// segment meshes in one vertex buffer (position + normal) and one index buffer, with each
-// segment's range. Beside the volume, its per-brick value range (built once) and which bricks
-// can contribute under the current classification (an R8UI 3D texture, one texel per brick,
-// rewritten by `classifyBricks` whenever the classification changes).
+// segment meshes, with their coarser levels, in one vertex buffer (position + normal) and one
+// index buffer, with each segment's ranges. Beside the volume, its per-brick value range (built
+// once) and which bricks can contribute under the current classification (an R8UI 3D texture, one
+// texel per brick, rewritten by `classifyBricks` whenever the classification changes).
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -41,12 +41,13 @@ class GpuScene {
   [[nodiscard]] glm::dvec3 spacing() const { return spacing_; }
   [[nodiscard]] const std::vector<SegmentRange>& segments() const { return segments_; }
   [[nodiscard]] GLuint vertexArray() const { return vertexArray_.id(); }
-  [[nodiscard]] std::uint64_t triangleCount(std::size_t segment) const {
-    return static_cast<std::uint64_t>(segments_[segment].indexCount) / 3U;
+  [[nodiscard]] std::uint64_t triangleCount(std::size_t segment, std::size_t level) const {
+    return static_cast<std::uint64_t>(segments_[segment].levels[level].indexCount) / 3U;
   }
-  // Draws `count` of a segment's triangles from `firstTriangle` on; the vertex array must be
-  // bound.
-  void drawTriangles(std::size_t segment, std::uint64_t firstTriangle, std::uint64_t count) const;
+  // Draws `count` of a segment level's triangles from `firstTriangle` on; the vertex array must
+  // be bound.
+  void drawTriangles(std::size_t segment, std::size_t level, std::uint64_t firstTriangle,
+                     std::uint64_t count) const;
   [[nodiscard]] std::uint64_t textureBytes() const { return textureBytes_; }
 
   // Marks, per brick, whether any sample in it may be visible under this table.

@@ -15,6 +15,7 @@
 #include "render/GpuMemoryCheck.h"
 #include "render/GpuScene.h"
 #include "render/ListCache.h"
+#include "render/MeshLevelChoice.h"
 #include "render/OpaqueSurfacePass.h"
 #include "render/PassContext.h"
 #include "render/PassTimestamps.h"
@@ -137,9 +138,12 @@ struct HybridRenderer::PendingFrame {
         view(viewMatrix),
         projection(projectionMatrix),
         framebuffer(target),
-        frame{state, targetSize, glm::mat4(projectionMatrix * viewMatrix),
+        frame{state,
+              targetSize,
+              glm::mat4(projectionMatrix * viewMatrix),
               glm::mat4(glm::inverse(projectionMatrix * viewMatrix)),
-              shown.renderMode != RenderMode::DepthComplexity} {}
+              shown.renderMode != RenderMode::DepthComplexity,
+              {}} {}
 
   VisualState state;
   glm::dmat4 view;
@@ -231,7 +235,7 @@ void HybridRenderer::skipFrame(const VisualState& state, GLuint framebuffer) {
 void HybridRenderer::startMeshPass() {
   PendingFrame& pending = *pending_;
   pending.drawn = drawnSegments(pending.state);
-  statistics_.segmentsDrawn = pending.drawn.size();
+  chooseMeshLevels();
   pending.opaqueSurfaces = drawsOpaqueSurfacesOnly(pending.frame, pending.drawn);
   statistics_.opaqueSurfacesOnly = pending.opaqueSurfaces;
   pending.useLists = !pending.drawn.empty() && !pending.opaqueSurfaces;
@@ -252,6 +256,19 @@ void HybridRenderer::startMeshPass() {
     }
   }
   startResolve();
+}
+
+void HybridRenderer::chooseMeshLevels() {
+  PendingFrame& pending = *pending_;
+  pending.frame.levels =
+      MeshLevelChoice::choose(scene_->segments(), pending.drawn, pending.view, pending.projection,
+                              pending.frame.size, settings_.meshDetailPixels);
+  statistics_.segmentsDrawn = pending.drawn.size();
+  for (const std::size_t segment : pending.drawn) {
+    const std::uint8_t level = pending.frame.levels[segment];
+    statistics_.trianglesDrawn += scene_->triangleCount(segment, level);
+    if (level > 0) ++statistics_.segmentsCoarser;
+  }
 }
 
 void HybridRenderer::startResolve() {
@@ -379,7 +396,7 @@ std::vector<std::size_t> HybridRenderer::drawnSegments(const VisualState& state)
     if (i >= scene_->segments().size() || i >= state.segments.size()) continue;
     const SegmentAppearance& look = state.segments[i];
     const SegmentRange& range = scene_->segments()[i];
-    if (!look.visible || look.opacity <= 0.0F || range.indexCount == 0) continue;
+    if (!look.visible || look.opacity <= 0.0F || range.indexCount() == 0) continue;
     if (clipping && !roi.mayOverlap(range.bounds)) continue;  // every fragment would be discarded
     drawn.push_back(i);
   }

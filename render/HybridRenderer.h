@@ -106,6 +106,7 @@ class HybridRenderer {
   void presentKeptFrame(const VisualState& state, GLuint framebuffer, glm::ivec2 size);
   void skipFrame(const VisualState& state, GLuint framebuffer);
   void startMeshPass();
+  void chooseMeshLevels();
   void startResolve();
   void runStage(double sliceMs);
   void advanceStage(double sliceMs);

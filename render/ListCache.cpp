@@ -14,6 +14,7 @@ ListCache::Inputs ListCache::inputsOf(const RenderFrame& frame,
   for (const std::size_t segment : drawn) {
     const SegmentAppearance& look = frame.state.segments[segment];
     inputs.colors.emplace_back(look.color, look.opacity);
+    inputs.levels.push_back(frame.levels[segment]);
   }
   inputs.depthPrePass = frame.depthPrePass;
   inputs.clipMeshes = frame.state.roi.enabled && frame.state.roi.clipMeshes;

@@ -23,7 +23,8 @@ class ListCache {
     glm::mat4 viewProjection{1.0F};
     glm::ivec2 size{0};
     std::vector<std::size_t> drawn;
-    std::vector<glm::vec4> colors;  // of the drawn segments, with their opacities
+    std::vector<std::uint8_t> levels;  // of the drawn segments' meshes
+    std::vector<glm::vec4> colors;     // of the drawn segments, with their opacities
     bool depthPrePass = false;
     bool clipMeshes = false;
     RegionOfInterest roi;  // only when clipMeshes

@@ -17,7 +17,7 @@ OpaqueSurfacePass::OpaqueSurfacePass(QOpenGLFunctions_4_5_Core& gl)
 void OpaqueSurfacePass::begin(const PassContext& pass, std::vector<std::size_t> drawn) {
   drawn_ = std::move(drawn);
   cursor_.restart();
-  total_ = cursor_.left(pass.scene, drawn_);
+  total_ = cursor_.left(pass.scene, pass.frame, drawn_);
   done_ = 0;
   gl_.glDepthMask(GL_TRUE);                          // clears obey the mask
   const GLuint none[4] = {0U, 0x7F800000U, 0U, 0U};  // t = +inf: no surface
@@ -53,7 +53,7 @@ bool OpaqueSurfacePass::advance(const PassContext& pass, double sliceMs) {
     const std::uint64_t wanted = triangles_.units(sliceMs - slice.elapsedMs(), total_ - done_);
     // Timed as the depth pass (FrameStatistics::opaqueSurfacesOnly); no list pass runs.
     pass.timestamps.begin(PassTimestamps::kDepthPass);
-    const std::uint64_t drawn = cursor_.draw(pass.scene, drawn_, wanted, setColor);
+    const std::uint64_t drawn = cursor_.draw(pass.scene, pass.frame, drawn_, wanted, setColor);
     pass.timestamps.end(PassTimestamps::kDepthPass);
     done_ += drawn;
     if (bounded) {

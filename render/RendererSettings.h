@@ -57,6 +57,11 @@ struct RendererSettings {
   // (docs/rendering.md, "Out of GPU memory"); 0: off.
   std::uint64_t simulatedAllocationLimitBytes = 0;
 
+  // Draws each segment at the coarsest of its mesh levels (Segment::levels) whose error is at
+  // most this many pixels at the segment's nearest distance; 0 draws the full meshes. The view's
+  // interactive frames use half a pixel; full-quality frames, tests and the command line 0.
+  double meshDetailPixels = 0.0;
+
   bool operator==(const RendererSettings&) const = default;
 };
 

@@ -10,6 +10,7 @@
 namespace diaphane::render {
 
 class GpuScene;
+struct RenderFrame;
 
 class TriangleCursor {
  public:
@@ -20,13 +21,14 @@ class TriangleCursor {
   [[nodiscard]] bool atEnd(const std::vector<std::size_t>& segments) const {
     return segment_ >= segments.size();
   }
-  // The triangles from here to the end.
-  [[nodiscard]] std::uint64_t left(const GpuScene& scene,
+  // The triangles from here to the end, each segment at its level of `frame`.
+  [[nodiscard]] std::uint64_t left(const GpuScene& scene, const RenderFrame& frame,
                                    const std::vector<std::size_t>& segments) const;
-  // Draws up to `triangles` from here on (the scene's vertex array bound), calling
-  // `beforeSegment(segment)` before drawing each segment's part; returns the triangles drawn.
-  std::uint64_t draw(const GpuScene& scene, const std::vector<std::size_t>& segments,
-                     std::uint64_t triangles,
+  // Draws up to `triangles` from here on (the scene's vertex array bound), each segment at its
+  // level of `frame`, calling `beforeSegment(segment)` before drawing each segment's part;
+  // returns the triangles drawn.
+  std::uint64_t draw(const GpuScene& scene, const RenderFrame& frame,
+                     const std::vector<std::size_t>& segments, std::uint64_t triangles,
                      const std::function<void(std::size_t)>& beforeSegment);
 
  private:

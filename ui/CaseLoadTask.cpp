@@ -2,6 +2,7 @@
 
 #include <QThread>
 
+#include "geometry/MeshLevels.h"
 #include "io/CaseLoader.h"
 #include "model/Diagnostics.h"
 #include "model/LoadError.h"
@@ -43,6 +44,9 @@ void CaseLoadTask::run() {
   Diagnostics diagnostics;
   try {
     auto result = std::make_shared<Case>(CaseLoader::open(paths, diagnostics, options));
+    if (cancelled_) throw LoadError(Diagnostic::of<DiagnosticCode::Cancelled>(paths.front()));
+    // The coarser mesh levels the view's interactive frames draw (RenderView).
+    MeshLevels::buildFor(*result, options.threadCount());
     if (cancelled_) throw LoadError(Diagnostic::of<DiagnosticCode::Cancelled>(paths.front()));
     emit loaded(std::move(result), diagnostics.items());
   } catch (const LoadError& error) {

@@ -110,6 +110,10 @@ render::RendererSettings ProgressiveFrames::settingsFor(const Order& order) cons
     const double fullStep = settings.stepMm > 0.0 ? settings.stepMm : renderer_.automaticStepMm();
     settings.stepMm = fullStep * order.quality.stepFactor;
   }
+  // The cheaper frames draw meshes at the level of detail whose surface lies within half a
+  // pixel of the full mesh's; the full-quality frame keeps the view's own setting.
+  if (!order.quality.full())
+    settings.meshDetailPixels = std::max(settings.meshDetailPixels, kCheaperMeshDetailPixels);
   return settings;
 }
 

@@ -31,6 +31,10 @@ namespace diaphane::ui {
 
 class ProgressiveFrames {
  public:
+  // The frames below full quality draw each mesh at the coarsest level within this many pixels
+  // of the full surface (render::RendererSettings::meshDetailPixels).
+  static constexpr double kCheaperMeshDetailPixels = 0.5;
+
   // Everything a frame of the view depends on.
   struct Inputs {
     VisualState state;

@@ -4,8 +4,10 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model/Mesh.h"
+#include "model/MeshLevel.h"
 
 namespace diaphane {
 
@@ -31,6 +33,9 @@ struct Segment {
   glm::vec3 defaultColor{0.8F, 0.8F, 0.8F};  // sRGB 0..1, from the terminology when known
   std::string terminologyCode;               // e.g. "SCT:78961009"
   std::shared_ptr<const Mesh> mesh;          // never null after loading
+  // Coarser meshes, finest first, for the interactive frames (geometry/MeshLevels); empty for a
+  // mesh that is not closed, or until they are built.
+  std::vector<MeshLevel> levels;
 };
 
 }  // namespace diaphane

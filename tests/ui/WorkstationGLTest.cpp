@@ -253,12 +253,15 @@ class WorkstationGLTest : public QObject {
     const diaphane::FrameQuality cheapest = diaphane::ProgressiveQuality::ladder().back();
     QVERIFY(view_->shownQuality() == cheapest);
     QVERIFY(view_->lastFrameSize().x < full.x && view_->lastFrameSize().y < full.y);
+    // The loaded case has its mesh levels, and the cheap frame draws coarser ones.
+    QVERIFY(view_->statistics().segmentsCoarser > 0);
     QTest::mouseMove(view_, QPoint(380, 330));
     QTest::mouseRelease(view_, Qt::LeftButton, {}, QPoint(380, 330));
     const QImage converged = renderedFrame(view_);
     view_->setFrameBudget(diaphane::ProgressiveQuality::kDefaultBudgetMs);
     QVERIFY2(refining.count() > 2, "the refinement was not spread over several slices");
     QVERIFY(view_->shownQuality().full());
+    QCOMPARE(view_->statistics().segmentsCoarser, std::size_t{0});
     QCOMPARE(view_->lastFrameSize(), full);
     QCOMPARE(converged.size(), QSize(full.x, full.y));
 
