@@ -1,7 +1,11 @@
 #pragma once
 // One measured point of the benchmark: a method on a scene at a size and step.
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "TimingSummary.h"
 
 namespace diaphane::bench {
 
@@ -12,7 +16,7 @@ struct BenchRecord {
   int height = 0;
   double stepMm = 0.0;
   int samples = 0;        // steps across the volume box's diagonal
-  double medianMs = 0.0;  // wall time per frame over the camera path
+  double medianMs = 0.0;  // wall time per frame: the median of repetitionMs
   double gpuMs = -1.0;    // the GL timer's total per frame; < 0 where the method has none
   double rmseLsb = 0.0;   // against the fine CPU reference
   double psnrDb = 0.0;
@@ -22,6 +26,14 @@ struct BenchRecord {
   std::uint64_t nodeBytes = 0;
   std::uint64_t textureBytes = 0;
   std::size_t referencePixels = 0;  // the pixels the error was measured on
+  // Each repetition's median wall ms over the camera path (and the GL timer's, ours only); the
+  // methods of a point were interleaved frame by frame within each repetition.
+  std::vector<double> repetitionMs;
+  std::vector<double> repetitionGpuMs;
+  // Ours only: VTK's time over ours at the same scene, size and step, repetition by repetition
+  // (PeerRatio): median, min and max over the repetitions.
+  std::optional<TimingSummary> ratioVsVtk4;
+  std::optional<TimingSummary> ratioVsVtk20;
 };
 
 }  // namespace diaphane::bench

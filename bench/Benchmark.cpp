@@ -5,14 +5,18 @@
 // - diaphane: the hybrid renderer (corrected resolve), jitter on;
 // - paper: the paper's Algorithm 2 as written (RendererSettings::paperVariant);
 // - vtk-ddp-4, vtk-ddp-20: VTK 9.1's GPU ray caster with dual depth peeling, 4 and 20 peels.
-// Time is the median wall time per frame after warm-up (and the GL timer's for ours); error is
-// measured on the first camera against the fine CPU reference (1/8 voxel, no jitter), on every
-// pixel or a seeded random subset (--reference-pixels). Writes results.json, results.csv,
-// results.md and one plot per scene (plots/<scene>.png) to --out, and prints the Markdown.
+// The four are interleaved frame by frame (each round one frame of each, in its own GL
+// context), so that a noisy machine slows them alike, and each point is repeated --repeats
+// times. Time is the median over the repetitions of each one's median wall time per frame after
+// warm-up (and the GL timer's for ours); the speed ratios against VTK are taken repetition by
+// repetition and reported as their median and spread. Error is measured on the first camera
+// against the fine CPU reference (1/8 voxel, no jitter), on every pixel or a seeded random
+// subset (--reference-pixels). Writes results.json, results.csv, results.md and one plot per
+// scene (plots/<scene>.png) to --out, and prints the Markdown.
 //
 // Usage: diaphane-bench [--quick] [--out DIR] [--scenes a,b,...] [--sizes WxH,...]
-//                       [--samples N,...] [--frames N] [--warmup N] [--reference-pixels N]
-//                       [--no-vtk] [--case PATH] [--shared-data DIR]
+//                       [--samples N,...] [--frames N] [--warmup N] [--repeats N]
+//                       [--reference-pixels N] [--no-vtk] [--case PATH] [--shared-data DIR]
 // Needs X for GL: QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1920x1080x24"
 // build/bench/diaphane-bench
 #include <QDateTime>
@@ -23,6 +27,7 @@
 #include <fstream>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -35,9 +40,11 @@
 #include "ErrorTimePlot.h"
 #include "GlFrameTimer.h"
 #include "GoalSummary.h"
+#include "PeerRatio.h"
 #include "ReferenceSample.h"
 #include "ResultWriter.h"
 #include "SceneLibrary.h"
+#include "VtkInterleavedPeer.h"
 #include "VtkPeerRenderer.h"
 #include "model/Diagnostic.h"
 #include "model/LoadError.h"
@@ -57,6 +64,7 @@ struct Options {
   std::vector<int> samples;
   int frames = 0;
   int warmup = 0;
+  int repeats = 0;
   std::size_t referencePixels = 0;
   std::string casePath = DIAPHANE_DEMO_CASE_DEFAULT;
   std::string sharedData = DIAPHANE_SHARED_DATA_DEFAULT;
@@ -93,6 +101,7 @@ void applyDefaults(Options& options) {
   }
   if (options.frames == 0) options.frames = options.quick ? 5 : 10;
   if (options.warmup == 0) options.warmup = options.quick ? 2 : 3;
+  if (options.repeats == 0) options.repeats = options.quick ? 2 : 3;
   if (options.referencePixels == 0) options.referencePixels = options.quick ? 6000 : 20000;
 }
 
@@ -118,6 +127,8 @@ Options parseOptions(int argc, char** argv) {
       options.frames = positive(value());
     else if (argument == "--warmup")
       options.warmup = positive(value());
+    else if (argument == "--repeats")
+      options.repeats = positive(value());
     else if (argument == "--reference-pixels")
       options.referencePixels = static_cast<std::size_t>(positive(value()));
     else if (argument == "--case")
@@ -181,64 +192,112 @@ BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::iv
   return record;
 }
 
-// Ours and the paper's variant, all steps interleaved frame by frame (one renderer each).
-void measureOurs(GlFrameTimer& timer, const BenchScene& scene, const Options& options,
-                 glm::ivec2 size, const std::vector<Camera>& path, const ReferenceSample& reference,
-                 std::vector<BenchRecord>& records) {
-  std::vector<Configuration> configurations;
-  const double diagonal = diagonalMm(*scene.sceneCase);
-  for (const bool paper : {false, true}) {
-    for (const int samples : options.samples) {
-      Configuration configuration;
-      configuration.renderer = paper ? 1 : 0;
-      configuration.state = scene.sceneCase->visualState;
-      configuration.settings.stepMm = diagonal / samples;
-      configuration.settings.paperVariant = paper;
-      configuration.settings.reuseUnchangedFrames = false;  // every frame is rendered and timed
-      configuration.settings.reuseUnchangedLists = false;   // with every pass
-      configurations.push_back(configuration);
-    }
+// One configuration of ours at a step: the corrected resolve (renderer 0) or the paper's
+// variant (renderer 1), every frame rendered and timed with every pass.
+Configuration ourConfiguration(const BenchScene& scene, double stepMm, bool paper) {
+  Configuration configuration;
+  configuration.renderer = paper ? 1 : 0;
+  configuration.state = scene.sceneCase->visualState;
+  configuration.settings.stepMm = stepMm;
+  configuration.settings.paperVariant = paper;
+  configuration.settings.reuseUnchangedFrames = false;
+  configuration.settings.reuseUnchangedLists = false;
+  return configuration;
+}
+
+// What the points at one size share, and their records: method by method (diaphane, paper,
+// then each VTK peer), each in the order of --samples, from records[first] on.
+struct SizeRun {
+  GlFrameTimer& timer;
+  std::vector<std::unique_ptr<VtkPeerRenderer>>& vtk;
+  const BenchScene& scene;
+  const Options& options;
+  glm::ivec2 size;
+  const std::vector<Camera>& path;
+  const ReferenceSample& reference;
+  std::vector<BenchRecord>& records;
+  std::size_t first;
+
+  [[nodiscard]] std::size_t methods() const { return 2 + vtk.size(); }
+  [[nodiscard]] BenchRecord& at(std::size_t method, std::size_t step) const {
+    return records[first + method * options.samples.size() + step];
   }
-  const std::vector<TimedRun> runs =
-      timer.time(configurations, size, path, options.warmup, options.frames);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const int samples = options.samples[i % options.samples.size()];
-    BenchRecord record =
-        recordOf(scene, configurations[i].settings.paperVariant ? "paper" : "diaphane", size,
-                 configurations[i].settings.stepMm, samples, reference.errorOf(runs[i].image),
-                 reference.pixelCount());
-    record.medianMs = runs[i].wall.median;
-    record.gpuMs = runs[i].gpuTotal.median;
-    record.nodeBytes = runs[i].last.nodeBytes;
-    record.textureBytes = runs[i].last.textureBytes;
-    records.push_back(record);
+};
+
+// The first repetition makes the point's record with its error (the first camera's image
+// against the reference); every repetition adds its median time.
+void addRepetition(const SizeRun& run, std::size_t method, std::size_t step,
+                   const std::string& name, double ms,
+                   const std::function<std::vector<std::uint8_t>()>& image) {
+  BenchRecord& record = run.at(method, step);
+  if (record.repetitionMs.empty()) {
+    const int samples = run.options.samples[step];
+    record = recordOf(run.scene, name, run.size, diagonalMm(*run.scene.sceneCase) / samples,
+                      samples, run.reference.errorOf(image()), run.reference.pixelCount());
+  }
+  record.repetitionMs.push_back(ms);
+}
+
+void addOurs(const SizeRun& run, std::size_t method, std::size_t step, const TimedRun& ours) {
+  addRepetition(run, method, step, method == 0 ? "diaphane" : "paper", ours.wall.median,
+                [&] { return ours.image; });
+  BenchRecord& record = run.at(method, step);
+  record.repetitionGpuMs.push_back(ours.gpuTotal.median);
+  record.nodeBytes = ours.last.nodeBytes;
+  record.textureBytes = ours.last.textureBytes;
+}
+
+// One repetition of one point: warm-up rounds, then timed rounds, each one frame of diaphane,
+// the paper's variant and every VTK peer in turn over the orbit, so that all share the
+// machine's noise of the moment.
+void measurePoint(const SizeRun& run, std::size_t step) {
+  const double stepMm = diagonalMm(*run.scene.sceneCase) / run.options.samples[step];
+  const std::vector<Configuration> configurations = {ourConfiguration(run.scene, stepMm, false),
+                                                     ourConfiguration(run.scene, stepMm, true)};
+  std::vector<std::unique_ptr<VtkInterleavedPeer>> adapters;
+  std::vector<InterleavedPeer*> peers;
+  for (const auto& peer : run.vtk) {
+    adapters.push_back(std::make_unique<VtkInterleavedPeer>(*peer, run.scene.sceneCase->visualState,
+                                                            run.size, stepMm));
+    peers.push_back(adapters.back().get());
+  }
+  const InterleavedRun measured = run.timer.time(configurations, peers, run.size, run.path,
+                                                 run.options.warmup, run.options.frames);
+  for (std::size_t m = 0; m < configurations.size(); ++m) addOurs(run, m, step, measured.ours[m]);
+  for (std::size_t p = 0; p < adapters.size(); ++p) {
+    addRepetition(run, configurations.size() + p, step,
+                  "vtk-ddp-" + std::to_string(run.vtk[p]->peels()), measured.peers[p].median,
+                  [&] { return adapters[p]->frame(run.path.front()).rgba8TopDown; });
   }
 }
 
-// VTK's depth peeling: each step timed over the same path (its wall time includes the read back).
-void measureVtk(const BenchScene& scene, const Options& options, glm::ivec2 size,
-                const std::vector<Camera>& path, const ReferenceSample& reference,
-                std::vector<BenchRecord>& records) {
-  const double diagonal = diagonalMm(*scene.sceneCase);
-  for (const int peels : {4, 20}) {
-    VtkPeerRenderer peer(*scene.sceneCase, peels);
-    for (const int samples : options.samples) {
-      const double step = diagonal / samples;
-      std::vector<double> times;
-      for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
-        const PeerFrame rendered =
-            peer.render(scene.sceneCase->visualState,
-                        path[static_cast<std::size_t>(frame) % path.size()], size, step);
-        if (frame >= options.warmup) times.push_back(rendered.wallMs);
-      }
-      // The error is measured on the path's first camera, as for ours.
-      const PeerFrame first = peer.render(scene.sceneCase->visualState, path.front(), size, step);
-      BenchRecord record = recordOf(scene, "vtk-ddp-" + std::to_string(peels), size, step, samples,
-                                    reference.errorOf(first.rgba8TopDown), reference.pixelCount());
-      record.medianMs = TimingSummary::of(times).median;
-      records.push_back(record);
-    }
+void summariseRepetitions(BenchRecord& record) {
+  record.medianMs = TimingSummary::of(record.repetitionMs).median;
+  if (!record.repetitionGpuMs.empty())
+    record.gpuMs = TimingSummary::of(record.repetitionGpuMs).median;
+}
+
+// --repeats passes over every point at this size: a point's repetitions are spread over the
+// size's whole run rather than back to back, so that one burst of noise reaches only one of
+// them (each pass warms up again, since the step changes between points).
+void measureSize(const SizeRun& run) {
+  run.records.resize(run.first + run.methods() * run.options.samples.size());
+  for (int repetition = 0; repetition < run.options.repeats; ++repetition) {
+    std::fprintf(stderr, "    repetition %d of %d\n", repetition + 1, run.options.repeats);
+    for (std::size_t step = 0; step < run.options.samples.size(); ++step) measurePoint(run, step);
   }
+  for (std::size_t i = run.first; i < run.records.size(); ++i) summariseRepetitions(run.records[i]);
+}
+
+// The VTK peers of a scene, built once (the volume and the meshes are uploaded once), each in
+// an offscreen window and GL context of its own.
+std::vector<std::unique_ptr<VtkPeerRenderer>> vtkPeers(const BenchScene& scene,
+                                                       const Options& options) {
+  std::vector<std::unique_ptr<VtkPeerRenderer>> peers;
+  if (!options.vtk) return peers;
+  for (const int peels : {4, 20})
+    peers.push_back(std::make_unique<VtkPeerRenderer>(*scene.sceneCase, peels));
+  return peers;
 }
 
 // Returns the GL implementation that ran it.
@@ -246,6 +305,7 @@ std::string measureScene(const BenchScene& scene, const Options& options,
                          std::vector<BenchRecord>& records) {
   std::fprintf(stderr, "scene %s: %s\n", scene.name.c_str(), scene.description.c_str());
   GlFrameTimer timer(*scene.sceneCase);
+  std::vector<std::unique_ptr<VtkPeerRenderer>> vtk = vtkPeers(scene, options);
   const reference::ReferenceRenderer fine(*scene.sceneCase);  // one BVH for every size
   const std::vector<Camera> path = orbitPath(scene.camera);
   for (const glm::ivec2 size : options.sizes) {
@@ -253,8 +313,7 @@ std::string measureScene(const BenchScene& scene, const Options& options,
                                     path.front(), size, options.referencePixels);
     std::fprintf(stderr, "  %dx%d: reference on %zu pixels in %.1f s\n", size.x, size.y,
                  reference.pixelCount(), reference.milliseconds() / 1000.0);
-    measureOurs(timer, scene, options, size, path, reference, records);
-    if (options.vtk) measureVtk(scene, options, size, path, reference, records);
+    measureSize({timer, vtk, scene, options, size, path, reference, records, records.size()});
   }
   const render::GlLimits limits = timer.limits();
   return limits.renderer + " (" + limits.vendor + ", " + limits.version + ")";
@@ -273,6 +332,7 @@ int run(const Options& options) {
     }
     machine.gl = measureScene(*scene, options, records);
   }
+  PeerRatio::fillSameStep(records);
   QDir().mkpath(QString::fromStdString(options.out + "/plots"));
   bool written = ResultWriter::writeJson(options.out + "/results.json", machine, records) &&
                  ResultWriter::writeCsv(options.out + "/results.csv", records);

@@ -12,8 +12,8 @@ target_compile_definitions(diaphane_bench_dicom PRIVATE
 # diaphane-bench-render: frame times per mode on the demo case, and run time against error of
 # the corrected and the paper's resolve against the CPU reference. Needs a GL 4.5 context (X).
 # Shared by the render benchmarks: interleaved GL frame timing.
-add_library(diaphane_benchsupport STATIC GlFrameTimer.cpp GlFrameTimer.h TimingSummary.cpp
-  TimingSummary.h BenchCommandLine.cpp BenchCommandLine.h UsageError.h)
+add_library(diaphane_benchsupport STATIC GlFrameTimer.cpp GlFrameTimer.h InterleavedPeer.h
+  TimingSummary.cpp TimingSummary.h BenchCommandLine.cpp BenchCommandLine.h UsageError.h)
 diaphane_set_warnings(diaphane_benchsupport)
 target_include_directories(diaphane_benchsupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(diaphane_benchsupport PUBLIC diaphane_render Qt6::Gui)
@@ -50,11 +50,12 @@ target_compile_definitions(diaphane_bench_vtk_check PRIVATE
 
 # diaphane-bench: run time against error on every scene (demo, Philips with nested meshes, the
 # paper's sizes, the analytic scenes), ours and the paper's variant against VTK's depth peeling,
-# with results.json / CSV / Markdown and a plot per scene. The analytic scenes come from the
+# interleaved frame by frame and repeated, with results.json / CSV / Markdown and a plot per scene. The analytic scenes come from the
 # tests' SyntheticScenes, so that the benchmark measures exactly what the tests check.
 add_executable(diaphane_bench Benchmark.cpp BenchScene.h BenchRecord.h SceneLibrary.cpp SceneLibrary.h
   ReferenceSample.cpp ReferenceSample.h ResultWriter.cpp ResultWriter.h ErrorTimePlot.cpp ErrorTimePlot.h
-  GoalSummary.cpp GoalSummary.h)
+  GoalSummary.cpp GoalSummary.h PeerRatio.cpp PeerRatio.h VtkInterleavedPeer.cpp
+  VtkInterleavedPeer.h)
 set_target_properties(diaphane_bench PROPERTIES OUTPUT_NAME diaphane-bench)
 diaphane_set_warnings(diaphane_bench)
 target_link_libraries(diaphane_bench PRIVATE diaphane_benchsupport diaphane_vtk_peer diaphane_testsupport

@@ -8,26 +8,23 @@
 #include "render/OffscreenFramebuffer.h"
 
 namespace diaphane::bench {
-namespace {
 
-struct Track {
+struct GlFrameTimer::Track {
   std::unique_ptr<render::OffscreenFramebuffer> target;
   std::vector<double> wall, depth, list, resolve, total;
   std::vector<std::uint8_t> firstImage;
   TimedRun run;
+
+  void record(double elapsed, const render::FrameStatistics& statistics) {
+    wall.push_back(elapsed);
+    depth.push_back(statistics.depthPassMs);
+    list.push_back(statistics.listPassMs);
+    resolve.push_back(statistics.resolvePassMs);
+    total.push_back(statistics.totalGpuMs);
+    run.maxAttempts = std::max(run.maxAttempts, statistics.attempts);
+    run.last = statistics;
+  }
 };
-
-void record(Track& track, double elapsed, const render::FrameStatistics& statistics) {
-  track.wall.push_back(elapsed);
-  track.depth.push_back(statistics.depthPassMs);
-  track.list.push_back(statistics.listPassMs);
-  track.resolve.push_back(statistics.resolvePassMs);
-  track.total.push_back(statistics.totalGpuMs);
-  track.run.maxAttempts = std::max(track.run.maxAttempts, statistics.attempts);
-  track.run.last = statistics;
-}
-
-}  // namespace
 
 GlFrameTimer::GlFrameTimer(const Case& shownCase) : case_(shownCase) {
   if (!context_.isValid()) throw std::runtime_error(context_.error());
@@ -57,39 +54,73 @@ glm::dmat4 GlFrameTimer::projection(const Camera& camera, glm::ivec2 size) const
 std::vector<TimedRun> GlFrameTimer::time(const std::vector<Configuration>& configurations,
                                          glm::ivec2 size, const std::vector<Camera>& path,
                                          int warmup, int frames) {
-  // Another GL user in the process (VTK's window) may have made its own context current.
-  if (!context_.makeCurrent())
-    throw std::runtime_error("cannot make the benchmark's GL context current");
+  return time(configurations, {}, size, path, warmup, frames).ours;
+}
+
+InterleavedRun GlFrameTimer::time(const std::vector<Configuration>& configurations,
+                                  const std::vector<InterleavedPeer*>& peers, glm::ivec2 size,
+                                  const std::vector<Camera>& path, int warmup, int frames) {
+  makeCurrent();
   std::vector<Track> tracks(configurations.size());
   for (Track& track : tracks)
     track.target = std::make_unique<render::OffscreenFramebuffer>(*gl_, size);
+  std::vector<std::vector<double>> peerTimes(peers.size());
   for (int frame = 0; frame < warmup + frames; ++frame) {
     const Camera& camera = path[static_cast<std::size_t>(frame) % path.size()];
     const bool firstCamera = static_cast<std::size_t>(frame) % path.size() == 0;
-    for (std::size_t i = 0; i < configurations.size(); ++i) {
-      render::HybridRenderer& chosen = renderer(configurations[i].renderer);
-      chosen.setSettings(configurations[i].settings);
-      gl_->glFinish();
-      const Clock::time_point start = Clock::now();
-      chosen.render(configurations[i].state, camera.view(), projection(camera, size),
-                    tracks[i].target->id(), size);
-      gl_->glFinish();
-      const double elapsed = millisecondsSince(start);
-      tracks[i].run.glErrors += chosen.statistics().glErrors;
-      if (frame < warmup) continue;
-      record(tracks[i], elapsed, chosen.statistics());
-      // Read outside the timed span: the first camera's first timed frame, for the determinism
-      // check.
-      if (firstCamera && tracks[i].firstImage.empty())
-        tracks[i].firstImage = tracks[i].target->readRgba8TopDown();
+    const bool timed = frame >= warmup;
+    for (std::size_t i = 0; i < configurations.size(); ++i)
+      renderTimed(configurations[i], tracks[i], camera, size, timed, firstCamera);
+    for (std::size_t i = 0; i < peers.size(); ++i) {
+      const double elapsed = peers[i]->timedFrame(camera);
+      if (timed) peerTimes[i].push_back(elapsed);
     }
   }
-  // The image the error is measured on: the first camera, after the timed frames (whatever the
-  // path's length and the frame count).
+  InterleavedRun result;
+  result.ours = finish(configurations, tracks, path.front(), size);
+  for (std::vector<double>& times : peerTimes)
+    result.peers.push_back(TimingSummary::of(std::move(times)));
+  return result;
+}
+
+// Every frame, since a peer's frame leaves the peer's context current (VTK makes its own current
+// and does not restore ours), and Qt cannot know that: makeCurrent() binds the context again
+// even where Qt believes it is current.
+void GlFrameTimer::makeCurrent() {
+  if (!context_.makeCurrent())
+    throw std::runtime_error("cannot make the benchmark's GL context current");
+}
+
+// One frame; the span is glFinish, render(), glFinish in our context, the switch to it before.
+void GlFrameTimer::renderTimed(const Configuration& configuration, Track& track,
+                               const Camera& camera, glm::ivec2 size, bool timed,
+                               bool firstCamera) {
+  makeCurrent();
+  render::HybridRenderer& chosen = renderer(configuration.renderer);
+  chosen.setSettings(configuration.settings);
+  gl_->glFinish();
+  const Clock::time_point start = Clock::now();
+  chosen.render(configuration.state, camera.view(), projection(camera, size), track.target->id(),
+                size);
+  gl_->glFinish();
+  const double elapsed = millisecondsSince(start);
+  track.run.glErrors += chosen.statistics().glErrors;
+  if (!timed) return;
+  track.record(elapsed, chosen.statistics());
+  // Read outside the timed span: the first camera's first timed frame, for the determinism check.
+  if (firstCamera && track.firstImage.empty()) track.firstImage = track.target->readRgba8TopDown();
+}
+
+// The image the error is measured on: the first camera, after the timed frames (whatever the
+// path's length and the frame count); then the summaries.
+std::vector<TimedRun> GlFrameTimer::finish(const std::vector<Configuration>& configurations,
+                                           std::vector<Track>& tracks, const Camera& first,
+                                           glm::ivec2 size) {
+  makeCurrent();
   for (std::size_t i = 0; i < configurations.size(); ++i) {
     render::HybridRenderer& chosen = renderer(configurations[i].renderer);
     chosen.setSettings(configurations[i].settings);
-    chosen.render(configurations[i].state, path.front().view(), projection(path.front(), size),
+    chosen.render(configurations[i].state, first.view(), projection(first, size),
                   tracks[i].target->id(), size);
     tracks[i].run.image = tracks[i].target->readRgba8TopDown();
   }

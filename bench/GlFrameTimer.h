@@ -3,12 +3,15 @@
 // configurations are rendered interleaved, frame by frame in turn, so that their ratios share
 // whatever else the machine is doing; each configuration names its own renderer (programs, node
 // buffer, classification table), so switching between them costs nothing. Each frame follows a
-// camera path (one camera, or a short orbit).
+// camera path (one camera, or a short orbit). Peers in GL contexts of their own (VTK) can join
+// the rounds (InterleavedPeer): each round then renders one frame of every configuration, then
+// one of every peer, with the same camera.
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "InterleavedPeer.h"
 #include "TimingSummary.h"
 #include "model/Camera.h"
 #include "model/Case.h"
@@ -40,6 +43,12 @@ struct Configuration {
   render::RendererSettings settings;
 };
 
+// What one call of GlFrameTimer::time with peers measured, each in the order it was given.
+struct InterleavedRun {
+  std::vector<TimedRun> ours;
+  std::vector<TimingSummary> peers;  // wall ms per frame, as each peer reported it
+};
+
 class GlFrameTimer {
  public:
   explicit GlFrameTimer(const Case& shownCase);
@@ -55,9 +64,20 @@ class GlFrameTimer {
   // `warmup` untimed rounds, then `frames` timed ones; frame f uses path[f % path.size()].
   std::vector<TimedRun> time(const std::vector<Configuration>& configurations, glm::ivec2 size,
                              const std::vector<Camera>& path, int warmup, int frames);
+  // The same with `peers` in every round, after the configurations.
+  InterleavedRun time(const std::vector<Configuration>& configurations,
+                      const std::vector<InterleavedPeer*>& peers, glm::ivec2 size,
+                      const std::vector<Camera>& path, int warmup, int frames);
 
  private:
+  struct Track;
+
   render::HybridRenderer& renderer(std::size_t index);
+  void makeCurrent();
+  void renderTimed(const Configuration& configuration, Track& track, const Camera& camera,
+                   glm::ivec2 size, bool timed, bool firstCamera);
+  std::vector<TimedRun> finish(const std::vector<Configuration>& configurations,
+                               std::vector<Track>& tracks, const Camera& first, glm::ivec2 size);
 
   const Case& case_;
   render::OffscreenGlContext context_;

@@ -7,6 +7,8 @@
 #include <optional>
 #include <tuple>
 
+#include "PeerRatio.h"
+
 namespace diaphane::bench {
 namespace {
 
@@ -28,28 +30,51 @@ std::string fixed(double value, int decimals, const char* sign = "") {
   return text;
 }
 
-// Min and max over the VTK points of (VTK time / our fastest time at no more error).
+// The lowest and highest of the values added.
+struct Span {
+  double low = INFINITY;
+  double high = -INFINITY;
+
+  void add(double value) {
+    low = std::min(low, value);
+    high = std::max(high, value);
+  }
+  [[nodiscard]] bool empty() const { return !std::isfinite(low); }
+  [[nodiscard]] std::string times() const { return fixed(low, 1) + "× – " + fixed(high, 1) + "×"; }
+};
+
+// For each VTK point, the ratio VTK time / our fastest time at no more error, repetition by
+// repetition (PeerRatio): min – max of its medians over the points, and in brackets the lowest
+// and highest single repetition, which is how far one run's number can be trusted.
 std::string speedAgainst(const Group& group, const std::string& peer) {
   const auto ours = ofMethod(group, "diaphane");
-  double lowest = INFINITY;
-  double highest = 0.0;
+  Span medians;
+  Span repetitions;
   int unmatched = 0;
   for (const BenchRecord* theirs : ofMethod(group, peer)) {
     const auto match = std::find_if(ours.begin(), ours.end(), [&](const BenchRecord* r) {
       return r->rmseLsb <= theirs->rmseLsb;
     });
-    if (match == ours.end()) {
-      ++unmatched;
+    const std::optional<TimingSummary> ratio =
+        match == ours.end() ? std::nullopt : PeerRatio::of(*theirs, **match);
+    if (!ratio) {
+      unmatched += match == ours.end() ? 1 : 0;
       continue;
     }
-    const double ratio = theirs->medianMs / (*match)->medianMs;
-    lowest = std::min(lowest, ratio);
-    highest = std::max(highest, ratio);
+    medians.add(ratio->median);
+    repetitions.add(ratio->min);
+    repetitions.add(ratio->max);
   }
-  if (!std::isfinite(lowest)) return unmatched > 0 ? "no point of ours as accurate" : "–";
-  std::string text = fixed(lowest, 1) + "× – " + fixed(highest, 1) + "×";
+  if (medians.empty()) return unmatched > 0 ? "no point of ours as accurate" : "–";
+  std::string text = medians.times() + " [" + repetitions.times() + "]";
   if (unmatched > 0) text += " (" + std::to_string(unmatched) + " more accurate than all of ours)";
   return text;
+}
+
+std::size_t repetitionsOf(const std::vector<BenchRecord>& records) {
+  std::size_t most = 0;
+  for (const BenchRecord& r : records) most = std::max(most, r.repetitionMs.size());
+  return most;
 }
 
 // Paper PSNR at `ms`, interpolated in log time between its two neighbours.
@@ -105,13 +130,13 @@ std::string GoalSummary::markdown(const std::vector<BenchRecord>& records) {
     groups[key].push_back(&r);
   }
   std::string text =
-      "\n## Goals\n\nSpeed-up: VTK's time over our fastest time at no more RMSE, over VTK's points "
-      "(min – max). "
-      "Gain over the paper: our PSNR minus the paper variant's at our frame time. Order: slope of "
-      "log RMSE "
-      "against log step (ours).\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at "
-      "equal time | order |\n"
-      "|---|---|---|---|---|---|\n";
+      "\n## Goals\n\nSpeed-up: VTK's time over our fastest time at no more RMSE, the median over " +
+      std::to_string(repetitionsOf(records)) +
+      " repetitions (each interleaving the methods frame by frame), min – max over VTK's points; "
+      "in brackets the lowest and highest single repetition. Gain over the paper: our PSNR minus "
+      "the paper variant's at our frame time. Order: slope of log RMSE against log step "
+      "(ours).\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at equal time | order "
+      "|\n|---|---|---|---|---|---|\n";
   for (const auto& key : order_) {
     const Group& group = groups[key];
     text += "| " + std::get<0>(key) + " | " + std::to_string(std::get<1>(key)) + "×" +

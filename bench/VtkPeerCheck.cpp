@@ -161,7 +161,7 @@ int run(const Options& options) {
   std::printf(
       "- VTK: vtkGPUVolumeRayCastMapper, dual depth peeling with volumes, step %.4g mm "
       "(half the smallest spacing), jitter on; median wall ms of %d frames after %d "
-      "warm-up (Render() to read-back), the peers interleaved\n",
+      "warm-up (glFinish, Render(), glFinish; the read-back outside), the peers interleaved\n",
       step, options.frames, options.warmup);
   std::printf(
       "- error against the CPU fine reference (1/8 of the smallest spacing, no jitter), "

@@ -200,6 +200,9 @@ class VtkPeerRenderer::Scene {
     if (state.renderMode == RenderMode::DepthComplexity) {
       throw std::invalid_argument("the VTK peer has no depth-complexity mode");
     }
+    // Another context (ours, or the other peer's) may be current. VTK's MakeCurrent asks GLX
+    // which context is, so it binds this window's whenever it is not.
+    window_->MakeCurrent();
     if (size != size_) {
       window_->SetSize(size.x, size.y);
       size_ = size;
@@ -207,10 +210,8 @@ class VtkPeerRenderer::Scene {
     applyState(state, stepMm);
     applyCamera(camera, size);
     PeerFrame frame;
-    const Clock::time_point start = Clock::now();
-    window_->Render();
+    frame.wallMs = timedRender();
     frame.rgba8TopDown = readPixels();
-    frame.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return frame;
   }
 
@@ -394,6 +395,16 @@ class VtkPeerRenderer::Scene {
     const double aspect = static_cast<double>(size.x) / size.y;
     const glm::dvec2 nearFar = nearFarOf(camera.projection(aspect, case_.sceneBounds()));
     vtk->SetClippingRange(nearFar.x, nearFar.y);
+  }
+
+  // The span of our renderer's frames (GlFrameTimer): glFinish, Render(), glFinish, in this
+  // window's context (current since render() began). The read-back stays outside, as ours does.
+  double timedRender() {
+    window_->WaitForCompletion();  // glFinish
+    const Clock::time_point start = Clock::now();
+    window_->Render();
+    window_->WaitForCompletion();
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   }
 
   // The back buffer, bottom-up, flipped to top-down. The background is already composited, so

@@ -30,7 +30,8 @@ class VtkPeerRenderer {
   VtkPeerRenderer(const VtkPeerRenderer&) = delete;
   VtkPeerRenderer& operator=(const VtkPeerRenderer&) = delete;
 
-  // Renders `state` seen by `camera` at `size` pixels, with a volume ray step of `stepMm`.
+  // Renders `state` seen by `camera` at `size` pixels, with a volume ray step of `stepMm`, in
+  // the peer's own GL context, which it makes current (and leaves current).
   // Throws std::invalid_argument for the depth-complexity mode, which VTK does not have.
   [[nodiscard]] PeerFrame render(const VisualState& state, const Camera& camera, glm::ivec2 size,
                                  double stepMm);
