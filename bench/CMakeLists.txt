@@ -19,7 +19,8 @@ target_include_directories(diaphane_benchsupport PUBLIC "${CMAKE_CURRENT_SOURCE_
 target_link_libraries(diaphane_benchsupport PUBLIC diaphane_render Qt6::Gui)
 
 add_executable(diaphane_bench_render RenderBenchmark.cpp OccupancyScaling.cpp OccupancyScaling.h
-               MeshDetailTable.cpp MeshDetailTable.h)
+               MeshDetailTable.cpp MeshDetailTable.h FetchRate.cpp FetchRate.h
+               RaySampleCount.cpp RaySampleCount.h)
 set_target_properties(diaphane_bench_render PROPERTIES OUTPUT_NAME diaphane-bench-render)
 diaphane_set_warnings(diaphane_bench_render)
 target_link_libraries(diaphane_bench_render PRIVATE diaphane_benchsupport)

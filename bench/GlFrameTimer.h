@@ -60,6 +60,11 @@ class GlFrameTimer {
   // The step of the default settings (half the smallest voxel spacing).
   [[nodiscard]] double defaultStepMm();
   [[nodiscard]] glm::dmat4 projection(const Camera& camera, glm::ivec2 size) const;
+  // The context's functions, the context made current (for measurements of its own).
+  [[nodiscard]] QOpenGLFunctions_4_5_Core& functions() {
+    makeCurrent();
+    return *gl_;
+  }
 
   // `warmup` untimed rounds, then `frames` timed ones; frame f uses path[f % path.size()].
   std::vector<TimedRun> time(const std::vector<Configuration>& configurations, glm::ivec2 size,

@@ -47,9 +47,11 @@
 #include <vector>
 
 #include "BenchCommandLine.h"
+#include "FetchRate.h"
 #include "GlFrameTimer.h"
 #include "MeshDetailTable.h"
 #include "OccupancyScaling.h"
+#include "RaySampleCount.h"
 #include "geometry/MeshLevels.h"
 #include "io/CaseLoader.h"
 #include "model/Camera.h"
@@ -344,6 +346,41 @@ RegionOfInterest liverRoi(const Case& shownCase) {
   return roi;
 }
 
+// The resolve against the machine's trilinear fetch rate: its samples per second (those of a
+// march without skipping or early stop, RaySampleCount) over the GL timer's resolve time.
+void printThroughput(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
+                     const std::vector<const char*>& names,
+                     const std::vector<Configuration>& configurations,
+                     const std::vector<TimedRun>& runs) {
+  if (!shownCase.volume) return;
+  constexpr int kFetchSamples = 256;
+  const bench::FetchRateResult fetch = bench::FetchRate::measure(
+      bench.functions(), *shownCase.volume, options.size, kFetchSamples, 5);
+  const Camera camera = anteriorCamera(shownCase);
+  const glm::dmat4 viewProjection = bench.projection(camera, options.size) * camera.view();
+  const std::uint64_t samples = bench::RaySampleCount::of(
+      shownCase, shownCase.visualState, viewProjection, options.size, bench.defaultStepMm());
+  std::printf(
+      "\n### Resolve throughput\n\nTrilinear fetch rate: %.1f M fetches/s (%d x %d rays of %d "
+      "R32F fetches through the case's volume texture, median of 5 dispatches, %.1f ms). The "
+      "rays of a frame hold %.2f M samples at the default step (inside the volume box, before "
+      "skipping and early stop; fewer in the rows with a ROI); a resolve's effective rate is its "
+      "rays' samples over its GL time.\n\n",
+      fetch.perSecond() / 1e6, options.size.x, options.size.y, kFetchSamples, fetch.medianMs,
+      static_cast<double>(samples) / 1e6);
+  std::printf("| mode | resolve ms | effective M samples/s | share of the fetch rate |\n");
+  std::printf("|---|---|---|---|\n");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].last.volumeMarched || !(runs[i].resolve.median > 0.0)) continue;  // reused frame
+    // A row's own ROI shortens its rays.
+    const std::uint64_t rowSamples = bench::RaySampleCount::of(
+        shownCase, configurations[i].state, viewProjection, options.size, bench.defaultStepMm());
+    const double rate = static_cast<double>(rowSamples) / (runs[i].resolve.median / 1000.0);
+    std::printf("| %s | %s | %.1f | %.1f %% |\n", names[i], ms(runs[i].resolve.median).c_str(),
+                rate / 1e6, 100.0 * rate / fetch.perSecond());
+  }
+}
+
 void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
                  CsvWriter& csv) {
   const ModeRow rows[] = {
@@ -465,6 +502,9 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
         run.last.maxListLength, run.last.meanListLength, run.maxAttempts, run.frameToFrameMaxAbs,
         100.0 * run.last.sampledBrickFraction, run.last.localSortCapacity);
   }
+  std::vector<const char*> names;
+  for (const ModeRow& row : rows) names.push_back(row.name);
+  printThroughput(bench, shownCase, options, names, configurations, runs);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].glErrors > 0) {
       std::printf("\nWARNING: %s: %u GL error(s)\n", rows[i].name, runs[i].glErrors);

@@ -17,6 +17,10 @@ GLuint PassTimestamps::query(std::size_t index) {
 void PassTimestamps::begin(Pass pass) {
   pieces_[pass].push_back(used_);
   gl_.glQueryCounter(query(used_++), GL_TIMESTAMP);
+  // llvmpipe takes a timestamp when its queued drawing is flushed, but runs a compute dispatch
+  // at once: without the flush, a resolve with no drawing before it (MIP, kept lists) would be
+  // timed from after its own dispatch.
+  gl_.glFlush();
 }
 
 void PassTimestamps::end(Pass /*pass*/) { gl_.glQueryCounter(query(used_++), GL_TIMESTAMP); }
