@@ -47,22 +47,13 @@ glm::ivec2 parseSize(const std::string& text) {
   return *size;
 }
 
-double parseStep(const std::string& text) {
+// A number in [low, high], the whole text; else the usage error `problem`.
+double parseNumberIn(const std::string& text, double low, double high, const char* problem) {
   char* end = nullptr;
-  const double step = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(step >= 0.01 && step <= 100.0)) {
-    throw UsageError("--step takes millimetres between 0.01 and 100");
-  }
-  return step;
-}
-
-double parseMeshDetail(const std::string& text) {
-  char* end = nullptr;
-  const double pixels = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(pixels >= 0.0 && pixels <= 16.0)) {
-    throw UsageError("--mesh-detail takes pixels between 0 (the full meshes) and 16");
-  }
-  return pixels;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(value >= low && value <= high))
+    throw UsageError(problem);
+  return value;
 }
 
 RenderRequest parseArguments(const std::vector<std::string>& arguments) {
@@ -78,9 +69,11 @@ RenderRequest parseArguments(const std::vector<std::string>& arguments) {
     else if (argument == "--size")
       request.size = parseSize(value());
     else if (argument == "--step")
-      request.stepMm = parseStep(value());
+      request.stepMm =
+          parseNumberIn(value(), 0.01, 100.0, "--step takes millimetres between 0.01 and 100");
     else if (argument == "--mesh-detail")
-      request.meshDetailPixels = parseMeshDetail(value());
+      request.meshDetailPixels = parseNumberIn(
+          value(), 0.0, 16.0, "--mesh-detail takes pixels between 0 (the full meshes) and 16");
     else if (argument == "--camera")
       request.camera = value();
     else if (argument == "--stats")

@@ -339,6 +339,37 @@ class CommandLineTest : public QObject {
     }
   }
 
+  // --mesh-detail draws coarser levels of the demo's closed meshes, and says so in the stats;
+  // without it every triangle is drawn.
+  void renderDrawsMeshLevelsOnRequest() {
+    QTemporaryDir dir;
+    const QString image = dir.filePath(QStringLiteral("demo.png"));
+    std::vector<double> triangles;
+    std::vector<int> coarser;
+    for (const QString& detail : {QStringLiteral("0"), QStringLiteral("2")}) {
+      const QString stats = dir.filePath(QStringLiteral("stats-%1.json").arg(detail));
+      const Run run =
+          runDiaphane({QStringLiteral("render"), demoCase(), QStringLiteral("--out"), image,
+                       QStringLiteral("--size"), QStringLiteral("96x54"), QStringLiteral("--mode"),
+                       QStringLiteral("meshes"), QStringLiteral("--mesh-detail"), detail,
+                       QStringLiteral("--stats"), stats});
+      if (run.err.contains(QStringLiteral("OpenGL context")) ||
+          run.err.contains(QStringLiteral("OpenGL 4.5")))
+        QSKIP(qPrintable(run.err));
+      QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+      QFile statsFile(stats);
+      QVERIFY(statsFile.open(QIODevice::ReadOnly));
+      const QJsonObject json = QJsonDocument::fromJson(statsFile.readAll()).object();
+      triangles.push_back(json.value(QStringLiteral("trianglesDrawn")).toDouble());
+      coarser.push_back(json.value(QStringLiteral("segmentsCoarser")).toInt(-1));
+    }
+    QCOMPARE(triangles.front(), 211552.0);  // the demo's 40 meshes
+    QCOMPARE(coarser.front(), 0);
+    QVERIFY2(triangles.back() < 0.5 * triangles.front(),
+             qPrintable(QString::number(triangles.back())));
+    QVERIFY(coarser.back() > 0);
+  }
+
   // The demo folder once rendered as a mask folder without a volume: a black image, exit 0.
   void rendersTheDemoFolderVolume() {
     QTemporaryDir dir;
@@ -361,7 +392,9 @@ class CommandLineTest : public QObject {
          {QStringList{QStringLiteral("--mode"), QStringLiteral("xray")},
           QStringList{QStringLiteral("--size"), QStringLiteral("12")},
           QStringList{QStringLiteral("--camera"), QStringLiteral("upside")},
-          QStringList{QStringLiteral("--step"), QStringLiteral("0")}}) {
+          QStringList{QStringLiteral("--step"), QStringLiteral("0")},
+          QStringList{QStringLiteral("--mesh-detail"), QStringLiteral("-1")},
+          QStringList{QStringLiteral("--mesh-detail"), QStringLiteral("half")}}) {
       const Run run =
           runDiaphane(QStringList{QStringLiteral("render"), demoCase(), QStringLiteral("--out"),
                                   QStringLiteral("/nonexistent/x.png")} +
