@@ -19,6 +19,7 @@
 #include "render/OpaqueSurfacePass.h"
 #include "render/PassContext.h"
 #include "render/PassTimestamps.h"
+#include "render/PendingFrame.h"
 #include "render/RenderFrame.h"
 #include "render/ResolvePass.h"
 #include "util/Stopwatch.h"
@@ -127,37 +128,6 @@ double HybridRenderer::automaticStepMm() const {
   const glm::dvec3 spacing = scene_->hasVolume() ? scene_->spacing() : glm::dvec3(1.0);
   return 0.5 * std::min({spacing.x, spacing.y, spacing.z});
 }
-
-// The frame being rendered in pieces: its own copy of what it draws, and how far it has got.
-struct HybridRenderer::PendingFrame {
-  enum class Stage { Meshes, Resolve, Present, Done };
-
-  PendingFrame(const VisualState& shown, const glm::dmat4& viewMatrix,
-               const glm::dmat4& projectionMatrix, GLuint target, glm::ivec2 targetSize)
-      : state(shown),
-        view(viewMatrix),
-        projection(projectionMatrix),
-        framebuffer(target),
-        frame{state,
-              targetSize,
-              glm::mat4(projectionMatrix * viewMatrix),
-              glm::mat4(glm::inverse(projectionMatrix * viewMatrix)),
-              shown.renderMode != RenderMode::DepthComplexity,
-              {}} {}
-
-  VisualState state;
-  glm::dmat4 view;
-  glm::dmat4 projection;
-  GLuint framebuffer;
-  RenderFrame frame;  // refers to `state`
-  std::vector<std::size_t> drawn;
-  bool opaqueSurfaces = false;  // OpaqueSurfacePass instead of lists
-  bool useLists = false;
-  bool meshPassRuns = false;                  // this frame draws the meshes (kept lists do not)
-  std::optional<ListCache::Inputs> building;  // the inputs of the mesh pass being drawn
-  ListCache* buildingInto = nullptr;          // the cache that keeps its result
-  Stage stage = Stage::Meshes;
-};
 
 void HybridRenderer::render(const VisualState& state, const glm::dmat4& view,
                             const glm::dmat4& projection, GLuint framebuffer, glm::ivec2 size) {

@@ -46,6 +46,7 @@ class GpuScene;
 class ListCache;
 class OpaqueSurfacePass;
 class PassTimestamps;
+struct PendingFrame;
 class ResolvePass;
 struct RenderFrame;
 
@@ -98,8 +99,6 @@ class HybridRenderer {
   [[nodiscard]] double automaticStepMm() const;
 
  private:
-  struct PendingFrame;
-
   // Starts the frame; false when it is already complete (a kept frame, or no frame targets).
   bool startFrame(const VisualState& state, const glm::dmat4& view, const glm::dmat4& projection,
                   GLuint framebuffer, glm::ivec2 size);
