@@ -3,8 +3,10 @@
 #include <algorithm>
 
 #include "reference/ClassificationLut.h"
+#include "reference/PreintegrationTable.h"
 #include "render/GpuScene.h"
 #include "render/ShaderProgram.h"
+#include "util/Stopwatch.h"
 
 namespace diaphane::render {
 namespace {
@@ -24,8 +26,12 @@ bool sameClassification(const VisualState& a, const VisualState& b) {
 ClassificationTable::ClassificationTable(QOpenGLFunctions_4_5_Core& gl)
     : gl_(gl), texture_(GlTexture::create(gl, GL_TEXTURE_1D)) {}
 
-void ClassificationTable::update(const VisualState& state, GpuScene& scene) {
-  if (builtFrom_ && sameClassification(*builtFrom_, state)) return;
+void ClassificationTable::update(const VisualState& state, GpuScene& scene,
+                                 const Preintegration& preintegration) {
+  if (builtFrom_ && sameClassification(*builtFrom_, state) &&
+      preintegrationFrom_ == preintegration) {
+    return;
+  }
   GLint maxTextureSize = 0;
   gl_.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize);
   const auto purpose = isMaximumIntensity(state) ? reference::LutPurpose::MaximumIntensity
@@ -39,11 +45,38 @@ void ClassificationTable::update(const VisualState& state, GpuScene& scene) {
   gl_.glTextureSubImage1D(texture_.id(), 0, 0, entries, GL_RGBA, GL_FLOAT, table.entries().data());
   bytes_ = static_cast<std::uint64_t>(entries) * 16U;
   transparent_ = table.transparentEverywhere();
-  scene.classifyBricks(table);
   uniforms_ = Uniforms{static_cast<float>(table.firstHu()), static_cast<float>(table.spacingHu()),
                        entries, table.purpose() == reference::LutPurpose::MaximumIntensity,
                        static_cast<float>(table.unitDistanceMm())};
+  const bool preintegrate = preintegration.enabled && purpose == reference::LutPurpose::Compositing;
+  const double marginHu = preintegrate ? buildPreintegration(table, preintegration.stepMm) : 0.0;
+  if (!preintegrate) {
+    preintegrationTexture_ = GlTexture{};
+    preintegrationBuildMs_ = 0.0;
+  }
+  scene.classifyBricks(table, marginHu);
   builtFrom_ = state;
+  preintegrationFrom_ = preintegration;
+}
+
+double ClassificationTable::buildPreintegration(const reference::ClassificationLut& table,
+                                                double stepMm) {
+  const Stopwatch build;
+  const reference::PreintegrationTable preintegrated(table, stepMm);
+  preintegrationBuildMs_ = build.elapsedMs();
+  const int width = preintegrated.nodes();
+  const int height = width * reference::PreintegrationTable::kLengths;
+  preintegrationTexture_ = GlTexture::create(gl_, GL_TEXTURE_2D);
+  gl_.glTextureStorage2D(preintegrationTexture_.id(), 1, GL_RGBA32F, width, height);
+  gl_.glTextureSubImage2D(preintegrationTexture_.id(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT,
+                          preintegrated.entries().data());
+  bytes_ += static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * 16U;
+  uniforms_.preintegrationFirstHu = static_cast<float>(preintegrated.firstHu());
+  uniforms_.preintegrationLastHu = static_cast<float>(table.lastHu());
+  uniforms_.preintegrationCellHu = static_cast<float>(preintegrated.cellHu());
+  uniforms_.preintegrationCells = preintegrated.cells();
+  uniforms_.preintegrationStepMm = static_cast<float>(stepMm);
+  return preintegrated.cellHu();
 }
 
 void ClassificationTable::applyTo(ShaderProgram& program) const {
@@ -52,6 +85,11 @@ void ClassificationTable::applyTo(ShaderProgram& program) const {
   program.set("uLutEntries", uniforms_.entries);
   program.set("uLutClamps", uniforms_.clamps);
   program.set("uUnitDistanceMm", uniforms_.unitDistanceMm);
+  program.set("uPreintegrationFirstHu", uniforms_.preintegrationFirstHu);
+  program.set("uPreintegrationLastHu", uniforms_.preintegrationLastHu);
+  program.set("uPreintegrationCellHu", uniforms_.preintegrationCellHu);
+  program.set("uPreintegrationCells", uniforms_.preintegrationCells);
+  program.set("uPreintegrationStepMm", uniforms_.preintegrationStepMm);
 }
 
 }  // namespace diaphane::render

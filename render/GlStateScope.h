@@ -19,7 +19,7 @@ class GlStateScope {
 
   static constexpr int kImageUnits = 4;
   static constexpr int kStorageBindings = 6;
-  static constexpr int kTextureUnits = 3;
+  static constexpr int kTextureUnits = 4;
 
  private:
   struct ImageUnit {

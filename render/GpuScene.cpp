@@ -110,9 +110,9 @@ void GpuScene::createBrickTexture(const Volume& volume) {
   uploadBrickFlags(all);
 }
 
-void GpuScene::classifyBricks(const reference::ClassificationLut& table) {
+void GpuScene::classifyBricks(const reference::ClassificationLut& table, double marginHu) {
   if (!brickRanges_) return;
-  const std::vector<std::uint8_t> flags = brickRanges_->contributing(table);
+  const std::vector<std::uint8_t> flags = brickRanges_->contributing(table, marginHu);
   uploadBrickFlags(flags);
   const auto contributing =
       static_cast<double>(std::count(flags.begin(), flags.end(), std::uint8_t{1}));

@@ -51,7 +51,7 @@ class GpuScene {
   [[nodiscard]] std::uint64_t textureBytes() const { return textureBytes_; }
 
   // Marks, per brick, whether any sample in it may be visible under this table.
-  void classifyBricks(const reference::ClassificationLut& table);
+  void classifyBricks(const reference::ClassificationLut& table, double marginHu = 0.0);
   [[nodiscard]] GLuint brickTexture() const { return brickTexture_.id(); }
   [[nodiscard]] int brickSize() const { return brickRanges_ ? brickRanges_->brickSize() : 1; }
   // The share of bricks that may contribute after the last classifyBricks; 1 before it.

@@ -167,7 +167,8 @@ bool HybridRenderer::startFrame(const VisualState& state, const glm::dmat4& view
     skipFrame(state, framebuffer);
     return false;
   }
-  classification_->update(state, *scene_);
+  classification_->update(state, *scene_,
+                          {settings_.preintegrated && !settings_.paperVariant, stepMm()});
   pending_ = std::make_unique<PendingFrame>(state, view, projection, framebuffer, size);
   timestamps_->startFrame();
   startMeshPass();
@@ -260,6 +261,7 @@ void HybridRenderer::startResolve() {
   inputs.jitter = settings_.jitter;
   inputs.jitterSeed = settings_.jitterSeed;
   inputs.earlyStop = settings_.earlyStop;
+  inputs.preintegrated = settings_.preintegrated && !settings_.paperVariant;
   statistics_.localSortCapacity = inputs.variant.localSortCapacity;
   statistics_.volumeMarched = inputs.marchVolume;
   statistics_.sampledBrickFraction =

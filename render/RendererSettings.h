@@ -10,6 +10,10 @@ struct RendererSettings {
   bool jitter = true;
   std::uint32_t jitterSeed = 0;
   bool earlyStop = true;  // stops only when the 8-bit result cannot change
+  // Pre-integrated classification (docs/rendering.md, "Pre-integration"): each piece of the
+  // ray from the HU at its two ends through tables built when the classification or the step
+  // changes, instead of at its midpoint. Off by default: the midpoint rule's images stay.
+  bool preintegrated = false;
   // Node storage the renderer may allocate. Past it, the deterministic fallback of
   // docs/rendering.md leaves whole segments out and says which.
   std::uint64_t nodeBudgetBytes = 512ULL << 20;

@@ -73,6 +73,7 @@ void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& fr
   program.set("uJitter", inputs.jitter);
   program.set("uJitterSeed", static_cast<unsigned>(inputs.jitterSeed));
   program.set("uEarlyStop", inputs.earlyStop);
+  program.set("uPreintegrated", inputs.preintegrated);
   program.set("uSkipEmpty", inputs.skipEmptyBricks);
   program.set("uStepMm", inputs.stepMm);
   program.set("uBackground", frame.state.background);
@@ -95,6 +96,8 @@ void ResolvePass::bindResources(const Sources& sources) {
   gl_.glBindTextureUnit(ShaderBindings::kVolumeTexture, sources.scene.volumeTexture());
   gl_.glBindTextureUnit(ShaderBindings::kClassificationTexture, sources.table.texture());
   gl_.glBindTextureUnit(ShaderBindings::kBrickTexture, sources.scene.brickTexture());
+  gl_.glBindTextureUnit(ShaderBindings::kPreintegrationTexture,
+                        sources.table.preintegrationTexture());
 }
 
 void ResolvePass::begin(const Inputs& inputs) {

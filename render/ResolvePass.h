@@ -48,6 +48,7 @@ class ResolvePass {
     bool jitter = true;
     std::uint32_t jitterSeed = 0;
     bool earlyStop = true;
+    bool preintegrated = false;
   };
   // What the resolve gathered about the lists it read.
   struct ListFigures {

@@ -29,10 +29,11 @@ inline constexpr GLuint kSurfacesImage = 3;  // rg32ui nearest opaque fragment
 inline constexpr GLuint kVolumeTexture = 0;
 inline constexpr GLuint kClassificationTexture = 1;
 inline constexpr GLuint kBrickTexture = 2;
+inline constexpr GLuint kPreintegrationTexture = 3;
 inline constexpr GLuint kLeftEyeTexture = 0;  // the anaglyph's two eye frames
 inline constexpr GLuint kRightEyeTexture = 1;
 
-inline constexpr std::array<ShaderBinding, 15> kDefines{{
+inline constexpr std::array<ShaderBinding, 16> kDefines{{
     {"SSBO_NODE_COUNTER", kNodeCounterBuffer},
     {"SSBO_NODE_CHUNK_0", kFirstNodeChunkBuffer},
     {"SSBO_NODE_CHUNK_1", kFirstNodeChunkBuffer + 1},
@@ -46,6 +47,7 @@ inline constexpr std::array<ShaderBinding, 15> kDefines{{
     {"TEXTURE_VOLUME", kVolumeTexture},
     {"TEXTURE_CLASSIFICATION", kClassificationTexture},
     {"TEXTURE_BRICKS", kBrickTexture},
+    {"TEXTURE_PREINTEGRATION", kPreintegrationTexture},
     {"TEXTURE_LEFT_EYE", kLeftEyeTexture},
     {"TEXTURE_RIGHT_EYE", kRightEyeTexture},
 }};

@@ -13,6 +13,7 @@
 #include "roi.glsl"
 #include "shading.glsl"
 #include "classification.glsl"
+#include "preintegration.glsl"
 #include "fraglist.glsl"
 #include "emptyspace.glsl"
 
@@ -31,9 +32,9 @@ uniform bool uHasVolume;
 uniform bool uGradientShading;
 uniform bool uJitter;
 uniform bool uEarlyStop;
+uniform bool uPreintegrated;  // pieces from the HU at both ends (preintegration.glsl)
 uniform uint uJitterSeed;
 uniform float uStepMm;
-uniform float uUnitDistanceMm;
 uniform vec3 uBackground;
 uniform mat4 uPatientToIndex;
 uniform vec3 uDimensions;
@@ -94,8 +95,9 @@ float stepEnd(float first, float jitter, int k) {
 // The last step after step k that the march may leave out: every step up to it samples the same
 // empty brick (its middle before brickEnd), holds no mesh fragment and ends before the interval
 // does, so leaving them out changes no bit. Returns k when there is none.
+// Pre-integrated steps read the HU at both ends, so each must end in the brick as well.
 int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, float fragmentDepth) {
-  float byBrick = (brickEnd - interval.x) / uStepMm - jitter + 0.5;
+  float byBrick = (brickEnd - interval.x) / uStepMm - jitter + (uPreintegrated ? 0.0 : 0.5);
   float byLimit = (min(fragmentDepth, interval.y) - interval.x) / uStepMm - jitter;
   float bound = min(byBrick, byLimit);
   if (!(bound > float(k + 1))) return k;
@@ -103,9 +105,43 @@ int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, flo
   for (int tries = 0; tries < 3 && m > k; ++tries, --m) {  // the estimate is off by one at most
     float end = stepEnd(interval.x, jitter, m);
     float middle = 0.5 * (stepEnd(interval.x, jitter, m - 1) + end);
-    if (middle < brickEnd && end <= fragmentDepth && end < interval.y) return m;
+    bool inBrick = uPreintegrated ? end <= brickEnd : middle < brickEnd;
+    if (inBrick && end <= fragmentDepth && end < interval.y) return m;
   }
   return k;
+}
+
+// One part [from, to] of the pre-integrated piece [start, end], its HU ends interpolated
+// linearly between the piece's; shaded with the gradient at the piece's midpoint, taken once.
+void addPreintegratedPart(inout vec4 accumulated, Ray ray, vec4 piece, float from, float to,
+                          inout bool shaded, inout vec3 gradient) {
+  float span = piece.y - piece.x;
+  vec4 part = preintegratedPiece(mix(piece.z, piece.w, (from - piece.x) / span),
+                                 mix(piece.z, piece.w, (to - piece.x) / span), to - from);
+  if (part.a > 0.0) {
+    if (uGradientShading) {
+      if (!shaded) gradient = patientGradient(textureCoordinate(ray, 0.5 * (piece.x + piece.y)));
+      shaded = true;
+      part = shadePremultiplied(part, gradient, -ray.direction);
+    }
+    over(accumulated, part);
+  }
+}
+
+// A pre-integrated piece (start, end, front HU, back HU) with the fragments inside it, each
+// composited at its depth between the piece's parts. An empty piece adds its fragments only.
+void marchPreintegratedPiece(inout vec4 accumulated, inout FragmentCursor fragment, Ray ray,
+                             vec4 piece, bool empty) {
+  bool shaded = false;
+  vec3 gradient = vec3(0.0);
+  float from = piece.x;
+  while (fragment.valid && fragment.depth < piece.y) {
+    if (!empty) addPreintegratedPart(accumulated, ray, piece, from, fragment.depth, shaded, gradient);
+    over(accumulated, cursorColor(fragment));
+    from = fragment.depth;
+    advance(fragment);
+  }
+  if (!empty && piece.y > from) addPreintegratedPart(accumulated, ray, piece, from, piece.y, shaded, gradient);
 }
 
 vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
@@ -121,25 +157,45 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
     }
     float occupiedUntil = -3.0e38;  // steps before this t lie in a brick known to contribute
     float start = interval.x;
+    float frontHu = 0.0;  // pre-integration: the HU at `start`, when haveFront
+    bool haveFront = false;
     for (int k = 0; start < interval.y && !stopped; ++k) {
       float end = min(stepEnd(interval.x, jitter, k), interval.y);
       if (end > start) {
         float middle = 0.5 * (start + end);
-        float brickEnd = middle;
+        // The midpoint rule samples the middle; pre-integration both ends, so its step is empty
+        // only when it starts and ends in the same empty brick.
+        float probe = uPreintegrated ? start : middle;
+        float brickEnd = probe;
         bool empty = false;
-        if (uSkipEmpty && !(middle < occupiedUntil)) {
-          empty = inEmptyBrick(indexRay, middle, uDimensions, brickEnd);
-          if (!empty) occupiedUntil = brickEnd;
+        if (uSkipEmpty && !(probe < occupiedUntil)) {
+          empty = inEmptyBrick(indexRay, probe, uDimensions, brickEnd);
+          if (uPreintegrated && empty && end > brickEnd) {
+            empty = false;
+          } else if (!empty) {
+            occupiedUntil = brickEnd;
+          }
         }
-        vec4 value = empty ? vec4(0.0) : volumeSample(ray, middle);
-        float from = start;
-        while (fragment.valid && fragment.depth < end) {
-          addVolume(accumulated, value, fragment.depth - from);
-          over(accumulated, cursorColor(fragment));
-          from = fragment.depth;
-          advance(fragment);
+        if (uPreintegrated) {
+          float backHu = 0.0;
+          if (!empty) {
+            if (!haveFront) frontHu = sampleHu(textureCoordinate(ray, start));
+            backHu = sampleHu(textureCoordinate(ray, end));
+          }
+          marchPreintegratedPiece(accumulated, fragment, ray, vec4(start, end, frontHu, backHu), empty);
+          frontHu = backHu;
+          haveFront = !empty;
+        } else {
+          vec4 value = empty ? vec4(0.0) : volumeSample(ray, middle);
+          float from = start;
+          while (fragment.valid && fragment.depth < end) {
+            addVolume(accumulated, value, fragment.depth - from);
+            over(accumulated, cursorColor(fragment));
+            from = fragment.depth;
+            advance(fragment);
+          }
+          addVolume(accumulated, value, end - from);
         }
-        addVolume(accumulated, value, end - from);
         start = end;
         stopped = mayStop(accumulated);
         if (empty && !stopped) {

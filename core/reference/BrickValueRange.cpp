@@ -90,10 +90,11 @@ BrickValueRange::BrickValueRange(const Volume& volume, int brickSize) : brickSiz
   }
 }
 
-std::vector<std::uint8_t> BrickValueRange::contributing(const ClassificationLut& table) const {
+std::vector<std::uint8_t> BrickValueRange::contributing(const ClassificationLut& table,
+                                                        double marginHu) const {
   std::vector<std::uint8_t> result(brickCount());
   for (std::size_t i = 0; i < result.size(); ++i) {
-    result[i] = table.transparentBetween(minimum_[i], maximum_[i]) ? 0 : 1;
+    result[i] = table.transparentBetween(minimum_[i] - marginHu, maximum_[i] + marginHu) ? 0 : 1;
   }
   return result;
 }

@@ -34,7 +34,10 @@ class BrickValueRange {
 
   // 1 for each brick where some sample may be visible under this table, 0 where every sample is
   // transparent. Every brick is 1 for a maximum intensity table, which is never skipped.
-  [[nodiscard]] std::vector<std::uint8_t> contributing(const ClassificationLut& table) const;
+  // `marginHu` widens each brick's range: pre-integration reads its table up to one cell beyond
+  // the HU of a piece's ends.
+  [[nodiscard]] std::vector<std::uint8_t> contributing(const ClassificationLut& table,
+                                                       double marginHu = 0.0) const;
 
  private:
   int brickSize_;

@@ -9,6 +9,7 @@
 #include "reference/Compositing.h"
 #include "reference/DrawnSegments.h"
 #include "reference/HeatColorScale.h"
+#include "reference/PreintegrationTable.h"
 #include "reference/RayClipper.h"
 #include "reference/SurfaceShading.h"
 #include "reference/TriangleBvh.h"
@@ -69,6 +70,12 @@ class ReferenceRenderer::PixelTracer {
     if (volume_ != nullptr) {
       sampler_ = std::make_unique<VolumeSampler>(*volume_);
       patientToIndex_ = volume_->patientToIndex();
+      if (settings.preintegrated && lut_.purpose() == LutPurpose::Compositing) {
+        preintegration_ = std::make_unique<PreintegrationTable>(
+            lut_, step_,
+            settings.preintegrationCells > 0 ? settings.preintegrationCells
+                                             : PreintegrationTable::kDefaultCells);
+      }
     }
     drawn_ = drawnSegments(renderer.case_, state);
   }
@@ -129,8 +136,40 @@ class ReferenceRenderer::PixelTracer {
                                               -ray.direction);
   }
 
+  double huAt(const PixelRay& ray, double t) const { return sampler_->value(indexOf(ray.at(t))); }
+
+  // One piece pre-integrated (PreintegrationTable), cut by the fragments inside it: each part's
+  // HU ends interpolated linearly between the piece's ends, each part shaded with the gradient
+  // at the piece's midpoint when gradient shading is on.
+  void preintegratedPiece(const PixelRay& ray, double start, double end, double frontHu,
+                          double backHu, const std::vector<Fragment>& fragments, std::size_t& next,
+                          glm::dvec4& accumulated) const {
+    const double middle = 0.5 * (start + end);
+    const auto huOf = [&](double t) {
+      return frontHu + (backHu - frontHu) * (t - start) / (end - start);
+    };
+    const auto addPart = [&](double from, double to) {
+      if (to <= from) return;
+      glm::dvec4 part = preintegration_->piece(huOf(from), huOf(to), to - from);
+      if (part.a <= 0.0) return;
+      if (state_.gradientShading) {
+        part = SurfaceShading::shadePremultiplied(
+            part, sampler_->patientGradient(indexOf(ray.at(middle))), -ray.direction);
+      }
+      Compositing::over(accumulated, part);
+    };
+    double from = start;
+    while (next < fragments.size() && fragments[next].t < end) {
+      addPart(from, fragments[next].t);
+      Compositing::over(accumulated, fragments[next].premultiplied);
+      from = fragments[next++].t;
+    }
+    addPart(from, end);
+  }
+
   // The rules of docs/rendering.md: segment boundaries at enter + (jitter + k) * step, each
-  // segment sampled at its midpoint, fragments splitting the segment they fall in.
+  // segment sampled at its midpoint (or pre-integrated from its ends), fragments splitting the
+  // segment they fall in.
   glm::dvec4 composite(const PixelRay& ray, const std::vector<Fragment>& fragments,
                        double jitter) const {
     glm::dvec4 accumulated(0.0);
@@ -141,9 +180,17 @@ class ReferenceRenderer::PixelTracer {
         Compositing::over(accumulated, fragments[next++].premultiplied);
       }
       double start = interval.enter;
+      double frontHu = preintegration_ ? huAt(ray, start) : 0.0;
       for (int k = 0; start < interval.exit; ++k) {
         const double end = std::min(interval.enter + (jitter + k) * step_, interval.exit);
         if (end <= start) continue;
+        if (preintegration_) {
+          const double backHu = huAt(ray, end);
+          preintegratedPiece(ray, start, end, frontHu, backHu, fragments, next, accumulated);
+          frontHu = backHu;
+          start = end;
+          continue;
+        }
         const glm::dvec4 sample = volumeSample(ray, 0.5 * (start + end));
         double from = start;
         while (next < fragments.size() && fragments[next].t < end) {
@@ -188,6 +235,7 @@ class ReferenceRenderer::PixelTracer {
   const Volume* volume_;
   double step_;
   std::unique_ptr<VolumeSampler> sampler_;
+  std::unique_ptr<PreintegrationTable> preintegration_;  // only when pre-integrating
   glm::dmat4 patientToIndex_{1.0};
   std::vector<bool> drawn_;
 };

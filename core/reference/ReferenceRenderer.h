@@ -26,7 +26,11 @@ struct ReferenceSettings {
   bool jitter = false;  // the GPU jitters; the fine oracle does not need to
   std::uint32_t jitterSeed = 0;
   bool quantizeFragments = false;  // round fragment colours to RGBA8, as the node buffer does
-  unsigned threads = 0;            // 0: all cores
+  // Pre-integrated classification (PreintegrationTable) instead of the midpoint rule: each
+  // piece from the HU at its two ends, as RendererSettings::preintegrated does on the GPU.
+  bool preintegrated = false;
+  int preintegrationCells = 0;  // 0: PreintegrationTable::kDefaultCells
+  unsigned threads = 0;         // 0: all cores
 };
 
 class ReferenceRenderer {

@@ -12,6 +12,7 @@ uniform float uLutFirstHu;
 uniform float uLutSpacingHu;
 uniform int uLutEntries;
 uniform bool uLutClamps;        // maximum intensity: clamp to the window instead of clearing
+uniform float uUnitDistanceMm;  // the table's slab thickness
 
 float sampleHu(vec3 textureCoordinate) { return texture(uVolume, textureCoordinate).r; }
 

@@ -123,7 +123,10 @@ class EmptySpaceSkippingGLTest : public QObject {
     for (const char* variant :
          {"hybrid", "no jitter, no early stop", "gradient shading", "volume only", "oblique",
           "camera inside the volume", "coarse step", "step of a brick", "fine step",
-          "rotated roi sphere", "other jitter seed"}) {
+          "rotated roi sphere", "other jitter seed", "pre-integrated",
+          "pre-integrated, gradient shading", "pre-integrated, oblique",
+          "pre-integrated, step of a brick", "pre-integrated, fine step",
+          "pre-integrated, visible only between"}) {
       QTest::newRow(variant) << QString(variant);
     }
   }
@@ -134,6 +137,8 @@ class EmptySpaceSkippingGLTest : public QObject {
     VisualState state = scene.visualState;
     Camera camera = test::frontCamera(160.0);
     render::RendererSettings settings;
+    settings.preintegrated = variant.startsWith("pre-integrated");
+    if (settings.preintegrated) variant = variant.mid(16);  // the rest names the variant
     if (variant == "no jitter, no early stop") {
       settings.jitter = false;
       settings.earlyStop = false;
@@ -159,8 +164,15 @@ class EmptySpaceSkippingGLTest : public QObject {
       state.roi.rotationDegrees = {10.0, 0.0, 25.0};
     } else if (variant == "other jitter seed") {
       settings.jitterSeed = 977;
+    } else if (variant == "visible only between") {
+      // Air and the blobs are transparent, HU between them visible: a piece from an air sample
+      // to a blob sample crosses the visible range, which only pre-integration shows.
+      state.transferFunction.points = {{-700.0, {0.3F, 0.8F, 0.9F, 0.0F}},
+                                       {-500.0, {0.3F, 0.8F, 0.9F, 0.6F}},
+                                       {-300.0, {0.3F, 0.8F, 0.9F, 0.0F}}};
     }
-    expectIdentical("blobs-" + variant.toStdString(), state, camera, kSize, settings);
+    const std::string prefix = settings.preintegrated ? "blobs-preintegrated-" : "blobs-";
+    expectIdentical(prefix + variant.toStdString(), state, camera, kSize, settings);
   }
 
   // A new table reclassifies the bricks: a wider opaque range samples more of them, and the
@@ -198,13 +210,17 @@ class EmptySpaceSkippingGLTest : public QObject {
   void demoCaseIsBitIdentical_data() {
     QTest::addColumn<QString>("table");
     QTest::addColumn<bool>("oblique");
-    QTest::newRow("bone, anterior") << QString("bone") << false;
-    QTest::newRow("bone, oblique") << QString("bone") << true;
-    QTest::newRow("window as loaded, oblique") << QString("as loaded") << true;
+    QTest::addColumn<bool>("preintegrated");
+    QTest::newRow("bone, anterior") << QString("bone") << false << false;
+    QTest::newRow("bone, oblique") << QString("bone") << true << false;
+    QTest::newRow("window as loaded, oblique") << QString("as loaded") << true << false;
+    QTest::newRow("bone, oblique, pre-integrated") << QString("bone") << true << true;
+    QTest::newRow("window as loaded, pre-integrated") << QString("as loaded") << false << true;
   }
   void demoCaseIsBitIdentical() {
     QFETCH(QString, table);
     QFETCH(bool, oblique);
+    QFETCH(bool, preintegrated);
     Diagnostics diagnostics;
     Case demo = CaseLoader::open({test::repoPath("data/demo/demo.diaphane.json")}, diagnostics);
     if (!demo.volume) QSKIP("the demo case did not load");
@@ -225,8 +241,11 @@ class EmptySpaceSkippingGLTest : public QObject {
       const double distance = glm::length(camera.position - camera.focalPoint);
       camera.position = camera.focalPoint + distance * glm::normalize(glm::dvec3(0.5, -1.0, 0.35));
     }
-    expectIdentical("demo-" + table.toStdString() + (oblique ? "-oblique" : ""), state, camera,
-                    size, {});
+    render::RendererSettings settings;
+    settings.preintegrated = preintegrated;
+    expectIdentical("demo-" + table.toStdString() + (oblique ? "-oblique" : "") +
+                        (preintegrated ? "-preintegrated" : ""),
+                    state, camera, size, settings);
   }
 };
 

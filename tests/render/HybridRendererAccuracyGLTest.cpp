@@ -4,6 +4,8 @@
 // - same sampling as the reference (same step, jitter seed, RGBA8 nodes): max |error| <= 2 and
 //   >= 99.9 % of pixels with every channel within 1 LSB. What is left is float32 vs double
 //   arithmetic, GPU trilinear weights and the odd pixel centre on a triangle edge.
+// - pre-integration (RendererSettings::preintegrated) against the reference's twin at the same
+//   sampling: the same bounds, 2 LSB and 99.9 % within 1 LSB.
 // - closed forms: the slab's T = (1 - a0)^(L / unit) and the planes' over-composite, within 1 LSB
 //   plus rounding (2 LSB), since the GL image is 8-bit.
 #include <QtTest>
@@ -117,6 +119,28 @@ class HybridRendererAccuracyGLTest : public QObject {
     expectSameAsReference("crossing-bars", bars, bars.visualState);
     const Case boundary = test::meshThroughVolumeBoundary();
     expectSameAsReference("mesh-through-boundary", boundary, boundary.visualState);
+  }
+
+  void preintegratedScenesMatchReference() {
+    render::RendererSettings settings;
+    settings.preintegrated = true;
+    const Case slab = test::homogeneousSlab(0.03F);
+    expectSameAsReference("preintegrated-slab", slab, slab.visualState, settings);
+    const Case ramp = test::linearRamp(0.6F, 6.0);
+    expectSameAsReference("preintegrated-ramp", ramp, ramp.visualState, settings);
+    const Case spheres = test::nestedSpheres();
+    expectSameAsReference("preintegrated-nested-spheres", spheres, spheres.visualState, settings);
+    VisualState shaded = spheres.visualState;
+    shaded.gradientShading = true;
+    expectSameAsReference("preintegrated-shaded-spheres", spheres, shaded, settings);
+    const Case bars = test::crossingBars();
+    expectSameAsReference("preintegrated-crossing-bars", bars, bars.visualState, settings);
+    const Case boundary = test::meshThroughVolumeBoundary();
+    expectSameAsReference("preintegrated-mesh-through-boundary", boundary, boundary.visualState,
+                          settings);
+    settings.stepMm = 2.3;  // pieces about a voxel long, many cut by the sphere meshes
+    expectSameAsReference("preintegrated-spheres-long-steps", spheres, spheres.visualState,
+                          settings);
   }
 };
 

@@ -17,12 +17,15 @@
 #include <vector>
 
 #include "LargestDifference.h"
+#include "reference/ClassificationLut.h"
 #include "reference/Compositing.h"
 #include "reference/HeatColorScale.h"
+#include "reference/PreintegrationTable.h"
 #include "reference/RayClipper.h"
 #include "reference/SurfaceShading.h"
 #include "render/GlObject.h"
 #include "render/OffscreenGlContext.h"
+#include "render/ShaderBindings.h"
 #include "render/ShaderProgram.h"
 
 using namespace diaphane;
@@ -411,6 +414,73 @@ class ShaderSnippetTwinGLTest : public QObject {
       QVERIFY2(test::largestDifference(glm::dvec4(outputs[i]), expected) <= kFloatTolerance,
                qPrintable(QString("heatColor(%1, %2)").arg(count).arg(maximum)));
     }
+  }
+
+  // preintegration.glsl preintegratedEntry and preintegratedPiece against PreintegrationTable:
+  // the same float tables uploaded as the renderer does, pieces across and beyond the window,
+  // of every length up to two steps, many of them exactly one step. Float HU positions (about
+  // 3e-5 HU at 500 HU) move the bilinear weights, so the bound is 2e-5, 1/200 of an 8-bit step.
+  void preintegrationMatchesItsTwin() {
+    VisualState state;
+    state.windowing = {100.0, 1200.0};
+    state.transferFunction.enabled = true;
+    state.transferFunction.points = {
+        {-300.0, {0.2F, 0.3F, 0.9F, 0.0F}}, {-100.0, {0.9F, 0.4F, 0.3F, 0.15F}},
+        {200.0, {0.9F, 0.8F, 0.3F, 0.0F}},  {206.0, {1.0F, 1.0F, 1.0F, 0.9F}},
+        {212.0, {1.0F, 1.0F, 1.0F, 0.0F}},  {500.0, {1.0F, 0.9F, 0.8F, 0.4F}},
+        {600.0, {1.0F, 1.0F, 1.0F, 1.0F}}};
+    const reference::ClassificationLut lut(state, reference::LutPurpose::Compositing);
+    const double step = 0.7;
+    const reference::PreintegrationTable table(lut, step);
+    const render::GlTexture lutTexture = render::GlTexture::create(*gl_, GL_TEXTURE_1D);
+    gl_->glTextureStorage1D(lutTexture.id(), 1, GL_RGBA32F, lut.entryCount());
+    gl_->glTextureSubImage1D(lutTexture.id(), 0, 0, lut.entryCount(), GL_RGBA, GL_FLOAT,
+                             lut.entries().data());
+    const render::GlTexture tables = render::GlTexture::create(*gl_, GL_TEXTURE_2D);
+    const int height = table.nodes() * reference::PreintegrationTable::kLengths;
+    gl_->glTextureStorage2D(tables.id(), 1, GL_RGBA32F, table.nodes(), height);
+    gl_->glTextureSubImage2D(tables.id(), 0, 0, 0, table.nodes(), height, GL_RGBA, GL_FLOAT,
+                             table.entries().data());
+    gl_->glBindTextureUnit(render::ShaderBindings::kClassificationTexture, lutTexture.id());
+    gl_->glBindTextureUnit(render::ShaderBindings::kPreintegrationTexture, tables.id());
+    std::vector<glm::vec4> inputs;
+    for (int i = 0; i < 4000; ++i) {
+      const double front = uniform(-700.0, 900.0);
+      const double back = i % 5 == 0 ? front + uniform(-3.0, 3.0) : front + uniform(-800.0, 800.0);
+      const double length = i % 3 == 0 ? step : uniform(0.0, 2.0 * step);
+      inputs.emplace_back(front, back, length, static_cast<float>(i % 5));
+    }
+    const auto outputs =
+        run("#include \"preintegration.glsl\"\n",
+            "vec4 p = arg(0u); put(0u, preintegratedPiece(p.x, p.y, p.z)); "
+            "put(1u, preintegratedEntry(int(p.w), p.x, p.y));",
+            inputs, 1, 2, [&](render::ShaderProgram& program) {
+              program.set("uLutFirstHu", static_cast<float>(lut.firstHu()));
+              program.set("uLutSpacingHu", static_cast<float>(lut.spacingHu()));
+              program.set("uLutEntries", lut.entryCount());
+              program.set("uLutClamps", false);
+              program.set("uUnitDistanceMm", static_cast<float>(lut.unitDistanceMm()));
+              program.set("uPreintegrationFirstHu", static_cast<float>(table.firstHu()));
+              program.set("uPreintegrationLastHu", static_cast<float>(lut.lastHu()));
+              program.set("uPreintegrationCellHu", static_cast<float>(table.cellHu()));
+              program.set("uPreintegrationCells", table.cells());
+              program.set("uPreintegrationStepMm", static_cast<float>(step));
+            });
+    double worst = 0.0;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const glm::dvec4 in(inputs[i]);
+      const glm::dvec4 piece = table.piece(in.x, in.y, in.z);
+      const glm::dvec4 entry = table.entry(static_cast<int>(in.w), in.x, in.y);
+      const double difference =
+          std::max(test::largestDifference(glm::dvec4(outputs[2 * i]), piece),
+                   test::largestDifference(glm::dvec4(outputs[2 * i + 1]), entry));
+      worst = std::max(worst, difference);
+      QVERIFY2(difference <= 2e-5,
+               qPrintable(QString::fromStdString("preintegratedPiece" + describe(in) + ": GPU " +
+                                                 describe(glm::dvec4(outputs[2 * i])) + ", CPU " +
+                                                 describe(piece))));
+    }
+    qInfo("preintegration: largest difference %.2e", worst);
   }
 };
 

@@ -112,6 +112,7 @@ reference::ReferenceImage GlRenderHarness::referenceAtGpuSampling(
   matched.jitter = settings.jitter;
   matched.jitterSeed = settings.jitterSeed;
   matched.quantizeFragments = true;
+  matched.preintegrated = settings.preintegrated && !settings.paperVariant;
   const reference::ReferenceRenderer reference(*case_);
   return reference.render(state, view, projection, size, matched);
 }

@@ -128,6 +128,21 @@ Case homogeneousSlab(float alpha) {
   return scene;
 }
 
+Case linearRamp(float peakAlpha, double halfWidthHu) {
+  Case scene;
+  scene.name = "ramp";
+  scene.volume =
+      centredVolume({30, 20, 30}, 2.0, [](glm::ivec3 index) { return -200 + 20 * index.y; });
+  scene.visualState.windowing = {0.0, 400.0};
+  scene.visualState.transferFunction.enabled = true;
+  scene.visualState.transferFunction.points = {{-halfWidthHu, {1.0F, 1.0F, 1.0F, 0.0F}},
+                                               {0.0, {1.0F, 1.0F, 1.0F, peakAlpha}},
+                                               {halfWidthHu, {1.0F, 1.0F, 1.0F, 0.0F}}};
+  scene.visualState.background = {0.0F, 0.0F, 0.0F};
+  scene.visualState.renderMode = RenderMode::VolumeOnly;
+  return scene;
+}
+
 Case colouredPlanes(float opacity) {
   Case scene;
   scene.name = "planes";

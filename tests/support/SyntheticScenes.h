@@ -32,6 +32,11 @@ void useConstantTransferFunction(VisualState& state, const glm::vec3& color, flo
 
 // 60 x 40 x 60 mm volume of 100 HU (y is the 40 mm depth), constant TF alpha `alpha` per mm.
 [[nodiscard]] Case homogeneousSlab(float alpha);
+// 60 x 40 x 60 mm volume whose HU rises linearly along y, 10 HU per mm (-200 HU at the first
+// voxel centre, y = -19 mm, to 180 HU at the last): trilinear sampling is exact on it. A white
+// transfer function whose alpha is a tent `peakAlpha` high over [-halfWidthHu, halfWidthHu]
+// and 0 elsewhere, so that the ray crosses a narrow peak between two samples; black background.
+[[nodiscard]] Case linearRamp(float peakAlpha, double halfWidthHu);
 // Planes at y = -10, 0, 10 (60 mm square), red, green and blue at `opacity`; no volume.
 [[nodiscard]] Case colouredPlanes(float opacity);
 // Spheres of radius 12, 24, 36 mm inside a volume whose HU rises towards the centre.
