@@ -4,8 +4,9 @@
 // diagonal), each method renders the same frames over a short orbit of the scene's camera:
 // - diaphane: the hybrid renderer (corrected resolve), jitter on;
 // - paper: the paper's Algorithm 2 as written (RendererSettings::paperVariant);
+// - preintegrated: ours with pre-integrated classification (RendererSettings::preintegrated);
 // - vtk-ddp-4, vtk-ddp-20: VTK 9.1's GPU ray caster with dual depth peeling, 4 and 20 peels.
-// The four are interleaved frame by frame (each round one frame of each, in its own GL
+// The five are interleaved frame by frame (each round one frame of each, in its own GL
 // context), so that a noisy machine slows them alike, and each point is repeated --repeats
 // times. Time is the median over the repetitions of each one's median wall time per frame after
 // warm-up (and the GL timer's for ours); the speed ratios against VTK are taken repetition by
@@ -81,7 +82,7 @@ std::vector<std::string> splitList(const std::string& text) {
 
 int positive(const std::string& text) { return parseCount(text, 1, 1 << 24); }
 
-// --quick: two scenes, one size, three steps, in a few minutes on a 2-core llvmpipe machine.
+// --quick: two scenes, one size, five steps, in a few minutes on a 2-core llvmpipe machine.
 void applyDefaults(Options& options) {
   if (options.scenes.empty()) {
     options.scenes = options.quick
@@ -96,8 +97,8 @@ void applyDefaults(Options& options) {
                                   : std::vector<glm::ivec2>{{320, 180}, {640, 360}, {1280, 720}};
   }
   if (options.samples.empty()) {
-    options.samples = options.quick ? std::vector<int>{64, 256, 1024}
-                                    : std::vector<int>{64, 128, 256, 512, 1024, 2048};
+    options.samples = options.quick ? std::vector<int>{16, 32, 64, 256, 1024}
+                                    : std::vector<int>{16, 32, 64, 128, 256, 512, 1024, 2048};
   }
   if (options.frames == 0) options.frames = options.quick ? 5 : 10;
   if (options.warmup == 0) options.warmup = options.quick ? 2 : 3;
@@ -192,21 +193,32 @@ BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::iv
   return record;
 }
 
-// One configuration of ours at a step: the corrected resolve (renderer 0) or the paper's
-// variant (renderer 1), every frame rendered and timed with every pass.
-Configuration ourConfiguration(const BenchScene& scene, double stepMm, bool paper) {
+// Our methods, in the order of the records and of their renderers.
+enum class OurMethod : std::size_t { Diaphane = 0, Paper = 1, Preintegrated = 2 };
+constexpr std::size_t kOurMethods = 3;
+
+std::string nameOf(OurMethod method) {
+  if (method == OurMethod::Paper) return "paper";
+  if (method == OurMethod::Preintegrated) return "preintegrated";
+  return "diaphane";
+}
+
+// One configuration of ours at a step, on its own renderer, every frame rendered and timed
+// with every pass.
+Configuration ourConfiguration(const BenchScene& scene, double stepMm, OurMethod method) {
   Configuration configuration;
-  configuration.renderer = paper ? 1 : 0;
+  configuration.renderer = static_cast<std::size_t>(method);
   configuration.state = scene.sceneCase->visualState;
   configuration.settings.stepMm = stepMm;
-  configuration.settings.paperVariant = paper;
+  configuration.settings.paperVariant = method == OurMethod::Paper;
+  configuration.settings.preintegrated = method == OurMethod::Preintegrated;
   configuration.settings.reuseUnchangedFrames = false;
   configuration.settings.reuseUnchangedLists = false;
   return configuration;
 }
 
 // What the points at one size share, and their records: method by method (diaphane, paper,
-// then each VTK peer), each in the order of --samples, from records[first] on.
+// preintegrated, then each VTK peer), each in the order of --samples, from records[first] on.
 struct SizeRun {
   GlFrameTimer& timer;
   std::vector<std::unique_ptr<VtkPeerRenderer>>& vtk;
@@ -218,7 +230,7 @@ struct SizeRun {
   std::vector<BenchRecord>& records;
   std::size_t first;
 
-  [[nodiscard]] std::size_t methods() const { return 2 + vtk.size(); }
+  [[nodiscard]] std::size_t methods() const { return kOurMethods + vtk.size(); }
   [[nodiscard]] BenchRecord& at(std::size_t method, std::size_t step) const {
     return records[first + method * options.samples.size() + step];
   }
@@ -239,7 +251,7 @@ void addRepetition(const SizeRun& run, std::size_t method, std::size_t step,
 }
 
 void addOurs(const SizeRun& run, std::size_t method, std::size_t step, const TimedRun& ours) {
-  addRepetition(run, method, step, method == 0 ? "diaphane" : "paper", ours.wall.median,
+  addRepetition(run, method, step, nameOf(static_cast<OurMethod>(method)), ours.wall.median,
                 [&] { return ours.image; });
   BenchRecord& record = run.at(method, step);
   record.repetitionGpuMs.push_back(ours.gpuTotal.median);
@@ -248,12 +260,13 @@ void addOurs(const SizeRun& run, std::size_t method, std::size_t step, const Tim
 }
 
 // One repetition of one point: warm-up rounds, then timed rounds, each one frame of diaphane,
-// the paper's variant and every VTK peer in turn over the orbit, so that all share the
-// machine's noise of the moment.
+// the paper's variant, pre-integration and every VTK peer in turn over the orbit, so that all share
+// the machine's noise of the moment.
 void measurePoint(const SizeRun& run, std::size_t step) {
   const double stepMm = diagonalMm(*run.scene.sceneCase) / run.options.samples[step];
-  const std::vector<Configuration> configurations = {ourConfiguration(run.scene, stepMm, false),
-                                                     ourConfiguration(run.scene, stepMm, true)};
+  std::vector<Configuration> configurations;
+  for (std::size_t m = 0; m < kOurMethods; ++m)
+    configurations.push_back(ourConfiguration(run.scene, stepMm, static_cast<OurMethod>(m)));
   std::vector<std::unique_ptr<VtkInterleavedPeer>> adapters;
   std::vector<InterleavedPeer*> peers;
   for (const auto& peer : run.vtk) {

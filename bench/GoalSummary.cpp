@@ -106,10 +106,10 @@ std::string gainOverPaper(const Group& group) {
   return fixed(lowest, 1, "+") + " to " + fixed(highest, 1, "+") + " dB";
 }
 
-std::string order(const Group& group) {
+std::string order(const Group& group, const std::string& method) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
-  for (const BenchRecord* r : ofMethod(group, "diaphane")) {
+  for (const BenchRecord* r : ofMethod(group, method)) {
     if (r->rmseLsb <= 0.0) continue;
     const double x = std::log(r->stepMm);
     const double y = std::log(r->rmseLsb);
@@ -117,6 +117,56 @@ std::string order(const Group& group) {
   }
   if (n < 2 || n * sxx - sx * sx <= 0.0) return "–";
   return fixed((n * sxy - sx * sy) / (n * sxx - sx * sx), 2);
+}
+
+std::vector<const BenchRecord*> bySamples(const Group& group, const std::string& method) {
+  std::vector<const BenchRecord*> chosen = ofMethod(group, method);
+  std::sort(chosen.begin(), chosen.end(),
+            [](const BenchRecord* a, const BenchRecord* b) { return a->samples < b->samples; });
+  return chosen;
+}
+
+// The midpoint rule's samples for `rmse`, in log-log between the first two consecutive points
+// (by samples) whose errors bracket it; none outside the measured errors.
+std::optional<double> midpointSamplesFor(const std::vector<const BenchRecord*>& midpoint,
+                                         double rmse) {
+  for (std::size_t i = 1; i < midpoint.size(); ++i) {
+    const BenchRecord* a = midpoint[i - 1];
+    const BenchRecord* b = midpoint[i];
+    if (a->rmseLsb <= 0.0 || b->rmseLsb <= 0.0) continue;
+    if (rmse > std::max(a->rmseLsb, b->rmseLsb) || rmse < std::min(a->rmseLsb, b->rmseLsb))
+      continue;
+    const double span = std::log(b->rmseLsb) - std::log(a->rmseLsb);
+    const double t = span != 0.0 ? (std::log(rmse) - std::log(a->rmseLsb)) / span : 0.0;
+    return std::exp(std::log(a->samples) + t * (std::log(b->samples) - std::log(a->samples)));
+  }
+  return std::nullopt;
+}
+
+// Over the pre-integrated points: the midpoint rule's samples at equal RMSE over ours, min – max
+// and at the coarsest point; points more accurate than every midpoint point are counted.
+std::string samplesSaved(const Group& group) {
+  const auto midpoint = bySamples(group, "diaphane");
+  Span ratios;
+  std::string coarsest;
+  int beyond = 0;
+  for (const BenchRecord* r : bySamples(group, "preintegrated")) {
+    const std::optional<double> needed = midpointSamplesFor(midpoint, r->rmseLsb);
+    if (!needed) {
+      bool belowAll = !midpoint.empty();
+      for (const BenchRecord* m : midpoint) belowAll = belowAll && r->rmseLsb < m->rmseLsb;
+      beyond += belowAll ? 1 : 0;
+      continue;
+    }
+    ratios.add(*needed / r->samples);
+    if (coarsest.empty())
+      coarsest = std::to_string(r->samples) + ": " + fixed(*needed / r->samples, 1) + "×";
+  }
+  if (ratios.empty()) return beyond > 0 ? "more accurate than every midpoint point" : "–";
+  std::string text = ratios.times() + " (at " + coarsest + ")";
+  if (beyond > 0)
+    text += ", " + std::to_string(beyond) + " more accurate than every midpoint point";
+  return text;
 }
 
 }  // namespace
@@ -135,14 +185,18 @@ std::string GoalSummary::markdown(const std::vector<BenchRecord>& records) {
       " repetitions (each interleaving the methods frame by frame), min – max over VTK's points; "
       "in brackets the lowest and highest single repetition. Gain over the paper: our PSNR minus "
       "the paper variant's at our frame time. Order: slope of log RMSE against log step "
-      "(ours).\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at equal time | order "
-      "|\n|---|---|---|---|---|---|\n";
+      "(ours, midpoint rule; pre-integration's). Pre-integration: the midpoint rule's samples at "
+      "equal RMSE over pre-integration's (log-log interpolation), min – max over its points and at "
+      "the coarsest one.\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at equal "
+      "time | order | order, pre-integrated | samples saved by pre-integration |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   for (const auto& key : order_) {
     const Group& group = groups[key];
     text += "| " + std::get<0>(key) + " | " + std::to_string(std::get<1>(key)) + "×" +
             std::to_string(std::get<2>(key)) + " | " + speedAgainst(group, "vtk-ddp-4") + " | " +
             speedAgainst(group, "vtk-ddp-20") + " | " + gainOverPaper(group) + " | " +
-            order(group) + " |\n";
+            order(group, "diaphane") + " | " + order(group, "preintegrated") + " | " +
+            samplesSaved(group) + " |\n";
   }
   return text;
 }

@@ -4,7 +4,11 @@
 //   higher, and the ratio of the times, repetition by repetition (median and spread);
 // - error at equal time: our PSNR minus the paper variant's, interpolated to our frame time
 //   (log time) within the paper's measured range;
-// - the order of convergence: the least-squares slope of log RMSE against log step, ours.
+// - the order of convergence: the least-squares slope of log RMSE against log step, ours and
+//   pre-integration's;
+// - samples saved by pre-integration: for each pre-integrated point, the samples the midpoint
+//   rule (diaphane) needs for the same RMSE, interpolated in log samples against log RMSE
+//   between the two midpoint points around it, over the pre-integrated point's samples.
 #include <string>
 #include <vector>
 
