@@ -29,7 +29,7 @@ constexpr const char* kUsage =
     "  diaphane info [--json] PATH...               describe series, volumes, meshes, cases\n"
     "  diaphane make-case OUT.diaphane.json [--name NAME] INPUT...\n"
     "                                               build a case file with extracted meshes\n"
-    "  diaphane render CASE_OR_DATA --out IMAGE.png [--size WxH] [--step MM]\n"
+    "  diaphane render CASE_OR_DATA --out IMAGE.png [--size WxH] [--step MM] [--preintegrated]\n"
     "           [--mode meshes|hybrid|volume|mip|depth-complexity] [--mesh-detail PX]\n"
     "           [--camera anterior|posterior|left|right|superior|inferior|CAMERA.json]\n"
     "           [--stats STATS.json]                render headless with the GL renderer\n"

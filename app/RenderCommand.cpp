@@ -32,6 +32,7 @@ struct RenderRequest {
   std::optional<RenderMode> mode;
   double stepMm = 0.0;
   double meshDetailPixels = 0.0;  // RendererSettings::meshDetailPixels; 0: the full meshes
+  bool preintegrated = false;     // RendererSettings::preintegrated
   std::string camera;  // a named view or a camera JSON file; empty: the case's, else anterior
   std::string statsPath;
 };
@@ -74,6 +75,8 @@ RenderRequest parseArguments(const std::vector<std::string>& arguments) {
     else if (argument == "--mesh-detail")
       request.meshDetailPixels = parseNumberIn(
           value(), 0.0, 16.0, "--mesh-detail takes pixels between 0 (the full meshes) and 16");
+    else if (argument == "--preintegrated")
+      request.preintegrated = true;
     else if (argument == "--camera")
       request.camera = value();
     else if (argument == "--stats")
@@ -120,6 +123,7 @@ std::string statisticsJson(const render::FrameStatistics& s, const RenderRequest
       {"width", request.size.x},
       {"height", request.size.y},
       {"stepMm", stepMm},
+      {"preintegrated", request.preintegrated},
       {"fragments", s.fragments},
       {"fragmentsNeeded", s.fragmentsNeeded},
       {"maxListLength", s.maxListLength},
@@ -216,6 +220,7 @@ int renderCase(const RenderRequest& request) {
   render::RendererSettings settings;
   settings.stepMm = request.stepMm;
   settings.meshDetailPixels = request.meshDetailPixels;
+  settings.preintegrated = request.preintegrated;
   renderer.setSettings(settings);
   render::OffscreenFramebuffer target(*context.functions(), request.size);
   const double aspect = static_cast<double>(request.size.x) / request.size.y;

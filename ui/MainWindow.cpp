@@ -184,7 +184,7 @@ void MainWindow::connectPanels() {
   connect(renderPanel_, &RenderPanel::edited, this, pushContinuousEdit);
   connect(renderPanel_, &RenderPanel::addBookmarkRequested, this, &MainWindow::addBookmark);
   connect(renderPanel_, &RenderPanel::goToBookmarkRequested, this, &MainWindow::goToBookmark);
-  connect(renderPanel_, &RenderPanel::stepChanged, this, &MainWindow::setRenderStep);
+  connect(renderPanel_, &RenderPanel::samplingChanged, this, &MainWindow::setSampling);
   connect(renderPanel_, &RenderPanel::stereoChanged, renderView_, &RenderView::setStereo);
   connect(renderPanel_, &RenderPanel::stereoChanged, this,
           [this](render::StereoMode mode) { showStereoInMenu(mode); });
@@ -717,15 +717,17 @@ void MainWindow::showCaseInPanels() {
     const glm::dvec3 spacing = case_->volume->spacing();
     renderPanel_->setAutomaticStep(std::min({spacing.x, spacing.y, spacing.z}) / 2.0);
   }
-  setRenderStep(renderPanel_->stepMm());
+  setSampling(renderPanel_->stepMm(), renderPanel_->preintegrated());
   volumePanel_->showState(case_->visualState);
   renderPanel_->showState(case_->visualState);
 }
 
-// The Render panel sets the step only; the view keeps its other renderer settings.
-void MainWindow::setRenderStep(double stepMm) {
+// The Render panel sets the step and the integrator only; the view keeps its other renderer
+// settings.
+void MainWindow::setSampling(double stepMm, bool preintegrated) {
   render::RendererSettings settings = renderView_->rendererSettings();
   settings.stepMm = stepMm;
+  settings.preintegrated = preintegrated;
   renderView_->setRendererSettings(settings);
 }
 

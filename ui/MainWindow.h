@@ -116,7 +116,7 @@ class MainWindow : public QMainWindow {
   void showFrameStatistics(const render::FrameStatistics& statistics);
   void showRefinement(double progress, const FrameQuality& shown);
   void showFrameStatus(const FrameStatusText& status);
-  void setRenderStep(double stepMm);
+  void setSampling(double stepMm, bool preintegrated);
   void pushEdit(const VisualState& after, const QString& description, int editId, int editSerial);
   void pushEdit(const VisualState& after, const QString& description);  // one-off: never merges
   void pushCameraEdit(const Camera& camera, const QString& description, int editId, int editSerial);

@@ -73,6 +73,7 @@ RenderPanel::RenderPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Mode"), mode_);
   form->addRow(tr("Quality"), quality_);
   form->addRow(tr("Ray step"), step_);
+  form->addRow(QString(), preintegrated_);
   form->addRow(QString(), shading_);
   form->addRow(tr("Background"), background_);
   form->addRow(tr("Stereo"), stereo_);
@@ -112,10 +113,20 @@ void RenderPanel::buildQualityControls() {
   step_->setValue(settings.value(QStringLiteral("render/stepMm"), automaticStep_).toDouble());
   step_->setEnabled(quality_->currentIndex() == kCustomQuality);
   connect(quality_, &QComboBox::currentIndexChanged, this, &RenderPanel::applyQuality);
+  // Exact for a transfer function with sharp features between two samples, at about 1.1 to 1.6
+  // times the cost of a step (docs/rendering.md, "Pre-integrated classification").
+  preintegrated_ = new QCheckBox(tr("Pre-integrated classification"), this);
+  preintegrated_->setObjectName(QStringLiteral("preintegrated"));
+  preintegrated_->setChecked(
+      settings.value(QStringLiteral("render/preintegrated"), false).toBool());
+  connect(preintegrated_, &QCheckBox::toggled, this, [this](bool on) {
+    QSettings().setValue(QStringLiteral("render/preintegrated"), on);
+    emit samplingChanged(stepMm(), on);
+  });
   connect(step_, &QDoubleSpinBox::valueChanged, this, [this] {
     if (showing_ || quality_->currentIndex() != kCustomQuality) return;
     QSettings().setValue(QStringLiteral("render/stepMm"), step_->value());
-    emit stepChanged(stepMm());
+    emit samplingChanged(stepMm(), preintegrated());
   });
 }
 
@@ -127,7 +138,7 @@ void RenderPanel::applyQuality(int index) {
     step_->setValue(automaticStep_ * kQualityFactors[static_cast<std::size_t>(index)]);
     showing_ = false;
   }
-  emit stepChanged(stepMm());
+  emit samplingChanged(stepMm(), preintegrated());
 }
 
 void RenderPanel::setAutomaticStep(double stepMm) {
@@ -138,6 +149,8 @@ void RenderPanel::setAutomaticStep(double stepMm) {
   step_->setValue(automaticStep_ * kQualityFactors[static_cast<std::size_t>(index)]);
   showing_ = false;
 }
+
+bool RenderPanel::preintegrated() const { return preintegrated_->isChecked(); }
 
 double RenderPanel::stepMm() const {
   if (quality_->currentIndex() == 1) return 0.0;  // the renderer's own default

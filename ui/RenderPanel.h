@@ -29,6 +29,9 @@ class RenderPanel : public QWidget {
   void setAutomaticStep(double stepMm);
   // The ray step the renderer should use; 0 lets it choose (the automatic step).
   [[nodiscard]] double stepMm() const;
+  // Pre-integrated classification (render::RendererSettings::preintegrated), a preference of
+  // this machine like the step.
+  [[nodiscard]] bool preintegrated() const;
   [[nodiscard]] render::StereoMode stereoMode() const;
   [[nodiscard]] double interpupillaryMm() const;
   // As if the user chose `mode` in the stereo box (the View menu's stereo entries use it).
@@ -37,7 +40,8 @@ class RenderPanel : public QWidget {
  signals:
   void edited(const diaphane::VisualState& after, const QString& description, int editId,
               int editSerial);
-  void stepChanged(double stepMm);
+  // The ray step (0: the renderer's own) or the integrator changed.
+  void samplingChanged(double stepMm, bool preintegrated);
   void stereoChanged(diaphane::render::StereoMode mode, double interpupillaryMm);
   void addBookmarkRequested();
   void goToBookmarkRequested(int index);
@@ -61,6 +65,7 @@ class RenderPanel : public QWidget {
   QComboBox* mode_ = nullptr;
   QComboBox* quality_ = nullptr;
   QDoubleSpinBox* step_ = nullptr;
+  QCheckBox* preintegrated_ = nullptr;
   QCheckBox* shading_ = nullptr;
   QComboBox* background_ = nullptr;
   QComboBox* stereo_ = nullptr;

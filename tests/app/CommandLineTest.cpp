@@ -117,6 +117,19 @@ double shareUnlikeTheCorner(const QImage& image) {
   return static_cast<double>(unlike) / (static_cast<double>(image.width()) * image.height());
 }
 
+// Only a missing GL 4.5 context skips a render test (render/OffscreenGlContext words it so).
+bool lacksGl(const Run& run) {
+  return run.err.contains(QStringLiteral("OpenGL context")) ||
+         run.err.contains(QStringLiteral("OpenGL 4.5"));
+}
+
+// The JSON of a `--stats` file; empty when it cannot be read.
+QJsonObject statsOf(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  return QJsonDocument::fromJson(file.readAll()).object();
+}
+
 }  // namespace
 
 class CommandLineTest : public QObject {
@@ -318,11 +331,9 @@ class CommandLineTest : public QObject {
            QStringLiteral("--size"), QStringLiteral("64x36"), QStringLiteral("--mode"),
            QStringLiteral("hybrid"), QStringLiteral("--camera"), cameraArgument,
            QStringLiteral("--step"), QStringLiteral("2"), QStringLiteral("--stats"), stats});
-      // Only a missing GL 4.5 context skips (render/OffscreenGlContext words it so); any other
-      // failure, GL errors in the frame among them, fails with the command's message.
-      if (run.err.contains(QStringLiteral("OpenGL context")) ||
-          run.err.contains(QStringLiteral("OpenGL 4.5")))
-        QSKIP(qPrintable(run.err));
+      // Any failure but a missing context, GL errors in the frame among them, fails with the
+      // command's message.
+      if (lacksGl(run)) QSKIP(qPrintable(run.err));
       QVERIFY2(run.exitCode == 0, qPrintable(run.err));
       const QImage rendered(image);
       QCOMPARE(rendered.size(), QSize(64, 36));
@@ -353,13 +364,10 @@ class CommandLineTest : public QObject {
                        QStringLiteral("--size"), QStringLiteral("96x54"), QStringLiteral("--mode"),
                        QStringLiteral("meshes"), QStringLiteral("--mesh-detail"), detail,
                        QStringLiteral("--stats"), stats});
-      if (run.err.contains(QStringLiteral("OpenGL context")) ||
-          run.err.contains(QStringLiteral("OpenGL 4.5")))
-        QSKIP(qPrintable(run.err));
+      if (lacksGl(run)) QSKIP(qPrintable(run.err));
       QVERIFY2(run.exitCode == 0, qPrintable(run.err));
-      QFile statsFile(stats);
-      QVERIFY(statsFile.open(QIODevice::ReadOnly));
-      const QJsonObject json = QJsonDocument::fromJson(statsFile.readAll()).object();
+      const QJsonObject json = statsOf(stats);
+      QVERIFY(!json.isEmpty());
       triangles.push_back(json.value(QStringLiteral("trianglesDrawn")).toDouble());
       coarser.push_back(json.value(QStringLiteral("segmentsCoarser")).toInt(-1));
     }
@@ -370,6 +378,29 @@ class CommandLineTest : public QObject {
     QVERIFY(coarser.back() > 0);
   }
 
+  // --preintegrated changes the integrator, says so in the stats, and changes the image.
+  void renderPreintegratesOnRequest() {
+    QTemporaryDir dir;
+    std::vector<QImage> images;
+    for (const bool preintegrated : {false, true}) {
+      const QString image = dir.filePath(QStringLiteral("volume-%1.png").arg(preintegrated));
+      const QString stats = dir.filePath(QStringLiteral("stats-%1.json").arg(preintegrated));
+      QStringList arguments{QStringLiteral("render"),  demoCase(),
+                            QStringLiteral("--out"),   image,
+                            QStringLiteral("--size"),  QStringLiteral("64x36"),
+                            QStringLiteral("--mode"),  QStringLiteral("volume"),
+                            QStringLiteral("--stats"), stats};
+      if (preintegrated) arguments << QStringLiteral("--preintegrated");
+      const Run run = runDiaphane(arguments);
+      if (lacksGl(run)) QSKIP(qPrintable(run.err));
+      QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+      const QJsonObject json = statsOf(stats);
+      QCOMPARE(json.value(QStringLiteral("preintegrated")).toBool(!preintegrated), preintegrated);
+      images.emplace_back(image);
+    }
+    QVERIFY(images.front() != images.back());
+  }
+
   // The demo folder once rendered as a mask folder without a volume: a black image, exit 0.
   void rendersTheDemoFolderVolume() {
     QTemporaryDir dir;
@@ -378,9 +409,7 @@ class CommandLineTest : public QObject {
                                  QStringLiteral("volume"), QStringLiteral("--size"),
                                  QStringLiteral("64x36"), QStringLiteral("--step"),
                                  QStringLiteral("2"), QStringLiteral("--out"), image});
-    if (run.err.contains(QStringLiteral("OpenGL context")) ||
-        run.err.contains(QStringLiteral("OpenGL 4.5")))
-      QSKIP(qPrintable(run.err));
+    if (lacksGl(run)) QSKIP(qPrintable(run.err));
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     const QImage rendered(image);
     QCOMPARE(rendered.size(), QSize(64, 36));

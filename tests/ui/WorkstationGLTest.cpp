@@ -298,6 +298,18 @@ class WorkstationGLTest : public QObject {
     QVERIFY(fast != volume);
     quality->setCurrentIndex(1);
     QCOMPARE(renderedFrame(view_), volume);
+    // So is the integrator; it keeps the step, and the view's other settings.
+    auto* preintegrated = window_->findChild<QCheckBox*>(QStringLiteral("preintegrated"));
+    const double detail = view_->rendererSettings().meshDetailPixels;
+    preintegrated->click();
+    QCOMPARE(window_->undoStack()->count(), entries);
+    QVERIFY(view_->rendererSettings().preintegrated);
+    QCOMPARE(view_->rendererSettings().stepMm, 0.0);
+    QCOMPARE(view_->rendererSettings().meshDetailPixels, detail);
+    QVERIFY(renderedFrame(view_) != volume);
+    preintegrated->click();
+    QVERIFY(!view_->rendererSettings().preintegrated);
+    QCOMPARE(renderedFrame(view_), volume);
     // Shading and background are undoable edits.
     auto* shading = window_->findChild<QCheckBox*>(QStringLiteral("gradientShading"));
     shading->click();
