@@ -110,6 +110,15 @@ void useConstantTransferFunction(VisualState& state, const glm::vec3& color, flo
                                    {1000.0, glm::vec4(color, alpha)}};
 }
 
+VisualState stateWithTransferFunction(const Windowing& windowing,
+                                      const std::vector<TransferFunctionPoint>& points) {
+  VisualState state;
+  state.windowing = windowing;
+  state.transferFunction.enabled = true;
+  state.transferFunction.points = points;
+  return state;
+}
+
 Camera frontCamera(double distance) {
   Camera camera;
   camera.position = {0.0, -distance, 0.0};

@@ -7,6 +7,7 @@
 #include <functional>
 #include <glm/glm.hpp>
 #include <memory>
+#include <vector>
 
 #include "model/Camera.h"
 #include "model/Case.h"
@@ -25,6 +26,9 @@ namespace diaphane::test {
 
 void addSegment(Case& scene, const std::string& name, Mesh mesh, const glm::vec3& color,
                 float opacity);
+// A state with `windowing` and the transfer function of `points`, on.
+[[nodiscard]] VisualState stateWithTransferFunction(
+    const Windowing& windowing, const std::vector<TransferFunctionPoint>& points);
 // A transfer function of one colour and alpha at every HU, over a window of [-1000, 1000].
 void useConstantTransferFunction(VisualState& state, const glm::vec3& color, float alpha);
 

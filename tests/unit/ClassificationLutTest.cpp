@@ -11,6 +11,7 @@
 #include "LargestDifference.h"
 #include "Mismatches.h"
 #include "NumberText.h"
+#include "SyntheticScenes.h"
 #include "reference/ClassificationLut.h"
 
 using namespace diaphane;
@@ -19,15 +20,6 @@ using namespace diaphane::reference;
 namespace {
 
 using test::Mismatches;
-
-VisualState stateWith(const Windowing& windowing,
-                      const std::vector<TransferFunctionPoint>& points) {
-  VisualState state;
-  state.windowing = windowing;
-  state.transferFunction.enabled = true;
-  state.transferFunction.points = points;
-  return state;
-}
 
 // Piecewise linear between control points, constant beyond the ends (no ties), straight RGBA.
 glm::dvec4 transferFunctionAt(const std::vector<TransferFunctionPoint>& points, double hu) {
@@ -50,7 +42,8 @@ class ClassificationLutTest : public QObject {
   // function says; the window's own ends are inside.
   void lutWindowingMakesOutsideTransparent() {
     const glm::vec4 colour{1.0F, 0.5F, 0.2F, 0.4F};
-    const VisualState state = stateWith({40.0, 400.0}, {{-1000.0, colour}, {1000.0, colour}});
+    const VisualState state =
+        test::stateWithTransferFunction({40.0, 400.0}, {{-1000.0, colour}, {1000.0, colour}});
     const ClassificationLut lut(state, LutPurpose::Compositing);
     QVERIFY(std::abs(lut.firstHu() - -160.0) < 1e-9);
     QVERIFY(std::abs(lut.lastHu() - 240.0) < 1e-9);
@@ -72,7 +65,7 @@ class ClassificationLutTest : public QObject {
     const std::vector<TransferFunctionPoint> points = {{-100.0, {0.2F, 0.4F, 0.6F, 0.0F}},
                                                        {0.0, {1.0F, 0.5F, 0.0F, 0.3F}},
                                                        {150.0, {0.1F, 0.9F, 0.3F, 0.8F}}};
-    const VisualState state = stateWith({0.0, 400.0}, points);
+    const VisualState state = test::stateWithTransferFunction({0.0, 400.0}, points);
     const ClassificationLut lut(state, LutPurpose::Compositing);
     Mismatches mismatches;
     for (int i = 0; i < lut.entryCount(); ++i) {
@@ -101,7 +94,8 @@ class ClassificationLutTest : public QObject {
   // beyond a width of 16383 / 4 HU the cap wins.
   void lutSpacingIsAtMostAQuarterHu() {
     for (const double width : {1.0, 2.5, 333.3, 400.0, 2000.0, 4000.0, 4095.75}) {
-      const VisualState state = stateWith({40.0, width}, {{0.0, {1.0F, 1.0F, 1.0F, 0.5F}}});
+      const VisualState state =
+          test::stateWithTransferFunction({40.0, width}, {{0.0, {1.0F, 1.0F, 1.0F, 0.5F}}});
       const ClassificationLut lut(state, LutPurpose::Compositing);
       QVERIFY2(lut.spacingHu() <= 0.25 + 1e-12,
                test::numberText("width %g: spacing %g", width, lut.spacingHu()).c_str());
@@ -109,7 +103,8 @@ class ClassificationLutTest : public QObject {
       QVERIFY(std::abs(lut.lastHu() - (40.0 + 0.5 * width)) < 1e-9);
     }
     for (const double width : {5000.0, 1e5}) {
-      const VisualState state = stateWith({40.0, width}, {{0.0, {1.0F, 1.0F, 1.0F, 0.5F}}});
+      const VisualState state =
+          test::stateWithTransferFunction({40.0, width}, {{0.0, {1.0F, 1.0F, 1.0F, 0.5F}}});
       const ClassificationLut lut(state, LutPurpose::Compositing);
       QCOMPARE(lut.entryCount(), ClassificationLut::kDefaultMaxEntries);
       QVERIFY(std::abs(lut.spacingHu() - width / (ClassificationLut::kDefaultMaxEntries - 1)) <
@@ -126,7 +121,7 @@ class ClassificationLutTest : public QObject {
   void lutResolvesAOneHuSpike() {
     const glm::vec4 clear{1.0F, 1.0F, 1.0F, 0.0F};
     const glm::vec4 spike{1.0F, 0.2F, 0.2F, 0.8F};
-    const VisualState state = stateWith(
+    const VisualState state = test::stateWithTransferFunction(
         {40.0, 333.3},
         {{0.0, clear}, {57.3, clear}, {57.3, spike}, {58.3, spike}, {58.3, clear}, {400.0, clear}});
     const auto peakAndWidth = [&](const ClassificationLut& lut) {

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "LargestDifference.h"
+#include "SyntheticScenes.h"
 #include "reference/ClassificationLut.h"
 #include "reference/Compositing.h"
 #include "reference/PreintegrationTable.h"
@@ -23,35 +24,26 @@ using namespace diaphane::reference;
 
 namespace {
 
-VisualState stateWith(const Windowing& windowing,
-                      const std::vector<TransferFunctionPoint>& points) {
-  VisualState state;
-  state.windowing = windowing;
-  state.transferFunction.enabled = true;
-  state.transferFunction.points = points;
-  return state;
-}
-
 // A soft-tissue-like function: a bump, a narrow peak and an opaque plateau.
 VisualState peakedState() {
-  return stateWith({100.0, 1200.0}, {{-300.0, {0.2F, 0.3F, 0.9F, 0.0F}},
-                                     {-100.0, {0.9F, 0.4F, 0.3F, 0.15F}},
-                                     {0.0, {0.9F, 0.8F, 0.3F, 0.0F}},
-                                     {200.0, {0.9F, 0.8F, 0.3F, 0.0F}},
-                                     {206.0, {1.0F, 1.0F, 1.0F, 0.9F}},
-                                     {212.0, {1.0F, 1.0F, 1.0F, 0.0F}},
-                                     {300.0, {1.0F, 0.9F, 0.8F, 0.0F}},
-                                     {500.0, {1.0F, 0.9F, 0.8F, 0.4F}},
-                                     {600.0, {1.0F, 1.0F, 1.0F, 1.0F}}});
+  return test::stateWithTransferFunction({100.0, 1200.0}, {{-300.0, {0.2F, 0.3F, 0.9F, 0.0F}},
+                                                           {-100.0, {0.9F, 0.4F, 0.3F, 0.15F}},
+                                                           {0.0, {0.9F, 0.8F, 0.3F, 0.0F}},
+                                                           {200.0, {0.9F, 0.8F, 0.3F, 0.0F}},
+                                                           {206.0, {1.0F, 1.0F, 1.0F, 0.9F}},
+                                                           {212.0, {1.0F, 1.0F, 1.0F, 0.0F}},
+                                                           {300.0, {1.0F, 0.9F, 0.8F, 0.0F}},
+                                                           {500.0, {1.0F, 0.9F, 0.8F, 0.4F}},
+                                                           {600.0, {1.0F, 1.0F, 1.0F, 1.0F}}});
 }
 
 // Smooth at the table's cell (4.7 HU): features hundreds of HU wide.
 VisualState smoothState() {
-  return stateWith({100.0, 1200.0}, {{-400.0, {0.2F, 0.3F, 0.9F, 0.0F}},
-                                     {-100.0, {0.9F, 0.4F, 0.3F, 0.3F}},
-                                     {150.0, {0.9F, 0.8F, 0.3F, 0.02F}},
-                                     {500.0, {1.0F, 0.9F, 0.8F, 0.6F}},
-                                     {650.0, {1.0F, 1.0F, 1.0F, 0.9F}}});
+  return test::stateWithTransferFunction({100.0, 1200.0}, {{-400.0, {0.2F, 0.3F, 0.9F, 0.0F}},
+                                                           {-100.0, {0.9F, 0.4F, 0.3F, 0.3F}},
+                                                           {150.0, {0.9F, 0.8F, 0.3F, 0.02F}},
+                                                           {500.0, {1.0F, 0.9F, 0.8F, 0.6F}},
+                                                           {650.0, {1.0F, 1.0F, 1.0F, 0.9F}}});
 }
 
 glm::dvec4 numericPiece(const ClassificationLut& lut, double frontHu, double backHu,
