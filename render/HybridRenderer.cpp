@@ -246,9 +246,10 @@ void HybridRenderer::startResolve() {
   PendingFrame& pending = *pending_;
   const VisualState& state = pending.state;
   ResolvePass::Inputs inputs;
-  inputs.variant = {settings_.paperVariant, settings_.localSortCapacity > 0
-                                                ? settings_.localSortCapacity
-                                                : ResolvePass::kDefaultLocalSort};
+  inputs.variant = {settings_.paperVariant,
+                    settings_.localSortCapacity > 0 ? settings_.localSortCapacity
+                                                    : ResolvePass::kDefaultLocalSort,
+                    settings_.preintegrated && !settings_.paperVariant};
   inputs.useLists = pending.useLists;
   inputs.opaqueSurfaces = pending.opaqueSurfaces;
   inputs.marchVolume =
@@ -261,7 +262,6 @@ void HybridRenderer::startResolve() {
   inputs.jitter = settings_.jitter;
   inputs.jitterSeed = settings_.jitterSeed;
   inputs.earlyStop = settings_.earlyStop;
-  inputs.preintegrated = settings_.preintegrated && !settings_.paperVariant;
   statistics_.localSortCapacity = inputs.variant.localSortCapacity;
   statistics_.volumeMarched = inputs.marchVolume;
   statistics_.sampledBrickFraction =

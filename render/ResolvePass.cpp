@@ -45,6 +45,7 @@ ShaderProgram& ResolvePass::program(Variant variant) {
   if (!program) {
     std::vector<std::string> defines{"LOCAL_CAPACITY " + std::to_string(variant.localSortCapacity)};
     if (variant.paper) defines.emplace_back("PAPER_VARIANT");
+    if (variant.preintegrated) defines.emplace_back("PREINTEGRATED");
     program = std::make_unique<ShaderProgram>(gl_, "resolve.comp", defines);
   }
   return *program;
@@ -73,7 +74,6 @@ void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& fr
   program.set("uJitter", inputs.jitter);
   program.set("uJitterSeed", static_cast<unsigned>(inputs.jitterSeed));
   program.set("uEarlyStop", inputs.earlyStop);
-  program.set("uPreintegrated", inputs.preintegrated);
   program.set("uSkipEmpty", inputs.skipEmptyBricks);
   program.set("uStepMm", inputs.stepMm);
   program.set("uBackground", frame.state.background);

@@ -36,6 +36,9 @@ class ResolvePass {
   struct Variant {
     bool paper = false;
     int localSortCapacity = kDefaultLocalSort;
+    // A variant of its own rather than a uniform: llvmpipe runs both sides of a branch on a
+    // uniform under a mask, and the midpoint rule's march must not pay for pre-integration's.
+    bool preintegrated = false;
     auto operator<=>(const Variant&) const = default;
   };
   struct Inputs {
@@ -48,7 +51,6 @@ class ResolvePass {
     bool jitter = true;
     std::uint32_t jitterSeed = 0;
     bool earlyStop = true;
-    bool preintegrated = false;
   };
   // What the resolve gathered about the lists it read.
   struct ListFigures {

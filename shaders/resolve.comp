@@ -32,7 +32,13 @@ uniform bool uHasVolume;
 uniform bool uGradientShading;
 uniform bool uJitter;
 uniform bool uEarlyStop;
-uniform bool uPreintegrated;  // pieces from the HU at both ends (preintegration.glsl)
+// Pieces from the HU at both ends (preintegration.glsl): a compile-time choice, so that the
+// midpoint rule's march carries none of it.
+#ifdef PREINTEGRATED
+const bool kPreintegrated = true;
+#else
+const bool kPreintegrated = false;
+#endif
 uniform uint uJitterSeed;
 uniform float uStepMm;
 uniform vec3 uBackground;
@@ -97,7 +103,7 @@ float stepEnd(float first, float jitter, int k) {
 // does, so leaving them out changes no bit. Returns k when there is none.
 // Pre-integrated steps read the HU at both ends, so each must end in the brick as well.
 int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, float fragmentDepth) {
-  float byBrick = (brickEnd - interval.x) / uStepMm - jitter + (uPreintegrated ? 0.0 : 0.5);
+  float byBrick = (brickEnd - interval.x) / uStepMm - jitter + (kPreintegrated ? 0.0 : 0.5);
   float byLimit = (min(fragmentDepth, interval.y) - interval.x) / uStepMm - jitter;
   float bound = min(byBrick, byLimit);
   if (!(bound > float(k + 1))) return k;
@@ -105,7 +111,7 @@ int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, flo
   for (int tries = 0; tries < 3 && m > k; ++tries, --m) {  // the estimate is off by one at most
     float end = stepEnd(interval.x, jitter, m);
     float middle = 0.5 * (stepEnd(interval.x, jitter, m - 1) + end);
-    bool inBrick = uPreintegrated ? end <= brickEnd : middle < brickEnd;
+    bool inBrick = kPreintegrated ? end <= brickEnd : middle < brickEnd;
     if (inBrick && end <= fragmentDepth && end < interval.y) return m;
   }
   return k;
@@ -165,18 +171,18 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
         float middle = 0.5 * (start + end);
         // The midpoint rule samples the middle; pre-integration both ends, so its step is empty
         // only when it starts and ends in the same empty brick.
-        float probe = uPreintegrated ? start : middle;
+        float probe = kPreintegrated ? start : middle;
         float brickEnd = probe;
         bool empty = false;
         if (uSkipEmpty && !(probe < occupiedUntil)) {
           empty = inEmptyBrick(indexRay, probe, uDimensions, brickEnd);
-          if (uPreintegrated && empty && end > brickEnd) {
+          if (kPreintegrated && empty && end > brickEnd) {
             empty = false;
           } else if (!empty) {
             occupiedUntil = brickEnd;
           }
         }
-        if (uPreintegrated) {
+        if (kPreintegrated) {
           float backHu = 0.0;
           if (!empty) {
             if (!haveFront) frontHu = sampleHu(textureCoordinate(ray, start));
