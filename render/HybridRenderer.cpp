@@ -246,15 +246,17 @@ void HybridRenderer::startResolve() {
   PendingFrame& pending = *pending_;
   const VisualState& state = pending.state;
   ResolvePass::Inputs inputs;
-  inputs.variant = {settings_.paperVariant,
-                    settings_.localSortCapacity > 0 ? settings_.localSortCapacity
-                                                    : ResolvePass::kDefaultLocalSort,
-                    settings_.preintegrated && !settings_.paperVariant};
   inputs.useLists = pending.useLists;
   inputs.opaqueSurfaces = pending.opaqueSurfaces;
   inputs.marchVolume =
       scene_->hasVolume() && usesVolume(state.renderMode) &&
       !(settings_.skipTransparentVolume && classification_->transparentEverywhere());
+  const bool composites = inputs.marchVolume && state.renderMode != RenderMode::MaximumIntensity;
+  inputs.variant = {settings_.paperVariant,
+                    settings_.localSortCapacity > 0 ? settings_.localSortCapacity
+                                                    : ResolvePass::kDefaultLocalSort,
+                    settings_.preintegrated && !settings_.paperVariant,
+                    composites && state.gradientShading};
   // Maximum intensity reads every sample; its table never marks a brick empty anyway.
   inputs.skipEmptyBricks = inputs.marchVolume && settings_.skipEmptyBricks &&
                            state.renderMode != RenderMode::MaximumIntensity;

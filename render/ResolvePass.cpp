@@ -46,6 +46,7 @@ ShaderProgram& ResolvePass::program(Variant variant) {
     std::vector<std::string> defines{"LOCAL_CAPACITY " + std::to_string(variant.localSortCapacity)};
     if (variant.paper) defines.emplace_back("PAPER_VARIANT");
     if (variant.preintegrated) defines.emplace_back("PREINTEGRATED");
+    if (variant.gradientShading) defines.emplace_back("GRADIENT_SHADING");
     program = std::make_unique<ShaderProgram>(gl_, "resolve.comp", defines);
   }
   return *program;
@@ -70,7 +71,6 @@ void ResolvePass::setInputUniforms(ShaderProgram& program, const RenderFrame& fr
   program.set("uUseLists", inputs.useLists);
   program.set("uOpaqueSurfaces", inputs.opaqueSurfaces);
   program.set("uHasVolume", inputs.marchVolume);
-  program.set("uGradientShading", frame.state.gradientShading);
   program.set("uJitter", inputs.jitter);
   program.set("uJitterSeed", static_cast<unsigned>(inputs.jitterSeed));
   program.set("uEarlyStop", inputs.earlyStop);

@@ -36,9 +36,11 @@ class ResolvePass {
   struct Variant {
     bool paper = false;
     int localSortCapacity = kDefaultLocalSort;
-    // A variant of its own rather than a uniform: llvmpipe runs both sides of a branch on a
-    // uniform under a mask, and the midpoint rule's march must not pay for pre-integration's.
+    // Variants of their own rather than uniforms: llvmpipe runs both sides of a branch on a
+    // uniform under a mask, so the usual march would pay for pre-integration's pieces and for
+    // the six fetches of the gradient (docs/rendering.md, "Variants, not uniforms").
     bool preintegrated = false;
+    bool gradientShading = false;
     auto operator<=>(const Variant&) const = default;
   };
   struct Inputs {

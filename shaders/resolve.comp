@@ -29,7 +29,13 @@ uniform int uMode;
 uniform bool uUseLists;
 uniform bool uOpaqueSurfaces;  // no lists: the nearest opaque fragment per pixel, in uSurfaces
 uniform bool uHasVolume;
-uniform bool uGradientShading;
+// A compile-time choice, as pre-integration below: llvmpipe would take the gradient's six fetches
+// under a mask at every sample of a march without shading.
+#ifdef GRADIENT_SHADING
+const bool kGradientShading = true;
+#else
+const bool kGradientShading = false;
+#endif
 uniform bool uJitter;
 uniform bool uEarlyStop;
 // Pieces from the HU at both ends (preintegration.glsl): a compile-time choice, so that the
@@ -77,7 +83,7 @@ vec3 textureCoordinate(Ray ray, float t) {
 vec4 volumeSample(Ray ray, float t) {
   vec3 tc = textureCoordinate(ray, t);
   vec4 classified = classify(sampleHu(tc));
-  if (uGradientShading && classified.a > 0.0) {
+  if (kGradientShading && classified.a > 0.0) {
     classified = shadePremultiplied(classified, patientGradient(tc), -ray.direction);
   }
   return classified;
@@ -125,7 +131,7 @@ void addPreintegratedPart(inout vec4 accumulated, Ray ray, vec4 piece, float fro
   vec4 part = preintegratedPiece(mix(piece.z, piece.w, (from - piece.x) / span),
                                  mix(piece.z, piece.w, (to - piece.x) / span), to - from);
   if (part.a > 0.0) {
-    if (uGradientShading) {
+    if (kGradientShading) {
       if (!shaded) gradient = patientGradient(textureCoordinate(ray, 0.5 * (piece.x + piece.y)));
       shaded = true;
       part = shadePremultiplied(part, gradient, -ray.direction);
