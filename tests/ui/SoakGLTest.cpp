@@ -225,8 +225,14 @@ class SoakGLTest : public QObject {
     // to its own limit: heaptrack put the heap that outlives a cleared history inside
     // swrast_dri.so, under the list pass's draws; it grew by 12.9 MiB over the first 1 078
     // camera drags and by 2.6 MiB over the next 5 354. The bound below is on what grows after it.
-    for (int i = 0; i < kWarmUpOrbits; ++i) actions.orbit();
-    runActions(actions, view, kWarmUpActions);
+    // The resolve compiles gradient shading as a variant of its own (for each local sort size
+    // the lists reach), kept for the next frames like llvmpipe's: the warm-up runs once more
+    // with shading on, so that those programs are in place before the heap is measured.
+    for (const bool shaded : {false, true}) {
+      if (shaded) window.findChild<QCheckBox*>(QStringLiteral("gradientShading"))->click();
+      for (int i = 0; i < kWarmUpOrbits; ++i) actions.orbit();
+      runActions(actions, view, kWarmUpActions);
+    }
     history->setIndex(0);
     QVERIFY2(window.currentCase()->visualState == original,
              "undoing the warm-up did not restore the state");
