@@ -229,9 +229,12 @@ class SoakGLTest : public QObject {
     // the lists reach), kept for the next frames like llvmpipe's: the warm-up runs once more
     // with shading on, so that those programs are in place before the heap is measured.
     for (const bool shaded : {false, true}) {
+      // The shaded pass is shorter: llvmpipe's own variants are warm by then (the soak runs
+      // under the sanitizers too, where every action is several times slower).
+      const int share = shaded ? 4 : 1;
       if (shaded) window.findChild<QCheckBox*>(QStringLiteral("gradientShading"))->click();
-      for (int i = 0; i < kWarmUpOrbits; ++i) actions.orbit();
-      runActions(actions, view, kWarmUpActions);
+      for (int i = 0; i < kWarmUpOrbits / share; ++i) actions.orbit();
+      runActions(actions, view, kWarmUpActions / share);
     }
     history->setIndex(0);
     QVERIFY2(window.currentCase()->visualState == original,
