@@ -247,7 +247,7 @@ class VtkPeerRenderer::Scene {
     mapper_->SetAutoAdjustSampleDistances(0);
     mapper_->SetLockSampleDistanceToInputSpacing(0);
     mapper_->SetImageSampleDistance(1.0F);
-    // Our renderer jitters each pixel's first sample (DESIGN.md, step 6), which turns the
+    // Our renderer jitters each pixel's first sample (docs/design.md, step 6), which turns the
     // wood-grain banding of a fixed step into noise; without it VTK's banding at the same step
     // would dominate the comparison, so both trade banding for noise alike.
     mapper_->SetUseJittering(1);

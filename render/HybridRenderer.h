@@ -1,6 +1,6 @@
 #pragma once
 // The hybrid renderer: exact per-pixel linked-list OIT for the meshes, composited with direct
-// volume rendering of the image in one resolve pass (the corrected algorithm of DESIGN.md; the
+// volume rendering of the image in one resolve pass (the corrected algorithm of docs/design.md; the
 // rules both it and the CPU reference follow are in docs/rendering.md).
 //
 // Protocol of a frame, `render(state, view, projection, framebuffer, size)` or the same in pieces

@@ -1,6 +1,6 @@
 #pragma once
 // How far two RGBA8 images of the same size are apart, in 8-bit units (LSB) over the colour
-// channels: the error measures of DESIGN.md (max abs, RMSE, PSNR, 99.9th percentile, share of
+// channels: the error measures of docs/design.md (max abs, RMSE, PSNR, 99.9th percentile, share of
 // channel values more than 1 LSB off, share of pixels with every channel within 1 LSB).
 #include <cstdint>
 #include <span>

@@ -24,8 +24,8 @@
 
 namespace diaphane::test::stress {
 
-// The render tests' tolerance (HybridRendererAccuracyGLTest, DESIGN.md "implementation"): at the
-// same sampling as the reference, max |error| <= 2 LSB and >= 99.9 % of the pixels with every
+// The render tests' tolerance (HybridRendererAccuracyGLTest, docs/design.md, "implementation"): at
+// the same sampling as the reference, max |error| <= 2 LSB and >= 99.9 % of the pixels with every
 // channel within 1 LSB; what is left is float32 vs double and the odd pixel centre on an edge.
 constexpr int kMaxAbs = 2;
 constexpr double kWithin1 = 0.999;
