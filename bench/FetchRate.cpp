@@ -36,10 +36,11 @@ void main() {
 
 }  // namespace
 
-FetchRateResult FetchRate::measure(QOpenGLFunctions_4_5_Core& gl, const Volume& volume,
-                                   glm::ivec2 rays, int samples, int repeats) {
+FetchRateResult FetchRate::measure(QOpenGLFunctions_4_5_Core& gl,
+                                   std::shared_ptr<const Volume> volume, glm::ivec2 rays,
+                                   int samples, int repeats) {
   Case volumeOnly;
-  volumeOnly.volume = std::make_shared<Volume>(volume);
+  volumeOnly.volume = std::move(volume);  // shared, not copied
   render::GpuMemoryCheck memory(gl);
   render::GpuScene scene(gl, memory);
   GLint largest = 0;

@@ -8,6 +8,7 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <memory>
 
 namespace diaphane {
 class Volume;
@@ -26,7 +27,8 @@ struct FetchRateResult {
 class FetchRate {
  public:
   // `rays` invocations of `samples` fetches each, timed `repeats` times after one warm-up.
-  [[nodiscard]] static FetchRateResult measure(QOpenGLFunctions_4_5_Core& gl, const Volume& volume,
+  [[nodiscard]] static FetchRateResult measure(QOpenGLFunctions_4_5_Core& gl,
+                                               std::shared_ptr<const Volume> volume,
                                                glm::ivec2 rays, int samples, int repeats);
 };
 

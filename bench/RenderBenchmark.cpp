@@ -355,7 +355,7 @@ void printThroughput(bench::GlFrameTimer& bench, const Case& shownCase, const Op
   if (!shownCase.volume) return;
   constexpr int kFetchSamples = 256;
   const bench::FetchRateResult fetch = bench::FetchRate::measure(
-      bench.functions(), *shownCase.volume, options.size, kFetchSamples, 5);
+      bench.functions(), shownCase.volume, options.size, kFetchSamples, 5);
   const Camera camera = anteriorCamera(shownCase);
   const glm::dmat4 viewProjection = bench.projection(camera, options.size) * camera.view();
   const std::uint64_t samples = bench::RaySampleCount::of(
@@ -373,8 +373,12 @@ void printThroughput(bench::GlFrameTimer& bench, const Case& shownCase, const Op
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!runs[i].last.volumeMarched || !(runs[i].resolve.median > 0.0)) continue;  // reused frame
     // A row's own ROI shortens its rays.
-    const std::uint64_t rowSamples = bench::RaySampleCount::of(
-        shownCase, configurations[i].state, viewProjection, options.size, bench.defaultStepMm());
+    const VisualState& rowState = configurations[i].state;
+    const std::uint64_t rowSamples =
+        rowState.roi == shownCase.visualState.roi
+            ? samples
+            : bench::RaySampleCount::of(shownCase, rowState, viewProjection, options.size,
+                                        bench.defaultStepMm());
     const double rate = static_cast<double>(rowSamples) / (runs[i].resolve.median / 1000.0);
     std::printf("| %s | %s | %.1f | %.1f %% |\n", names[i], ms(runs[i].resolve.median).c_str(),
                 rate / 1e6, 100.0 * rate / fetch.perSecond());

@@ -9,6 +9,7 @@
 
 #include "DemoCase.h"
 #include "SyntheticScenes.h"
+#include "TestGlContext.h"
 #include "model/StereoRig.h"
 #include "render/HybridRenderer.h"
 #include "render/OffscreenFramebuffer.h"
@@ -103,11 +104,8 @@ class IncrementalFrameGLTest : public QObject {
 
  private slots:
   void initTestCase() {
-    context_ = std::make_unique<render::OffscreenGlContext>();
-    if (!context_->isValid() || !context_->makeCurrent())
-      QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
-    gl_ = context_->functions();
-    QVERIFY(gl_ != nullptr);
+    const std::string missing = test::openTestGlContext(context_, gl_);
+    if (!missing.empty()) QSKIP(missing.c_str());
   }
 
   void piecesGiveTheWholeFrame_data() {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "SyntheticScenes.h"
+#include "TestGlContext.h"
 #include "geometry/MeshLevels.h"
 #include "reference/ImageDifference.h"
 #include "render/HybridRenderer.h"
@@ -68,8 +69,8 @@ class MeshLevelGLTest : public QObject {
 
  private slots:
   void initTestCase() {
-    context_ = std::make_unique<render::OffscreenGlContext>();
-    gl_ = context_->functions();
+    const std::string missing = test::openTestGlContext(context_, gl_);
+    if (!missing.empty()) QSKIP(missing.c_str());
   }
 
   void withoutDetailTheLevelsAreNeverDrawn() {

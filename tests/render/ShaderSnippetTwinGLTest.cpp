@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "LargestDifference.h"
+#include "TestGlContext.h"
 #include "reference/ClassificationLut.h"
 #include "reference/Compositing.h"
 #include "reference/HeatColorScale.h"
@@ -135,11 +136,8 @@ class ShaderSnippetTwinGLTest : public QObject {
 
  private slots:
   void initTestCase() {
-    context_ = std::make_unique<render::OffscreenGlContext>();
-    if (!context_->isValid() || !context_->makeCurrent())
-      QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
-    gl_ = context_->functions();
-    QVERIFY(gl_ != nullptr);
+    const std::string missing = test::openTestGlContext(context_, gl_);
+    if (!missing.empty()) QSKIP(missing.c_str());
   }
 
   // compositing.glsl correctOpacity, over lengths from a hundredth of the unit to a hundred

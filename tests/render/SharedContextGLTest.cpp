@@ -8,6 +8,7 @@
 
 #include "GlRenderHarness.h"
 #include "SyntheticScenes.h"
+#include "TestGlContext.h"
 #include "model/StereoRig.h"
 #include "render/GlObject.h"
 #include "render/HybridRenderer.h"
@@ -155,11 +156,8 @@ class SharedContextGLTest : public QObject {
 
  private slots:
   void initTestCase() {
-    context_ = std::make_unique<render::OffscreenGlContext>();
-    if (!context_->isValid() || !context_->makeCurrent())
-      QSKIP(("no usable GL 4.5: " + context_->error()).c_str());
-    gl_ = context_->functions();
-    QVERIFY(gl_ != nullptr);
+    const std::string missing = test::openTestGlContext(context_, gl_);
+    if (!missing.empty()) QSKIP(missing.c_str());
   }
 
   void aFramePutsBackTheStateItChanged_data() {

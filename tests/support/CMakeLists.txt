@@ -10,6 +10,7 @@ diaphane_set_warnings(diaphane_testsupport)
 target_link_libraries(diaphane_testsupport PUBLIC diaphane_core Qt6::Core Qt6::Test PRIVATE ZLIB::ZLIB)
 
 # The render tests' harness: GL renderer + offscreen target + CPU reference, image comparison.
-add_library(diaphane_rendertestsupport STATIC GlRenderHarness.cpp GlRenderHarness.h)
+add_library(diaphane_rendertestsupport STATIC GlRenderHarness.cpp GlRenderHarness.h
+  TestGlContext.h)
 diaphane_set_warnings(diaphane_rendertestsupport)
 target_link_libraries(diaphane_rendertestsupport PUBLIC diaphane_testsupport diaphane_render Qt6::Gui)
