@@ -109,21 +109,22 @@ double DicomSliceGeometry::planSpacing(const std::string& file, Diagnostics& dia
     for (std::size_t k = 0; k < count; ++k) output_.push_back(DicomOutputSlice{k, k, 0.0});
     return length / static_cast<double>(count - 1);
   }
-  const MissingSlices missing = findMissingSlices(distances_, median(gaps));
-  if (missing.count > 0) {
-    diagnostics.warn(Diagnostic::of<DiagnosticCode::MissingSlices>(
-        file, {"count", std::to_string(missing.count)}, {"position", number(missing.position)}));
-  }
   // The Volume holds a regular grid only. Rather than pretend the slices are evenly spaced
   // (which misplaces anatomy), resample along the normal at the smallest gap, so no slice loses
   // resolution, interpolating linearly between the two neighbouring slices. The grid ends
-  // exactly on the first and last slice.
+  // exactly on the first and last slice. The limit comes first: it also bounds every gap's
+  // multiple of the typical one below, which a hostile gap would push past an int.
   constexpr double kMaxResampledSlices = 100000.0;  // far beyond any scanner; stops hostile gaps
   if (length / *minGap > kMaxResampledSlices) {
     throw LoadError(Diagnostic::of<DiagnosticCode::SizeOverBudget>(
         file, {"what", "resampling the uneven slices"},
         {"size", wholeCount(length / *minGap) + " slices"},
         {"limit", wholeCount(kMaxResampledSlices) + " slices"}));
+  }
+  const MissingSlices missing = findMissingSlices(distances_, median(gaps));
+  if (missing.count > 0) {
+    diagnostics.warn(Diagnostic::of<DiagnosticCode::MissingSlices>(
+        file, {"count", std::to_string(missing.count)}, {"position", number(missing.position)}));
   }
   const auto slices = static_cast<std::size_t>(std::llround(length / *minGap)) + 1;
   const double step = length / static_cast<double>(slices - 1);
