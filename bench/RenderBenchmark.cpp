@@ -95,7 +95,19 @@ struct Options {
   bool error = true;
   bool occupancy = true;
   bool meshDetail = true;
+  // --rows NAME;NAME: only these rows of the frame-time table (an experiment's quick A/B).
+  std::vector<std::string> rows;
 };
+
+std::vector<std::string> splitRowNames(const std::string& text) {
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  for (std::string name; std::getline(in, name, ';');) {
+    if (!name.empty()) names.push_back(name);
+  }
+  if (names.empty()) throw bench::UsageError("--rows takes row names separated by ';'");
+  return names;
+}
 
 Options parseOptions(int argc, char** argv) {
   Options options;
@@ -125,6 +137,8 @@ Options parseOptions(int argc, char** argv) {
                              options.occupancy = false;
                            else if (argument == "--no-mesh-detail")
                              options.meshDetail = false;
+                           else if (argument == "--rows")
+                             options.rows = splitRowNames(value());
                            else
                              throw bench::UsageError("unknown option " + argument);
                          });
@@ -385,9 +399,30 @@ void printThroughput(bench::GlFrameTimer& bench, const Case& shownCase, const Op
   }
 }
 
+// The rows named by --rows, in the table's order; all of them when none is named.
+template <std::size_t N>
+std::vector<ModeRow> chosenRows(const ModeRow (&all)[N], const std::vector<std::string>& names) {
+  std::vector<ModeRow> rows;
+  for (const ModeRow& row : all) {
+    if (names.empty() || std::find(names.begin(), names.end(), row.name) != names.end())
+      rows.push_back(row);
+  }
+  if (rows.size() != (names.empty() ? N : names.size()))
+    throw bench::UsageError("--rows names a row the frame-time table does not have");
+  return rows;
+}
+
+// The row the "vs hybrid" column divides by: "hybrid", or the first row when it was left out.
+std::size_t hybridRowIndex(const std::vector<ModeRow>& rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (std::string(rows[i].name) == "hybrid") return i;
+  }
+  return 0;
+}
+
 void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
                  CsvWriter& csv) {
-  const ModeRow rows[] = {
+  const ModeRow allRows[] = {
       {"meshes", RenderMode::MeshesOnly, -1.0F},
       {"hybrid", RenderMode::Hybrid, -1.0F},
       {"hybrid, opaque (1.0)", RenderMode::Hybrid, 1.0F},
@@ -450,6 +485,7 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
        .opacity = kTranslucentOpacity,
        .localSort = 64},
   };
+  const std::vector<ModeRow> rows = chosenRows(allRows, options.rows);
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
               options.frames);
@@ -495,7 +531,7 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
                runs[i]);
     keepImage(options, std::string("frame-") + rows[i].name, options.size, runs[i].image);
   }
-  const double hybridMedian = runs[1].wall.median;
+  const double hybridMedian = runs[hybridRowIndex(rows)].wall.median;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const TimedRun& run = runs[i];
     std::printf(
