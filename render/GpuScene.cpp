@@ -108,12 +108,16 @@ void GpuScene::createBrickTexture(const Volume& volume) {
   // Until a classification says otherwise, every brick may contribute.
   const std::vector<std::uint8_t> all(brickRanges_->brickCount(), 1);
   uploadBrickFlags(all);
+  occupiedBox_ =
+      reference::OccupiedBrickBox::of(all, bricks, brickRanges_->brickSize(), dimensions());
 }
 
 void GpuScene::classifyBricks(const reference::ClassificationLut& table, double marginHu) {
   if (!brickRanges_) return;
   const std::vector<std::uint8_t> flags = brickRanges_->contributing(table, marginHu);
   uploadBrickFlags(flags);
+  occupiedBox_ = reference::OccupiedBrickBox::of(flags, brickRanges_->bricks(),
+                                                 brickRanges_->brickSize(), dimensions());
   const auto contributing =
       static_cast<double>(std::count(flags.begin(), flags.end(), std::uint8_t{1}));
   contributingBrickFraction_ =

@@ -15,6 +15,7 @@
 #include "model/Case.h"
 #include "reference/BrickValueRange.h"
 #include "reference/ClassificationLut.h"
+#include "reference/OccupiedBrickBox.h"
 #include "render/GlObject.h"
 #include "render/GpuMemoryCheck.h"
 #include "render/SegmentRange.h"
@@ -56,6 +57,9 @@ class GpuScene {
   [[nodiscard]] int brickSize() const { return brickRanges_ ? brickRanges_->brickSize() : 1; }
   // The share of bricks that may contribute after the last classifyBricks; 1 before it.
   [[nodiscard]] double contributingBrickFraction() const { return contributingBrickFraction_; }
+  // The box of the bricks that may contribute after the last classifyBricks; before it, a box
+  // around the whole volume (empty without a volume).
+  [[nodiscard]] const reference::OccupiedBrickBox& occupiedBox() const { return occupiedBox_; }
   [[nodiscard]] std::uint64_t meshBytes() const { return meshBytes_; }
   [[nodiscard]] const std::string& error() const { return error_; }
 
@@ -76,6 +80,7 @@ class GpuScene {
   GlTexture brickTexture_;
   std::optional<reference::BrickValueRange> brickRanges_;
   double contributingBrickFraction_ = 1.0;
+  reference::OccupiedBrickBox occupiedBox_;
   GlVertexArray vertexArray_;
   GlBuffer vertexBuffer_;
   GlBuffer indexBuffer_;

@@ -19,6 +19,7 @@ namespace diaphane::render {
 namespace {
 
 // resolve.comp's modes.
+constexpr double kOccupiedBoxMarginVoxels = 0.25;
 constexpr int kModeComposite = 0;
 constexpr int kModeMaximumIntensity = 1;
 constexpr int kModeDepthComplexity = 2;
@@ -58,6 +59,12 @@ void ResolvePass::setSceneUniforms(ShaderProgram& program, const GpuScene& scene
   const glm::dmat4 toTexture = glm::scale(glm::dmat4(1.0), 1.0 / glm::max(dimensions, 1.0)) *
                                glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * toIndex;
   program.set("uBrickSize", scene.brickSize());
+  // A quarter voxel wider, so that rounding in the shader's box test never puts a sample of a
+  // contributing brick outside (the bricks' ranges cover a voxel beyond each brick anyway).
+  const reference::OccupiedBrickBox& occupied = scene.occupiedBox();
+  program.set("uOccupiedEmpty", occupied.empty());
+  program.set("uOccupiedLow", glm::vec3(occupied.low() - kOccupiedBoxMarginVoxels));
+  program.set("uOccupiedHigh", glm::vec3(occupied.high() + kOccupiedBoxMarginVoxels));
   program.set("uPatientToIndex", glm::mat4(toIndex));
   program.set("uDimensions", glm::vec3(dimensions));
   program.set("uPatientToTexture", glm::mat4(toTexture));

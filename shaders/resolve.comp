@@ -76,12 +76,21 @@ vec2 volumeInterval(Ray ray, IndexRay indexRay) {
   return uHasVolume ? interval : vec2(1.0, -1.0);
 }
 
-vec3 textureCoordinate(Ray ray, float t) {
-  return (uPatientToTexture * vec4(ray.origin + ray.direction * t, 1.0)).xyz;
+// The ray in texture coordinates, made once per pixel: an affine map keeps t, and a sample's
+// coordinate is then one multiply-add per axis instead of a matrix product at every step.
+struct TextureRay {
+  vec3 origin;
+  vec3 direction;
+};
+
+TextureRay toTextureRay(Ray ray) {
+  return TextureRay((uPatientToTexture * vec4(ray.origin, 1.0)).xyz, (uPatientToTexture * vec4(ray.direction, 0.0)).xyz);
 }
 
-vec4 volumeSample(Ray ray, float t) {
-  vec3 tc = textureCoordinate(ray, t);
+vec3 textureCoordinate(TextureRay ray, float t) { return ray.origin + ray.direction * t; }
+
+vec4 volumeSample(Ray ray, TextureRay textureRay, float t) {
+  vec3 tc = textureCoordinate(textureRay, t);
   vec4 classified = classify(sampleHu(tc));
   if (kGradientShading && classified.a > 0.0) {
     classified = shadePremultiplied(classified, patientGradient(tc), -ray.direction);
@@ -125,14 +134,14 @@ int lastStepInEmptyBrick(int k, vec2 interval, float jitter, float brickEnd, flo
 
 // One part [from, to] of the pre-integrated piece [start, end], its HU ends interpolated
 // linearly between the piece's; shaded with the gradient at the piece's midpoint, taken once.
-void addPreintegratedPart(inout vec4 accumulated, Ray ray, vec4 piece, float from, float to,
-                          inout bool shaded, inout vec3 gradient) {
+void addPreintegratedPart(inout vec4 accumulated, Ray ray, TextureRay textureRay, vec4 piece,
+                          float from, float to, inout bool shaded, inout vec3 gradient) {
   float span = piece.y - piece.x;
   vec4 part = preintegratedPiece(mix(piece.z, piece.w, (from - piece.x) / span),
                                  mix(piece.z, piece.w, (to - piece.x) / span), to - from);
   if (part.a > 0.0) {
     if (kGradientShading) {
-      if (!shaded) gradient = patientGradient(textureCoordinate(ray, 0.5 * (piece.x + piece.y)));
+      if (!shaded) gradient = patientGradient(textureCoordinate(textureRay, 0.5 * (piece.x + piece.y)));
       shaded = true;
       part = shadePremultiplied(part, gradient, -ray.direction);
     }
@@ -143,23 +152,24 @@ void addPreintegratedPart(inout vec4 accumulated, Ray ray, vec4 piece, float fro
 // A pre-integrated piece (start, end, front HU, back HU) with the fragments inside it, each
 // composited at its depth between the piece's parts. An empty piece adds its fragments only.
 void marchPreintegratedPiece(inout vec4 accumulated, inout FragmentCursor fragment, Ray ray,
-                             vec4 piece, bool empty) {
+                             TextureRay textureRay, vec4 piece, bool empty) {
   bool shaded = false;
   vec3 gradient = vec3(0.0);
   float from = piece.x;
   while (fragment.valid && fragment.depth < piece.y) {
-    if (!empty) addPreintegratedPart(accumulated, ray, piece, from, fragment.depth, shaded, gradient);
+    if (!empty) addPreintegratedPart(accumulated, ray, textureRay, piece, from, fragment.depth, shaded, gradient);
     over(accumulated, cursorColor(fragment));
     from = fragment.depth;
     advance(fragment);
   }
-  if (!empty && piece.y > from) addPreintegratedPart(accumulated, ray, piece, from, piece.y, shaded, gradient);
+  if (!empty && piece.y > from) addPreintegratedPart(accumulated, ray, textureRay, piece, from, piece.y, shaded, gradient);
 }
 
 vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
   vec4 accumulated = vec4(0.0);
   bool stopped = false;
   IndexRay indexRay = toIndexRay(ray);
+  TextureRay textureRay = toTextureRay(ray);
   vec2 interval = volumeInterval(ray, indexRay);
   if (interval.y > interval.x) {
     while (fragment.valid && fragment.depth < interval.x && !stopped) {
@@ -168,6 +178,7 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
       stopped = mayStop(accumulated);
     }
     float occupiedUntil = -3.0e38;  // steps before this t lie in a brick known to contribute
+    vec2 occupied = occupiedInterval(indexRay);
     float start = interval.x;
     float frontHu = 0.0;  // pre-integration: the HU at `start`, when haveFront
     bool haveFront = false;
@@ -181,7 +192,7 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
         float brickEnd = probe;
         bool empty = false;
         if (uSkipEmpty && !(probe < occupiedUntil)) {
-          empty = inEmptyBrick(indexRay, probe, uDimensions, brickEnd);
+          empty = emptyAt(indexRay, probe, uDimensions, occupied, brickEnd);
           if (kPreintegrated && empty && end > brickEnd) {
             empty = false;
           } else if (!empty) {
@@ -191,14 +202,14 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
         if (kPreintegrated) {
           float backHu = 0.0;
           if (!empty) {
-            if (!haveFront) frontHu = sampleHu(textureCoordinate(ray, start));
-            backHu = sampleHu(textureCoordinate(ray, end));
+            if (!haveFront) frontHu = sampleHu(textureCoordinate(textureRay, start));
+            backHu = sampleHu(textureCoordinate(textureRay, end));
           }
-          marchPreintegratedPiece(accumulated, fragment, ray, vec4(start, end, frontHu, backHu), empty);
+          marchPreintegratedPiece(accumulated, fragment, ray, textureRay, vec4(start, end, frontHu, backHu), empty);
           frontHu = backHu;
           haveFront = !empty;
         } else {
-          vec4 value = empty ? vec4(0.0) : volumeSample(ray, middle);
+          vec4 value = empty ? vec4(0.0) : volumeSample(ray, textureRay, middle);
           float from = start;
           while (fragment.valid && fragment.depth < end) {
             addVolume(accumulated, value, fragment.depth - from);
@@ -230,12 +241,13 @@ vec4 composite(Ray ray, float jitter, inout FragmentCursor fragment) {
 
 vec3 maximumIntensity(Ray ray) {
   vec2 interval = volumeInterval(ray, toIndexRay(ray));
+  TextureRay textureRay = toTextureRay(ray);
   float maximum = -1e30;
   float start = interval.x;
   for (int k = 0; start < interval.y; ++k) {
     float end = min(interval.x + float(k) * uStepMm, interval.y);
     if (end > start) {
-      maximum = max(maximum, sampleHu(textureCoordinate(ray, 0.5 * (start + end))));
+      maximum = max(maximum, sampleHu(textureCoordinate(textureRay, 0.5 * (start + end))));
       start = end;
     }
   }
@@ -264,7 +276,7 @@ vec4 paperComposite(Ray ray, float jitter, inout FragmentCursor fragment) {
       alpha += node.a;
       advance(fragment);
     }
-    vec4 classified = correctOpacity(volumeSample(ray, min(t, interval.y)), uStepMm, uUnitDistanceMm);
+    vec4 classified = correctOpacity(volumeSample(ray, toTextureRay(ray), min(t, interval.y)), uStepMm, uUnitDistanceMm);
     color = color * (1.0 - classified.a) + (classified.a > 0.0 ? classified.rgb / classified.a : vec3(0.0)) * classified.a;
     alpha += classified.a;
   }

@@ -6,8 +6,15 @@
 #ifndef DIAPHANE_EMPTYSPACE_GLSL
 #define DIAPHANE_EMPTYSPACE_GLSL
 
+#include "ray.glsl"
+
 uniform bool uSkipEmpty;
 uniform int uBrickSize;
+// The index-space box of the bricks that may contribute (core/reference/OccupiedBrickBox), a
+// little wider; uOccupiedEmpty when none may.
+uniform bool uOccupiedEmpty;
+uniform vec3 uOccupiedLow;
+uniform vec3 uOccupiedHigh;
 layout(binding = TEXTURE_BRICKS) uniform usampler3D uBricks;
 
 // The ray in index space (voxel centres at integers); an affine map keeps the parameter t.
@@ -29,6 +36,26 @@ bool inEmptyBrick(IndexRay ray, float t, vec3 dimensions, out float brickEnd) {
   vec3 exitT = mix(vec3(3.0e38), (face - ray.origin) / mix(vec3(1.0), ray.direction, moving), moving);
   brickEnd = min(min(exitT.x, exitT.y), exitT.z);
   return texelFetch(uBricks, brick, 0).r == 0u;
+}
+
+// The ray's interval inside the occupied box: a sample before its start or after its end lies
+// in a brick that classifies as transparent. Both ends are past any t when no brick contributes.
+vec2 occupiedInterval(IndexRay ray) {
+  return uOccupiedEmpty ? vec2(3.0e38) : intersectBox(ray.origin, ray.direction, uOccupiedLow, uOccupiedHigh);
+}
+
+// inEmptyBrick, answered first by the occupied box: before the ray enters it, the march may
+// step on to where it enters (`brickEnd`); after it has left, to the end of the ray.
+bool emptyAt(IndexRay ray, float t, vec3 dimensions, vec2 occupied, out float brickEnd) {
+  if (t < occupied.x) {
+    brickEnd = occupied.x;
+    return true;
+  }
+  if (t > occupied.y) {
+    brickEnd = 3.0e38;
+    return true;
+  }
+  return inEmptyBrick(ray, t, dimensions, brickEnd);
 }
 
 #endif

@@ -2,8 +2,9 @@
 // over is bit-identical to marching every step, on a synthetic scene built to exercise it (blobs
 // in air, a structure one voxel thin, meshes inside skipped space and across it) and on the demo
 // case, over the settings and cameras that change how steps fall (jitter, step, early stop,
-// gradient shading, a camera inside the volume, a ROI), after a classification change and after
-// a new case. Each check also proves that bricks were in fact skipped (the sampled share < 1).
+// gradient shading, a camera inside the volume, a ROI, no brick contributing at all, which the
+// occupied box answers), after a classification change and after a new case. Each check also
+// proves that bricks were in fact skipped (the sampled share < 1).
 #include <QtTest>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -126,7 +127,8 @@ class EmptySpaceSkippingGLTest : public QObject {
           "rotated roi sphere", "other jitter seed", "pre-integrated",
           "pre-integrated, gradient shading", "pre-integrated, oblique",
           "pre-integrated, step of a brick", "pre-integrated, fine step",
-          "pre-integrated, visible only between"}) {
+          "pre-integrated, visible only between", "no brick contributes",
+          "pre-integrated, no brick contributes"}) {
       QTest::newRow(variant) << QString(variant);
     }
   }
@@ -164,6 +166,10 @@ class EmptySpaceSkippingGLTest : public QObject {
       state.roi.rotationDegrees = {10.0, 0.0, 25.0};
     } else if (variant == "other jitter seed") {
       settings.jitterSeed = 977;
+    } else if (variant == "no brick contributes") {
+      // Marched all the same: the occupied box is empty, and the meshes are all that shows.
+      settings.skipTransparentVolume = false;
+      for (TransferFunctionPoint& point : state.transferFunction.points) point.rgba.a = 0.0F;
     } else if (variant == "visible only between") {
       // Air and the blobs are transparent, HU between them visible: a piece from an air sample
       // to a blob sample crosses the visible range, which only pre-integration shows.
