@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "DemoCase.h"
+#include "GlRenderHarness.h"
 #include "SyntheticScenes.h"
 #include "TestGlContext.h"
 #include "model/StereoRig.h"
@@ -21,8 +22,10 @@ using namespace diaphane;
 namespace {
 
 constexpr glm::ivec2 kSize{96, 72};
-// Small enough that every pass of these scenes takes several pieces.
-constexpr double kSliceMs = 1.0;
+// Small enough that every pass of these scenes takes several pieces on llvmpipe (at 1 ms, the
+// nested spheres' MIP frame fitted in three once the march got cheaper). Not 0: a slice of no
+// time draws one triangle, and the demo's 211 k would take as many slices.
+constexpr double kSliceMs = 0.3;
 
 struct Frame {
   std::vector<std::uint8_t> rgba;
@@ -91,7 +94,15 @@ class IncrementalFrameGLTest : public QObject {
 
   void expectSame(const Frame& pieces, const Frame& whole) {
     QVERIFY2(pieces.advances > 3, qPrintable(QString("only %1 slices").arg(pieces.advances)));
-    QVERIFY2(pieces.rgba == whole.rgba, "the frame in pieces differs from the whole frame");
+    bool passed = true;
+    const char* tag = QTest::currentDataTag();
+    const std::string name =
+        std::string("pieces-") + QTest::currentTestFunction() + (tag ? std::string("-") + tag : "");
+    const auto difference = test::compareAndKeep(name, {kSize, pieces.rgba, pieces.statistics},
+                                                 whole.rgba, passed, 0, 1.0);
+    QVERIFY2(pieces.rgba == whole.rgba,
+             qPrintable("the frame in pieces differs from the whole frame: " +
+                        QString::fromStdString(difference.summary())));
     QCOMPARE(pieces.statistics.fragments, whole.statistics.fragments);
     QCOMPARE(pieces.statistics.fragmentsNeeded, whole.statistics.fragmentsNeeded);
     QCOMPARE(pieces.statistics.maxListLength, whole.statistics.maxListLength);

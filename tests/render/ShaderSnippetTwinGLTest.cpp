@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "LargestDifference.h"
+#include "SyntheticScenes.h"
 #include "TestGlContext.h"
 #include "reference/ClassificationLut.h"
 #include "reference/Compositing.h"
@@ -132,6 +133,23 @@ class ShaderSnippetTwinGLTest : public QObject {
     render::ShaderProgram program(*gl_, render::ShaderProgram::ComputeText{kernel(includes, body)});
     if (uniforms) uniforms(program);
     return run(program, inputs, inputsPerCase, outputsPerCase);
+  }
+
+  // The classification texture as ClassificationTable makes it.
+  render::GlTexture uploadLut(const reference::ClassificationLut& lut) {
+    render::GlTexture texture = render::GlTexture::create(*gl_, GL_TEXTURE_1D);
+    gl_->glTextureStorage1D(texture.id(), 1, GL_RGBA32F, lut.entryCount());
+    gl_->glTextureSubImage1D(texture.id(), 0, 0, lut.entryCount(), GL_RGBA, GL_FLOAT,
+                             lut.entries().data());
+    return texture;
+  }
+
+  void setLutUniforms(render::ShaderProgram& program, const reference::ClassificationLut& lut) {
+    program.set("uLutFirstHu", static_cast<float>(lut.firstHu()));
+    program.set("uLutSpacingHu", static_cast<float>(lut.spacingHu()));
+    program.set("uLutEntries", lut.entryCount());
+    program.set("uLutClamps", lut.purpose() == reference::LutPurpose::MaximumIntensity);
+    program.set("uUnitDistanceMm", static_cast<float>(lut.unitDistanceMm()));
   }
 
  private slots:
@@ -414,6 +432,39 @@ class ShaderSnippetTwinGLTest : public QObject {
     }
   }
 
+  // classification.glsl classify against ClassificationLut::sample, inside the window and
+  // outside it, for compositing (transparent outside) and maximum intensity (clamped).
+  void classificationMatchesItsTwin_data() {
+    QTest::addColumn<bool>("maximumIntensity");
+    QTest::newRow("compositing") << false;
+    QTest::newRow("maximum intensity") << true;
+  }
+  void classificationMatchesItsTwin() {
+    QFETCH(bool, maximumIntensity);
+    const VisualState state =
+        test::stateWithTransferFunction({100.0, 1200.0}, {{-300.0, {0.2F, 0.3F, 0.9F, 0.0F}},
+                                                          {-100.0, {0.9F, 0.4F, 0.3F, 0.15F}},
+                                                          {206.0, {1.0F, 1.0F, 1.0F, 0.9F}},
+                                                          {600.0, {1.0F, 1.0F, 1.0F, 1.0F}}});
+    const reference::ClassificationLut lut(state, maximumIntensity
+                                                      ? reference::LutPurpose::MaximumIntensity
+                                                      : reference::LutPurpose::Compositing);
+    const render::GlTexture texture = uploadLut(lut);
+    gl_->glBindTextureUnit(render::ShaderBindings::kClassificationTexture, texture.id());
+    std::vector<glm::vec4> inputs;
+    for (int i = 0; i < 4000; ++i) inputs.emplace_back(uniform(-700.0, 900.0), 0.0F, 0.0F, 0.0F);
+    const auto outputs =
+        run("#include \"classification.glsl\"\n", "put(0u, classify(arg(0u).x));", inputs, 1, 1,
+            [&](render::ShaderProgram& program) { setLutUniforms(program, lut); });
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const glm::dvec4 expected = lut.sample(inputs[i].x);
+      const double difference = test::largestDifference(glm::dvec4(outputs[i]), expected);
+      const std::string message = "classify at " + std::to_string(inputs[i].x) + " HU: GPU " +
+                                  describe(glm::dvec4(outputs[i])) + ", CPU " + describe(expected);
+      QVERIFY2(difference <= 2e-6, message.c_str());
+    }
+  }
+
   // preintegration.glsl preintegratedEntry and preintegratedPiece against PreintegrationTable:
   // the same float tables uploaded as the renderer does, pieces across and beyond the window,
   // of every length up to two steps, many of them exactly one step. Float HU positions (about
@@ -430,10 +481,7 @@ class ShaderSnippetTwinGLTest : public QObject {
     const reference::ClassificationLut lut(state, reference::LutPurpose::Compositing);
     const double step = 0.7;
     const reference::PreintegrationTable table(lut, step);
-    const render::GlTexture lutTexture = render::GlTexture::create(*gl_, GL_TEXTURE_1D);
-    gl_->glTextureStorage1D(lutTexture.id(), 1, GL_RGBA32F, lut.entryCount());
-    gl_->glTextureSubImage1D(lutTexture.id(), 0, 0, lut.entryCount(), GL_RGBA, GL_FLOAT,
-                             lut.entries().data());
+    const render::GlTexture lutTexture = uploadLut(lut);
     const render::GlTexture tables = render::GlTexture::create(*gl_, GL_TEXTURE_2D);
     const int height = table.nodes() * reference::PreintegrationTable::kLengths;
     gl_->glTextureStorage2D(tables.id(), 1, GL_RGBA32F, table.nodes(), height);
@@ -453,11 +501,7 @@ class ShaderSnippetTwinGLTest : public QObject {
             "vec4 p = arg(0u); put(0u, preintegratedPiece(p.x, p.y, p.z)); "
             "put(1u, preintegratedEntry(int(p.w), p.x, p.y));",
             inputs, 1, 2, [&](render::ShaderProgram& program) {
-              program.set("uLutFirstHu", static_cast<float>(lut.firstHu()));
-              program.set("uLutSpacingHu", static_cast<float>(lut.spacingHu()));
-              program.set("uLutEntries", lut.entryCount());
-              program.set("uLutClamps", false);
-              program.set("uUnitDistanceMm", static_cast<float>(lut.unitDistanceMm()));
+              setLutUniforms(program, lut);
               program.set("uPreintegrationFirstHu", static_cast<float>(table.firstHu()));
               program.set("uPreintegrationLastHu", static_cast<float>(lut.lastHu()));
               program.set("uPreintegrationCellHu", static_cast<float>(table.cellHu()));
