@@ -58,7 +58,11 @@ Camera CameraController::pan(const Camera& camera, glm::dvec2 pixels, int viewpo
                                      std::tan(glm::radians(camera.viewAngleDegrees) / 2.0) /
                                      std::max(1, viewportHeight);
   const ViewAxes axes = axesOf(offset, camera.viewUp);
-  const glm::dvec3 shift = (-pixels.x * axes.right + pixels.y * axes.up) * millimetresPerPixel;
+  // The screen's up, square to the view: a view-up tilted towards the view direction would move
+  // the eye along its line of sight too.
+  const glm::dvec3 square = glm::cross(axes.right, -offset);
+  const glm::dvec3 screenUp = glm::length(square) > 0.0 ? glm::normalize(square) : axes.up;
+  const glm::dvec3 shift = (-pixels.x * axes.right + pixels.y * screenUp) * millimetresPerPixel;
   Camera moved = camera;
   moved.position += shift;
   moved.focalPoint += shift;

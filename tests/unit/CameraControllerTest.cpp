@@ -155,9 +155,17 @@ class CameraControllerTest : public QObject {
   }
 
   // The point under the cursor at the focal distance follows the cursor: the old focal point is
-  // seen `pixels` away from the centre after the pan.
+  // seen `pixels` away from the centre after the pan, also when the view-up is not square to
+  // the view direction (lookAt squares it; the pan must slide along the screen's up).
+  void panMovesTheFocalPointAndTheEyeInTheViewPlane_data() {
+    QTest::addColumn<bool>("tilted");
+    QTest::newRow("view-up square to the view") << false;
+    QTest::newRow("view-up tilted") << true;
+  }
   void panMovesTheFocalPointAndTheEyeInTheViewPlane() {
-    const Camera start = squareObliqueCamera();
+    QFETCH(bool, tilted);
+    const Camera start = tilted ? obliqueCamera() : squareObliqueCamera();
+    if (tilted) QVERIFY(std::abs(glm::dot(glm::normalize(start.viewUp), forwardOf(start))) > 0.05);
     const glm::dvec2 size(800.0, 600.0);
     const glm::dvec2 pixels(37.0, -21.0);
     const Camera moved = CameraController::pan(start, pixels, static_cast<int>(size.y));
