@@ -34,6 +34,7 @@ const char* codeName(DiagnosticCode code) {
     case DiagnosticCode::DecodeFailed: return "decode-failed";
     case DiagnosticCode::DecompressionLimit: return "decompression-limit";
     case DiagnosticCode::NoImageSeries: return "no-image-series";
+    case DiagnosticCode::SeriesNotFound: return "series-not-found";
     case DiagnosticCode::DuplicateSlicePosition: return "duplicate-slice-position";
     case DiagnosticCode::UnevenSliceSpacing: return "uneven-slice-spacing";
     case DiagnosticCode::MissingSlices: return "missing-slices";
@@ -97,6 +98,9 @@ constexpr const char* englishTemplate(DiagnosticCode code) {
       return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "decompression stopped: {reason}");
     case DiagnosticCode::NoImageSeries:
       return DIAPHANE_TRANSLATE_NOOP("Diagnostic", "no image series found");
+    case DiagnosticCode::SeriesNotFound:
+      return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
+                                     "series {series} is not among the {count} series found");
     case DiagnosticCode::DuplicateSlicePosition:
       return DIAPHANE_TRANSLATE_NOOP("Diagnostic",
                                      "duplicate slice position at {position} mm along the normal");

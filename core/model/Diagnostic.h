@@ -30,6 +30,7 @@ enum class DiagnosticCode {
   DecodeFailed,
   DecompressionLimit,
   NoImageSeries,
+  SeriesNotFound,
   DuplicateSlicePosition,
   UnevenSliceSpacing,
   MissingSlices,
@@ -65,6 +66,7 @@ inline constexpr std::array kAllDiagnosticCodes{DiagnosticCode::FileNotFound,
                                                 DiagnosticCode::DecodeFailed,
                                                 DiagnosticCode::DecompressionLimit,
                                                 DiagnosticCode::NoImageSeries,
+                                                DiagnosticCode::SeriesNotFound,
                                                 DiagnosticCode::DuplicateSlicePosition,
                                                 DiagnosticCode::UnevenSliceSpacing,
                                                 DiagnosticCode::MissingSlices,
@@ -133,6 +135,7 @@ struct DiagnosticParameterNames {
     case DiagnosticCode::GantryTilt: return Names{{"degrees"}, 1};
     case DiagnosticCode::ValuesClamped: return Names{{"count"}, 1};
     case DiagnosticCode::MultipleSeries: return Names{{"count", "chosen"}, 2};
+    case DiagnosticCode::SeriesNotFound: return Names{{"series", "count"}, 2};
     case DiagnosticCode::SegmentEmpty: return Names{{"name"}, 1};
     case DiagnosticCode::CaseFolderAmbiguous: return Names{{"count", "files"}, 2};
   }

@@ -15,6 +15,7 @@
 
 #include "io/dicom/DicomSeriesReader.h"
 #include "model/LoadError.h"
+#include "util/UidLabel.h"
 
 using namespace diaphane;
 
@@ -460,6 +461,26 @@ class DicomSyntheticSeriesTest : public QObject {
     for (const auto& d : diagnostics.items())
       skipped += d.code == DiagnosticCode::FileSkipped ? 1 : 0;
     QCOMPARE(skipped, 2);
+  }
+
+  // A case file names its series; when the folder no longer holds it, the error says so, with
+  // the series' hashed label (never the UID itself) and how many series the folder does hold.
+  void aMissingSeriesIsNamed() {
+    QTemporaryDir dir;
+    const SeriesSpec spec;
+    writeSeries(dir.path(), spec, {{0.0, 0.0, 0.0}, {0.0, 0.0, 2.0}, {0.0, 0.0, 4.0}});
+    const std::string missing = "1.2.826.0.1.3680043.10.1001.99";
+    Diagnostics diagnostics;
+    try {
+      (void)DicomSeriesReader().read(dir.path().toStdString(), missing, diagnostics);
+      QFAIL("no error");
+    } catch (const LoadError& error) {
+      QCOMPARE(error.diagnostic().code, DiagnosticCode::SeriesNotFound);
+      const std::string message = error.what();
+      QVERIFY2(message.find(UidLabel::of(missing)) != std::string::npos, message.c_str());
+      QVERIFY2(message.find("among the 1 series") != std::string::npos, message.c_str());
+      QVERIFY2(message.find(missing) == std::string::npos, message.c_str());
+    }
   }
 
   void folderWithoutImagesNamesThePath() {

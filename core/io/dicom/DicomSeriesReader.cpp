@@ -41,7 +41,9 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
     const auto found = std::find_if(series.begin(), series.end(),
                                     [&](const DicomSeries& s) { return s.entry.key == key; });
     if (found == series.end()) {
-      throw LoadError(Diagnostic::of<DiagnosticCode::NoImageSeries>(path));
+      // The key is a UID: named by its hashed label only, as every message does.
+      throw LoadError(Diagnostic::of<DiagnosticCode::SeriesNotFound>(
+          path, {"series", UidLabel::of(key)}, {"count", std::to_string(series.size())}));
     }
     return *found;
   }
