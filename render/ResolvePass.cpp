@@ -18,8 +18,10 @@
 namespace diaphane::render {
 namespace {
 
-// resolve.comp's modes.
+// How much wider than the occupied bricks the shader's box is (see setSceneUniforms).
 constexpr double kOccupiedBoxMarginVoxels = 0.25;
+
+// resolve.comp's modes.
 constexpr int kModeComposite = 0;
 constexpr int kModeMaximumIntensity = 1;
 constexpr int kModeDepthComplexity = 2;
