@@ -14,6 +14,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QPixmapCache>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -45,12 +46,15 @@ constexpr int kWarmUpActions = 500;
 constexpr int kRenderEvery = 50;
 constexpr std::uint32_t kSeed = 20261213;
 
-// Bytes of heap in use now (ASan keeps its own count; glibc's mallinfo2 otherwise).
+// Bytes of heap in use now (ASan keeps its own count; glibc's mallinfo2 otherwise). glibc serves
+// a large block by mmap until one of its size is freed, and from the heap after: the mapped
+// blocks count too, or a frame image moving from one to the other reads as a leak.
 std::size_t heapInUse() {
 #if defined(__SANITIZE_ADDRESS__)
   return __sanitizer_get_current_allocated_bytes();
 #else
-  return mallinfo2().uordblks;
+  const struct mallinfo2 heap = mallinfo2();
+  return heap.uordblks + heap.hblkhd;
 #endif
 }
 
@@ -193,11 +197,14 @@ class SoakGLTest : public QObject {
     return frames;
   }
 
-  // The heap once deferred deletions ran and a frame was drawn.
+  // The heap once deferred deletions ran and a frame was drawn. Qt's style keeps the pixmaps of
+  // the widget states it drew, up to QPixmapCache's limit of 10 MiB: the random actions reach
+  // new ones, so the cache is emptied before each measure.
   static std::size_t settledHeap(RenderView* view) {
     QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
     QCoreApplication::processEvents();
     (void)renderedFrame(view);
+    QPixmapCache::clear();
     return heapInUse();
   }
 
