@@ -18,6 +18,7 @@
 #include "ui/Language.h"
 #include "ui/MainWindow.h"
 #include "ui/RenderView.h"
+#include "util/HeapPolicy.h"
 
 namespace diaphane::app {
 namespace {
@@ -217,6 +218,7 @@ int runGui(int argc, char** argv) {
 }  // namespace
 
 int run(int argc, char** argv) {
+  (void)HeapPolicy::applyToProcess();
   if (isCommand(argc, argv, "info")) return runInfoCommand(argc, argv);
   if (isCommand(argc, argv, "make-case")) return runMakeCaseCommand(argc, argv);
   if (isCommand(argc, argv, "render"))

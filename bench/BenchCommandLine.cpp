@@ -7,9 +7,15 @@
 
 #include "model/Diagnostic.h"
 #include "model/LoadError.h"
+#include "util/HeapPolicy.h"
 #include "util/ImageSize.h"
 
 namespace diaphane::bench {
+namespace {
+
+bool heapPolicyApplied = false;
+
+}  // namespace
 
 int parseCount(const std::string& text, int lowest, int highest) {
   char* end = nullptr;
@@ -48,10 +54,13 @@ std::string cpuDescription() {
       break;
     }
   }
-  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) +
+         " hardware threads, heap: " +
+         (heapPolicyApplied ? "freed memory kept for reuse" : "the C library's default");
 }
 
 int guardedMain(const char* program, const std::function<int()>& body) {
+  heapPolicyApplied = HeapPolicy::applyToProcess();
   try {
     return body();
   } catch (const UsageError& error) {

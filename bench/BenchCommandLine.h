@@ -16,10 +16,10 @@ using OptionValue = std::function<std::string()>;
 // takes the next argument as the option's value, or throws UsageError when there is none.
 void forEachArgument(int argc, char** argv,
                      const std::function<void(const std::string&, const OptionValue&)>& handle);
-// The CPU's model name and its hardware threads.
+// The CPU's model name, its hardware threads and the heap policy (util/HeapPolicy).
 [[nodiscard]] std::string cpuDescription();
-// Runs `body`: a UsageError exits 2, a load error or any other exception exits 1, each printed
-// after the program's name.
+// Applies the heap policy, then runs `body`: a UsageError exits 2, a load error or any other
+// exception exits 1, each printed after the program's name.
 int guardedMain(const char* program, const std::function<int()>& body);
 
 }  // namespace diaphane::bench
