@@ -1,6 +1,6 @@
 #pragma once
 // Where one segment's triangles lie in GpuScene's shared vertex and index buffers: the full
-// mesh first, then its coarser levels (model/MeshLevel), each with its error estimate.
+// mesh first, then its coarser levels (model/MeshLevel), each with its measured error.
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <vector>

@@ -7,6 +7,7 @@
 
 #include "geometry/MeshTopology.h"
 #include "geometry/QuadricDecimator.h"
+#include "geometry/SurfaceDistance.h"
 #include "geometry/TriangleSurface.h"
 
 namespace diaphane {
@@ -28,16 +29,19 @@ std::vector<MeshLevel> MeshLevels::build(const Mesh& full) {
   const TopologyReport topology = MeshTopology::analyse(full);
   if (!topology.watertight() || !topology.consistentlyOriented()) return levels;
   TriangleSurface surface = surfaceOf(full);
-  double error = 0.0;
-  for (int level = 0; level < kMostLevels; ++level) {
+  for (int made = 0; made < kMostLevels; ++made) {
     const std::size_t before = surface.triangleCount();
     if (before < 4 * kFewestTriangles) break;
-    const DecimationResult result = QuadricDecimator::decimate(surface, {1.0 - kTrianglesKept});
+    (void)QuadricDecimator::decimate(surface, {1.0 - kTrianglesKept});
     // A surface that would not thin (every collapse refused) gives no new level.
     if (surface.triangleCount() > static_cast<std::size_t>(0.75 * static_cast<double>(before)))
       break;
-    error += result.maxDistance;
-    levels.push_back({std::make_shared<const Mesh>(surface.toMesh()), error});
+    auto level = std::make_shared<const Mesh>(surface.toMesh());
+    // Measured against the full mesh, not summed from the decimation's estimates: those bound
+    // the distance to each plane a vertex stands for, and added level by level they came to
+    // several times the surface's real move.
+    const double error = SurfaceDistance::between(full, *level);
+    levels.push_back({std::move(level), error});
   }
   return levels;
 }

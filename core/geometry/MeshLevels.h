@@ -1,8 +1,9 @@
 #pragma once
 // Levels of detail for meshes: a few coarser versions of a closed mesh, each a quarter of the
 // triangles of the one before, made by our quadric decimation (which keeps a closed,
-// consistently oriented surface so). Each level carries an estimate of how far its surface lies
-// from the full mesh (the sum of the decimation steps' estimates). A frame then draws, per
+// consistently oriented surface so). Each level carries how far its surface lies from the full
+// mesh, measured (SurfaceDistance::between: the largest distance either way, sampled at the
+// vertices of both and inside the level's triangles). A frame then draws, per
 // segment, the coarsest level whose error it cannot show: less than a given part of a pixel at
 // the segment's nearest distance.
 #include <cstddef>

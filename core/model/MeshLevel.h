@@ -1,7 +1,7 @@
 #pragma once
 // A coarser version of a segment's mesh, for frames that cannot tell it from the full one: the
-// mesh and how far its surface may lie from the full mesh's (mm, an estimate from the
-// decimation; see geometry/MeshLevels).
+// mesh and how far its surface lies from the full mesh's (mm, measured at samples of both; see
+// geometry/MeshLevels).
 #include <memory>
 
 #include "model/Mesh.h"
