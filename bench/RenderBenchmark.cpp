@@ -399,30 +399,9 @@ void printThroughput(bench::GlFrameTimer& bench, const Case& shownCase, const Op
   }
 }
 
-// The rows named by --rows, in the table's order; all of them when none is named.
-template <std::size_t N>
-std::vector<ModeRow> chosenRows(const ModeRow (&all)[N], const std::vector<std::string>& names) {
-  std::vector<ModeRow> rows;
-  for (const ModeRow& row : all) {
-    if (names.empty() || std::find(names.begin(), names.end(), row.name) != names.end())
-      rows.push_back(row);
-  }
-  if (rows.size() != (names.empty() ? N : names.size()))
-    throw bench::UsageError("--rows names a row the frame-time table does not have");
-  return rows;
-}
-
-// The row the "vs hybrid" column divides by: "hybrid", or the first row when it was left out.
-std::size_t hybridRowIndex(const std::vector<ModeRow>& rows) {
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (std::string(rows[i].name) == "hybrid") return i;
-  }
-  return 0;
-}
-
-void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
-                 CsvWriter& csv) {
-  const ModeRow allRows[] = {
+// The rows of the frame-time table, in its order.
+const std::vector<ModeRow>& frameTimeRows() {
+  static const std::vector<ModeRow> rows = {
       {"meshes", RenderMode::MeshesOnly, -1.0F},
       {"hybrid", RenderMode::Hybrid, -1.0F},
       {"hybrid, opaque (1.0)", RenderMode::Hybrid, 1.0F},
@@ -485,7 +464,45 @@ void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Option
        .opacity = kTranslucentOpacity,
        .localSort = 64},
   };
-  const std::vector<ModeRow> rows = chosenRows(allRows, options.rows);
+  return rows;
+}
+
+// Refuses, before the case is loaded, a --rows name the frame-time table lacks, naming it.
+void checkRowNames(const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    const auto& rows = frameTimeRows();
+    if (std::none_of(rows.begin(), rows.end(),
+                     [&name](const ModeRow& row) { return name == row.name; })) {
+      std::string known;
+      for (const ModeRow& row : rows) known += std::string(known.empty() ? "" : "; ") + row.name;
+      throw bench::UsageError("--rows: the frame-time table has no row \"" + name +
+                              "\" (its rows: " + known + ")");
+    }
+  }
+}
+
+// The rows named by --rows (checkRowNames), in the table's order; all of them when none is
+// named.
+std::vector<ModeRow> chosenRows(const std::vector<std::string>& names) {
+  std::vector<ModeRow> rows;
+  for (const ModeRow& row : frameTimeRows()) {
+    if (names.empty() || std::find(names.begin(), names.end(), row.name) != names.end())
+      rows.push_back(row);
+  }
+  return rows;
+}
+
+// The row the "vs hybrid" column divides by: "hybrid", or the first row when it was left out.
+std::size_t hybridRowIndex(const std::vector<ModeRow>& rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (std::string(rows[i].name) == "hybrid") return i;
+  }
+  return 0;
+}
+
+void printTiming(bench::GlFrameTimer& bench, const Case& shownCase, const Options& options,
+                 CsvWriter& csv) {
+  const std::vector<ModeRow> rows = chosenRows(options.rows);
   std::printf("\n## Frame times, %d x %d, step %.3g mm (default), %d warm-up + %d timed frames\n\n",
               options.size.x, options.size.y, bench.defaultStepMm(), options.warmup,
               options.frames);
@@ -768,6 +785,7 @@ int run(const Options& options) {
 int main(int argc, char** argv) {
   return bench::guardedMain("diaphane-bench-render", [&] {
     const Options options = parseOptions(argc, argv);
+    checkRowNames(options.rows);
     QGuiApplication application(argc, argv);
     return run(options);
   });
