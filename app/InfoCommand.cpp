@@ -105,8 +105,7 @@ json describeDicom(const std::string& path, Diagnostics& diagnostics) {
   return series;
 }
 
-json describePath(const std::string& path, Diagnostics& diagnostics) {
-  const InputKind kind = InputClassifier::classify(path);
+json describePath(const std::string& path, InputKind kind, Diagnostics& diagnostics) {
   json result{{"path", path}, {"kind", InputClassifier::name(kind)}};
   switch (kind) {
     case InputKind::Dicom: result["series"] = describeDicom(path, diagnostics); break;
@@ -220,7 +219,10 @@ int runInfo(const std::vector<std::string>& paths, bool asJson) {
     Diagnostics diagnostics;
     json result{{"path", path}};
     try {
-      result = describePath(path, diagnostics);
+      // The kind first, so that a file that fails to load still says what it was taken for.
+      const InputKind kind = InputClassifier::classify(path);
+      result["kind"] = InputClassifier::name(kind);
+      result = describePath(path, kind, diagnostics);
     } catch (const LoadError& error) {
       result["error"] = describe(error.diagnostic());
       result["errorCode"] = codeName(error.diagnostic().code);

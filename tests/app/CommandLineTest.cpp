@@ -262,6 +262,11 @@ class CommandLineTest : public QObject {
       QVERIFY2(!said.contains(QStringLiteral("429483622500000")), qPrintable(said));
       QVERIFY2(!said.contains(QStringLiteral("file skipped")), qPrintable(said));
       QVERIFY2(!said.contains(QStringLiteral(": size-over-budget")), qPrintable(said));
+      if (!json) continue;
+      // What the file was taken for, beside the error, for a script that sorts failures.
+      const QJsonObject result = QJsonDocument::fromJson(run.out.toUtf8()).array().at(0).toObject();
+      QCOMPARE(result.value(QStringLiteral("kind")).toString(), QStringLiteral("dicom"));
+      QVERIFY(!result.value(QStringLiteral("errorCode")).toString().isEmpty());
     }
   }
 
