@@ -64,6 +64,22 @@ diaphane_add_test_group(render diaphane_rendertestsupport)
 diaphane_add_test_group(stress diaphane_rendertestsupport)
 # The ui tests compare the view with an independent renderer (GlRenderHarness).
 diaphane_add_test_group(ui diaphane_ui diaphane_rendertestsupport)
+# Every string of the window's sources has its entry in each translation (run with the build's
+# lupdate options on copies; TranslationGLTest checks that the entries are translated).
+get_target_property(_ui_sources diaphane_ui SOURCES)
+list(FILTER _ui_sources INCLUDE REGEX "^${PROJECT_SOURCE_DIR}/ui/.*\\.(cpp|h)$")
+list(APPEND _ui_sources "${PROJECT_SOURCE_DIR}/core/model/Diagnostic.cpp")
+# The include paths let lupdate follow the headers to the classes' namespaces (the contexts).
+list(PREPEND _ui_sources "-I${PROJECT_SOURCE_DIR}" "-I${PROJECT_SOURCE_DIR}/core")
+list(JOIN _ui_sources "\n" _ui_source_lines)
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/ui/translated-sources.lst"
+  CONTENT "${_ui_source_lines}\n")
+add_test(NAME ui.TranslationsCoverEveryString COMMAND ${CMAKE_COMMAND}
+  -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
+  -DSOURCES=${CMAKE_CURRENT_BINARY_DIR}/ui/translated-sources.lst
+  -DTS_DIR=${PROJECT_SOURCE_DIR}/translations -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ui/ts-check
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/CheckTranslationsCurrent.cmake)
+set_tests_properties(ui.TranslationsCoverEveryString PROPERTIES LABELS ui)
 # The session AutosaveRecoveryGLTest kills: a program, not a test (no "Test" suffix, so the glob
 # above leaves it alone).
 add_executable(ui_AutosaveChild ui/AutosaveChild.cpp)
