@@ -61,8 +61,11 @@ SurfaceDistance::SurfaceDistance(const Mesh& surface) {
   corners.reserve(surface.indices.size());
   Bounds bounds;
   for (const std::uint32_t index : surface.indices) {
-    if (index >= surface.positions.size()) return;  // not a mesh to measure: no triangles
-    corners.emplace_back(surface.positions[index]);
+    // Not a mesh to measure (a bad index, a coordinate that is not finite): no triangles.
+    if (index >= surface.positions.size()) return;
+    const glm::dvec3 corner(surface.positions[index]);
+    if (!std::isfinite(corner.x) || !std::isfinite(corner.y) || !std::isfinite(corner.z)) return;
+    corners.push_back(corner);
     bounds.extend(corners.back());
   }
   const std::size_t count = corners.size() / 3;
@@ -74,9 +77,14 @@ SurfaceDistance::SurfaceDistance(const Mesh& surface) {
   // Cells about twice a typical triangle's size, padded by one cell on every side.
   const glm::dvec3 extent = bounds.max - bounds.min;
   const double typical = std::sqrt(surfaceArea(corners) / static_cast<double>(count));
-  const double byCount =
-      std::cbrt((extent.x + 1.0) * (extent.y + 1.0) * (extent.z + 1.0) / kMostCells);
-  cellSize_ = std::max({2.0 * typical, byCount, 1e-6});
+  cellSize_ = std::max(2.0 * typical, 1e-6);
+  const auto cellCount = [&extent](double size) {
+    const glm::dvec3 perAxis = glm::floor(extent / size) + 3.0;
+    return perAxis.x * perAxis.y * perAxis.z;
+  };
+  // Coarser cells for a surface whose extent would need too many (a flat sheet as well as a
+  // box).
+  while (cellCount(cellSize_) > kMostCells) cellSize_ *= 1.25;
   origin_ = bounds.min - glm::dvec3(cellSize_);
   cells_ = glm::ivec3(glm::floor(extent / cellSize_)) + 3;
 
@@ -153,6 +161,8 @@ double SurfaceDistance::distanceBeyond(const glm::dvec3& point, const glm::ivec3
 
 double SurfaceDistance::to(const glm::dvec3& point) const {
   if (triangles_.empty()) return kInfinity;
+  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+    return kInfinity;
   const glm::ivec3 centre = cellOf(point);
   const int rings = std::max({cells_.x, cells_.y, cells_.z});
   double nearest = kInfinity;

@@ -17,7 +17,7 @@ class SurfaceDistance {
   explicit SurfaceDistance(const Mesh& surface);
 
   // The distance from `point` to the nearest point of the surface; infinity for a surface
-  // without triangles.
+  // without triangles (or one with a coordinate that is not finite) and for such a point.
   [[nodiscard]] double to(const glm::dvec3& point) const;
 
   // The largest distance between the surfaces of `a` and `b`, both ways: from every vertex of

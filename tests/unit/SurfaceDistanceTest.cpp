@@ -77,6 +77,25 @@ class SurfaceDistanceTest : public QObject {
 
   void aSurfaceWithoutTrianglesIsInfinitelyFar() {
     QVERIFY(std::isinf(SurfaceDistance(Mesh{}).to({0.0, 0.0, 0.0})));
+    Mesh notFinite = oneTriangle();
+    notFinite.positions[1].x = std::numeric_limits<float>::quiet_NaN();
+    QVERIFY(std::isinf(SurfaceDistance(notFinite).to({0.0, 0.0, 0.0})));
+    QVERIFY(std::isinf(
+        SurfaceDistance(oneTriangle()).to({std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0})));
+  }
+
+  // Two triangles of a millimetre at the far corners of a flat square kilometre: cells of their
+  // own size would number 10^12; the grid grows its cells instead, and stays exact.
+  void aWideFlatSurfaceKeepsItsGridSmall() {
+    Mesh corners;
+    corners.positions = {{-5e5F, -5e5F, 0.0F},        {-5e5F + 1.0F, -5e5F, 0.0F},
+                         {-5e5F, -5e5F + 1.0F, 0.0F}, {5e5F, 5e5F, 0.0F},
+                         {5e5F - 1.0F, 5e5F, 0.0F},   {5e5F, 5e5F - 1.0F, 0.0F}};
+    corners.normals.assign(6, glm::vec3(0.0F, 0.0F, 1.0F));
+    corners.indices = {0, 1, 2, 3, 5, 4};
+    const SurfaceDistance distance(corners);
+    QVERIFY(std::abs(distance.to({-5e5 - 3.0, -5e5 - 4.0, 0.0}) - 5.0) < 1e-6);
+    QVERIFY(std::abs(distance.to({5e5, 5e5, 12.0}) - 12.0) < 1e-6);
   }
 
   void theSameMeshIsNoDistanceAway() {
