@@ -29,6 +29,7 @@ std::vector<MeshLevel> MeshLevels::build(const Mesh& full) {
   const TopologyReport topology = MeshTopology::analyse(full);
   if (!topology.watertight() || !topology.consistentlyOriented()) return levels;
   TriangleSurface surface = surfaceOf(full);
+  const SurfaceDistance toFull(full);
   for (int made = 0; made < kMostLevels; ++made) {
     const std::size_t before = surface.triangleCount();
     if (before < 4 * kFewestTriangles) break;
@@ -40,7 +41,7 @@ std::vector<MeshLevel> MeshLevels::build(const Mesh& full) {
     // Measured against the full mesh, not summed from the decimation's estimates: those bound
     // the distance to each plane a vertex stands for, and added level by level they came to
     // several times the surface's real move.
-    const double error = SurfaceDistance::between(full, *level);
+    const double error = SurfaceDistance::between(full, toFull, *level, SurfaceDistance(*level));
     levels.push_back({std::move(level), error});
   }
   return levels;

@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A grid of at most this many cells, whatever the surface's extent.
-constexpr double kMostCells = 4.0e6;
+constexpr double kMostCells = 1.0e6;
 
 // The squared distance from p to the nearest point of triangle abc (Ericson, Real-Time
 // Collision Detection, 5.1.5: the Voronoi regions of the vertices, edges and face).
@@ -122,9 +122,10 @@ std::size_t SurfaceDistance::cellIndex(const glm::ivec3& cell) const {
 }
 
 void SurfaceDistance::searchShell(const glm::dvec3& point, const glm::ivec3& centre, int ring,
-                                  double& nearest) const {
+                                  double enough, double& nearest) const {
   const glm::ivec3 low = glm::max(centre - ring, glm::ivec3(0));
   const glm::ivec3 high = glm::min(centre + ring, cells_ - 1);
+  const double enoughSquared = enough * enough;
   double nearestSquared = nearest * nearest;
   for (int z = low.z; z <= high.z; ++z) {
     for (int y = low.y; y <= high.y; ++y) {
@@ -136,6 +137,10 @@ void SurfaceDistance::searchShell(const glm::dvec3& point, const glm::ivec3& cen
           const Triangle& triangle = triangles_[cellTriangles_[i]];
           nearestSquared =
               std::min(nearestSquared, squaredDistance(point, triangle.a, triangle.b, triangle.c));
+          if (nearestSquared <= enoughSquared) {
+            nearest = std::sqrt(nearestSquared);
+            return;
+          }
         }
       }
     }
@@ -159,7 +164,7 @@ double SurfaceDistance::distanceBeyond(const glm::dvec3& point, const glm::ivec3
   return beyond;
 }
 
-double SurfaceDistance::to(const glm::dvec3& point) const {
+double SurfaceDistance::to(const glm::dvec3& point, double enough) const {
   if (triangles_.empty()) return kInfinity;
   if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
     return kInfinity;
@@ -167,24 +172,28 @@ double SurfaceDistance::to(const glm::dvec3& point) const {
   const int rings = std::max({cells_.x, cells_.y, cells_.z});
   double nearest = kInfinity;
   for (int ring = 0; ring < rings; ++ring) {
-    searchShell(point, centre, ring, nearest);
-    if (nearest <= distanceBeyond(point, centre, ring)) break;
+    searchShell(point, centre, ring, enough, nearest);
+    if (nearest <= enough || nearest <= distanceBeyond(point, centre, ring)) break;
   }
   return nearest;
 }
 
 double SurfaceDistance::between(const Mesh& a, const Mesh& b) {
-  const SurfaceDistance toA(a);
-  const SurfaceDistance toB(b);
+  return between(a, SurfaceDistance(a), b, SurfaceDistance(b));
+}
+
+double SurfaceDistance::between(const Mesh& a, const SurfaceDistance& toA, const Mesh& b,
+                                const SurfaceDistance& toB) {
   double largest = 0.0;
-  for (const glm::vec3& p : a.positions) largest = std::max(largest, toB.to(p));
-  for (const glm::vec3& p : b.positions) largest = std::max(largest, toA.to(p));
+  // Each point only needs searching until it is known not to raise the largest so far.
+  for (const glm::vec3& p : a.positions) largest = std::max(largest, toB.to(p, largest));
+  for (const glm::vec3& p : b.positions) largest = std::max(largest, toA.to(p, largest));
   const bool aCoarser = a.triangleCount() < b.triangleCount();
   const SurfaceDistance& other = aCoarser ? toB : toA;
   for (const Triangle& t : (aCoarser ? toA : toB).triangles_) {
     for (const glm::dvec3& sample :
          {(t.a + t.b) * 0.5, (t.b + t.c) * 0.5, (t.c + t.a) * 0.5, (t.a + t.b + t.c) / 3.0}) {
-      largest = std::max(largest, other.to(sample));
+      largest = std::max(largest, other.to(sample, largest));
     }
   }
   return largest;

@@ -17,13 +17,20 @@ class SurfaceDistance {
   explicit SurfaceDistance(const Mesh& surface);
 
   // The distance from `point` to the nearest point of the surface; infinity for a surface
-  // without triangles (or one with a coordinate that is not finite) and for such a point.
-  [[nodiscard]] double to(const glm::dvec3& point) const;
+  // without triangles (or one with a coordinate that is not finite) and for such a point. With
+  // `enough`, the search stops at the first triangle within that distance, and returns a
+  // distance no greater than `enough` without looking for the nearest (what a largest distance
+  // needs: most points then cost one triangle).
+  [[nodiscard]] double to(const glm::dvec3& point, double enough = 0.0) const;
 
   // The largest distance between the surfaces of `a` and `b`, both ways: from every vertex of
   // each to the other's surface, and from the edge midpoints and centroids of the triangles of
   // the coarser one (fewer triangles), whose interiors its vertices alone would not sample.
   [[nodiscard]] static double between(const Mesh& a, const Mesh& b);
+  // The same with the surfaces' distances already indexed (`toA` of `a`, `toB` of `b`), for one
+  // mesh measured against several.
+  [[nodiscard]] static double between(const Mesh& a, const SurfaceDistance& toA, const Mesh& b,
+                                      const SurfaceDistance& toB);
 
  private:
   struct Triangle {
@@ -33,8 +40,9 @@ class SurfaceDistance {
   [[nodiscard]] glm::ivec3 cellOf(const glm::dvec3& point) const;
   [[nodiscard]] std::size_t cellIndex(const glm::ivec3& cell) const;
   // The nearest distance among the triangles listed in the cells on the shell `ring` cells away
-  // from `centre` (the cube's surface), lowered into `nearest`.
-  void searchShell(const glm::dvec3& point, const glm::ivec3& centre, int ring,
+  // from `centre` (the cube's surface), lowered into `nearest`; it stops once `nearest` is at
+  // most `enough`.
+  void searchShell(const glm::dvec3& point, const glm::ivec3& centre, int ring, double enough,
                    double& nearest) const;
   // The distance from `point` to the part of space outside the cells within `ring` of its cell.
   [[nodiscard]] double distanceBeyond(const glm::dvec3& point, const glm::ivec3& centre,

@@ -75,6 +75,18 @@ class SurfaceDistanceTest : public QObject {
     }
   }
 
+  // With `enough`, a point nearer than it gets some distance no greater; a farther one its
+  // exact distance, so that a largest distance comes out the same.
+  void enoughStopsOnlyTheSearchesThatCannotRaiseAMaximum() {
+    const Mesh sphere = test::sphereMesh(glm::dvec3(0.0), 20.0, 3);
+    const SurfaceDistance distance(sphere);
+    const glm::dvec3 near(0.0, 0.0, 23.0);
+    const glm::dvec3 far(0.0, 30.0, 30.0);
+    QVERIFY(distance.to(near, 5.0) <= 5.0);
+    QCOMPARE(distance.to(far, 5.0), distance.to(far));
+    QVERIFY(distance.to(far) > 5.0);
+  }
+
   void aSurfaceWithoutTrianglesIsInfinitelyFar() {
     QVERIFY(std::isinf(SurfaceDistance(Mesh{}).to({0.0, 0.0, 0.0})));
     Mesh notFinite = oneTriangle();
