@@ -5,8 +5,10 @@
 // - diaphane: the hybrid renderer (corrected resolve), jitter on;
 // - paper: the paper's Algorithm 2 as written (RendererSettings::paperVariant);
 // - preintegrated: ours with pre-integrated classification (RendererSettings::preintegrated);
+// - diaphane-lod: ours with the meshes' levels of detail at half a pixel
+//   (RendererSettings::meshDetailPixels, what the window's cheaper frames draw);
 // - vtk-ddp-4, vtk-ddp-20: VTK 9.1's GPU ray caster with dual depth peeling, 4 and 20 peels.
-// The five are interleaved frame by frame (each round one frame of each, in its own GL
+// The six are interleaved frame by frame (each round one frame of each, in its own GL
 // context), so that a noisy machine slows them alike, and each point is repeated --repeats
 // times. Time is the median over the repetitions of each one's median wall time per frame after
 // warm-up (and the GL timer's for ours); the speed ratios against VTK are taken repetition by
@@ -47,6 +49,7 @@
 #include "SceneLibrary.h"
 #include "VtkInterleavedPeer.h"
 #include "VtkPeerRenderer.h"
+#include "geometry/MeshLevels.h"
 #include "model/Diagnostic.h"
 #include "model/LoadError.h"
 #include "reference/ReferenceRenderer.h"
@@ -194,12 +197,20 @@ BenchRecord recordOf(const BenchScene& scene, const std::string& method, glm::iv
 }
 
 // Our methods, in the order of the records and of their renderers.
-enum class OurMethod : std::size_t { Diaphane = 0, Paper = 1, Preintegrated = 2 };
-constexpr std::size_t kOurMethods = 3;
+enum class OurMethod : std::size_t {
+  Diaphane = 0,
+  Paper = 1,
+  Preintegrated = 2,
+  WithMeshLevels = 3
+};
+constexpr std::size_t kOurMethods = 4;
+// The mesh detail of the diaphane-lod method, in pixels.
+constexpr double kLodPixels = 0.5;
 
 std::string nameOf(OurMethod method) {
   if (method == OurMethod::Paper) return "paper";
   if (method == OurMethod::Preintegrated) return "preintegrated";
+  if (method == OurMethod::WithMeshLevels) return "diaphane-lod";
   return "diaphane";
 }
 
@@ -212,13 +223,15 @@ Configuration ourConfiguration(const BenchScene& scene, double stepMm, OurMethod
   configuration.settings.stepMm = stepMm;
   configuration.settings.paperVariant = method == OurMethod::Paper;
   configuration.settings.preintegrated = method == OurMethod::Preintegrated;
+  configuration.settings.meshDetailPixels = method == OurMethod::WithMeshLevels ? kLodPixels : 0.0;
   configuration.settings.reuseUnchangedFrames = false;
   configuration.settings.reuseUnchangedLists = false;
   return configuration;
 }
 
 // What the points at one size share, and their records: method by method (diaphane, paper,
-// preintegrated, then each VTK peer), each in the order of --samples, from records[first] on.
+// preintegrated, diaphane-lod, then each VTK peer), each in the order of --samples, from
+// records[first] on.
 struct SizeRun {
   GlFrameTimer& timer;
   std::vector<std::unique_ptr<VtkPeerRenderer>>& vtk;
@@ -317,6 +330,8 @@ std::vector<std::unique_ptr<VtkPeerRenderer>> vtkPeers(const BenchScene& scene,
 std::string measureScene(const BenchScene& scene, const Options& options,
                          std::vector<BenchRecord>& records) {
   std::fprintf(stderr, "scene %s: %s\n", scene.name.c_str(), scene.description.c_str());
+  // The levels serve diaphane-lod only: the other methods draw the full meshes.
+  MeshLevels::buildFor(*scene.sceneCase, std::thread::hardware_concurrency());
   GlFrameTimer timer(*scene.sceneCase);
   std::vector<std::unique_ptr<VtkPeerRenderer>> vtk = vtkPeers(scene, options);
   const reference::ReferenceRenderer fine(*scene.sceneCase);  // one BVH for every size

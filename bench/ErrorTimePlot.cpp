@@ -32,6 +32,7 @@ QColor methodColor(const std::string& method) {
   if (method == "diaphane") return {30, 110, 200};
   if (method == "paper") return {200, 80, 40};
   if (method == "preintegrated") return {210, 150, 0};
+  if (method == "diaphane-lod") return {0, 170, 190};
   if (method == "vtk-ddp-4") return {60, 160, 60};
   return {130, 60, 170};
 }

@@ -46,8 +46,9 @@ struct Span {
 // For each VTK point, the ratio VTK time / our fastest time at no more error, repetition by
 // repetition (PeerRatio): min – max of its medians over the points, and in brackets the lowest
 // and highest single repetition, which is how far one run's number can be trusted.
-std::string speedAgainst(const Group& group, const std::string& peer) {
-  const auto ours = ofMethod(group, "diaphane");
+std::string speedAgainst(const Group& group, const std::string& peer,
+                         const std::string& method = "diaphane") {
+  const auto ours = ofMethod(group, method);
   Span medians;
   Span repetitions;
   int unmatched = 0;
@@ -187,15 +188,18 @@ std::string GoalSummary::markdown(const std::vector<BenchRecord>& records) {
       "the paper variant's at our frame time. Order: slope of log RMSE against log step "
       "(ours, midpoint rule; pre-integration's). Pre-integration: the midpoint rule's samples at "
       "equal RMSE over pre-integration's (log-log interpolation), min – max over its points and at "
-      "the coarsest one.\n\n| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs paper at equal "
-      "time | order | order, pre-integrated | samples saved by pre-integration |\n"
-      "|---|---|---|---|---|---|---|---|\n";
+      "the coarsest one. With mesh levels: the same speed-up for diaphane-lod, ours with the "
+      "meshes' levels of detail at half a pixel, its error measured the same way.\n\n"
+      "| scene | size | vs vtk-ddp-4 | vs vtk-ddp-20 | vs vtk-ddp-4, with mesh levels | vs paper "
+      "at equal time | order | order, pre-integrated | samples saved by pre-integration |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& key : order_) {
     const Group& group = groups[key];
     text += "| " + std::get<0>(key) + " | " + std::to_string(std::get<1>(key)) + "×" +
             std::to_string(std::get<2>(key)) + " | " + speedAgainst(group, "vtk-ddp-4") + " | " +
-            speedAgainst(group, "vtk-ddp-20") + " | " + gainOverPaper(group) + " | " +
-            order(group, "diaphane") + " | " + order(group, "preintegrated") + " | " +
+            speedAgainst(group, "vtk-ddp-20") + " | " +
+            speedAgainst(group, "vtk-ddp-4", "diaphane-lod") + " | " + gainOverPaper(group) +
+            " | " + order(group, "diaphane") + " | " + order(group, "preintegrated") + " | " +
             samplesSaved(group) + " |\n";
   }
   return text;

@@ -34,7 +34,7 @@ std::optional<TimingSummary> PeerRatio::of(const BenchRecord& peer, const BenchR
 
 void PeerRatio::fillSameStep(std::vector<BenchRecord>& records) {
   for (BenchRecord& record : records) {
-    if (record.method != "diaphane") continue;
+    if (record.method != "diaphane" && record.method != "diaphane-lod") continue;
     record.ratioVsVtk4 = sameStepRatio(records, record, "vtk-ddp-4");
     record.ratioVsVtk20 = sameStepRatio(records, record, "vtk-ddp-20");
   }
