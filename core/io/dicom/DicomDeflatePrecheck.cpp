@@ -70,7 +70,10 @@ MetaInformation readMetaInformation(const std::vector<unsigned char>& bytes) {
       break;
     }
     const unsigned char* element = bytes.data() + position;
-    if (little16(element) != 0x0002) break;
+    // Without a group length the meta information ends at the first element of another group;
+    // with one, DCMTK reads every element inside it (warning of any other group) and so finds a
+    // transfer syntax that follows such an element.
+    if (little16(element) != 0x0002 && groupEnd == kUndefined) break;
     const bool explicitVr = isVrText(element + 4);
     const bool longLength =
         !explicitVr || !hasShortLength(reinterpret_cast<const char*>(element + 4));
