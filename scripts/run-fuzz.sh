@@ -82,6 +82,9 @@ export TMPDIR="$build/fuzz-tmp"  # the targets' private input files, kept out of
 mkdir -p "$corpora" "$findings" "$logs" "$TMPDIR"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0:handle_abort=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# The leaks inside libraries outside this repository that the sanitized tests suppress too
+# (tests/sanitizers/lsan.supp says why for each).
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$repo/tests/sanitizers/lsan.supp:print_suppressions=0}"
 
 count_files() { find "$1" -type f | wc -l; }
 count_bytes() { find "$1" -type f -printf '%s\n' | awk '{ s += $1 } END { print s + 0 }'; }
