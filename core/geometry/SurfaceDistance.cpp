@@ -8,8 +8,10 @@ namespace diaphane {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// A grid of at most this many cells, whatever the surface's extent.
+// A grid of at most this many cells, whatever the surface's extent, listing the triangles at most
+// this many times each on average (beyond the cells' own count).
 constexpr double kMostCells = 1.0e6;
+constexpr double kMostEntriesPerTriangle = 32.0;
 
 // The squared distance from p to the nearest point of triangle abc (Ericson, Real-Time
 // Collision Detection, 5.1.5: the Voronoi regions of the vertices, edges and face).
@@ -74,35 +76,62 @@ SurfaceDistance::SurfaceDistance(const Mesh& surface) {
   for (std::size_t t = 0; t < count; ++t)
     triangles_.push_back({corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]});
 
-  // Cells about twice a typical triangle's size, padded by one cell on every side.
-  const glm::dvec3 extent = bounds.max - bounds.min;
-  const double typical = std::sqrt(surfaceArea(corners) / static_cast<double>(count));
-  cellSize_ = std::max(2.0 * typical, 1e-6);
-  const auto cellCount = [&extent](double size) {
-    const glm::dvec3 perAxis = glm::floor(extent / size) + 3.0;
-    return perAxis.x * perAxis.y * perAxis.z;
-  };
-  // Coarser cells for a surface whose extent would need too many (a flat sheet as well as a
-  // box).
-  while (cellCount(cellSize_) > kMostCells) cellSize_ *= 1.25;
-  origin_ = bounds.min - glm::dvec3(cellSize_);
-  cells_ = glm::ivec3(glm::floor(extent / cellSize_)) + 3;
+  // Cells about twice a typical triangle's size, then coarser while there would be too many
+  // (a sparse or flat surface across a wide box) or while the triangles would be listed in too
+  // many (large triangles among small ones).
+  cellSize_ = std::max(2.0 * std::sqrt(surfaceArea(corners) / static_cast<double>(count)), 1e-6);
+  placeGrid(bounds);
+  while (cellCount() > kMostCells) enlargeCells(bounds, 1.25);
+  const double mostEntries = kMostEntriesPerTriangle * static_cast<double>(count) + kMostCells;
+  while (static_cast<double>(listedEntries()) > mostEntries) enlargeCells(bounds, 1.5);
+  fillCells();
+}
 
+void SurfaceDistance::placeGrid(const Bounds& bounds) {
+  origin_ = bounds.min - glm::dvec3(cellSize_);  // one cell of padding on every side
+  cells_ = glm::ivec3(glm::floor((bounds.max - bounds.min) / cellSize_)) + 3;
+}
+
+void SurfaceDistance::enlargeCells(const Bounds& bounds, double factor) {
+  cellSize_ *= factor;
+  placeGrid(bounds);
+}
+
+double SurfaceDistance::cellCount() const {
+  return static_cast<double>(cells_.x) * static_cast<double>(cells_.y) *
+         static_cast<double>(cells_.z);
+}
+
+// Every cell a triangle's box overlaps lists it.
+template <typename Visit>
+void SurfaceDistance::forEachCellOf(const Triangle& triangle, const Visit& visit) const {
+  const glm::ivec3 low = cellOf(glm::min(triangle.a, glm::min(triangle.b, triangle.c)));
+  const glm::ivec3 high = cellOf(glm::max(triangle.a, glm::max(triangle.b, triangle.c)));
+  for (int z = low.z; z <= high.z; ++z)
+    for (int y = low.y; y <= high.y; ++y)
+      for (int x = low.x; x <= high.x; ++x) visit(cellIndex({x, y, z}));
+}
+
+std::uint64_t SurfaceDistance::listedEntries() const {
+  std::uint64_t entries = 0;
+  for (const Triangle& triangle : triangles_) {
+    const glm::ivec3 span = cellOf(glm::max(triangle.a, glm::max(triangle.b, triangle.c))) -
+                            cellOf(glm::min(triangle.a, glm::min(triangle.b, triangle.c))) + 1;
+    entries += static_cast<std::uint64_t>(span.x) * static_cast<std::uint64_t>(span.y) *
+               static_cast<std::uint64_t>(span.z);
+  }
+  return entries;
+}
+
+void SurfaceDistance::fillCells() {
   cellStart_.assign(cellIndex(cells_ - 1) + 2, 0);
-  const auto forEachCell = [this](const Triangle& triangle, const auto& visit) {
-    const glm::ivec3 low = cellOf(glm::min(triangle.a, glm::min(triangle.b, triangle.c)));
-    const glm::ivec3 high = cellOf(glm::max(triangle.a, glm::max(triangle.b, triangle.c)));
-    for (int z = low.z; z <= high.z; ++z)
-      for (int y = low.y; y <= high.y; ++y)
-        for (int x = low.x; x <= high.x; ++x) visit(cellIndex({x, y, z}));
-  };
   for (const Triangle& triangle : triangles_)
-    forEachCell(triangle, [this](std::size_t cell) { ++cellStart_[cell + 1]; });
+    forEachCellOf(triangle, [this](std::size_t cell) { ++cellStart_[cell + 1]; });
   for (std::size_t i = 1; i < cellStart_.size(); ++i) cellStart_[i] += cellStart_[i - 1];
   cellTriangles_.resize(cellStart_.back());
   std::vector<std::uint32_t> filled(cellStart_.begin(), cellStart_.end() - 1);
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    forEachCell(triangles_[t], [&](std::size_t cell) {
+    forEachCellOf(triangles_[t], [&](std::size_t cell) {
       cellTriangles_[filled[cell]++] = static_cast<std::uint32_t>(t);
     });
   }

@@ -37,6 +37,14 @@ class SurfaceDistance {
     glm::dvec3 a, b, c;
   };
 
+  void placeGrid(const Bounds& bounds);
+  void enlargeCells(const Bounds& bounds, double factor);
+  [[nodiscard]] double cellCount() const;
+  // How many entries the cell lists would hold at this cell size.
+  [[nodiscard]] std::uint64_t listedEntries() const;
+  template <typename Visit>
+  void forEachCellOf(const Triangle& triangle, const Visit& visit) const;
+  void fillCells();
   [[nodiscard]] glm::ivec3 cellOf(const glm::dvec3& point) const;
   [[nodiscard]] std::size_t cellIndex(const glm::ivec3& cell) const;
   // The nearest distance among the triangles listed in the cells on the shell `ring` cells away

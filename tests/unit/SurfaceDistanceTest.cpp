@@ -110,6 +110,27 @@ class SurfaceDistanceTest : public QObject {
     QVERIFY(std::abs(distance.to({5e5, 5e5, 12.0}) - 12.0) < 1e-6);
   }
 
+  // Fifty triangles across a 200 mm box among a fine sphere of 5 mm: cells fitted to neither
+  // size, each large triangle listed in many of them, and the distances still exact.
+  void largeTrianglesAmongSmallOnesAreFoundExactly() {
+    Mesh mixed = test::sphereMesh(glm::dvec3(0.0), 5.0, 5);
+    std::mt19937 generator(11);
+    std::uniform_real_distribution<double> coordinate(-100.0, 100.0);
+    for (int i = 0; i < 50; ++i) {
+      for (int corner = 0; corner < 3; ++corner) {
+        mixed.indices.push_back(static_cast<std::uint32_t>(mixed.positions.size()));
+        mixed.positions.emplace_back(coordinate(generator), coordinate(generator),
+                                     coordinate(generator));
+        mixed.normals.emplace_back(0.0F, 0.0F, 1.0F);
+      }
+    }
+    const SurfaceDistance distance(mixed);
+    for (int i = 0; i < 20; ++i) {
+      const glm::dvec3 point(coordinate(generator), coordinate(generator), coordinate(generator));
+      QVERIFY(std::abs(distance.to(point) - bruteForce(mixed, point)) < 1e-9);
+    }
+  }
+
   void theSameMeshIsNoDistanceAway() {
     const Mesh sphere = test::sphereMesh(glm::dvec3(0.0), 30.0, 4);
     QCOMPARE(SurfaceDistance::between(sphere, sphere), 0.0);
