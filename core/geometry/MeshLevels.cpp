@@ -33,7 +33,7 @@ std::vector<MeshLevel> MeshLevels::build(const Mesh& full) {
   for (int made = 0; made < kMostLevels; ++made) {
     const std::size_t before = surface.triangleCount();
     if (before < 4 * kFewestTriangles) break;
-    (void)QuadricDecimator::decimate(surface, {1.0 - kTrianglesKept});
+    QuadricDecimator::decimate(surface, {1.0 - kTrianglesKept});
     // A surface that would not thin (every collapse refused) gives no new level.
     if (surface.triangleCount() > static_cast<std::size_t>(0.75 * static_cast<double>(before)))
       break;

@@ -57,7 +57,6 @@ class Decimator {
     aliveCount_ = triangles_.size();
     vertexTriangles_.resize(vertexCount);
     quadrics_.resize(vertexCount);
-    planeQuadrics_.resize(vertexCount);
     versions_.assign(vertexCount, 0);
     removed_.assign(vertexCount, false);
     for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
@@ -65,8 +64,6 @@ class Decimator {
       addTriangleQuadric(t);
     }
   }
-
-  [[nodiscard]] double maxDistance() const { return maxDistance_; }
 
   void run(const DecimationParameters& parameters) {
     const auto target = static_cast<std::size_t>(
@@ -99,12 +96,7 @@ class Decimator {
     const glm::dvec3 normal = cross / length;
     Quadric q;
     q.addPlane(normal, -glm::dot(normal, p0), 0.5 * length);  // weighted by area
-    Quadric plane;
-    plane.addPlane(normal, -glm::dot(normal, p0), 1.0);
-    for (const std::uint32_t v : tri) {
-      quadrics_[v] += q;
-      planeQuadrics_[v] += plane;
-    }
+    for (const std::uint32_t v : tri) quadrics_[v] += q;
   }
 
   // Optimal position when the quadric is well conditioned, else the best of the ends and middle.
@@ -214,9 +206,6 @@ class Decimator {
     vertexTriangles_[c.remove].clear();
     surface_.positions[c.keep] = c.position;
     quadrics_[c.keep] += quadrics_[c.remove];
-    planeQuadrics_[c.keep] += planeQuadrics_[c.remove];
-    maxDistance_ =
-        std::max(maxDistance_, std::sqrt(std::max(planeQuadrics_[c.keep].error(c.position), 0.0)));
     removed_[c.remove] = true;
     ++versions_[c.keep];
     ++versions_[c.remove];
@@ -248,9 +237,6 @@ class Decimator {
   std::size_t aliveCount_ = 0;
   std::vector<std::vector<std::uint32_t>> vertexTriangles_;
   std::vector<Quadric> quadrics_;
-  // The same planes unweighted, for the distance estimate (DecimationResult).
-  std::vector<Quadric> planeQuadrics_;
-  double maxDistance_ = 0.0;
   std::vector<std::uint32_t> versions_;
   std::vector<bool> removed_;
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue_;
@@ -258,12 +244,10 @@ class Decimator {
 
 }  // namespace
 
-DecimationResult QuadricDecimator::decimate(TriangleSurface& surface,
-                                            const DecimationParameters& parameters) {
-  if (parameters.targetReduction <= 0.0 || surface.indices.size() < 12) return {};
+void QuadricDecimator::decimate(TriangleSurface& surface, const DecimationParameters& parameters) {
+  if (parameters.targetReduction <= 0.0 || surface.indices.size() < 12) return;
   Decimator decimator(surface);
   decimator.run(parameters);
-  return {decimator.maxDistance()};
 }
 
 }  // namespace diaphane

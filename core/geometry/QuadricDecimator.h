@@ -15,19 +15,12 @@ struct DecimationParameters {
   double maxError = std::numeric_limits<double>::infinity();
 };
 
-struct DecimationResult {
-  // An estimate of how far the surface moved, in its units: over every collapse, the square
-  // root of the sum of squared distances from the new vertex to the planes of the original
-  // triangles it stands for (each counted once, not weighted by area). It bounds the new
-  // vertices' distance to each of those planes.
-  double maxDistance = 0.0;
-};
-
 class QuadricDecimator {
  public:
   // The input must be a closed, consistently oriented manifold (as MarchingTetrahedra produces).
-  static DecimationResult decimate(TriangleSurface& surface,
-                                   const DecimationParameters& parameters);
+  // How far the surface moved is measured afterwards where it matters
+  // (geometry/SurfaceDistance, for the mesh levels).
+  static void decimate(TriangleSurface& surface, const DecimationParameters& parameters);
 };
 
 }  // namespace diaphane
