@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace diaphane {
 namespace {
@@ -102,11 +103,16 @@ double SurfaceDistance::cellCount() const {
          static_cast<double>(cells_.z);
 }
 
+// The first and last cells, per axis, that a triangle's box overlaps.
+std::pair<glm::ivec3, glm::ivec3> SurfaceDistance::cellRangeOf(const Triangle& triangle) const {
+  return {cellOf(glm::min(triangle.a, glm::min(triangle.b, triangle.c))),
+          cellOf(glm::max(triangle.a, glm::max(triangle.b, triangle.c)))};
+}
+
 // Every cell a triangle's box overlaps lists it.
 template <typename Visit>
 void SurfaceDistance::forEachCellOf(const Triangle& triangle, const Visit& visit) const {
-  const glm::ivec3 low = cellOf(glm::min(triangle.a, glm::min(triangle.b, triangle.c)));
-  const glm::ivec3 high = cellOf(glm::max(triangle.a, glm::max(triangle.b, triangle.c)));
+  const auto [low, high] = cellRangeOf(triangle);
   for (int z = low.z; z <= high.z; ++z)
     for (int y = low.y; y <= high.y; ++y)
       for (int x = low.x; x <= high.x; ++x) visit(cellIndex({x, y, z}));
@@ -115,8 +121,8 @@ void SurfaceDistance::forEachCellOf(const Triangle& triangle, const Visit& visit
 std::uint64_t SurfaceDistance::listedEntries() const {
   std::uint64_t entries = 0;
   for (const Triangle& triangle : triangles_) {
-    const glm::ivec3 span = cellOf(glm::max(triangle.a, glm::max(triangle.b, triangle.c))) -
-                            cellOf(glm::min(triangle.a, glm::min(triangle.b, triangle.c))) + 1;
+    const auto [low, high] = cellRangeOf(triangle);
+    const glm::ivec3 span = high - low + 1;
     entries += static_cast<std::uint64_t>(span.x) * static_cast<std::uint64_t>(span.y) *
                static_cast<std::uint64_t>(span.z);
   }

@@ -5,6 +5,7 @@
 // from the full mesh (geometry/MeshLevels).
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <utility>
 #include <vector>
 
 #include "model/Mesh.h"
@@ -42,6 +43,7 @@ class SurfaceDistance {
   [[nodiscard]] double cellCount() const;
   // How many entries the cell lists would hold at this cell size.
   [[nodiscard]] std::uint64_t listedEntries() const;
+  [[nodiscard]] std::pair<glm::ivec3, glm::ivec3> cellRangeOf(const Triangle& triangle) const;
   template <typename Visit>
   void forEachCellOf(const Triangle& triangle, const Visit& visit) const;
   void fillCells();
