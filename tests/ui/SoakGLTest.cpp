@@ -223,6 +223,11 @@ class SoakGLTest : public QObject {
     QVERIFY(controls.sliders.size() > 5 && !controls.spinBoxes.empty() &&
             controls.checkBoxes.size() > 1 && controls.comboBoxes.size() > 1);
     QUndoStack* history = window.undoStack();
+    // Every frame at full quality: the cheaper frames' sizes and steps follow the machine's
+    // load of the moment, and each new one leaves the driver's caches a little larger, which a
+    // busy CI machine turned into megabytes the history never held. The progressive frames
+    // have tests of their own (IncrementalFrameGLTest, WorkstationGLTest).
+    view->setFrameBudget(1.0e9);
 
     const diaphane::VisualState original = window.currentCase()->visualState;
     const QImage before = renderedFrame(view);
